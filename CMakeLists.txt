@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(slerpviz VERSION 0.1.0 LANGUAGES C CXX)
+
+# Layers, arrows pointing one way: core (math) <- scene (state + files) <- render (GL) <- ui (ImGui)
+# <- app (window, CLI). headless (EGL/OSMesa contexts) sits beside the window code.
+option(SLERPVIZ_WITH_GL "Build renderer, headless renderer and app (off: core and its tests only)" ON)
+option(SLERPVIZ_BUILD_TESTS "Build the tests" ON)
+option(SLERPVIZ_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+# Warnings for our own targets only (third-party headers come in as SYSTEM).
+add_library(slerpviz_warnings INTERFACE)
+target_compile_options(slerpviz_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(SLERPVIZ_WERROR)
+  target_compile_options(slerpviz_warnings INTERFACE -Werror)
+endif()
+
+# Sanitizers for the whole build (preset "asan").
+set(SLERPVIZ_SANITIZE "" CACHE STRING "e.g. address,undefined")
+if(SLERPVIZ_SANITIZE)
+  add_compile_options(-fsanitize=${SLERPVIZ_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${SLERPVIZ_SANITIZE})
+endif()
+
+find_package(glm REQUIRED)
+
+add_subdirectory(src/core)
+add_subdirectory(src/scene)
+
+if(SLERPVIZ_WITH_GL)
+  find_package(glfw3 3.3 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  include(cmake/Glad.cmake)
+  add_subdirectory(src/render)
+  add_subdirectory(src/ui)
+  add_subdirectory(src/headless)
+endif()
+
+add_subdirectory(app)
+
+if(SLERPVIZ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,17 @@
+# The slerpviz executable: subcommands sample (core only), render (headless) and the window.
+find_package(CLI11 REQUIRED)
+
+add_library(slerpviz_cli STATIC cli_common.cpp sample_command.cpp)
+target_include_directories(slerpviz_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slerpviz_cli PUBLIC slerpviz_core slerpviz_scene CLI11::CLI11
+                      PRIVATE slerpviz_warnings)
+
+add_executable(slerpviz main.cpp)
+target_link_libraries(slerpviz PRIVATE slerpviz_cli slerpviz_warnings)
+
+if(SLERPVIZ_WITH_GL)
+  target_sources(slerpviz PRIVATE render_command.cpp window_command.cpp)
+  target_link_libraries(slerpviz PRIVATE slerpviz_render slerpviz_headless slerpviz_ui glfw)
+else()
+  target_sources(slerpviz PRIVATE no_gl_commands.cpp)
+endif()

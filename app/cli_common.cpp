@@ -1,0 +1,41 @@
+// Shared CLI plumbing for the subcommands.
+#include "cli_common.hpp"
+
+#include <cstdio>
+
+namespace slerpviz {
+
+int parseCli(CLI::App& app, int argc, char** argv) {
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::fputs(app.help().c_str(), stdout);
+        return kExitOk;
+    } catch (const CLI::CallForAllHelp&) {
+        std::fputs(app.help("", CLI::AppFormatMode::All).c_str(), stdout);
+        return kExitOk;
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "%s: %s (see --help)\n", app.get_name().c_str(), e.what());
+        return kExitUsage;
+    }
+    return -1;
+}
+
+int fail(const char* command, int code, const std::string& message) {
+    std::fprintf(stderr, "slerpviz %s: %s\n", command, message.c_str());
+    return code;
+}
+
+bool parseRotationFlag(const char* command, const char* flag, const std::string& text, Quatd& out,
+                       std::string& error) {
+    const ParsedRotation r = parseRotation(text);
+    if (!r.ok) {
+        error = std::string(flag) + " '" + text + "': " + r.error;
+        return false;
+    }
+    if (r.normalised) std::fprintf(stderr, "slerpviz %s: note: %s %s\n", command, flag, r.note.c_str());
+    out = r.q;
+    return true;
+}
+
+} // namespace slerpviz

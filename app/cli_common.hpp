@@ -1,0 +1,25 @@
+// Small helpers every subcommand shares: CLI11 parsing with our exit codes, one-line errors, and
+// rotation flags parsed with their notice.
+#pragma once
+
+#include "exit_codes.hpp"
+
+#include "core/rotation.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace slerpviz {
+
+// Parses; returns -1 to go on, or the exit code to return now (0 after --help, 64 on bad flags).
+int parseCli(CLI::App& app, int argc, char** argv);
+
+// Prints "slerpviz <command>: <message>" on stderr and returns code.
+int fail(const char* command, int code, const std::string& message);
+
+// Parses a rotation flag; on success prints the normalisation notice (if any) on stderr.
+bool parseRotationFlag(const char* command, const char* flag, const std::string& text, Quatd& out,
+                       std::string& error);
+
+} // namespace slerpviz

@@ -1,0 +1,41 @@
+// slerpviz: the interactive visualizer of SLERP vs LERP, its headless renderer and its sampler.
+// `slerpviz` alone opens the window; `slerpviz render ...` and `slerpviz sample ...` never need a
+// display.
+#include "commands.hpp"
+#include "exit_codes.hpp"
+
+#include <cstdio>
+#include <cstring>
+
+namespace {
+
+void printUsage(std::FILE* out) {
+    std::fputs("usage: slerpviz [window options]        open the interactive visualizer\n"
+               "       slerpviz render [options] --out FILE.png   render a frame with no display\n"
+               "       slerpviz sample [options] --out FILE.csv   write sampled curves as CSV\n"
+               "Run 'slerpviz <command> --help' for the options of each command.\n",
+               out);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    if (argc >= 2) {
+        const char* cmd = argv[1];
+        if (std::strcmp(cmd, "sample") == 0) return slerpviz::runSampleCommand(argc - 1, argv + 1);
+        if (std::strcmp(cmd, "render") == 0) return slerpviz::runRenderCommand(argc - 1, argv + 1);
+        if (std::strcmp(cmd, "window") == 0) return slerpviz::runWindowCommand(argc - 1, argv + 1);
+        if (std::strcmp(cmd, "help") == 0) {
+            printUsage(stdout);
+            return slerpviz::kExitOk;
+        }
+        if (cmd[0] != '-') {
+            std::fprintf(stderr, "slerpviz: unknown command '%s'\n", cmd);
+            printUsage(stderr);
+            return slerpviz::kExitUsage;
+        }
+    }
+    // No command (or only flags): the window, which takes the flags.
+    argv[0] = const_cast<char*>("slerpviz");
+    return slerpviz::runWindowCommand(argc, argv);
+}

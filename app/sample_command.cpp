@@ -1,0 +1,114 @@
+// `slerpviz sample`: the sampled curve of one or more methods as CSV, for students' spreadsheets
+// and for course staff's own checks. Columns: h, method, w, x, y, z, angle_from_p, omega.
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+
+#include "core/measures.hpp"
+#include "scene/scene_io.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace slerpviz {
+
+namespace {
+
+void writeRow(std::ostringstream& out, double h, const char* method, const Quatd& q, double angle,
+              double omega) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%.9g,%s,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n", h, method, q.w,
+                  q.x, q.y, q.z, angle, omega);
+    out << buf;
+}
+
+} // namespace
+
+int runSampleCommand(int argc, char** argv) {
+    CLI::App app{"Sample interpolation curves as CSV: h, method, w, x, y, z, angle from p (rad), "
+                 "omega (rad per unit h).\nRotations: \"w,x,y,z\" (normalised if not unit) or "
+                 "\"ax,ay,az@deg\", e.g. 0,0,1@90.",
+                 "slerpviz sample"};
+    std::string pText = "1,0,0,0", qText = "0,0,1@90", out, scenePath;
+    std::vector<std::string> methodNames;
+    int steps = 100;
+    bool shortest = false, asGiven = false;
+    app.add_option("--p", pText, "start rotation p (default 1,0,0,0)");
+    app.add_option("--q", qText, "end rotation q (default 0,0,1@90)");
+    app.add_option("--method", methodNames,
+                   "method, repeatable: lerp (raw, not normalised), nlerp, slerp, euler "
+                   "(Euler-angle lerp, XYZ), form1..form5 (the lecture's forms); default slerp");
+    app.add_option("--steps", steps, "number of intervals over h in [0,1] (1..1000000)");
+    auto* sh = app.add_flag("--shortest", shortest, "take the short arc (flip q if p.q < 0; default)");
+    app.add_flag("--as-given", asGiven, "use q as given (long way round when p.q < 0)")->excludes(sh);
+    app.add_option("--scene", scenePath, "scene file: its keys (a sequence) and methods");
+    app.add_option("--out", out, "output CSV file, or - for standard output")->required();
+
+    if (int rc = parseCli(app, argc, argv); rc >= 0) return rc;
+    if (steps < 1 || steps > 1000000) return fail("sample", kExitUsage, "--steps must be in 1..1000000");
+
+    SceneState scene;
+    bool haveScene = false;
+    if (!scenePath.empty()) {
+        SceneLoad load = loadSceneFile(scenePath);
+        if (!load.ok) return fail("sample", load.exitCode, load.error);
+        scene = load.state;
+        haveScene = true;
+    }
+    std::vector<Method> methods;
+    for (const std::string& n : methodNames) {
+        const auto m = parseMethod(n);
+        if (!m) return fail("sample", kExitUsage, "--method: unknown method '" + n + "' (see --help)");
+        methods.push_back(*m);
+    }
+    if (methods.empty()) methods = haveScene ? scene.methods : std::vector<Method>{Method::Slerp};
+    InterpOptions opt = haveScene ? scene.interpOptions() : InterpOptions{};
+    if (asGiven) opt.path = Path::AsGiven;
+    if (shortest) opt.path = Path::Shortest;
+
+    std::ostringstream csv;
+    if (haveScene && !scene.isTwoKey()) {
+        // A sequence: time instead of h, angle from the first key, omega in rad/s.
+        csv << "time,method,w,x,y,z,angle_from_first,omega\n";
+        for (Method m : methods) {
+            SequenceOptions so;
+            so.method = m;
+            so.kind = scene.sequenceKind;
+            so.signAlign = scene.signAlign;
+            so.interp = opt;
+            const char* name = so.kind == SequenceMethod::Squad ? "squad" : methodName(m);
+            for (const SequenceSample& s : sampleSequence(scene.sequence, so, steps))
+                writeRow(csv, s.time, name, s.q, s.angleFromFirst, s.omega);
+            if (so.kind == SequenceMethod::Squad) break; // one SQUAD curve whatever the methods
+        }
+    } else {
+        Quatd p, q;
+        if (haveScene) {
+            p = scene.p();
+            q = scene.q();
+        } else {
+            std::string err;
+            if (!parseRotationFlag("sample", "--p", pText, p, err)) return fail("sample", kExitDataErr, err);
+            if (!parseRotationFlag("sample", "--q", qText, q, err)) return fail("sample", kExitDataErr, err);
+        }
+        csv << "h,method,w,x,y,z,angle_from_p,omega\n";
+        for (Method m : methods)
+            for (const Sample& s : sampleMethod(m, p, q, steps, opt))
+                writeRow(csv, s.h, methodName(m), s.q, s.angleFromP, s.omega);
+    }
+
+    if (out == "-") {
+        std::cout << csv.str();
+        std::cout.flush();
+        if (!std::cout) return fail("sample", kExitCantCreate, "cannot write to standard output");
+        return kExitOk;
+    }
+    if (std::string err = writeFileAtomic(out, csv.str()); !err.empty())
+        return fail("sample", kExitCantCreate, err);
+    return kExitOk;
+}
+
+} // namespace slerpviz

@@ -1,0 +1,123 @@
+// Sampling, angular speed, curvature and the equivalence report.
+#include "measures.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slerpviz {
+
+namespace {
+
+Quatd unitOrSelf(const Quatd& q) {
+    const auto n = safeNormalize(q);
+    return n ? *n : q;
+}
+
+} // namespace
+
+Vec3d rotateVector(const Quatd& q, const Vec3d& v) { return unitOrSelf(q) * v; }
+
+double angularSpeed(Method m, const Quatd& p, const Quatd& q, double h, const InterpOptions& opt) {
+    constexpr double d = 1e-5;
+    const Quatd a = unitOrSelf(interpolate(m, p, q, h - d, opt));
+    const Quatd b = unitOrSelf(interpolate(m, p, q, h + d, opt));
+    return rotationAngleBetween(a, b) / (2.0 * d);
+}
+
+namespace {
+double cosOmega(const Quatd& p, const Quatd& q, Path path) {
+    const double c = dot4(p, q);
+    return std::clamp(path == Path::Shortest ? std::abs(c) : c, -1.0, 1.0);
+}
+} // namespace
+
+double slerpSpeedClosedForm(const Quatd& p, const Quatd& q, Path path) {
+    // Omega = quatAngle to the path-aligned q; the rotation turns at 2 Omega. As given with
+    // Omega > pi/2 the quaternion goes the long way: the rotation angle runs past pi, still at
+    // 2 Omega per unit h.
+    return 2.0 * quatAngle(p, alignForPath(p, q, path));
+}
+
+double nlerpSpeedClosedForm(const Quatd& p, const Quatd& q, double h, Path path) {
+    const double c = cosOmega(p, q, path);
+    const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+    const double den = (1 - h) * (1 - h) + 2 * h * (1 - h) * c + h * h;
+    return 2.0 * s / den;
+}
+
+std::optional<double> speedClosedForm(Method m, const Quatd& p, const Quatd& q, double h,
+                                      const InterpOptions& opt) {
+    switch (m) {
+    case Method::Lerp:
+    case Method::Nlerp: return nlerpSpeedClosedForm(p, q, h, opt.path);
+    case Method::Slerp:
+    case Method::Form1:
+    case Method::Form2:
+    case Method::Form3:
+    case Method::Form4: return slerpSpeedClosedForm(p, q, opt.path);
+    default: return std::nullopt;
+    }
+}
+
+std::vector<Sample> sampleMethod(Method m, const Quatd& p, const Quatd& q, int steps,
+                                 const InterpOptions& opt, double h0, double h1) {
+    steps = std::max(1, steps);
+    std::vector<Sample> out;
+    out.reserve(static_cast<size_t>(steps) + 1);
+    for (int i = 0; i <= steps; ++i) {
+        Sample s;
+        s.h = h0 + (h1 - h0) * double(i) / double(steps);
+        s.q = interpolate(m, p, q, s.h, opt);
+        s.angleFromP = rotationAngleBetween(p, unitOrSelf(s.q));
+        s.omega = angularSpeed(m, p, q, s.h, opt);
+        out.push_back(s);
+    }
+    return out;
+}
+
+std::vector<Vec3d> traceAxis(const std::vector<Sample>& samples, const Vec3d& bodyAxis) {
+    std::vector<Vec3d> out;
+    out.reserve(samples.size());
+    const Vec3d axis = glm::normalize(bodyAxis);
+    for (const Sample& s : samples) out.push_back(rotateVector(s.q, axis));
+    return out;
+}
+
+double curvatureS3(Method m, const Quatd& p, const Quatd& q, double h, const InterpOptions& opt) {
+    // Space-curve curvature in R^4: kappa = sqrt(|c'|^2 |c''|^2 - (c'.c'')^2) / |c'|^3.
+    // Step 1e-4: truncation O(d^2) ~ 1e-8, rounding of c'' ~ 1e-16 / 1e-8 = 1e-8.
+    constexpr double d = 1e-4;
+    const Quatd a = interpolate(m, p, q, h - d, opt);
+    const Quatd b = interpolate(m, p, q, h, opt);
+    const Quatd c = interpolate(m, p, q, h + d, opt);
+    const Quatd v = (c - a) * (1.0 / (2 * d));
+    const Quatd acc = (c - 2.0 * b + a) * (1.0 / (d * d));
+    const double vv = dot4(v, v), aa = dot4(acc, acc), va = dot4(v, acc);
+    if (!(vv > 0.0)) return 0.0;
+    return std::sqrt(std::max(0.0, vv * aa - va * va)) / std::pow(vv, 1.5);
+}
+
+EquivalenceReport equivalenceReport(const Quatd& p, const Quatd& q, int steps, Path path) {
+    EquivalenceReport rep;
+    rep.steps = std::max(1, steps);
+    const InterpOptions opt{path, EulerOrder::XYZ};
+    const Quatd qa = alignForPath(p, q, path);
+    const Quatd comm = p * qa - qa * p;
+    rep.commutatorNorm = norm4(comm);
+    rep.pqCommute = rep.commutatorNorm < kEquivalenceTolerance;
+    for (int i = 0; i <= rep.steps; ++i) {
+        const double h = double(i) / rep.steps;
+        const Quatd ref = slerpReference(p, qa, h, Path::AsGiven);
+        for (int f = 0; f < 5; ++f) {
+            const Quatd v = interpolate(Method(int(Method::Form1) + f), p, q, h, opt);
+            rep.formResidual[f] = std::max(rep.formResidual[f], quatAngle(ref, v));
+        }
+        const Quatd s = slerpSin(p, qa, h);
+        rep.sinFormulaResidual = std::max(rep.sinFormulaResidual, quatAngle(ref, s));
+        const Quatd back = slerpSin(qa, p, 1.0 - h);
+        rep.symmetryResidual = std::max(rep.symmetryResidual, quatAngle(s, back));
+    }
+    return rep;
+}
+
+} // namespace slerpviz

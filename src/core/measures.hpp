@@ -1,0 +1,68 @@
+// What the three views of the lesson need: sampled curves, the trace of a body axis on S^2,
+// angular speed (finite differences and closed forms), curvature of the S^3 curve, and the
+// equivalence report that checks the lecture's five forms against a reference.
+//
+// Measures are computed in double whatever the scalar of the curve; omega is in radians of
+// rotation per unit h (SLERP: 2 Omega, because a quaternion angle Omega is a rotation by 2 Omega).
+#pragma once
+
+#include "interpolate.hpp"
+
+#include <vector>
+
+namespace slerpviz {
+
+struct Sample {
+    double h = 0.0;
+    Quatd q;                  // as the method returns it (raw LERP: not unit)
+    double angleFromP = 0.0;  // rotation angle from p to q(h), rad, in [0, pi]
+    double omega = 0.0;       // angular speed at h, rad per unit h (finite differences)
+};
+
+// Angular speed of method m at h by a central difference of the relative rotation:
+// angle(q(h-d)^-1 q(h+d)) / 2d with d = 1e-5 (truncation O(d^2) ~ 1e-10 relative, rounding
+// ~1e-16/1e-5 ~ 1e-11). Raw LERP is normalised first: only its direction is a rotation.
+double angularSpeed(Method m, const Quatd& p, const Quatd& q, double h,
+                    const InterpOptions& opt = {});
+
+// Closed forms, with cos Omega = |p.q| (shortest) or p.q (as given).
+// SLERP: 2 Omega, constant. NLERP (and raw LERP, same direction):
+// 2 sin Omega / ((1-h)^2 + 2h(1-h) cos Omega + h^2).
+double slerpSpeedClosedForm(const Quatd& p, const Quatd& q, Path path = Path::Shortest);
+double nlerpSpeedClosedForm(const Quatd& p, const Quatd& q, double h, Path path = Path::Shortest);
+// The closed form of method m, when it has one (LERP, NLERP, SLERP and forms 1-4); nullopt else.
+std::optional<double> speedClosedForm(Method m, const Quatd& p, const Quatd& q, double h,
+                                      const InterpOptions& opt = {});
+
+// steps intervals: steps + 1 samples at h = h0 + i (h1 - h0) / steps. steps >= 1.
+std::vector<Sample> sampleMethod(Method m, const Quatd& p, const Quatd& q, int steps,
+                                 const InterpOptions& opt = {}, double h0 = 0.0, double h1 = 1.0);
+
+// The tip of a body-fixed unit vector, rotated by each sample's (normalised) quaternion.
+std::vector<Vec3d> traceAxis(const std::vector<Sample>& samples, const Vec3d& bodyAxis);
+Vec3d rotateVector(const Quatd& q, const Vec3d& v); // q normalised first
+
+// Curvature of the curve h -> q(h) in R^4 (geodesic curvature plus 1 for a great circle of S^3 is
+// not what is meant: this is the plain space-curve curvature, which the lecture says is 1 for
+// SLERP on the unit sphere S^3). Central differences with step 1e-4.
+double curvatureS3(Method m, const Quatd& p, const Quatd& q, double h,
+                   const InterpOptions& opt = {});
+
+// Max over h of the S^3 distance (quatAngle) between each method and the reference
+// (slerpReference, long double great circle), and the symmetry residual
+// max_h |Slerp(p,q,h) - Slerp(q',p,1-h)| where q' is q after the path choice.
+struct EquivalenceReport {
+    std::array<double, 5> formResidual{}; // forms 1..5
+    double sinFormulaResidual = 0.0;      // Method::Slerp (the sin-weighted formula)
+    double symmetryResidual = 0.0;
+    bool pqCommute = false;               // |p q - q p| < 1e-9: form 5 is then exact
+    double commutatorNorm = 0.0;          // |p q - q p|
+    int steps = 0;
+};
+EquivalenceReport equivalenceReport(const Quatd& p, const Quatd& q, int steps = 100,
+                                    Path path = Path::Shortest);
+// Tolerance below which the report calls a residual "agrees" (double rounding through exp/log
+// of products is ~1e-15; 1e-9 leaves room for user-typed keys).
+inline constexpr double kEquivalenceTolerance = 1e-9;
+
+} // namespace slerpviz

@@ -1,0 +1,66 @@
+// Keyframe sequences: keys with times, piecewise interpolation with any method, and SQUAD
+// (Shoemake 1987) for a C^1 curve through the keys. p and q are the two-key case.
+#pragma once
+
+#include "interpolate.hpp"
+#include "measures.hpp"
+
+#include <string>
+#include <vector>
+
+namespace slerpviz {
+
+struct Keyframe {
+    double time = 0.0; // seconds, strictly increasing along a sequence
+    Quatd q{1, 0, 0, 0};
+};
+
+struct Sequence {
+    std::vector<Keyframe> keys;
+};
+
+enum class SequenceMethod { Piecewise, Squad };
+
+struct SequenceOptions {
+    Method method = Method::Slerp;          // for Piecewise
+    SequenceMethod kind = SequenceMethod::Piecewise;
+    bool signAlign = true;                  // flip keys so each has dot >= 0 with the previous one
+    InterpOptions interp{};                 // per-segment path choice, Euler order
+};
+
+// Empty string when valid; otherwise a message naming the problem ("needs at least 2 keys",
+// "key 3: time 1.5 is not after key 2's time 2", "key 1: quaternion is not unit").
+std::string validateSequence(const Sequence& s);
+
+// Keys after sign alignment (when enabled): key i is negated when dot(key i-1, key i) < 0.
+std::vector<Keyframe> alignedKeys(const Sequence& s, bool signAlign);
+
+// Shoemake's inner control point for key i: s_i = q_i exp(-(log(q_i^-1 q_{i+1}) +
+// log(q_i^-1 q_{i-1})) / 4); end keys use themselves as their outer neighbour.
+Quatd squadControl(const Quatd& prev, const Quatd& cur, const Quatd& next);
+
+// Segment index i (keys i, i+1) and local h for time t; t is clamped to the key range.
+struct SegmentAt {
+    int index = 0;
+    double h = 0.0;
+};
+SegmentAt segmentAt(const std::vector<Keyframe>& keys, double t);
+
+// Orientation at time t. Precondition: validateSequence(s) is empty.
+Quatd evaluateSequence(const Sequence& s, double t, const SequenceOptions& opt);
+
+struct SequenceSample {
+    double time = 0.0;
+    Quatd q;
+    double angleFromFirst = 0.0; // rad
+    double omega = 0.0;          // rad per second, one-sided at keys (see sampleSequence)
+};
+
+// steps + 1 samples evenly over [t_first, t_last]; omega by central differences of step 1e-6 s
+// inside a segment and one-sided at each key, so that the jump of piecewise SLERP there is seen.
+std::vector<SequenceSample> sampleSequence(const Sequence& s, const SequenceOptions& opt,
+                                           int steps);
+// Angular speed at time t from the left (side = -1) or right (+1) of t.
+double sequenceSpeed(const Sequence& s, const SequenceOptions& opt, double t, int side);
+
+} // namespace slerpviz

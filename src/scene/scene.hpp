@@ -1,0 +1,62 @@
+// The one plain struct that holds what the user set: keys, methods, h, options, camera. The app's
+// panels edit it, the scene file stores it, and the renderer draws a frame built from it, so the
+// window, `slerpviz render --scene` and the tests all see the same thing. No GL here.
+#pragma once
+
+#include "core/interpolate.hpp"
+#include "core/sequence.hpp"
+
+#include <string>
+#include <vector>
+
+namespace slerpviz {
+
+enum class PlayMode { Once, Loop, PingPong };
+
+struct CameraState {
+    double yawDeg = 35.0;    // orbit about world +z (up), degrees
+    double pitchDeg = 20.0;  // elevation above the xy plane, degrees
+    double distance = 6.0;   // eye distance from the origin, world units
+    double fovYDeg = 35.0;
+};
+
+struct SceneState {
+    // Keys in time order. Two keys are p (keys[0]) and q (keys[1]) with times 0 and 1, so that h
+    // and time agree; more keys make a sequence (issue: keyframe sequences).
+    Sequence sequence{{{0.0, fromAxisAngleDeg({0, 0, 1}, 0.0)},
+                       {1.0, fromAxisAngleDeg({0.3, 0.2, 1.0}, 170.0)}}};
+    std::vector<Method> methods{Method::Slerp, Method::Nlerp}; // shown, overlaid, in this order
+    SequenceMethod sequenceKind = SequenceMethod::Piecewise;   // with > 2 keys: piecewise or SQUAD
+    bool signAlign = true;
+    Path path = Path::Shortest;
+    EulerOrder eulerOrder = EulerOrder::XYZ;
+
+    double h = 0.35;           // current parameter (time for sequences), in [hMin, hMax]
+    bool extrapolate = false;  // h slider over [-0.5, 1.5] instead of [0, 1]
+    int ticks = 20;            // equal-h tick marks on each trace
+    Vec3d traceAxis{1, 0, 0};  // body-fixed unit vector whose tip is traced on the sphere
+
+    double durationSec = 0.0;  // 0: graph in rad per unit h; > 0: h runs over this many seconds, deg/s
+    bool playing = false;
+    PlayMode playMode = PlayMode::PingPong;
+    double playSpeed = 1.0;
+
+    bool showUi = true;
+    double uiScale = 1.0;
+    bool highContrast = false;
+    CameraState camera;
+    std::string modelPath;     // empty: the default model in assets/
+    int selectedKey = 0;       // key edited in the panels (UI only, not saved)
+
+    const Quatd& p() const { return sequence.keys.front().q; }
+    const Quatd& q() const { return sequence.keys.back().q; }
+    bool isTwoKey() const { return sequence.keys.size() == 2; }
+    double tMin() const { return sequence.keys.front().time; }
+    double tMax() const { return sequence.keys.back().time; }
+    InterpOptions interpOptions() const { return {path, eulerOrder}; }
+};
+
+// Orientation of the object for method m at parameter h (time for sequences).
+Quatd orientationAt(const SceneState& s, Method m, double h);
+
+} // namespace slerpviz
