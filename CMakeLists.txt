@@ -6,6 +6,7 @@ project(slerpviz VERSION 0.1.0 LANGUAGES C CXX)
 option(SLERPVIZ_WITH_GL "Build renderer, headless renderer and app (off: core and its tests only)" ON)
 option(SLERPVIZ_BUILD_TESTS "Build the tests" ON)
 option(SLERPVIZ_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(SLERPVIZ_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

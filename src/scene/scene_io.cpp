@@ -259,6 +259,12 @@ SceneLoad parseScene(const std::string& text) {
         out.error = "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2));
         if (what.find("line") == std::string::npos) out.error += " (" + lineColumn(text, e.byte) + ")";
         return out;
+    } catch (const json::exception& e) {
+        // e.g. out_of_range.406 "number overflow parsing '1e999'": not a parse_error, no position.
+        const std::string what = e.what();
+        const size_t colon = what.find("] ");
+        out.error = "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2));
+        return out;
     }
     try {
         out.state = readScene(root);
