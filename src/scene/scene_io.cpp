@@ -282,6 +282,12 @@ SceneLoad parseScene(const std::string& text) {
 
 SceneLoad loadSceneFile(const std::string& path) {
     SceneLoad out;
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+        out.error = path + ": is a directory, not a scene file";
+        out.exitCode = 66;
+        return out;
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         out.error = path + ": cannot open (" + std::strerror(errno) + ")";

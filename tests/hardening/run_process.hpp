@@ -1,0 +1,20 @@
+// Runs a program with arguments and an optional environment, capturing its exit code, stdout and
+// stderr: what a course's own test suite sees when it calls slerpviz.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace slerpviz::test {
+
+struct ProcessResult {
+    int exitCode = -1;   // -1: did not exit normally (signal)
+    int signal = 0;      // the terminating signal, if any
+    std::string out, err;
+};
+
+// env entries "NAME=value" are added to (or replace in) the current environment.
+ProcessResult runProcess(const std::vector<std::string>& argv,
+                         const std::vector<std::string>& env = {});
+
+} // namespace slerpviz::test
