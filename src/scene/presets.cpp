@@ -14,23 +14,23 @@ struct PresetInfo {
 };
 
 constexpr std::array<PresetInfo, kPresetCount> kPresets{{
-    {"LERP vs SLERP, 90 deg",
+    {"LERP vs SLERP 90 deg",
      "Equal steps of h: SLERP's ticks are evenly spaced, LERP's bunch at the ends."},
-    {"LERP vs SLERP, 170 deg",
+    {"LERP vs SLERP 170 deg",
      "Near 180 deg the raw LERP shrinks towards 0 mid-way and its speed peaks in the middle."},
-    {"Near-identical keys (1 deg)",
+    {"near-identical (1 deg)",
      "All methods agree when p and q are close: the difference only shows for large angles."},
-    {"q vs -q: the long way round",
+    {"q vs -q: long way",
      "q is given with p.q < 0 and used as given: a 300 deg turn instead of the 60 deg short arc."},
-    {"180 deg apart on S^3 (p.q = 0)",
+    {"p.q = 0 (180 deg)",
      "cos Omega = 0: Omega = 90 deg, a 180 deg rotation; LERP's norm dips to 1/sqrt 2."},
-    {"Different axes: form 5 departs",
+    {"axes differ: form 5",
      "p^(1-h) q^h is not SLERP when p and q do not commute (pq != qp)."},
-    {"Same axis: form 5 agrees",
+    {"same axis: form 5",
      "Rotations about one axis commute, so all five forms give SLERP."},
-    {"Homework: r^h",
+    {"homework: r^h",
      "SLERP = p (p^-1 q)^h: r = p^-1 q, and r^h by the closed form (cos(h theta/2), u sin(h theta/2))."},
-    {"Euler-angle LERP vs SLERP",
+    {"Euler LERP vs SLERP",
      "Lerping Euler angles gives neither a great circle nor a constant speed."},
 }};
 

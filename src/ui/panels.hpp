@@ -13,6 +13,7 @@
 #include "core/rotation.hpp"
 #include "scene/scene.hpp"
 
+#include <map>
 #include <string>
 
 namespace slerpviz {
@@ -45,6 +46,8 @@ struct KeyEditBuffer {
     double eulerDeg[3] = {0, 0, 0};
     double raw[4] = {1, 0, 0, 0};  // w, x, y, z
     std::string error;             // e.g. "zero-length quaternion: not applied"
+    Quatd synced{0, 0, 0, 0};      // the key's value when the buffer was last filled or applied
+    EulerOrder syncedOrder = EulerOrder::XYZ;
 };
 
 // Where the panels are, in pixels of ImGui's display (origin top-left).
@@ -89,6 +92,12 @@ struct UiState {
 
     int lastPreset = -1;           // index of the last preset applied (for the title line)
     bool fullscreen = false;       // shown in the classroom panel; set by the window
+    double playDirection = 1.0;    // ping-pong: +1 forwards, -1 backwards
+
+    // Where some widgets were drawn in the last frame, by name ("h slider", "negate q",
+    // "p raw", "method slerp", "save", "load", ...): for the headless UI tests (ImGui 1.86 has
+    // no test engine) and for anything that points at a control, e.g. a guided tour.
+    std::map<std::string, PanelsRect> widgetRects;
 };
 
 // Builds the font atlas: DejaVu Sans at 16 px * scale (rasterised at that size, not stretched).
@@ -103,7 +112,11 @@ void drawPanels(SceneState& s, UiState& ui);
 
 // Playback: advances h by dtSec (PlayMode once/loop/ping-pong, playSpeed, durationSec; a
 // duration of 0 means 2 s per unit h). Does nothing unless s.playing.
-void advancePlayback(SceneState& s, double dtSec);
+void advancePlayback(SceneState& s, UiState& ui, double dtSec);
+
+// Applies preset index (0..8) to s, keeping the user's view settings (UI scale, contrast, panels,
+// camera); sets the status line.
+void applyPreset(SceneState& s, UiState& ui, int index);
 
 // The range of the h slider: [0, 1] (or the key times of a sequence); extrapolate: [-0.5, 1.5].
 void hRange(const SceneState& s, double& hMin, double& hMax);

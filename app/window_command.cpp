@@ -1,0 +1,389 @@
+// `slerpviz` (the default command): the interactive visualizer in a GLFW window. main loop as in
+// Dear ImGui's example_glfw_opengl3: init, loop (poll, new frame, UI, render, swap), shutdown in
+// reverse. The panels (src/ui) and the renderer (src/render) are the same ones the headless
+// `slerpviz render` uses; this file only adds the window, the mouse and the screenshot.
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "window_settings.hpp"
+
+#include "headless/png.hpp"
+#include "render/frame.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene_io.hpp"
+#include "ui/arcball.hpp"
+#include "ui/panels.hpp"
+
+#include <glad/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace slerpviz {
+
+// The panels read GLFW key codes from io.KeysDown (ImGui 1.86 + its GLFW backend).
+static_assert(kKeyDigit1 == GLFW_KEY_1 && kKeyH == GLFW_KEY_H && kKeyR == GLFW_KEY_R &&
+              kKeyS == GLFW_KEY_S && kKeySpace == GLFW_KEY_SPACE && kKeyRight == GLFW_KEY_RIGHT &&
+              kKeyLeft == GLFW_KEY_LEFT && kKeyDown == GLFW_KEY_DOWN && kKeyUp == GLFW_KEY_UP &&
+              kKeyF11 == GLFW_KEY_F11);
+
+namespace {
+
+constexpr const char* kCmd = "window";
+
+struct WindowOptions {
+    std::string scenePath, screenshotPath, size, pText, qText;
+    std::vector<std::string> methodNames;
+    std::optional<double> h, uiScale;
+    int frames = 0; // 0: run until closed
+    bool fullscreen = false, asGiven = false, shortest = false;
+};
+
+void glfwErrorCallback(int code, const char* description) {
+    std::fprintf(stderr, "slerpviz: GLFW error %d: %s\n", code, description);
+}
+
+// Mouse state of the 3D view: what the current left/right drag does.
+enum class Drag { None, Orbit, Arcball };
+struct ViewInput {
+    Drag drag = Drag::None;
+    ImVec2 last{0, 0};
+};
+
+// The window-side state: everything that lives between frames apart from SceneState/UiState.
+struct App {
+    GLFWwindow* window = nullptr;
+    std::unique_ptr<Renderer> renderer;
+    std::string configDir, iniPath;
+    WindowSettings geometry;   // windowed position and size (kept while fullscreen)
+    bool fullscreen = false;
+    ViewInput view;
+};
+
+// Reads the back buffer (the finished frame, ImGui included) into an Image, rows top to bottom.
+Image readBackBuffer(int width, int height) {
+    Image img;
+    img.width = width;
+    img.height = height;
+    img.rgba.resize(size_t(width) * size_t(height) * 4);
+    std::vector<std::uint8_t> rows(img.rgba.size());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_BACK);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    const size_t stride = size_t(width) * 4;
+    for (int y = 0; y < height; ++y)
+        std::copy_n(rows.data() + size_t(height - 1 - y) * stride, stride, img.rgba.data() + size_t(y) * stride);
+    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255; // the window is opaque
+    return img;
+}
+
+bool parseSize(const std::string& text, int& w, int& h) {
+    int a = 0, b = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X'))
+        return false;
+    if (a < 200 || b < 150 || a > 16384 || b > 16384) return false;
+    w = a;
+    h = b;
+    return true;
+}
+
+// The scene from --scene and the flags (as `slerpviz render` takes them). Returns an exit code
+// on error, -1 to go on.
+int buildScene(const WindowOptions& o, SceneState& s) {
+    if (!o.scenePath.empty()) {
+        SceneLoad load = loadSceneFile(o.scenePath);
+        if (!load.ok) return fail(kCmd, load.exitCode, load.error);
+        s = load.state;
+    }
+    std::string err;
+    if (!o.pText.empty() || !o.qText.empty()) {
+        Quatd p = s.p(), q = s.q();
+        if (!o.pText.empty() && !parseRotationFlag(kCmd, "--p", o.pText, p, err)) return fail(kCmd, kExitDataErr, err);
+        if (!o.qText.empty() && !parseRotationFlag(kCmd, "--q", o.qText, q, err)) return fail(kCmd, kExitDataErr, err);
+        s.sequence.keys = {{0.0, p}, {1.0, q}};
+    }
+    if (!o.methodNames.empty()) {
+        s.methods.clear();
+        for (const std::string& n : o.methodNames) {
+            const auto m = parseMethod(n);
+            if (!m) return fail(kCmd, kExitUsage, "--method: unknown method '" + n + "' (see --help)");
+            s.methods.push_back(*m);
+        }
+    }
+    if (o.asGiven) s.path = Path::AsGiven;
+    if (o.shortest) s.path = Path::Shortest;
+    if (o.h) s.h = *o.h;
+    if (o.uiScale) {
+        if (!(*o.uiScale >= 0.5 && *o.uiScale <= 4.0)) return fail(kCmd, kExitUsage, "--ui-scale must be in 0.5..4");
+        s.uiScale = *o.uiScale;
+    }
+    double lo, hi;
+    hRange(s, lo, hi);
+    if (!(s.h >= lo && s.h <= hi)) {
+        if (s.isTwoKey() && s.h >= -0.5 && s.h <= 1.5) s.extrapolate = true;
+        else return fail(kCmd, kExitUsage, "--h is outside the range of the scene");
+    }
+    return -1;
+}
+
+// Rebuilds the font atlas at the scene's UI scale and re-uploads it (ImGui's GL3 backend keeps
+// one texture), and restyles.
+void rebuildFonts(const SceneState& s, UiState& ui) {
+    loadFonts(float(s.uiScale));
+    applyUiStyle(float(s.uiScale), s.highContrast);
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+    ui.loadedFontScale = float(s.uiScale);
+    ui.fontRebuild = false;
+}
+
+void toggleFullscreen(App& app) {
+    if (!app.fullscreen) {
+        glfwGetWindowPos(app.window, &app.geometry.x, &app.geometry.y);
+        glfwGetWindowSize(app.window, &app.geometry.width, &app.geometry.height);
+        GLFWmonitor* mon = glfwGetPrimaryMonitor();
+        const GLFWvidmode* mode = mon ? glfwGetVideoMode(mon) : nullptr;
+        if (!mode) return;
+        glfwSetWindowMonitor(app.window, mon, 0, 0, mode->width, mode->height, mode->refreshRate);
+        app.fullscreen = true;
+    } else {
+        glfwSetWindowMonitor(app.window, nullptr, std::max(app.geometry.x, 0), std::max(app.geometry.y, 0),
+                             app.geometry.width, app.geometry.height, GLFW_DONT_CARE);
+        app.fullscreen = false;
+    }
+}
+
+// Orbit (left drag off the object, or right drag anywhere), arcball on the selected key (left
+// drag on the object), zoom (wheel); only when ImGui does not want the mouse.
+void handleViewMouse(App& app, SceneState& s, UiState& ui, int fbW, int fbH) {
+    const ImGuiIO& io = ImGui::GetIO();
+    // Mouse positions are in window coordinates; the frame is in framebuffer pixels.
+    const float sx = io.DisplaySize.x > 0 ? float(fbW) / io.DisplaySize.x : 1.0f;
+    const float sy = io.DisplaySize.y > 0 ? float(fbH) / io.DisplaySize.y : 1.0f;
+    const ImVec2 mouse(io.MousePos.x * sx, io.MousePos.y * sy);
+    ViewInput& v = app.view;
+    if (v.drag == Drag::None && !io.WantCaptureMouse) {
+        const ObjectDisc disc = objectDisc(s.camera, fbW, fbH);
+        if (io.MouseClicked[0]) {
+            const bool onObject = ui.arcballEnabled && disc.contains({mouse.x, mouse.y});
+            v.drag = onObject ? Drag::Arcball : Drag::Orbit;
+            if (onObject) {
+                // Show the key being dragged: h jumps to its time and playback stops.
+                s.selectedKey = std::clamp(s.selectedKey, 0, int(s.sequence.keys.size()) - 1);
+                s.h = s.sequence.keys[size_t(s.selectedKey)].time;
+                s.playing = false;
+            }
+        } else if (io.MouseClicked[1]) {
+            v.drag = Drag::Orbit;
+        }
+        v.last = mouse;
+        if (io.MouseWheel != 0.0f) zoomCamera(s.camera, io.MouseWheel);
+    }
+    if (v.drag != Drag::None && !io.MouseDown[0] && !io.MouseDown[1]) v.drag = Drag::None;
+    if (v.drag == Drag::Orbit) {
+        orbitCamera(s.camera, mouse.x - v.last.x, mouse.y - v.last.y, float(fbH));
+    } else if (v.drag == Drag::Arcball) {
+        const ObjectDisc disc = objectDisc(s.camera, fbW, fbH);
+        const Quatd d = arcballDelta(s.camera, disc, {v.last.x, v.last.y}, {mouse.x, mouse.y});
+        Quatd& k = s.sequence.keys[size_t(s.selectedKey)].q;
+        if (auto unit = safeNormalize(d * k)) k = *unit;
+    }
+    ui.arcballDragging = v.drag == Drag::Arcball;
+    v.last = mouse;
+}
+
+std::string saveScreenshot(const std::string& path, int fbW, int fbH) {
+    return writePngAtomic(path, readBackBuffer(fbW, fbH));
+}
+
+} // namespace
+
+int runWindowCommand(int argc, char** argv) {
+    // ---- flags ---------------------------------------------------------------------------------
+    CLI::App cli{"The interactive visualizer of SLERP vs LERP.\n"
+                 "Mouse: drag to orbit, drag the object to rotate the selected key, wheel to zoom.\n"
+                 "Keys: 1-9 presets, arrows step h, space play/pause, H panels, R view, S screenshot, "
+                 "F11 fullscreen.\nWith no display use `slerpviz render` instead.",
+                 "slerpviz"};
+    WindowOptions o;
+    cli.add_option("--scene", o.scenePath, "scene file (JSON) to open");
+    cli.add_option("--p", o.pText, "start rotation p: \"w,x,y,z\" or \"ax,ay,az@deg\"");
+    cli.add_option("--q", o.qText, "end rotation q");
+    cli.add_option("--h", o.h, "parameter h (time for sequences)");
+    cli.add_option("--method", o.methodNames,
+                   "method, repeatable: lerp, nlerp, slerp, euler, form1..form5");
+    auto* sh = cli.add_flag("--shortest", o.shortest, "take the short arc (flip q if p.q < 0)");
+    cli.add_flag("--as-given", o.asGiven, "use q as given (long way round when p.q < 0)")->excludes(sh);
+    cli.add_option("--size", o.size, "window size WxH, e.g. 1600x900");
+    cli.add_flag("--fullscreen", o.fullscreen, "start fullscreen on the primary monitor");
+    cli.add_option("--ui-scale", o.uiScale, "size of the panels' text and widgets (0.5..4)");
+    cli.add_option("--frames", o.frames, "run this many frames, then exit (0: until closed)")
+        ->check(CLI::NonNegativeNumber);
+    cli.add_option("--screenshot", o.screenshotPath,
+                   "with --frames: write the last frame (window and panels) to this PNG");
+    if (int rc = parseCli(cli, argc, argv); rc >= 0) return rc;
+    if (!o.screenshotPath.empty() && o.frames <= 0)
+        return fail(kCmd, kExitUsage, "--screenshot needs --frames N (N >= 1)");
+
+    SceneState scene;
+    UiState ui;
+    App app;
+    app.configDir = configDir();
+    if (auto w = loadWindowSettings(app.configDir)) {
+        app.geometry = *w;
+        scene.uiScale = w->uiScale;
+        scene.highContrast = w->highContrast;
+        ui.editMode = KeyEditMode(w->editMode);
+    }
+    if (int rc = buildScene(o, scene); rc >= 0) return rc;
+    if (!o.size.empty()) {
+        if (!parseSize(o.size, app.geometry.width, app.geometry.height))
+            return fail(kCmd, kExitUsage, "--size '" + o.size + "': expected WxH, e.g. 1600x900 (at least 200x150)");
+        app.geometry.x = app.geometry.y = -1;
+    }
+
+    // ---- init: GLFW, window + GL 3.3 core context, glad, ImGui, renderer -------------------------
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((!display || !*display) && (!wayland || !*wayland))
+        return fail(kCmd, kExitUnavailable,
+                    "no display (DISPLAY and WAYLAND_DISPLAY are not set). To draw without a display "
+                    "use `slerpviz render --out FILE.png` (same options), or run under xvfb-run.");
+    glfwSetErrorCallback(glfwErrorCallback);
+    if (!glfwInit())
+        return fail(kCmd, kExitUnavailable,
+                    "cannot open the display (glfwInit failed). To draw without a display use "
+                    "`slerpviz render --out FILE.png`.");
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SAMPLES, 4);
+    app.window = glfwCreateWindow(app.geometry.width, app.geometry.height, "slerpviz: SLERP vs LERP", nullptr, nullptr);
+    if (!app.window) {
+        glfwTerminate();
+        return fail(kCmd, kExitUnavailable,
+                    "cannot create an OpenGL 3.3 core context: the graphics driver offers less "
+                    "(see the GLFW error above). `slerpviz render` may still work (Mesa's software "
+                    "renderer).");
+    }
+    if (app.geometry.x >= 0 && app.geometry.y >= 0) glfwSetWindowPos(app.window, app.geometry.x, app.geometry.y);
+    glfwMakeContextCurrent(app.window);
+    glfwSwapInterval(1); // vsync
+    const int glVersion = gladLoadGL(glfwGetProcAddress);
+    if (!glVersion || GLAD_VERSION_MAJOR(glVersion) * 10 + GLAD_VERSION_MINOR(glVersion) < 33) {
+        glfwDestroyWindow(app.window);
+        glfwTerminate();
+        return fail(kCmd, kExitUnavailable, "OpenGL 3.3 core is needed; the context offers less.");
+    }
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    app.iniPath = app.configDir.empty() ? std::string() : app.configDir + "/imgui.ini";
+    io.IniFilename = app.iniPath.empty() ? nullptr : app.iniPath.c_str();
+    ImGui_ImplGlfw_InitForOpenGL(app.window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    rebuildFonts(scene, ui);
+
+    int exitCode = kExitOk;
+    try {
+        const ModelLoad model = loadObjModel(scene.modelPath.empty() ? defaultModelPath() : scene.modelPath);
+        if (!model.ok) throw RenderError(model.error);
+        app.renderer = std::make_unique<Renderer>(RendererConfig{}, model.mesh);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "slerpviz window: cannot set up the renderer: %s\n", e.what());
+        exitCode = kExitSoftware;
+    }
+    if (o.fullscreen && exitCode == kExitOk) toggleFullscreen(app);
+
+    // ---- loop: poll, new frame, UI, render, swap -------------------------------------------------
+    double lastTime = glfwGetTime();
+    for (int frame = 1; exitCode == kExitOk && !glfwWindowShouldClose(app.window); ++frame) {
+        glfwPollEvents();
+        if (glfwGetWindowAttrib(app.window, GLFW_ICONIFIED)) {
+            glfwWaitEvents(); // minimised: sleep until something happens
+            lastTime = glfwGetTime();
+            continue;
+        }
+        if (ui.fontRebuild || ui.loadedFontScale != float(scene.uiScale)) rebuildFonts(scene, ui);
+        const double now = glfwGetTime();
+        advancePlayback(scene, ui, now - lastTime);
+        lastTime = now;
+
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        ui.fullscreen = app.fullscreen;
+        drawPanels(scene, ui);
+        int fbW = 1, fbH = 1;
+        glfwGetFramebufferSize(app.window, &fbW, &fbH);
+        handleViewMouse(app, scene, ui, fbW, fbH);
+        ImGui::Render();
+
+        try {
+            app.renderer->draw(buildFrame(scene, std::max(fbW, 1), std::max(fbH, 1)));
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "slerpviz window: drawing failed: %s\n", e.what());
+            exitCode = kExitSoftware;
+            break;
+        }
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+        const bool lastFrame = o.frames > 0 && frame >= o.frames;
+        if (ui.requestScreenshot || (lastFrame && !o.screenshotPath.empty())) {
+            const std::string path = lastFrame && !o.screenshotPath.empty() ? o.screenshotPath : timestampedScreenshotName();
+            const std::string err = saveScreenshot(path, fbW, fbH);
+            const std::string where = std::filesystem::absolute(path).string();
+            ui.status = err.empty() ? "screenshot saved: " + where : "screenshot failed: " + err;
+            ui.statusIsError = !err.empty();
+            std::fprintf(err.empty() ? stdout : stderr, "slerpviz: %s\n", ui.status.c_str());
+            if (!err.empty() && lastFrame) exitCode = kExitCantCreate;
+            ui.requestScreenshot = false;
+        }
+        if (ui.requestResetView) {
+            scene.camera = CameraState{};
+            ui.requestResetView = false;
+        }
+        if (ui.requestFullscreenToggle) {
+            toggleFullscreen(app);
+            ui.requestFullscreenToggle = false;
+        }
+        glfwSwapBuffers(app.window);
+        if (lastFrame) break;
+    }
+
+    // ---- shutdown, in reverse ---------------------------------------------------------------------
+    if (!app.fullscreen) {
+        glfwGetWindowPos(app.window, &app.geometry.x, &app.geometry.y);
+        glfwGetWindowSize(app.window, &app.geometry.width, &app.geometry.height);
+    }
+    app.geometry.uiScale = scene.uiScale;
+    app.geometry.highContrast = scene.highContrast;
+    app.geometry.editMode = int(ui.editMode);
+    if (!app.configDir.empty()) {
+        if (std::string err = saveWindowSettings(app.configDir, app.geometry); !err.empty())
+            std::fprintf(stderr, "slerpviz: note: window settings not saved: %s\n", err.c_str());
+    }
+    app.renderer.reset();
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(app.window);
+    glfwTerminate();
+    return exitCode;
+}
+
+} // namespace slerpviz

@@ -1,0 +1,83 @@
+// window.json and the config directory (see window_settings.hpp).
+#include "window_settings.hpp"
+
+#include "scene/scene_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace slerpviz {
+
+std::string configDir() {
+    std::filesystem::path dir;
+    if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x)
+        dir = std::filesystem::path(x) / "slerpviz";
+    else if (const char* h = std::getenv("HOME"); h && *h)
+        dir = std::filesystem::path(h) / ".config" / "slerpviz";
+    else
+        return {};
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) return {};
+    return dir.string();
+}
+
+std::optional<WindowSettings> loadWindowSettings(const std::string& dir) {
+    if (dir.empty()) return std::nullopt;
+    std::ifstream in(std::filesystem::path(dir) / "window.json");
+    if (!in) return std::nullopt;
+    std::stringstream text;
+    text << in.rdbuf();
+    const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
+    if (!j.is_object()) return std::nullopt;
+    WindowSettings w;
+    auto getInt = [&](const char* key, int& v, int lo, int hi) {
+        if (j.contains(key) && j[key].is_number_integer()) {
+            const auto n = j[key].get<long long>();
+            if (n >= lo && n <= hi) v = int(n);
+        }
+    };
+    getInt("x", w.x, -100000, 100000);
+    getInt("y", w.y, -100000, 100000);
+    getInt("width", w.width, 200, 16384);
+    getInt("height", w.height, 150, 16384);
+    getInt("edit_mode", w.editMode, 0, 2);
+    if (j.contains("ui_scale") && j["ui_scale"].is_number()) {
+        const double s = j["ui_scale"].get<double>();
+        if (s >= 0.5 && s <= 4.0) w.uiScale = s;
+    }
+    if (j.contains("high_contrast") && j["high_contrast"].is_boolean())
+        w.highContrast = j["high_contrast"].get<bool>();
+    return w;
+}
+
+std::string saveWindowSettings(const std::string& dir, const WindowSettings& w) {
+    if (dir.empty()) return "no config directory";
+    nlohmann::json j = {{"x", w.x},
+                        {"y", w.y},
+                        {"width", w.width},
+                        {"height", w.height},
+                        {"ui_scale", w.uiScale},
+                        {"high_contrast", w.highContrast},
+                        {"edit_mode", w.editMode}};
+    return writeFileAtomic((std::filesystem::path(dir) / "window.json").string(), j.dump(2) + "\n");
+}
+
+std::string timestampedScreenshotName() {
+    const std::time_t now = std::time(nullptr);
+    std::tm tm{};
+    localtime_r(&now, &tm);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
+    std::string name = std::string("slerpviz-") + stamp + ".png";
+    for (int i = 2; std::filesystem::exists(name) && i < 1000; ++i)
+        name = std::string("slerpviz-") + stamp + "-" + std::to_string(i) + ".png";
+    return name;
+}
+
+} // namespace slerpviz

@@ -1,0 +1,32 @@
+// What the window keeps between runs, in the user's config directory
+// ($XDG_CONFIG_HOME/slerpviz/, else ~/.config/slerpviz/): ImGui's imgui.ini and window.json
+// (window position and size, UI scale, high contrast, key editor mode). GLFW-free.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace slerpviz {
+
+struct WindowSettings {
+    int x = -1, y = -1;          // -1: let the window manager place it
+    int width = 1600, height = 900;
+    double uiScale = 1.0;
+    bool highContrast = false;
+    int editMode = 0;            // KeyEditMode as int
+};
+
+// The config directory (created when missing); empty when neither variable is set or it cannot
+// be created, in which case nothing is saved.
+std::string configDir();
+
+// Missing or unreadable file: nullopt (defaults are used). Bad fields are ignored one by one.
+std::optional<WindowSettings> loadWindowSettings(const std::string& dir);
+// Returns an error message, empty on success (written atomically).
+std::string saveWindowSettings(const std::string& dir, const WindowSettings& w);
+
+// "slerpviz-20261214-162049.png" in the current directory (local time), with -2, -3... added
+// when a file of that name exists.
+std::string timestampedScreenshotName();
+
+} // namespace slerpviz

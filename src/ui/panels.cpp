@@ -1,0 +1,553 @@
+// The controls column: presets, the keys (axis-angle, Euler angles or raw w,x,y,z), h and
+// playback, the methods, the classroom settings and the scene file; and the keyboard shortcuts.
+// Only ImGui calls and edits of SceneState / UiState: the window acts on ui.request* afterwards.
+#include "panels.hpp"
+#include "ui_common.hpp"
+
+#include "scene/presets.hpp"
+#include "scene/scene_io.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace slerpviz {
+
+using namespace uidetail;
+
+namespace {
+
+// Steps of the arrow keys: one tick of the trace (1/ticks of the range), or 1/20 without ticks.
+double hStep(const SceneState& s) {
+    double lo, hi;
+    hRange(s, lo, hi);
+    const double unit = s.isTwoKey() ? 1.0 : (s.tMax() - s.tMin());
+    return unit / double(s.ticks > 0 ? s.ticks : 20) * (hi > lo ? 1.0 : 0.0);
+}
+
+void clampH(SceneState& s) {
+    double lo, hi;
+    hRange(s, lo, hi);
+    s.h = std::clamp(s.h, lo, hi);
+}
+
+void setStatus(UiState& ui, std::string text, bool isError) {
+    std::fprintf(isError ? stderr : stdout, "slerpviz: %s\n", text.c_str());
+    ui.status = std::move(text);
+    ui.statusIsError = isError;
+}
+
+// Remembers where the last item was drawn (see UiState::widgetRects).
+void noteRect(UiState& ui, const std::string& name) {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    ui.widgetRects[name] = PanelsRect{a.x, a.y, b.x, b.y};
+}
+
+// ---- keys ----------------------------------------------------------------------------------
+
+void fillBuffer(KeyEditBuffer& b, int key, const Quatd& q, EulerOrder order) {
+    const AxisAngle aa = toAxisAngle(q);
+    b.key = key;
+    for (int i = 0; i < 3; ++i) b.axis[i] = aa.axis[i];
+    b.angleDeg = aa.angleRad * kRadToDeg;
+    const Vec3d e = toEuler(q, order);
+    for (int i = 0; i < 3; ++i) b.eulerDeg[i] = e[i] * kRadToDeg;
+    b.raw[0] = q.w;
+    b.raw[1] = q.x;
+    b.raw[2] = q.y;
+    b.raw[3] = q.z;
+    b.error.clear();
+    b.synced = q;
+    b.syncedOrder = order;
+}
+
+bool sameQuat(const Quatd& a, const Quatd& b) {
+    return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
+// One key's editor. Returns true when the key changed.
+bool keyEditor(const char* label, const char* name, SceneState& s, UiState& ui, KeyEditBuffer& b,
+               int key) {
+    Quatd& q = s.sequence.keys[size_t(key)].q;
+    if (b.key != key || !sameQuat(b.synced, q) || b.syncedOrder != ui.editEulerOrder)
+        fillBuffer(b, key, q, ui.editEulerOrder);
+
+    ImGui::PushID(label);
+    ImGui::TextUnformatted(label);
+    bool changed = false;
+    std::optional<Quatd> next;
+    const float w = ImGui::GetContentRegionAvail().x;
+    switch (ui.editMode) {
+    case KeyEditMode::AxisAngle: {
+        ImGui::SetNextItemWidth(w * 0.62f);
+        const bool a = ImGui::InputScalarN("axis", ImGuiDataType_Double, b.axis, 3, nullptr,
+                                           nullptr, "%.3f");
+        noteRect(ui, std::string(name) + " axis");
+        ImGui::SetNextItemWidth(w * 0.62f);
+        const bool g = ImGui::DragScalar("angle (deg)", ImGuiDataType_Double, &b.angleDeg, 0.5f,
+                                         nullptr, nullptr, "%.2f");
+        noteRect(ui, std::string(name) + " angle");
+        if (a || g) {
+            const Vec3d axis(b.axis[0], b.axis[1], b.axis[2]);
+            const double len = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
+            if (!(len > 1e-12) || !std::isfinite(len) || !std::isfinite(b.angleDeg))
+                b.error = "zero-length axis: not applied (key unchanged)";
+            else
+                next = fromAxisAngleDeg(axis, b.angleDeg);
+        }
+        break;
+    }
+    case KeyEditMode::Euler: {
+        ImGui::SetNextItemWidth(w * 0.62f);
+        char lbl[32];
+        std::snprintf(lbl, sizeof lbl, "%s (deg)", eulerOrderName(ui.editEulerOrder));
+        const bool edited = ImGui::DragScalarN(lbl, ImGuiDataType_Double, b.eulerDeg, 3, 0.5f,
+                                               nullptr, nullptr, "%.1f");
+        noteRect(ui, std::string(name) + " euler");
+        if (edited) {
+            const Vec3d e(b.eulerDeg[0] * kDegToRad, b.eulerDeg[1] * kDegToRad,
+                          b.eulerDeg[2] * kDegToRad);
+            if (std::isfinite(e.x) && std::isfinite(e.y) && std::isfinite(e.z))
+                next = fromEuler(e, ui.editEulerOrder);
+            else
+                b.error = "angles must be finite numbers";
+        }
+        break;
+    }
+    case KeyEditMode::Raw: {
+        ImGui::SetNextItemWidth(w * 0.70f);
+        const bool edited = ImGui::InputScalarN("w,x,y,z", ImGuiDataType_Double, b.raw, 4,
+                                                nullptr, nullptr, "%.4f");
+        noteRect(ui, std::string(name) + " raw");
+        if (edited) {
+            const auto unit = safeNormalize(Quatd(b.raw[0], b.raw[1], b.raw[2], b.raw[3]));
+            if (!unit)
+                b.error = "zero-length quaternion: not applied (key unchanged)";
+            else
+                next = *unit;
+        }
+        const double n = std::sqrt(b.raw[0] * b.raw[0] + b.raw[1] * b.raw[1] +
+                                   b.raw[2] * b.raw[2] + b.raw[3] * b.raw[3]);
+        const bool normalise = ImGui::Button("normalise");
+        noteRect(ui, std::string(name) + " normalise");
+        if (normalise) {
+            if (auto unit = safeNormalize(Quatd(b.raw[0], b.raw[1], b.raw[2], b.raw[3]))) {
+                b.raw[0] = unit->w;
+                b.raw[1] = unit->x;
+                b.raw[2] = unit->y;
+                b.raw[3] = unit->z;
+                next = *unit;
+            } else {
+                b.error = "zero-length quaternion: cannot normalise";
+            }
+        }
+        ImGui::SameLine();
+        // |input| - 1 beyond 1e-9 is what parseRotation also calls "not unit".
+        if (std::isfinite(n) && std::fabs(n - 1.0) > 1e-9 && n > 0.0)
+            ImGui::TextColored(kWarnColor, "|input| = %.4f, used normalised", n);
+        else if (n > 0.0)
+            ImGui::TextDisabled("|input| = 1");
+        break;
+    }
+    }
+    if (next) {
+        q = *next;
+        b.synced = q;
+        b.error.clear();
+        changed = true;
+    }
+    if (!b.error.empty()) ImGui::TextColored(kErrorColor, "%s", b.error.c_str());
+    ImGui::TextDisabled("= (%.4f, %.4f, %.4f, %.4f)", q.w, q.x, q.y, q.z);
+    ImGui::PopID();
+    return changed;
+}
+
+void keysSection(SceneState& s, UiState& ui) {
+    int mode = int(ui.editMode);
+    ImGui::RadioButton("axis-angle", &mode, int(KeyEditMode::AxisAngle));
+    ImGui::SameLine();
+    ImGui::RadioButton("Euler", &mode, int(KeyEditMode::Euler));
+    ImGui::SameLine();
+    ImGui::RadioButton("w,x,y,z", &mode, int(KeyEditMode::Raw));
+    ui.editMode = KeyEditMode(mode);
+    if (ui.editMode == KeyEditMode::Euler) {
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
+        if (ImGui::BeginCombo("order (intrinsic)", eulerOrderName(ui.editEulerOrder))) {
+            for (EulerOrder o : kEulerOrders)
+                if (ImGui::Selectable(eulerOrderName(o), o == ui.editEulerOrder))
+                    ui.editEulerOrder = o;
+            ImGui::EndCombo();
+        }
+    }
+
+    const int n = int(s.sequence.keys.size());
+    if (s.isTwoKey()) {
+        keyEditor("p (start, h = 0)", "p", s, ui, ui.edit[0], 0);
+        keyEditor("q (end, h = 1)", "q", s, ui, ui.edit[1], 1);
+    } else {
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+        ImGui::SliderInt("selected key", &s.selectedKey, 0, n - 1);
+        s.selectedKey = std::clamp(s.selectedKey, 0, n - 1);
+        char lbl[64];
+        std::snprintf(lbl, sizeof lbl, "key %d (t = %.2f s)", s.selectedKey,
+                      s.sequence.keys[size_t(s.selectedKey)].time);
+        keyEditor(lbl, "key", s, ui, ui.edit[0], s.selectedKey);
+    }
+
+    // Which key the arcball drag of the object rotates.
+    if (s.isTwoKey()) {
+        ImGui::TextUnformatted("drag object rotates:");
+        ImGui::SameLine();
+        ImGui::RadioButton("p##drag", &s.selectedKey, 0);
+        ImGui::SameLine();
+        ImGui::RadioButton("q##drag", &s.selectedKey, 1);
+        if (ui.arcballDragging) {
+            ImGui::SameLine();
+            ImGui::TextColored(kWarnColor, "(dragging)");
+        }
+    }
+
+    const Quatd& p = s.p();
+    const Quatd& q = s.q();
+    const bool negate = ImGui::Button(s.isTwoKey() ? "negate q" : "negate last key");
+    noteRect(ui, "negate q");
+    if (negate) s.sequence.keys.back().q = -q;
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("-q is the same rotation as q, on the other side of S^3:\n"
+                          "with 'shortest arc' off the path goes the long way round.");
+    ImGui::SameLine();
+    bool shortest = s.path == Path::Shortest;
+    if (ImGui::Checkbox("shortest arc", &shortest)) s.path = shortest ? Path::Shortest : Path::AsGiven;
+    noteRect(ui, "shortest arc");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("On: if p.q < 0, q is replaced by -q (same rotation, short arc).\n"
+                          "Off: q is used as given.");
+
+    // The sign of p.q: always visible, it decides the arc.
+    const double d = dot4(p, q);
+    if (d < 0.0) {
+        ImGui::TextColored(kWarnColor, "p\xC2\xB7q = %+.4f  < 0: %s", d,
+                           s.path == Path::Shortest ? "shortest arc uses -q"
+                                                    : "long way round (as given)");
+    } else {
+        ImGui::TextColored(kOkColor, "p\xC2\xB7q = %+.4f  \xE2\x89\xA5 0: q is on the short arc", d);
+    }
+}
+
+// ---- h and playback ------------------------------------------------------------------------
+
+void parameterSection(SceneState& s, UiState& ui) {
+    double lo, hi;
+    hRange(s, lo, hi);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::GetFontSize() * 1.5f);
+    ImGui::SliderScalar(s.isTwoKey() ? "h" : "t", ImGuiDataType_Double, &s.h, &lo, &hi,
+                        s.isTwoKey() ? "h = %.3f" : "t = %.3f s");
+    noteRect(ui, "h slider");
+    if (s.isTwoKey() && ImGui::Checkbox("extrapolate: h in [-0.5, 1.5]", &s.extrapolate)) clampH(s);
+
+    const bool playPressed = ImGui::Button(s.playing ? "pause" : "play", ImVec2(ImGui::GetFontSize() * 4.0f, 0));
+    noteRect(ui, "play");
+    if (playPressed) {
+        s.playing = !s.playing;
+        if (s.playing && s.playMode == PlayMode::Once && s.h >= hi) s.h = lo;
+    }
+    ImGui::SameLine();
+    if (ImGui::ArrowButton("##hback", ImGuiDir_Left)) s.h -= hStep(s);
+    ImGui::SameLine();
+    if (ImGui::ArrowButton("##hfwd", ImGuiDir_Right)) s.h += hStep(s);
+    clampH(s);
+    ImGui::SameLine();
+    int mode = int(s.playMode);
+    const char* modes[] = {"once", "loop", "ping-pong"};
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+    ImGui::Combo("##playmode", &mode, modes, 3);
+    noteRect(ui, "play mode");
+    s.playMode = PlayMode(std::clamp(mode, 0, 2));
+
+    const float half = ImGui::GetContentRegionAvail().x * 0.30f;
+    const double speedMin = 0.05, speedMax = 4.0;
+    ImGui::SetNextItemWidth(half);
+    ImGui::SliderScalar("speed", ImGuiDataType_Double, &s.playSpeed, &speedMin, &speedMax, "%.2fx",
+                        ImGuiSliderFlags_Logarithmic);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(half);
+    const double durMin = 0.0, durMax = 60.0;
+    if (ImGui::DragScalar("duration (s)", ImGuiDataType_Double, &s.durationSec, 0.05f, &durMin,
+                          &durMax, s.durationSec > 0.0 ? "%.2f" : "off"))
+        s.durationSec = std::clamp(s.durationSec, durMin, durMax);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("0: the graph shows rad per unit h.\n"
+                          "> 0: h runs from 0 to 1 in this many seconds; the graph shows deg/s.");
+}
+
+// ---- methods -------------------------------------------------------------------------------
+
+// One method's checkbox in its colour. Short labels ("form 1") keep the grid narrow; the
+// formula is in the tooltip and in the Equivalence tab.
+void methodCheckbox(SceneState& s, UiState& ui, Method m, const char* label) {
+    const auto it = std::find(s.methods.begin(), s.methods.end(), m);
+    bool on = it != s.methods.end();
+    const ImVec4 c = methodImColor(m);
+    ImGui::PushID(int(m));
+    ImGui::PushStyleColor(ImGuiCol_Text, c);
+    ImGui::PushStyleColor(ImGuiCol_CheckMark, c);
+    ImGui::PushStyleColor(ImGuiCol_Border, c);
+    ImGui::PushStyleVar(ImGuiStyleVar_FrameBorderSize, std::max(1.0f, ImGui::GetFontSize() / 10.0f));
+    const bool clicked = ImGui::Checkbox(label, &on);
+    ImGui::PopStyleVar();
+    ImGui::PopStyleColor(3);
+    ImGui::PopID();
+    noteRect(ui, std::string("method ") + methodName(m));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", methodLabel(m));
+    if (clicked) {
+        if (on)
+            s.methods.push_back(m);
+        else
+            s.methods.erase(std::find(s.methods.begin(), s.methods.end(), m));
+    }
+}
+
+void methodsSection(SceneState& s, UiState& ui) {
+    const float col = ImGui::GetContentRegionAvail().x / 3.0f;
+    const float x0 = ImGui::GetCursorPosX();
+    const std::pair<Method, const char*> grid[] = {
+        {Method::Lerp, "raw LERP"}, {Method::Nlerp, "NLERP"}, {Method::Slerp, "SLERP"},
+        {Method::EulerLerp, "Euler LERP"}, {Method::Form1, "form 1"}, {Method::Form2, "form 2"},
+        {Method::Form3, "form 3"}, {Method::Form4, "form 4"}, {Method::Form5, "form 5"}};
+    for (size_t i = 0; i < std::size(grid); ++i) {
+        if (i % 3 != 0) ImGui::SameLine(x0 + col * float(i % 3));
+        methodCheckbox(s, ui, grid[i].first, grid[i].second);
+    }
+    if (std::find(s.methods.begin(), s.methods.end(), Method::EulerLerp) != s.methods.end()) {
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
+        if (ImGui::BeginCombo("Euler LERP order", eulerOrderName(s.eulerOrder))) {
+            for (EulerOrder o : kEulerOrders)
+                if (ImGui::Selectable(eulerOrderName(o), o == s.eulerOrder)) s.eulerOrder = o;
+            ImGui::EndCombo();
+        }
+    }
+    if (s.methods.empty()) ImGui::TextColored(kWarnColor, "no method shown: the object uses SLERP");
+}
+
+// ---- view, classroom and file --------------------------------------------------------------
+
+void classroomSection(SceneState& s, UiState& ui) {
+    float scale = float(s.uiScale);
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+    ImGui::SliderFloat("UI scale", &scale, 0.75f, 3.0f, "%.2f");
+    // The atlas is rebuilt when the slider is let go, not on every frame of the drag.
+    if (ImGui::IsItemDeactivatedAfterEdit() || (!ImGui::IsItemActive() && scale != float(s.uiScale))) {
+        s.uiScale = std::clamp(double(scale), 0.5, 4.0);
+        ui.fontRebuild = true;
+    } else if (ImGui::IsItemActive()) {
+        s.uiScale = scale;
+    }
+    ImGui::SameLine();
+    if (ImGui::Checkbox("high contrast", &s.highContrast)) ui.fontRebuild = true;
+
+    if (ImGui::Button(ui.fullscreen ? "windowed (F11)" : "fullscreen (F11)")) ui.requestFullscreenToggle = true;
+    ImGui::SameLine();
+    if (ImGui::Button("hide panels (H)")) s.showUi = false;
+    ImGui::SameLine();
+    if (ImGui::Button("screenshot (S)")) ui.requestScreenshot = true;
+    if (ImGui::Button("reset view (R)")) ui.requestResetView = true;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5.0f);
+    ImGui::SliderInt("ticks", &s.ticks, 0, 40);
+    ImGui::SameLine();
+    int axis = s.traceAxis.x != 0.0 ? 0 : (s.traceAxis.y != 0.0 ? 1 : 2);
+    const char* axes[] = {"x", "y", "z"};
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 3.0f);
+    if (ImGui::Combo("traced axis", &axis, axes, 3)) {
+        s.traceAxis = Vec3d(axis == 0 ? 1 : 0, axis == 1 ? 1 : 0, axis == 2 ? 1 : 0);
+    }
+}
+
+void fileSection(SceneState& s, UiState& ui) {
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::GetFontSize() * 7.5f);
+    ImGui::InputText("##scenepath", &ui.scenePath);
+    noteRect(ui, "scene path");
+    ImGui::SameLine();
+    const bool save = ImGui::Button("save");
+    noteRect(ui, "save");
+    if (save) {
+        const std::string err = saveSceneFile(ui.scenePath, s);
+        if (err.empty())
+            setStatus(ui, "saved scene to " + ui.scenePath, false);
+        else
+            setStatus(ui, "save failed: " + err, true);
+    }
+    ImGui::SameLine();
+    const bool load = ImGui::Button("load");
+    noteRect(ui, "load");
+    if (load) {
+        SceneLoad loaded = loadSceneFile(ui.scenePath);
+        if (loaded.ok) {
+            const bool restyle = loaded.state.uiScale != s.uiScale || loaded.state.highContrast != s.highContrast;
+            loaded.state.selectedKey = std::clamp(s.selectedKey, 0, int(loaded.state.sequence.keys.size()) - 1);
+            s = loaded.state;
+            ui.fontRebuild = ui.fontRebuild || restyle;
+            setStatus(ui, "loaded " + ui.scenePath, false);
+        } else {
+            setStatus(ui, "load failed (scene kept): " + loaded.error, true);
+        }
+    }
+}
+
+void presetsSection(SceneState& s, UiState& ui) {
+    // Two columns of "N  name" rows; the number is the key that applies it.
+    const float colW = ImGui::GetContentRegionAvail().x * 0.5f;
+    for (int i = 0; i < kPresetCount; ++i) {
+        char lbl[48];
+        std::snprintf(lbl, sizeof lbl, "%d  %s", i + 1, presetName(i));
+        if (i % 2 == 1) ImGui::SameLine(colW + ImGui::GetStyle().WindowPadding.x);
+        const bool pressed = ImGui::Selectable(lbl, ui.lastPreset == i, 0, ImVec2(colW - 4.0f, 0));
+        noteRect(ui, std::string("preset ") + std::to_string(i + 1));
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (key %d)\n%s", presetName(i), i + 1, presetHint(i));
+        if (pressed) applyPreset(s, ui, i);
+    }
+    if (ui.lastPreset >= 0) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextColored(kWarnColor, "%s", presetHint(ui.lastPreset));
+        ImGui::PopTextWrapPos();
+    }
+}
+
+void handleShortcuts(SceneState& s, UiState& ui) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput || io.KeyCtrl || io.KeyAlt || io.KeySuper) return;
+    for (int i = 0; i < kPresetCount; ++i)
+        if (ImGui::IsKeyPressed(kKeyDigit1 + i, false)) applyPreset(s, ui, i);
+    if (ImGui::IsKeyPressed(kKeyRight, true) || ImGui::IsKeyPressed(kKeyUp, true)) s.h += hStep(s);
+    if (ImGui::IsKeyPressed(kKeyLeft, true) || ImGui::IsKeyPressed(kKeyDown, true)) s.h -= hStep(s);
+    clampH(s);
+    if (ImGui::IsKeyPressed(kKeyH, false)) s.showUi = !s.showUi;
+    if (ImGui::IsKeyPressed(kKeyR, false)) ui.requestResetView = true;
+    if (ImGui::IsKeyPressed(kKeyS, false)) ui.requestScreenshot = true;
+    if (ImGui::IsKeyPressed(kKeyF11, false)) ui.requestFullscreenToggle = true;
+    if (ImGui::IsKeyPressed(kKeySpace, false)) s.playing = !s.playing;
+}
+
+} // namespace
+
+PanelsLayout panelsLayout(float displayW, float displayH, float uiScale) {
+    PanelsLayout l;
+    const float w = std::max(displayW, 1.0f), h = std::max(displayH, 1.0f);
+    const float m = 8.0f;
+    // The renderer's frameLayout(): landscape puts the scene's centre at 0.40 w and the graph in
+    // [0.585 w, w] x [0.5 h, h]; the controls take the left edge, up to 0.30 w, and the readouts
+    // the corner above the graph.
+    const float colW = std::min(380.0f * uiScale, 0.30f * w);
+    if (w >= 1.15f * h) {
+        l.controls = {m, m, m + colW, h - m};
+        l.readouts = {0.585f * w, m, w - m, 0.5f * h - m};
+    } else {
+        l.controls = {m, m, m + colW, 0.64f * h - m};
+        l.readouts = {w - std::min(colW, 0.45f * w) - m, m, w - m, 0.64f * h - m};
+    }
+    return l;
+}
+
+void hRange(const SceneState& s, double& hMin, double& hMax) {
+    if (s.isTwoKey()) {
+        hMin = s.extrapolate ? -0.5 : 0.0;
+        hMax = s.extrapolate ? 1.5 : 1.0;
+    } else {
+        hMin = s.tMin();
+        hMax = s.tMax();
+    }
+}
+
+void applyPreset(SceneState& s, UiState& ui, int index) {
+    if (index < 0 || index >= kPresetCount) return;
+    SceneState next = presetScene(index);
+    next.uiScale = s.uiScale;
+    next.highContrast = s.highContrast;
+    next.showUi = s.showUi;
+    next.camera = s.camera;
+    next.durationSec = s.durationSec;
+    next.playSpeed = s.playSpeed;
+    next.playMode = s.playMode;
+    next.playing = s.playing;
+    s = next;
+    ui.lastPreset = index;
+    ui.status = std::string("preset ") + std::to_string(index + 1) + ": " + presetName(index);
+    ui.statusIsError = false;
+}
+
+void advancePlayback(SceneState& s, UiState& ui, double dtSec) {
+    if (!s.playing || !(dtSec > 0.0)) return;
+    double lo, hi;
+    hRange(s, lo, hi);
+    if (!(hi > lo)) return;
+    // Two keys: h over [0, 1] in durationSec (2 s when 0). Sequences: real time, or the whole
+    // sequence in durationSec.
+    const double unit = s.isTwoKey() ? 1.0 : (s.tMax() - s.tMin());
+    const double secondsPerUnit = s.durationSec > 0.0 ? s.durationSec : (s.isTwoKey() ? 2.0 : unit);
+    const double rate = unit / secondsPerUnit * std::max(s.playSpeed, 0.0);
+    double h = s.h + ui.playDirection * rate * dtSec;
+    switch (s.playMode) {
+    case PlayMode::Once:
+        if (h >= hi) {
+            h = hi;
+            s.playing = false;
+        }
+        if (h <= lo) h = lo;
+        ui.playDirection = 1.0;
+        break;
+    case PlayMode::Loop:
+        ui.playDirection = 1.0;
+        if (h > hi) h = lo + std::fmod(h - lo, hi - lo);
+        break;
+    case PlayMode::PingPong:
+        if (h > hi) {
+            h = hi - std::fmod(h - hi, hi - lo);
+            ui.playDirection = -1.0;
+        } else if (h < lo) {
+            h = lo + std::fmod(lo - h, hi - lo);
+            ui.playDirection = 1.0;
+        }
+        break;
+    }
+    s.h = std::clamp(h, lo, hi);
+}
+
+void drawPanels(SceneState& s, UiState& ui) {
+    if (ui.keyboardShortcuts) handleShortcuts(s, ui);
+    const ImGuiIO& io = ImGui::GetIO();
+    const PanelsLayout lay = panelsLayout(io.DisplaySize.x, io.DisplaySize.y, float(s.uiScale));
+    if (!s.showUi) return;
+    if (s.sequence.keys.size() < 2) return; // not a valid scene: nothing to edit
+
+    const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+    ImGui::SetNextWindowPos(ImVec2(lay.controls.x0, lay.controls.y0));
+    ImGui::SetNextWindowSize(ImVec2(lay.controls.x1 - lay.controls.x0, lay.controls.y1 - lay.controls.y0));
+    if (ImGui::Begin("SLERP vs LERP###controls", nullptr, fixed)) {
+        auto header = [&](const char* title, const char* name, bool open) {
+            const bool shown = ImGui::CollapsingHeader(title, open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+            noteRect(ui, std::string("header ") + name);
+            return shown;
+        };
+        if (header("Presets (keys 1-9)", "presets", true)) presetsSection(s, ui);
+        if (header("Keys", "keys", true)) keysSection(s, ui);
+        if (header("Parameter h (arrow keys step)", "h", true)) parameterSection(s, ui);
+        if (header("Methods", "methods", true)) methodsSection(s, ui);
+        if (header("Classroom", "classroom", false)) classroomSection(s, ui);
+        if (header("Scene file", "file", false)) fileSection(s, ui);
+        if (!ui.status.empty()) {
+            ImGui::Separator();
+            ImGui::PushTextWrapPos(0.0f);
+            ImGui::TextColored(ui.statusIsError ? kErrorColor : ImGui::GetStyleColorVec4(ImGuiCol_Text),
+                               "%s", ui.status.c_str());
+            ImGui::PopTextWrapPos();
+        }
+    }
+    ImGui::End();
+    drawReadoutsWindow(s, ui, lay.readouts);
+}
+
+} // namespace slerpviz

@@ -1,0 +1,236 @@
+// The readouts window: live numbers of the lesson (cos Omega, Omega, theta, the sin weights, each
+// method's q(h), |q|, omega and its max/min ratio), the equivalence of the lecture's five forms
+// with SLERP, and the homework r^h by the closed form against exp(h log r).
+#include "panels.hpp"
+#include "ui_common.hpp"
+
+#include "core/measures.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace slerpviz::uidetail {
+
+namespace {
+
+// Greek letters and signs in UTF-8 (the font atlas bakes them, see style.cpp).
+#define OMEGA_UC "\xCE\xA9"
+#define OMEGA_LC "\xCF\x89"
+#define THETA "\xCE\xB8"
+#define CDOT "\xC2\xB7"
+#define DEG "\xC2\xB0"
+
+// Angular speed in the graph's unit: rad per unit h, or deg/s when a duration is set.
+double speedInUnit(const SceneState& s, double omegaRadPerH) {
+    return s.durationSec > 0.0 ? omegaRadPerH * kRadToDeg / s.durationSec : omegaRadPerH;
+}
+const char* speedUnit(const SceneState& s) { return s.durationSec > 0.0 ? "deg/s" : "rad/h"; }
+
+void twoKeyReadouts(const SceneState& s) {
+    const Quatd& p = s.p();
+    const Quatd q = alignForPath(p, s.q(), s.path);
+    const double c = dot4(p, q);
+    const double omega = quatAngle(p, q);
+    const double sinOmega = std::sin(omega);
+    ImGui::Text("cos " OMEGA_UC " = p" CDOT "q = %+.4f%s", c,
+                s.path == Path::Shortest && dot4(p, s.q()) < 0.0 ? "  (with -q)" : "");
+    ImGui::SameLine(ImGui::GetFontSize() * 15.0f);
+    ImGui::Text(OMEGA_UC " = %.2f" DEG "   rotation " THETA " = 2" OMEGA_UC " = %.2f" DEG,
+                omega * kRadToDeg, 2.0 * omega * kRadToDeg);
+    // sin(Omega) below ~1e-12: the weights' limits (1-h, h) are what slerpSin uses.
+    if (sinOmega > 1e-12) {
+        ImGui::Text("sin weights at h = %.3f:  sin((1-h)" OMEGA_UC ")/sin " OMEGA_UC
+                    " = %.4f,  sin(h" OMEGA_UC ")/sin " OMEGA_UC " = %.4f",
+                    s.h, std::sin((1.0 - s.h) * omega) / sinOmega, std::sin(s.h * omega) / sinOmega);
+    } else {
+        ImGui::Text("sin weights at h = %.3f: sin " OMEGA_UC " = 0, limits (1-h, h) = (%.4f, %.4f)",
+                    s.h, 1.0 - s.h, s.h);
+    }
+    const Quatd l = lerpRaw(p, q, s.h);
+    const double ln = norm4(l);
+    ImGui::TextColored(methodImColor(Method::Lerp), "|raw LERP(h)| = %.4f%s", ln,
+                       ln < 0.999 ? "  (not unit: it cuts through S^3)" : "");
+}
+
+void methodsTable(const SceneState& s) {
+    const bool two = s.isTwoKey();
+    const ImGuiTableFlags flags = ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg |
+                                  ImGuiTableFlags_SizingStretchProp;
+    if (!ImGui::BeginTable("methods", two ? 5 : 3, flags)) return;
+    ImGui::TableSetupColumn("method");
+    ImGui::TableSetupColumn("q(h) = (w, x, y, z)");
+    ImGui::TableSetupColumn("|q|");
+    if (two) {
+        char hdr[48];
+        std::snprintf(hdr, sizeof hdr, OMEGA_LC "(h) %s", speedUnit(s));
+        ImGui::TableSetupColumn(hdr);
+        ImGui::TableSetupColumn(OMEGA_LC " max/min");
+    }
+    ImGui::TableHeadersRow();
+    const InterpOptions opt = s.interpOptions();
+    for (Method m : s.methods) {
+        const Quatd qh = orientationAt(s, m, s.h);
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextColored(methodImColor(m), "%s", methodLabel(m));
+        ImGui::TableNextColumn();
+        ImGui::Text("%+.3f %+.3f %+.3f %+.3f", qh.w, qh.x, qh.y, qh.z);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.4f", norm4(qh));
+        if (!two) continue;
+        ImGui::TableNextColumn();
+        ImGui::Text("%.3f", speedInUnit(s, angularSpeed(m, s.p(), s.q(), s.h, opt)));
+        ImGui::TableNextColumn();
+        // 64 intervals: the ratio of a smooth speed curve is resolved to well under 1 %.
+        double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+        for (const Sample& smp : sampleMethod(m, s.p(), s.q(), 64, opt, 0.0, 1.0)) {
+            lo = std::min(lo, smp.omega);
+            hi = std::max(hi, smp.omega);
+        }
+        // Below 1e-9 rad/h the keys coincide (or the speed vanishes): no meaningful ratio.
+        if (hi < 1e-9)
+            ImGui::TextDisabled("(at rest)");
+        else if (lo < 1e-9 * hi)
+            ImGui::Text("\xE2\x88\x9E");
+        else
+            ImGui::Text("%.3f%s", hi / lo, hi / lo < 1.0 + 1e-6 ? "  constant" : "");
+    }
+    ImGui::EndTable();
+}
+
+void sequenceReadouts(const SceneState& s) {
+    const SegmentAt seg = segmentAt(s.sequence.keys, s.h);
+    ImGui::Text("%d keys, t = %.3f s: segment %d-%d, local h = %.3f", int(s.sequence.keys.size()),
+                s.h, seg.index, seg.index + 1, seg.h);
+    ImGui::Text("%s%s", s.sequenceKind == SequenceMethod::Squad ? "SQUAD (C1 through the keys)" : "piecewise",
+                s.signAlign ? ", keys sign-aligned" : "");
+}
+
+void equivalenceTab(const SceneState& s) {
+    if (!s.isTwoKey()) {
+        ImGui::TextWrapped("The equivalence of the five forms is about two keys p and q: load a "
+                           "two-key preset (1-9).");
+        return;
+    }
+    const EquivalenceReport r = equivalenceReport(s.p(), s.q(), 100, s.path);
+    ImGui::TextWrapped("Max over h of the S^3 angle to a long-double great-circle SLERP (%d steps):",
+                       r.steps);
+    if (ImGui::BeginTable("equiv", 3, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg)) {
+        ImGui::TableSetupColumn("expression", ImGuiTableColumnFlags_WidthStretch, 3.0f);
+        ImGui::TableSetupColumn("max residual", ImGuiTableColumnFlags_WidthStretch, 1.2f);
+        ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+        ImGui::TableHeadersRow();
+        auto row = [](Method m, double residual) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextColored(methodImColor(m), "%s", methodLabel(m));
+            ImGui::TableNextColumn();
+            ImGui::Text("%.2e rad", residual);
+            ImGui::TableNextColumn();
+            if (residual < kEquivalenceTolerance)
+                ImGui::TextColored(kOkColor, "agrees");
+            else
+                ImGui::TextColored(kErrorColor, "departs");
+        };
+        const Method forms[5] = {Method::Form1, Method::Form2, Method::Form3, Method::Form4, Method::Form5};
+        for (int i = 0; i < 5; ++i) row(forms[i], r.formResidual[size_t(i)]);
+        row(Method::Slerp, r.sinFormulaResidual);
+        ImGui::EndTable();
+    }
+    ImGui::Text("symmetry: max |Slerp(p,q,h) - Slerp(q,p,1-h)| = %.2e", r.symmetryResidual);
+    ImGui::Text("|pq - qp| = %.3e  (%s)", r.commutatorNorm,
+                r.pqCommute ? "p and q commute" : "p and q do not commute");
+    if (r.formResidual[4] >= kEquivalenceTolerance) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextColored(kWarnColor,
+                           "Form 5, p^(1-h) q^h, departs because p and q do not commute "
+                           "(|pq - qp| = %.3f): it equals SLERP only when p and q share an axis "
+                           "(or one of them is the identity).",
+                           r.commutatorNorm);
+        ImGui::PopTextWrapPos();
+    }
+    ImGui::TextDisabled("agrees: residual < %.0e (double rounding through exp/log ~1e-15)",
+                        kEquivalenceTolerance);
+}
+
+void homeworkTab(SceneState& s, UiState& ui) {
+    ImGui::TextWrapped("r = (cos(" THETA "/2), u sin(" THETA "/2)):  r^h = (cos(h" THETA
+                       "/2), u sin(h" THETA "/2)).  Compare with exp(h log r).");
+    const float w = ImGui::GetFontSize() * 14.0f;
+    ImGui::SetNextItemWidth(w);
+    ImGui::InputScalarN("axis u", ImGuiDataType_Double, ui.hwAxis, 3, nullptr, nullptr, "%.3f");
+    ImGui::SetNextItemWidth(w);
+    ImGui::DragScalar("angle " THETA " (deg)", ImGuiDataType_Double, &ui.hwAngleDeg, 0.5f, nullptr,
+                      nullptr, "%.2f");
+    ImGui::SetNextItemWidth(w);
+    const double h0 = -1.0, h1 = 2.0;
+    ImGui::SliderScalar("h##hw", ImGuiDataType_Double, &ui.hwH, &h0, &h1, "%.3f");
+    if (s.isTwoKey() && ImGui::Button("use r = p^-1 q and h of the scene")) {
+        const AxisAngle aa = toAxisAngle(inverseUnit(s.p()) * alignForPath(s.p(), s.q(), s.path));
+        for (int i = 0; i < 3; ++i) ui.hwAxis[i] = aa.axis[i];
+        ui.hwAngleDeg = aa.angleRad * kRadToDeg;
+        ui.hwH = s.h;
+    }
+    const Vec3d axis(ui.hwAxis[0], ui.hwAxis[1], ui.hwAxis[2]);
+    const double len = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
+    if (!(len > 1e-12) || !std::isfinite(len) || !std::isfinite(ui.hwAngleDeg)) {
+        ImGui::TextColored(kErrorColor, "the axis must be a non-zero vector");
+        return;
+    }
+    const Quatd r = fromAxisAngleDeg(axis, ui.hwAngleDeg);
+    const Quatd closed = powClosedForm(r, ui.hwH);
+    const Quatd viaExp = quatPow(r, ui.hwH);
+    ImGui::Text("r            = (%+.6f, %+.6f, %+.6f, %+.6f)", r.w, r.x, r.y, r.z);
+    ImGui::Text("closed form  = (%+.6f, %+.6f, %+.6f, %+.6f)", closed.w, closed.x, closed.y, closed.z);
+    ImGui::Text("exp(h log r) = (%+.6f, %+.6f, %+.6f, %+.6f)", viaExp.w, viaExp.x, viaExp.y, viaExp.z);
+    const double diff = diffNorm(closed, viaExp);
+    ImGui::TextColored(diff < 1e-12 ? kOkColor : kWarnColor, "|difference| = %.2e", diff);
+    if (s.isTwoKey()) {
+        // The homework's answer: Slerp(p, q, h) = p r^h with r = p^-1 q.
+        const Quatd p = s.p(), q = alignForPath(p, s.q(), s.path);
+        const Quatd answer = p * powClosedForm(inverseUnit(p) * q, s.h);
+        const Quatd ref = slerpSin(p, q, s.h);
+        ImGui::Separator();
+        ImGui::Text("p (p^-1 q)^h at the scene's h = %.3f: (%+.4f, %+.4f, %+.4f, %+.4f)", s.h,
+                    answer.w, answer.x, answer.y, answer.z);
+        ImGui::Text("vs the sin formula: |difference| = %.2e", diffNorm(answer, ref));
+    }
+}
+
+} // namespace
+
+void drawReadoutsWindow(SceneState& s, UiState& ui, const PanelsRect& r) {
+    if (r.x1 - r.x0 < 50.0f || r.y1 - r.y0 < 50.0f) return;
+    ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0));
+    ImGui::SetNextWindowSize(ImVec2(r.x1 - r.x0, r.y1 - r.y0));
+    const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+    if (ImGui::Begin("Readouts###readouts", nullptr, fixed)) {
+        if (ImGui::BeginTabBar("tabs")) {
+            if (ImGui::BeginTabItem("Live")) {
+                if (s.isTwoKey())
+                    twoKeyReadouts(s);
+                else
+                    sequenceReadouts(s);
+                methodsTable(s);
+                ImGui::EndTabItem();
+            }
+            if (ImGui::BeginTabItem("Equivalence")) {
+                equivalenceTab(s);
+                ImGui::EndTabItem();
+            }
+            if (ImGui::BeginTabItem("Homework")) {
+                homeworkTab(s, ui);
+                ImGui::EndTabItem();
+            }
+            ImGui::EndTabBar();
+        }
+    }
+    ImGui::End();
+}
+
+} // namespace slerpviz::uidetail

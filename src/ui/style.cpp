@@ -1,0 +1,88 @@
+// Fonts and colours of the panels: DejaVu Sans rasterised at the scaled size (crisp on a
+// projector at any UI scale, never a stretched bitmap), a dark style and a high-contrast one.
+#include "panels.hpp"
+
+#include <imgui.h>
+
+#include <cstdio>
+
+namespace slerpviz {
+
+namespace {
+
+constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+// 16 px at scale 1: DejaVu's x-height makes this read like 11 pt at a desktop's 96 dpi.
+constexpr float kBaseFontPx = 16.0f;
+
+// Latin-1, Greek (Omega, theta, omega), general punctuation (the dash, the bullet),
+// super/subscripts (the ^-1 of p^-1), arrows and mathematical operators (minus, approx, <=).
+const ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x206F, 0x2070, 0x209F,
+                                0x2190, 0x21FF, 0x2200, 0x22FF, 0};
+
+} // namespace
+
+bool loadFonts(float scale) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.Fonts->Clear();
+    const float px = kBaseFontPx * (scale > 0.0f ? scale : 1.0f);
+    if (std::FILE* f = std::fopen(kFontPath, "rb")) {
+        std::fclose(f);
+        ImFontConfig cfg;
+        cfg.OversampleH = 2;
+        cfg.OversampleV = 1;
+        if (io.Fonts->AddFontFromFileTTF(kFontPath, px, &cfg, kGlyphRanges)) return true;
+    }
+    ImFontConfig cfg;
+    cfg.SizePixels = 13.0f * (scale > 0.0f ? scale : 1.0f);
+    io.Fonts->AddFontDefault(&cfg);
+    return false;
+}
+
+void applyUiStyle(float scale, bool highContrast) {
+    ImGuiStyle& st = ImGui::GetStyle();
+    st = ImGuiStyle();
+    if (highContrast) {
+        ImGui::StyleColorsDark(&st);
+        ImVec4* c = st.Colors;
+        const ImVec4 black(0, 0, 0, 1), white(1, 1, 1, 1), yellow(1.0f, 0.92f, 0.0f, 1);
+        c[ImGuiCol_Text] = white;
+        c[ImGuiCol_TextDisabled] = ImVec4(0.8f, 0.8f, 0.8f, 1);
+        c[ImGuiCol_WindowBg] = black;
+        c[ImGuiCol_ChildBg] = black;
+        c[ImGuiCol_PopupBg] = black;
+        c[ImGuiCol_Border] = white;
+        c[ImGuiCol_FrameBg] = ImVec4(0.16f, 0.16f, 0.16f, 1);
+        c[ImGuiCol_FrameBgHovered] = ImVec4(0.30f, 0.30f, 0.30f, 1);
+        c[ImGuiCol_FrameBgActive] = ImVec4(0.40f, 0.40f, 0.40f, 1);
+        c[ImGuiCol_TitleBg] = black;
+        c[ImGuiCol_TitleBgActive] = ImVec4(0.20f, 0.20f, 0.20f, 1);
+        c[ImGuiCol_CheckMark] = yellow;
+        c[ImGuiCol_SliderGrab] = yellow;
+        c[ImGuiCol_SliderGrabActive] = white;
+        c[ImGuiCol_Button] = ImVec4(0.22f, 0.22f, 0.22f, 1);
+        c[ImGuiCol_ButtonHovered] = ImVec4(0.45f, 0.40f, 0.0f, 1);
+        c[ImGuiCol_ButtonActive] = ImVec4(0.65f, 0.58f, 0.0f, 1);
+        c[ImGuiCol_Header] = ImVec4(0.25f, 0.25f, 0.25f, 1);
+        c[ImGuiCol_HeaderHovered] = ImVec4(0.45f, 0.40f, 0.0f, 1);
+        c[ImGuiCol_HeaderActive] = ImVec4(0.65f, 0.58f, 0.0f, 1);
+        c[ImGuiCol_Tab] = ImVec4(0.20f, 0.20f, 0.20f, 1);
+        c[ImGuiCol_TabHovered] = ImVec4(0.45f, 0.40f, 0.0f, 1);
+        c[ImGuiCol_TabActive] = ImVec4(0.55f, 0.50f, 0.0f, 1);
+        c[ImGuiCol_Separator] = white;
+        st.WindowBorderSize = 2.0f;
+        st.FrameBorderSize = 1.0f;
+    } else {
+        ImGui::StyleColorsDark(&st);
+        ImVec4* c = st.Colors;
+        // Opaque enough to read over the scene; tinted to match the renderer's background.
+        c[ImGuiCol_WindowBg] = ImVec4(0.07f, 0.08f, 0.10f, 0.94f);
+        c[ImGuiCol_TitleBgActive] = ImVec4(0.16f, 0.29f, 0.48f, 1.0f);
+    }
+    st.WindowRounding = 4.0f;
+    st.FrameRounding = 3.0f;
+    st.GrabRounding = 3.0f;
+    st.ItemSpacing = ImVec2(8.0f, 5.0f);
+    st.ScaleAllSizes(scale > 0.0f ? scale : 1.0f);
+}
+
+} // namespace slerpviz

@@ -1,0 +1,24 @@
+// Small helpers shared by the panel files (not part of the ui module's interface).
+#pragma once
+
+#include "panels.hpp"
+#include "render/palette.hpp"
+
+#include <imgui.h>
+
+namespace slerpviz::uidetail {
+
+inline ImVec4 toImVec4(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a); }
+inline ImVec4 methodImColor(Method m) { return toImVec4(methodColor(m)); }
+
+inline constexpr double kRadToDeg = 180.0 / M_PI;
+inline constexpr double kDegToRad = M_PI / 180.0;
+
+// Colours of notes in the panels (readable on the dark and on the high-contrast style).
+inline const ImVec4 kErrorColor(1.0f, 0.38f, 0.33f, 1.0f);
+inline const ImVec4 kWarnColor(1.0f, 0.78f, 0.25f, 1.0f);
+inline const ImVec4 kOkColor(0.45f, 0.92f, 0.45f, 1.0f);
+
+void drawReadoutsWindow(SceneState& s, UiState& ui, const PanelsRect& r);
+
+} // namespace slerpviz::uidetail
