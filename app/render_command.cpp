@@ -1,0 +1,274 @@
+// `slerpviz render`: the scene drawn with no display (EGL, or OSMesa) into a PNG, an image
+// sequence, or a GIF/MP4 through ffmpeg. The same SceneState, renderer and panels as the window.
+//
+// Exit codes: 0 ok; 64 bad flags (unknown method, bad --size, --frames without a {04} placeholder);
+// 65 bad rotation, h, scene or model content; 66 scene or model file missing; 69 no GL context,
+// or ffmpeg not on the PATH for .gif/.mp4 (a service the command needs is unavailable);
+// 70 a shader failed to build or another renderer error; 73 cannot write the output (or ffmpeg
+// failed to encode it).
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+
+#include "headless/context.hpp"
+#include "headless/imgui_overlay.hpp"
+#include "headless/offscreen.hpp"
+#include "headless/png.hpp"
+#include "render/renderer.hpp"
+#include "render/shader.hpp"
+#include "scene/scene_io.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <regex>
+#include <string>
+#include <vector>
+
+namespace slerpviz {
+namespace {
+
+constexpr const char* kCmd = "render";
+constexpr int kMinSize = 16, kMaxSize = 8192;
+
+bool parseSize(const std::string& text, int& w, int& h) {
+    static const std::regex re(R"(^\s*(\d{1,5})\s*[xX]\s*(\d{1,5})\s*$)");
+    std::smatch m;
+    if (!std::regex_match(text, m, re)) return false;
+    w = std::stoi(m[1]);
+    h = std::stoi(m[2]);
+    return true;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// "frame_{04}.png" -> "frame_0007.png" for i = 7; "{}" is the plain index. nullopt: no placeholder.
+std::optional<std::string> numbered(const std::string& pattern, int i) {
+    static const std::regex re(R"(\{(0?\d*)\})");
+    std::smatch m;
+    if (!std::regex_search(pattern, m, re)) return std::nullopt;
+    const std::string spec = m[1];
+    const int width = spec.empty() ? 0 : std::stoi(spec);
+    std::string num = std::to_string(i);
+    if (int(num.size()) < width) num.insert(0, size_t(width) - num.size(), '0');
+    return std::string(m.prefix()) + num + std::string(m.suffix());
+}
+
+bool onPath(const std::string& program) {
+    const char* path = std::getenv("PATH");
+    if (!path) return false;
+    std::string p(path);
+    size_t start = 0;
+    while (start <= p.size()) {
+        const size_t end = p.find(':', start);
+        const std::string dir = p.substr(start, end == std::string::npos ? std::string::npos : end - start);
+        if (!dir.empty() && ::access((dir + "/" + program).c_str(), X_OK) == 0) return true;
+        if (end == std::string::npos) break;
+        start = end + 1;
+    }
+    return false;
+}
+
+// Runs argv (no shell); returns the exit status, or -1 when it could not run.
+int runProgram(const std::vector<std::string>& args) {
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const pid_t pid = fork();
+    if (pid < 0) return -1;
+    if (pid == 0) {
+        execvp(argv[0], argv.data());
+        _exit(127);
+    }
+    int status = 0;
+    if (waitpid(pid, &status, 0) < 0) return -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Everything a frame needs, made once and reused across a sequence.
+struct Session {
+    std::unique_ptr<HeadlessContext> context;
+    std::unique_ptr<Renderer> renderer;
+    std::unique_ptr<OffscreenTarget> target;
+    std::unique_ptr<HeadlessUi> ui;
+};
+
+Image renderOne(Session& s, SceneState& scene, int width, int height, bool withUi) {
+    s.target->bind();
+    s.renderer->draw(buildFrame(scene, width, height));
+    if (withUi && s.ui) s.ui->draw(scene, width, height);
+    return s.target->readback();
+}
+
+} // namespace
+
+int runRenderCommand(int argc, char** argv) {
+    CLI::App app{"Render the visualizer's view with no display (EGL or OSMesa) into a PNG, a numbered "
+                 "image sequence, or a .gif/.mp4 (needs ffmpeg).\nRotations: \"w,x,y,z\" (normalised if "
+                 "not unit) or \"ax,ay,az@deg\", e.g. 0,0,1@90.",
+                 "slerpviz render"};
+    std::string pText, qText, out, scenePath, sizeText = "1280x720", backendName = "auto", modelPath;
+    std::vector<std::string> methodNames;
+    double h = 0.0, duration = 0.0;
+    int frames = 0, ticks = 20;
+    bool shortest = false, asGiven = false, noUi = false;
+    double yaw = 0, pitch = 0, distance = 0;
+    app.add_option("--p", pText, "start rotation p (default: the scene's, or identity)");
+    app.add_option("--q", qText, "end rotation q (default: the scene's, or 0.3,0.2,1@170)");
+    app.add_option("--h", h, "interpolation parameter (time for sequences)");
+    app.add_option("--method", methodNames,
+                   "method shown, repeatable, the first drives the object: lerp (raw), nlerp, slerp, "
+                   "euler, form1..form5 (default: slerp nlerp)");
+    auto* sh = app.add_flag("--shortest", shortest, "short arc: flip q when p.q < 0 (default)");
+    app.add_flag("--as-given", asGiven, "use q as given (long way round when p.q < 0)")->excludes(sh);
+    app.add_option("--ticks", ticks, "equal-h tick marks on each trace (1..1000)");
+    app.add_option("--duration", duration, "seconds for h from 0 to 1: graph in deg/s (0: rad per unit h)");
+    app.add_option("--yaw", yaw, "camera yaw about +z, degrees");
+    app.add_option("--pitch", pitch, "camera pitch, degrees");
+    app.add_option("--distance", distance, "camera distance from the origin");
+    app.add_option("--size", sizeText, "image size WxH, each 16..8192 (default 1280x720)");
+    app.add_option("--scene", scenePath, "scene file (JSON); flags given explicitly override it");
+    app.add_option("--frames", frames, "render N frames over the whole h range; --out needs {04}-style "
+                                       "numbering (frame_{04}.png), or ends in .gif/.mp4 (default 60)");
+    app.add_option("--out", out, "output file: .png (or numbered pattern), .gif, .mp4")->required();
+    app.add_flag("--no-ui", noUi, "leave out the ImGui panels (the graph and its labels stay)");
+    app.add_option("--backend", backendName, "headless context: auto (EGL, then OSMesa), egl, osmesa");
+    app.add_option("--model", modelPath, "OBJ model to rotate instead of the default airplane");
+
+    if (int rc = parseCli(app, argc, argv); rc >= 0) return rc;
+
+    // Flags that need no GL first: every usage and data error before a context is made.
+    int width = 0, height = 0;
+    if (!parseSize(sizeText, width, height)) return fail(kCmd, kExitUsage, "--size '" + sizeText + "': expected WxH, e.g. 1280x720");
+    if (width < kMinSize || height < kMinSize || width > kMaxSize || height > kMaxSize)
+        return fail(kCmd, kExitUsage, "--size " + sizeText + ": each side must be in 16..8192");
+    const auto backend = parseHeadlessBackend(backendName);
+    if (!backend) return fail(kCmd, kExitUsage, "--backend '" + backendName + "': expected auto, egl or osmesa");
+    const bool video = endsWith(out, ".gif") || endsWith(out, ".mp4");
+    if (app.count("--frames") && (frames < 1 || frames > 100000)) return fail(kCmd, kExitUsage, "--frames must be in 1..100000");
+    if (app.count("--frames") && !video && !numbered(out, 0))
+        return fail(kCmd, kExitUsage, "--frames needs a numbered --out such as frame_{04}.png (or .gif/.mp4)");
+    if (video && !app.count("--frames")) frames = 60;
+    if (app.count("--ticks") && (ticks < 1 || ticks > 1000)) return fail(kCmd, kExitUsage, "--ticks must be in 1..1000");
+
+    SceneState scene;
+    if (!scenePath.empty()) {
+        SceneLoad load = loadSceneFile(scenePath);
+        if (!load.ok) return fail(kCmd, load.exitCode, load.error);
+        scene = load.state;
+    }
+    std::string err;
+    if (app.count("--p") && !parseRotationFlag(kCmd, "--p", pText, scene.sequence.keys.front().q, err)) return fail(kCmd, kExitDataErr, err);
+    if (app.count("--q") && !parseRotationFlag(kCmd, "--q", qText, scene.sequence.keys.back().q, err)) return fail(kCmd, kExitDataErr, err);
+    if (app.count("--h")) {
+        if (!std::isfinite(h)) return fail(kCmd, kExitDataErr, "--h must be a finite number");
+        scene.h = h;
+    }
+    if (!methodNames.empty()) {
+        scene.methods.clear();
+        for (const std::string& n : methodNames) {
+            const auto m = parseMethod(n);
+            if (!m) return fail(kCmd, kExitUsage, "--method: unknown method '" + n + "' (see --help)");
+            scene.methods.push_back(*m);
+        }
+    }
+    if (asGiven) scene.path = Path::AsGiven;
+    if (shortest) scene.path = Path::Shortest;
+    if (app.count("--ticks")) scene.ticks = ticks;
+    if (app.count("--duration")) {
+        if (!std::isfinite(duration) || duration < 0) return fail(kCmd, kExitDataErr, "--duration must be >= 0");
+        scene.durationSec = duration;
+    }
+    if (app.count("--yaw")) scene.camera.yawDeg = yaw;
+    if (app.count("--pitch")) scene.camera.pitchDeg = pitch;
+    if (app.count("--distance")) {
+        if (!(distance > 0) || !std::isfinite(distance)) return fail(kCmd, kExitDataErr, "--distance must be > 0");
+        scene.camera.distance = distance;
+    }
+    if (noUi) scene.showUi = false;
+    if (!modelPath.empty()) scene.modelPath = modelPath;
+
+    const ModelLoad model = loadObjModel(scene.modelPath.empty() ? defaultModelPath() : scene.modelPath);
+    if (!model.ok) return fail(kCmd, model.failure == ModelFailure::Missing ? kExitNoInput : kExitDataErr, model.error);
+
+    Session s;
+    ContextResult ctx = createHeadlessContext(*backend);
+    if (!ctx.context) return fail(kCmd, kExitUnavailable, "no headless GL 3.3 context: " + ctx.error);
+    s.context = std::move(ctx.context);
+    if (std::getenv("SLERPVIZ_VERBOSE")) std::fprintf(stderr, "slerpviz render: %s\n", s.context->description().c_str());
+    try {
+        s.renderer = std::make_unique<Renderer>(RendererConfig{}, model.mesh);
+        // 4 samples: llvmpipe's MSAA cost grows with the count; 4 smooths lines and edges well.
+        s.target = std::make_unique<OffscreenTarget>(width, height, 4);
+        if (scene.showUi) s.ui = std::make_unique<HeadlessUi>(*s.context, scene, defaultShaderDir());
+
+        if (frames == 0) {
+            const Image img = renderOne(s, scene, width, height, scene.showUi);
+            if (std::string e = writePngAtomic(out, img); !e.empty()) return fail(kCmd, kExitCantCreate, e);
+            return kExitOk;
+        }
+
+        std::filesystem::path tmpDir;
+        std::string pattern = out;
+        if (video) {
+            if (!onPath("ffmpeg")) return fail(kCmd, kExitUnavailable, "writing " + out + " needs ffmpeg on the PATH (or render PNG frames with --out frame_{04}.png)");
+            std::string tmpl = (std::filesystem::temp_directory_path() / "slerpviz-frames-XXXXXX").string();
+            if (!mkdtemp(tmpl.data())) return fail(kCmd, kExitCantCreate, "cannot make a temporary directory for the frames");
+            tmpDir = tmpl;
+            pattern = (tmpDir / "frame_{05}.png").string();
+        }
+        auto cleanup = [&] {
+            if (!tmpDir.empty()) {
+                std::error_code ec;
+                std::filesystem::remove_all(tmpDir, ec);
+            }
+        };
+        const double t0 = scene.isTwoKey() ? 0.0 : scene.tMin(), t1 = scene.isTwoKey() ? 1.0 : scene.tMax();
+        for (int i = 0; i < frames; ++i) {
+            scene.h = frames == 1 ? scene.h : t0 + (t1 - t0) * double(i) / double(frames - 1);
+            const Image img = renderOne(s, scene, width, height, scene.showUi);
+            if (std::string e = writePngAtomic(*numbered(pattern, i), img); !e.empty()) {
+                cleanup();
+                return fail(kCmd, kExitCantCreate, e);
+            }
+        }
+        if (video) {
+            const std::string tmpOut = (tmpDir / (endsWith(out, ".gif") ? "out.gif" : "out.mp4")).string();
+            std::vector<std::string> args{"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", "30",
+                                          "-i", (tmpDir / "frame_%05d.png").string()};
+            if (endsWith(out, ".gif")) {
+                args.insert(args.end(), {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse"});
+            } else {
+                args.insert(args.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p"});
+            }
+            args.push_back(tmpOut);
+            const int rc = runProgram(args);
+            std::error_code ec;
+            if (rc != 0) {
+                cleanup();
+                return fail(kCmd, kExitCantCreate, "ffmpeg failed to encode " + out + " (exit " + std::to_string(rc) + ")");
+            }
+            std::filesystem::copy_file(tmpOut, out + ".tmp", std::filesystem::copy_options::overwrite_existing, ec);
+            if (!ec) std::filesystem::rename(out + ".tmp", out, ec);
+            cleanup();
+            if (ec) {
+                std::filesystem::remove(out + ".tmp", ec);
+                return fail(kCmd, kExitCantCreate, "cannot write " + out + ": " + ec.message());
+            }
+        }
+        return kExitOk;
+    } catch (const RenderError& e) {
+        return fail(kCmd, kExitSoftware, e.what());
+    }
+}
+
+} // namespace slerpviz

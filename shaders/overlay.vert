@@ -1,0 +1,13 @@
+// The 2D layer in pixels (origin top-left): filled rectangles and text quads.
+#version 330 core
+layout(location = 0) in vec2 aPos;
+layout(location = 1) in vec2 aUv; // u < 0: solid fill, no texture
+layout(location = 2) in vec4 aColor;
+uniform mat4 uOrtho;
+out vec2 vUv;
+out vec4 vColor;
+void main() {
+    vUv = aUv;
+    vColor = aColor;
+    gl_Position = uOrtho * vec4(aPos, 0.0, 1.0);
+}

@@ -1,0 +1,42 @@
+// Headless GL 3.3 core contexts, with no window and no display: EGL (Mesa's surfaceless platform,
+// or the device platform on NVIDIA) first, OSMesa as the fallback. Never calls GLFW. The context
+// is made current and glad's GL loader is loaded through it; render into an FBO (offscreen.hpp).
+//
+// Libraries are opened with dlopen, so a missing one is an error message, not a link failure:
+// libEGL.so.1 ($SLERPVIZ_EGL_LIBRARY overrides) and libOSMesa.so.8 ($SLERPVIZ_OSMESA_LIBRARY).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace slerpviz {
+
+enum class HeadlessBackend { Auto, Egl, OsMesa };
+std::optional<HeadlessBackend> parseHeadlessBackend(std::string_view name); // auto|egl|osmesa
+const char* headlessBackendName(HeadlessBackend b);
+
+class HeadlessContext {
+public:
+    virtual ~HeadlessContext() = default;
+    HeadlessContext() = default;
+    HeadlessContext(const HeadlessContext&) = delete;
+    HeadlessContext& operator=(const HeadlessContext&) = delete;
+
+    virtual HeadlessBackend backend() const = 0; // Egl or OsMesa, never Auto
+    // e.g. "EGL surfaceless (Mesa), llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) Mesa 22.3.6"
+    virtual std::string description() const = 0;
+    // Address of a GL function of this context (for loaders other than glad, e.g. ImGui's).
+    virtual void* procAddress(const char* name) const = 0;
+};
+
+struct ContextResult {
+    std::unique_ptr<HeadlessContext> context; // null on failure
+    std::string error; // on failure: what failed, for every backend tried ("egl: ...; osmesa: ...")
+};
+
+// Auto tries EGL then OSMesa. The returned context is current on this thread with GL loaded.
+ContextResult createHeadlessContext(HeadlessBackend backend);
+
+} // namespace slerpviz

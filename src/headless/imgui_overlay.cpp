@@ -1,0 +1,64 @@
+// HeadlessUi: ImGui frames with no platform backend.
+#include "imgui_overlay.hpp"
+
+#include "imgui_draw_gl.hpp"
+#include "render/gl_util.hpp"
+#include "ui/panels.hpp"
+
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <cfloat>
+
+namespace slerpviz {
+
+struct HeadlessUi::State {
+    ImGuiContext* context = nullptr;
+    UiState ui;
+};
+
+HeadlessUi::HeadlessUi(const HeadlessContext& context, const SceneState& s, const std::string& shaderDir)
+    : state_(std::make_unique<State>()) {
+    IMGUI_CHECKVERSION();
+    state_->context = ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr; // a screenshot must not read or write imgui.ini
+    io.LogFilename = nullptr;
+    loadFonts(float(s.uiScale));
+    applyUiStyle(float(s.uiScale), s.highContrast);
+    state_->ui.loadedFontScale = float(s.uiScale);
+    state_->ui.keyboardShortcuts = false;
+    if (context.backend() == HeadlessBackend::Egl) {
+        official_ = ImGui_ImplOpenGL3_Init("#version 330 core");
+        if (!official_) throw RenderError("ImGui's OpenGL3 backend could not start on the EGL context");
+    } else {
+        own_ = std::make_unique<ImGuiDrawGl>(shaderDir);
+    }
+}
+
+HeadlessUi::~HeadlessUi() {
+    if (official_) ImGui_ImplOpenGL3_Shutdown();
+    own_.reset();
+    ImGui::DestroyContext(state_->context);
+}
+
+void HeadlessUi::draw(SceneState& s, int width, int height) {
+    ImGui::SetCurrentContext(state_->context);
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(float(width), float(height));
+    io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+    io.DeltaTime = 1.0f / 60.0f;
+    io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+    // Auto-sized windows take their size on the second frame; the third is the one drawn.
+    for (int i = 0; i < 3; ++i) {
+        if (official_) ImGui_ImplOpenGL3_NewFrame();
+        ImGui::NewFrame();
+        drawPanels(s, state_->ui);
+        ImGui::Render();
+    }
+    if (official_) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    else own_->render(ImGui::GetDrawData());
+    SLERPVIZ_GL_CHECK();
+}
+
+} // namespace slerpviz

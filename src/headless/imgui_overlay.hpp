@@ -1,0 +1,39 @@
+// The app's ImGui panels drawn into a headless frame, so that an image shows what the window
+// shows. No platform backend: display size and time step are set by hand. The renderer backend
+// is ImGui's OpenGL3 backend where it can reach the context (EGL: GLVND's libGL.so.1 dispatches
+// to it), and imgui_draw_gl.hpp's small renderer through glad where it cannot (OSMesa: the
+// backend's loader only knows libGL.so.1 + glXGetProcAddressARB, whose stubs do not reach an
+// OSMesa context, so ImGui_ImplOpenGL3_Init fails there).
+#pragma once
+
+#include "context.hpp"
+#include "scene/scene.hpp"
+
+#include <memory>
+#include <string>
+
+namespace slerpviz {
+
+struct ImGuiDrawGl; // imgui_draw_gl.hpp
+
+class HeadlessUi {
+public:
+    // Creates the ImGui context, fonts (src/ui loadFonts) and style. Throws RenderError.
+    HeadlessUi(const HeadlessContext& context, const SceneState& s, const std::string& shaderDir);
+    ~HeadlessUi();
+    HeadlessUi(const HeadlessUi&) = delete;
+    HeadlessUi& operator=(const HeadlessUi&) = delete;
+
+    // Runs the panels for a width x height display and draws them into the bound framebuffer,
+    // over what is there. Panels may edit s (they do not when no input is given).
+    void draw(SceneState& s, int width, int height);
+    bool usesOfficialBackend() const { return official_; }
+
+private:
+    struct State;
+    std::unique_ptr<State> state_;
+    std::unique_ptr<ImGuiDrawGl> own_;
+    bool official_ = false;
+};
+
+} // namespace slerpviz

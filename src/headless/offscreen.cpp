@@ -1,0 +1,86 @@
+// Multisampled FBO, resolve and readback.
+#include "offscreen.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+namespace slerpviz {
+namespace {
+
+void checkComplete(const char* what) {
+    const GLenum s = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (s != GL_FRAMEBUFFER_COMPLETE) throw RenderError(std::string(what) + " framebuffer incomplete (status " + std::to_string(s) + ")");
+}
+
+GlObject renderbuffer(GLenum format, int w, int h, int samples) {
+    GlObject rb = GlObject::create(GlKind::Renderbuffer);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb.id());
+    if (samples > 1) glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
+    else glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
+    return rb;
+}
+
+} // namespace
+
+OffscreenTarget::OffscreenTarget(int width, int height, int samples)
+    : width_(width), height_(height), samples_(samples) {
+    GLint maxSamples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    samples_ = std::clamp(samples_, 0, int(maxSamples));
+    if (samples_ > 1) {
+        msFbo_ = GlObject::create(GlKind::Framebuffer);
+        msColor_ = renderbuffer(GL_RGBA8, width, height, samples_);
+        msDepth_ = renderbuffer(GL_DEPTH24_STENCIL8, width, height, samples_);
+        glBindFramebuffer(GL_FRAMEBUFFER, msFbo_.id());
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor_.id());
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msDepth_.id());
+        checkComplete("multisampled");
+    }
+    fbo_ = GlObject::create(GlKind::Framebuffer);
+    color_ = renderbuffer(GL_RGBA8, width, height, 0);
+    depth_ = renderbuffer(GL_DEPTH24_STENCIL8, width, height, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+    checkComplete("resolve");
+    SLERPVIZ_GL_CHECK();
+}
+
+void OffscreenTarget::bind() {
+    glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msFbo_.id() : fbo_.id());
+    glViewport(0, 0, width_, height_);
+}
+
+Image OffscreenTarget::readback() {
+    if (samples_ > 1) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, msFbo_.id());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.id());
+        glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
+    Image img;
+    img.width = width_;
+    img.height = height_;
+    img.rgba.resize(size_t(width_) * size_t(height_) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+    SLERPVIZ_GL_CHECK();
+    // GL's rows go bottom-up; images go top-down.
+    const size_t row = size_t(width_) * 4;
+    std::vector<std::uint8_t> tmp(row);
+    for (int y = 0; y < height_ / 2; ++y) {
+        std::uint8_t* a = img.rgba.data() + size_t(y) * row;
+        std::uint8_t* b = img.rgba.data() + size_t(height_ - 1 - y) * row;
+        std::memcpy(tmp.data(), a, row);
+        std::memcpy(a, b, row);
+        std::memcpy(b, tmp.data(), row);
+    }
+    // The background is opaque; force alpha 255 so that blended translucent overlays over it do
+    // not leave a partly transparent PNG.
+    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+    glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msFbo_.id() : fbo_.id());
+    return img;
+}
+
+} // namespace slerpviz

@@ -1,0 +1,376 @@
+// buildFrame(): SceneState -> FrameData. No GL here.
+#include "frame.hpp"
+
+#include "core/measures.hpp"
+#include "core/sequence.hpp"
+#include "palette.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+namespace slerpviz {
+namespace {
+
+glm::vec3 toVec3f(const Vec3d& v) { return {float(v.x), float(v.y), float(v.z)}; }
+
+glm::vec4 towardsWhite(glm::vec4 c, float t) {
+    return {c.r + (1.0f - c.r) * t, c.g + (1.0f - c.g) * t, c.b + (1.0f - c.b) * t, c.a};
+}
+
+Quatd normalisedOrIdentity(const Quatd& q) {
+    const double n = norm4(q);
+    if (!(n > 1e-300) || !std::isfinite(n)) return Quatd(1, 0, 0, 0);
+    return Quatd(q.w / n, q.x / n, q.y / n, q.z / n);
+}
+
+Vec3d unitTraceAxis(const SceneState& s) {
+    const double n = glm::length(s.traceAxis);
+    if (!(n > 1e-12) || !std::isfinite(n)) return {1, 0, 0};
+    return s.traceAxis / n;
+}
+
+// 1, 2, 2.5, 5 times a power of ten, at least v.
+double niceCeil(double v) {
+    if (!(v > 0.0) || !std::isfinite(v)) return 1.0;
+    const double p = std::pow(10.0, std::floor(std::log10(v)));
+    for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+        if (m * p >= v * (1.0 - 1e-12)) return m * p;
+    }
+    return 10.0 * p;
+}
+
+std::string formatNumber(double v, double step) {
+    char buf[32];
+    const int decimals = step >= 1.0 ? 0 : step >= 0.1 ? 1 : step >= 0.01 ? 2 : 3;
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    return buf;
+}
+
+// Curve samples of one method: h (or time) and omega in rad per unit h (or rad/s).
+struct Curve {
+    std::vector<double> x, omega, closedForm; // closedForm empty when the method has none
+};
+
+std::vector<double> hValues(double h0, double h1, int steps) {
+    std::vector<double> v(size_t(steps) + 1);
+    for (int i = 0; i <= steps; ++i) v[size_t(i)] = h0 + (h1 - h0) * double(i) / double(steps);
+    return v;
+}
+
+SequenceOptions sequenceOptions(const SceneState& s, Method m) {
+    SequenceOptions o;
+    o.method = m;
+    o.kind = s.sequenceKind;
+    o.signAlign = s.signAlign;
+    o.interp = s.interpOptions();
+    return o;
+}
+
+// The h range shown: [0, 1] for two keys ([-0.5, 1.5] when extrapolating), key times otherwise.
+void hRange(const SceneState& s, double& h0, double& h1) {
+    if (s.isTwoKey()) {
+        h0 = s.extrapolate ? -0.5 : 0.0;
+        h1 = s.extrapolate ? 1.5 : 1.0;
+    } else {
+        h0 = s.tMin();
+        h1 = s.tMax();
+    }
+}
+
+MethodTrace buildTrace(const SceneState& s, Method m, const Vec3d& axis) {
+    MethodTrace t;
+    t.method = m;
+    t.color = methodColor(m);
+    const int ticks = std::clamp(s.ticks, 1, 1000);
+    double h0 = 0, h1 = 1;
+    hRange(s, h0, h1);
+    if (s.isTwoKey()) {
+        // Raw LERP's samples are not unit; traceAxis normalises each one, so the trace shows the
+        // direction of the lerp, i.e. the rotation it stands for (identical path to NLERP).
+        const auto path = traceAxis(sampleMethod(m, s.p(), s.q(), kTraceSteps, s.interpOptions(), h0, h1), axis);
+        for (const Vec3d& v : path) t.path.push_back(toVec3f(v));
+        const auto tickSamples = sampleMethod(m, s.p(), s.q(), ticks, s.interpOptions(), 0.0, 1.0);
+        const auto tickPts = traceAxis(tickSamples, axis);
+        for (size_t i = 0; i < tickPts.size(); ++i) {
+            t.tickH.push_back(tickSamples[i].h);
+            t.ticks.push_back(toVec3f(tickPts[i]));
+        }
+    } else {
+        const int steps = kTraceSteps * int(s.sequence.keys.size() - 1);
+        for (double h : hValues(h0, h1, steps)) t.path.push_back(toVec3f(rotateVector(orientationAt(s, m, h), axis)));
+        for (double h : hValues(h0, h1, ticks)) {
+            t.tickH.push_back(h);
+            t.ticks.push_back(toVec3f(rotateVector(orientationAt(s, m, h), axis)));
+        }
+    }
+    t.current = toVec3f(rotateVector(orientationAt(s, m, s.h), axis));
+    return t;
+}
+
+Curve buildCurve(const SceneState& s, Method m, double h0, double h1) {
+    Curve c;
+    if (s.isTwoKey()) {
+        for (const Sample& smp : sampleMethod(m, s.p(), s.q(), kGraphSteps, s.interpOptions(), h0, h1)) {
+            c.x.push_back(smp.h);
+            c.omega.push_back(smp.omega);
+        }
+        if (speedClosedForm(m, s.p(), s.q(), 0.5, s.interpOptions())) {
+            for (double h : c.x) c.closedForm.push_back(speedClosedForm(m, s.p(), s.q(), h, s.interpOptions()).value_or(0.0));
+        }
+    } else {
+        for (const SequenceSample& smp : sampleSequence(s.sequence, sequenceOptions(s, m), kGraphSteps)) {
+            c.x.push_back(smp.time);
+            c.omega.push_back(smp.omega);
+        }
+    }
+    return c;
+}
+
+void addSphereGrid(FrameData& f) {
+    const glm::vec4 grid{0.75f, 0.80f, 0.90f, 0.16f};
+    const glm::vec4 equator{0.80f, 0.85f, 0.95f, 0.30f};
+    const float w = 1.0f * f.pxScale;
+    constexpr int kSeg = 96;
+    constexpr float kPi = 3.14159265358979f;
+    for (int lat = -60; lat <= 60; lat += 30) {
+        Polyline l;
+        l.color = lat == 0 ? equator : grid;
+        l.widthPx = w;
+        l.backFade = 0.45f;
+        const float z = std::sin(float(lat) * kPi / 180.0f), r = std::cos(float(lat) * kPi / 180.0f);
+        for (int i = 0; i <= kSeg; ++i) {
+            const float a = 2.0f * kPi * float(i) / kSeg;
+            l.points.push_back({r * std::cos(a), r * std::sin(a), z});
+        }
+        f.sphereGrid.push_back(std::move(l));
+    }
+    for (int lon = 0; lon < 180; lon += 30) {
+        Polyline l;
+        l.color = grid;
+        l.widthPx = w;
+        l.backFade = 0.45f;
+        const float a = float(lon) * kPi / 180.0f;
+        for (int i = 0; i <= kSeg; ++i) {
+            const float t = 2.0f * kPi * float(i) / kSeg;
+            l.points.push_back({std::cos(t) * std::cos(a), std::cos(t) * std::sin(a), std::sin(t)});
+        }
+        f.sphereGrid.push_back(std::move(l));
+    }
+}
+
+void addAxisTriad(FrameData& f, const glm::quat& q) {
+    for (int a = 0; a < 3; ++a) {
+        glm::vec3 e(0.0f);
+        e[a] = 1.0f;
+        Polyline l;
+        l.color = axisColor(a);
+        l.widthPx = 3.0f * f.pxScale;
+        l.points = {glm::vec3(0.0f), q * e};
+        f.axes.push_back(std::move(l));
+    }
+}
+
+void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
+    GraphLayout& g = f.graph;
+    g.visible = lay.graphPanel.width() > 40.0f && lay.graphPanel.height() > 40.0f;
+    if (!g.visible) return;
+    const float font = 15.0f * f.pxScale;
+    const float small = 13.0f * f.pxScale;
+    g.panel = lay.graphPanel;
+    g.plot = {g.panel.x0 + 3.4f * font, g.panel.y0 + 2.1f * font, g.panel.x1 - 1.0f * font,
+              g.panel.y1 - 2.4f * font};
+
+    double h0 = 0, h1 = 1;
+    hRange(s, h0, h1);
+    // Seconds on the x axis when h runs over a duration (two keys) or for sequences (key times).
+    const bool seconds = !s.isTwoKey() || s.durationSec > 0.0;
+    const double xScale = (s.isTwoKey() && s.durationSec > 0.0) ? s.durationSec : 1.0;
+    g.xMin = h0 * xScale;
+    g.xMax = h1 * xScale;
+    // omega_deg_s = omega * 180/pi / duration (two keys), or * 180/pi of rad/s (sequences).
+    const bool degPerSec = seconds;
+    const double yScale = !degPerSec ? 1.0 : (180.0 / M_PI) / (s.isTwoKey() ? s.durationSec : 1.0);
+    g.yUnit = degPerSec ? "deg/s" : "rad per unit h";
+
+    std::vector<Curve> curves;
+    double maxOmega = 0.0;
+    for (Method m : s.methods) {
+        curves.push_back(buildCurve(s, m, h0, h1));
+        for (double w : curves.back().omega) if (std::isfinite(w)) maxOmega = std::max(maxOmega, w * yScale);
+        for (double w : curves.back().closedForm) if (std::isfinite(w)) maxOmega = std::max(maxOmega, w * yScale);
+    }
+    g.yMax = niceCeil(maxOmega * 1.08);
+    Overlay2D& o = f.overlay;
+    const RectPx& p = g.plot;
+    auto toPx = [&](double x, double y) {
+        const double tx = (x - g.xMin) / (g.xMax - g.xMin);
+        const double ty = std::clamp(y / g.yMax, -0.02, 1.02);
+        return glm::vec3(float(p.x0 + tx * p.width()), float(p.y1 - ty * p.height()), 0.0f);
+    };
+
+    o.rects.push_back({g.panel, {0.07f, 0.08f, 0.10f, 0.88f}});
+    o.rects.push_back({p, {0.04f, 0.05f, 0.06f, 0.90f}});
+    const glm::vec4 gridColor{0.55f, 0.60f, 0.70f, 0.22f};
+    const glm::vec4 textColor{0.88f, 0.90f, 0.94f, 1.0f};
+    const glm::vec4 dimText{0.70f, 0.73f, 0.80f, 1.0f};
+    // y grid and labels: 5 steps of a nice size.
+    const double yStep = g.yMax / 5.0;
+    for (int i = 0; i <= 5; ++i) {
+        const double y = yStep * i;
+        o.lines.push_back({{toPx(g.xMin, y), toPx(g.xMax, y)}, gridColor, 1.0f * f.pxScale});
+        o.texts.push_back({formatNumber(y, yStep), {p.x0 - 0.4f * font, toPx(g.xMin, y).y}, dimText, small, TextAlign::Right});
+    }
+    // x grid: quarters of the range.
+    for (int i = 0; i <= 4; ++i) {
+        const double x = g.xMin + (g.xMax - g.xMin) * i / 4.0;
+        o.lines.push_back({{toPx(x, 0.0), toPx(x, g.yMax)}, gridColor, 1.0f * f.pxScale});
+        o.texts.push_back({formatNumber(x, (g.xMax - g.xMin) / 4.0), {toPx(x, 0).x, p.y1 + 0.75f * font}, dimText, small, TextAlign::Center});
+    }
+    o.texts.push_back({seconds ? "t [s]" : "h", {0.5f * (p.x0 + p.x1), p.y1 + 1.75f * font}, textColor, font, TextAlign::Center});
+    o.texts.push_back({std::string("angular speed \xCF\x89  [") + g.yUnit + "]", {g.panel.x0 + 0.7f * font, g.panel.y0 + 0.95f * font}, textColor, font, TextAlign::Left});
+
+    // Curves: measured (solid), closed form (thin dashes, lighter) on top.
+    const double hNow = s.h * (s.isTwoKey() ? xScale : 1.0);
+    for (size_t k = 0; k < curves.size(); ++k) {
+        const glm::vec4 c = methodColor(s.methods[k]);
+        Polyline measured{{}, c, 2.2f * f.pxScale};
+        for (size_t i = 0; i < curves[k].x.size(); ++i) measured.points.push_back(toPx(curves[k].x[i] * (s.isTwoKey() ? xScale : 1.0), curves[k].omega[i] * yScale));
+        o.lines.push_back(measured);
+        if (!curves[k].closedForm.empty()) {
+            Polyline cf{{}, towardsWhite(c, 0.45f), 1.3f * f.pxScale};
+            for (size_t i = 0; i < curves[k].x.size(); ++i) cf.points.push_back(toPx(curves[k].x[i] * xScale, curves[k].closedForm[i] * yScale));
+            for (Polyline& d : dashed(cf, 6.0f * f.pxScale, 4.0f * f.pxScale)) o.lines.push_back(std::move(d));
+        }
+    }
+    // Cursor at the current h, with a dot on each curve.
+    o.lines.push_back({{toPx(hNow, 0.0), toPx(hNow, g.yMax)}, {1.0f, 1.0f, 1.0f, 0.75f}, 1.5f * f.pxScale});
+    for (Method m : s.methods) {
+        double w = s.isTwoKey() ? angularSpeed(m, s.p(), s.q(), s.h, s.interpOptions())
+                                : sequenceSpeed(s.sequence, sequenceOptions(s, m), s.h, +1);
+        if (!std::isfinite(w)) continue;
+        o.markers.push_back({toPx(hNow, w * yScale), methodColor(m), 7.0f * f.pxScale, true});
+    }
+    // Legend, top-right inside the plot.
+    float ly = p.y0 + 0.9f * font;
+    const float lx1 = p.x1 - 0.5f * font;
+    for (Method m : s.methods) {
+        o.texts.push_back({methodLabel(m), {lx1 - 2.2f * font, ly}, textColor, small, TextAlign::Right});
+        o.lines.push_back({{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)}, methodColor(m), 2.5f * f.pxScale});
+        ly += 1.25f * font;
+    }
+    bool anyClosed = false;
+    for (const Curve& c : curves) anyClosed = anyClosed || !c.closedForm.empty();
+    if (anyClosed) {
+        o.texts.push_back({"closed form", {lx1 - 2.2f * font, ly}, dimText, small, TextAlign::Right});
+        Polyline cf{{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)}, {0.9f, 0.9f, 0.9f, 1.0f}, 1.3f * f.pxScale};
+        for (Polyline& d : dashed(cf, 4.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
+    }
+}
+
+} // namespace
+
+FrameLayout frameLayout(int width, int height, bool withUi) {
+    FrameLayout l;
+    const float w = float(std::max(width, 1)), h = float(std::max(height, 1));
+    l.pxScale = std::max(h / 720.0f, 0.42f);
+    const float m = 12.0f * l.pxScale;
+    if (w >= 1.15f * h) {
+        // Landscape: scene on the left, graph in the bottom-right corner.
+        l.sceneCenterPx = {withUi ? 0.4425f * w : 0.40f * w, 0.50f * h};
+        // Between the panels (0.30 w) and the graph (0.585 w) there is 0.285 w: at 16:9 about
+        // 0.9 of the default sphere's diameter, hence the zoom.
+        l.sceneZoom = withUi ? 0.9f : 1.12f;
+        l.graphPanel = {0.585f * w, 0.50f * h, w - m, h - m};
+    } else {
+        // Portrait or square: scene above, graph across the bottom.
+        l.sceneCenterPx = {0.50f * w, 0.34f * h};
+        l.graphPanel = {m, 0.64f * h, w - m, h - m};
+    }
+    return l;
+}
+
+CameraMatrices sceneCamera(const SceneState& s, int width, int height) {
+    const FrameLayout lay = frameLayout(width, height, s.showUi);
+    return cameraMatrices(s.camera, std::max(width, 1), std::max(height, 1), lay.sceneCenterPx, lay.sceneZoom);
+}
+
+Quatd displayedOrientation(const SceneState& s) {
+    const Method m = s.methods.empty() ? Method::Slerp : s.methods.front();
+    return normalisedOrIdentity(orientationAt(s, m, s.h));
+}
+
+std::vector<Polyline> dashed(const Polyline& line, float dashPx, float gapPx) {
+    std::vector<Polyline> out;
+    if (line.points.size() < 2 || dashPx <= 0.0f) return {line};
+    const float period = dashPx + gapPx;
+    float along = 0.0f; // distance from the start of the line
+    Polyline cur{{}, line.color, line.widthPx, line.backFade};
+    auto inDash = [&](float d) { return std::fmod(d, period) < dashPx; };
+    if (inDash(0.0f)) cur.points.push_back(line.points[0]);
+    for (size_t i = 1; i < line.points.size(); ++i) {
+        const glm::vec3 a = line.points[i - 1], b = line.points[i];
+        const float len = glm::length(b - a);
+        float t = 0.0f;
+        while (t < len) {
+            const float phase = std::fmod(along + t, period);
+            const float toEdge = phase < dashPx ? dashPx - phase : period - phase;
+            const float step = std::min(toEdge, len - t);
+            const bool on = phase < dashPx;
+            t += step;
+            const glm::vec3 pt = a + (b - a) * (len > 0 ? t / len : 0.0f);
+            if (on) {
+                if (cur.points.empty()) cur.points.push_back(a + (b - a) * (len > 0 ? (t - step) / len : 0.0f));
+                cur.points.push_back(pt);
+                if (step == toEdge) { // dash ends here
+                    out.push_back(cur);
+                    cur.points.clear();
+                }
+            }
+            if (step <= 0.0f) break;
+        }
+        along += len;
+    }
+    if (cur.points.size() >= 2) out.push_back(cur);
+    return out;
+}
+
+FrameData buildFrame(const SceneState& s, int width, int height) {
+    FrameData f;
+    f.width = std::max(width, 1);
+    f.height = std::max(height, 1);
+    const FrameLayout lay = frameLayout(f.width, f.height, s.showUi);
+    f.pxScale = lay.pxScale;
+    f.camera = sceneCamera(s, f.width, f.height);
+
+    const Quatd qd = displayedOrientation(s);
+    f.object.orientation = glm::quat(float(qd.w), float(qd.x), float(qd.y), float(qd.z));
+    addSphereGrid(f);
+    addAxisTriad(f, f.object.orientation);
+
+    const Vec3d axis = unitTraceAxis(s);
+    for (Method m : s.methods) f.traces.push_back(buildTrace(s, m, axis));
+    for (const MethodTrace& t : f.traces) {
+        f.lines3d.push_back({t.path, t.color, 2.6f * f.pxScale, 0.35f});
+        for (const glm::vec3& tick : t.ticks) f.markers3d.push_back({tick * 1.004f, t.color, 6.0f * f.pxScale, false});
+    }
+    // Current-h markers last so that they sit on top of the ticks.
+    for (const MethodTrace& t : f.traces) f.markers3d.push_back({t.current * 1.006f, t.color, 14.0f * f.pxScale, true});
+
+    // Key tips on the sphere, labelled p and q (1, 2, 3... for sequences), each with a small
+    // translucent copy of the object at that key's orientation just outside the sphere.
+    const glm::vec4 keyColor{0.95f, 0.95f, 0.97f, 1.0f};
+    for (size_t i = 0; i < s.sequence.keys.size(); ++i) {
+        const Quatd g = normalisedOrIdentity(s.sequence.keys[i].q);
+        const glm::vec3 tip = toVec3f(rotateVector(g, axis));
+        f.ghosts.push_back({glm::quat(float(g.w), float(g.x), float(g.y), float(g.z)), tip * 1.42f, 0.36f, 0.55f});
+        const glm::vec3 px = projectToPixel(f.camera, tip * 1.10f);
+        std::string name = s.isTwoKey() ? (i == 0 ? "p" : "q") : std::to_string(i + 1);
+        f.overlay.texts.push_back({name, {px.x, px.y}, keyColor, 15.0f * f.pxScale, TextAlign::Center});
+    }
+    addGraph(f, s, lay);
+    return f;
+}
+
+} // namespace slerpviz

@@ -1,0 +1,138 @@
+// What one image shows, computed from SceneState without GL: the pure half of the renderer.
+// buildFrame() turns the user's state into plain geometry (3D polylines and markers, the object's
+// orientation, the ghosts, the 2D graph panel in pixels); Renderer::draw() only draws it. Tests
+// use buildFrame() with camera.hpp to know where a tick must land on screen.
+#pragma once
+
+#include "camera.hpp"
+#include "scene/scene.hpp"
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec4.hpp>
+
+#include <string>
+#include <vector>
+
+namespace slerpviz {
+
+// Radius of the default (and every loaded) model after normalisation, world units: the model sits
+// inside the unit sphere with room for the axis triad (length 1) to reach the sphere.
+inline constexpr float kModelRadius = 0.72f;
+// Intervals of each trace polyline: 256 segments keep the chord error of a 180 degree arc below
+// 1 - cos(pi/512) ~ 2e-5 of the radius, far under a pixel at 8192 px.
+inline constexpr int kTraceSteps = 256;
+// Samples of each graph curve.
+inline constexpr int kGraphSteps = 200;
+
+struct RectPx {
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0; // pixels, origin top-left, y down
+    float width() const { return x1 - x0; }
+    float height() const { return y1 - y0; }
+};
+
+struct Polyline {
+    std::vector<glm::vec3> points; // world units (3D) or pixels with z = 0 (2D)
+    glm::vec4 color{1.0f};
+    float widthPx = 1.0f;
+    float backFade = 1.0f; // 3D only: alpha factor for points on the far side of the unit sphere
+};
+
+struct Marker {
+    glm::vec3 pos{0.0f};
+    glm::vec4 color{1.0f};
+    float sizePx = 4.0f; // diameter
+    bool outlined = false;
+};
+
+enum class TextAlign { Left, Center, Right };
+
+struct TextItem {
+    std::string text; // UTF-8 (Latin-1 and Greek glyphs are baked)
+    glm::vec2 pos{0.0f}; // x: left/centre/right edge per align; y: vertical middle of the line
+    glm::vec4 color{1.0f};
+    float sizePx = 14.0f;
+    TextAlign align = TextAlign::Left;
+};
+
+struct FilledRect {
+    RectPx rect;
+    glm::vec4 color{1.0f};
+};
+
+// 2D layer drawn last, in pixels.
+struct Overlay2D {
+    std::vector<FilledRect> rects;
+    std::vector<Polyline> lines;
+    std::vector<Marker> markers;
+    std::vector<TextItem> texts;
+};
+
+struct ModelInstance {
+    glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f}; // unit
+    glm::vec3 position{0.0f};                      // world units
+    float scale = 1.0f;
+    float alpha = 1.0f;                            // < 1: a translucent ghost
+};
+
+// One method's trace of the body axis tip on the unit sphere.
+struct MethodTrace {
+    Method method = Method::Slerp;
+    glm::vec4 color{1.0f};
+    std::vector<glm::vec3> path;    // kTraceSteps + 1 points
+    std::vector<double> tickH;      // ticks + 1 values of h (time for sequences), equal steps
+    std::vector<glm::vec3> ticks;   // axis tip at each tickH
+    glm::vec3 current{0.0f};        // axis tip at the current h
+};
+
+struct GraphLayout {
+    bool visible = false;
+    RectPx panel; // background
+    RectPx plot;  // the axes' box
+    double xMin = 0.0, xMax = 1.0; // in h (or seconds)
+    double yMax = 1.0;             // in the shown unit
+    std::string yUnit;             // "rad per unit h" or "deg/s"
+};
+
+struct FrameData {
+    int width = 1, height = 1;
+    float pxScale = 1.0f; // line widths and fonts scale with the image height (1 at 720 px)
+    glm::vec4 background{0.11f, 0.12f, 0.15f, 1.0f};
+    CameraMatrices camera;
+    ModelInstance object;
+    std::vector<ModelInstance> ghosts; // keyframes: small copies beside their axis tips
+    bool showSphere = true;
+    float sphereAlpha = 0.10f;
+    std::vector<Polyline> sphereGrid;  // drawn before the traces
+    std::vector<Polyline> axes;        // body-axis triad of the object (opaque)
+    std::vector<Polyline> lines3d;     // traces
+    std::vector<Marker> markers3d;     // ticks, current-h markers, key tips
+    std::vector<MethodTrace> traces;   // one per visible method, in SceneState::methods order
+    GraphLayout graph;
+    Overlay2D overlay;
+};
+
+// Where things go in a width x height image: the scene's origin and the graph panel.
+struct FrameLayout {
+    glm::vec2 sceneCenterPx{0.0f};
+    float sceneZoom = 1.0f;
+    RectPx graphPanel;
+    float pxScale = 1.0f;
+};
+// withUi: the ImGui panels take the left 30 % (src/ui panelsLayout()); the scene moves into the
+// room between them and the graph, a little smaller.
+FrameLayout frameLayout(int width, int height, bool withUi = false);
+// The camera buildFrame() uses for s at that size (layout with s.showUi): use it to hit-test or
+// project in the same pixels as the image.
+CameraMatrices sceneCamera(const SceneState& s, int width, int height);
+
+// Precondition: width, height >= 1. Never throws for a SceneState whose keys are unit quaternions.
+FrameData buildFrame(const SceneState& s, int width, int height);
+
+// The orientation the object shows: orientationAt() for the first visible method (SLERP when none
+// is visible), normalised (raw LERP is not unit: its direction is the rotation shown).
+Quatd displayedOrientation(const SceneState& s);
+
+// Split a 2D polyline into dashes of dashPx with gaps of gapPx, measured along the curve.
+std::vector<Polyline> dashed(const Polyline& line, float dashPx, float gapPx);
+
+} // namespace slerpviz

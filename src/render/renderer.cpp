@@ -1,0 +1,294 @@
+// Renderer: static geometry uploaded once (model, sphere); lines, markers and the 2D overlay
+// streamed each frame through one dynamic buffer.
+#include "renderer.hpp"
+
+#include "shader.hpp"
+
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat4x4.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace slerpviz {
+namespace {
+
+struct LineVertex {
+    glm::vec3 pos;
+    glm::vec4 color;
+    float width;
+    float fade;
+};
+struct MarkerVertex {
+    glm::vec3 pos;
+    glm::vec4 color;
+    float size;
+    float outlined;
+};
+struct OverlayVertex {
+    glm::vec2 pos;
+    glm::vec2 uv;
+    glm::vec4 color;
+};
+
+std::vector<MeshVertex> sphereMesh(int rings, int segments) {
+    std::vector<MeshVertex> v;
+    const glm::vec3 c{0.50f, 0.62f, 0.85f};
+    auto at = [&](int i, int j) {
+        const float th = float(M_PI) * float(i) / float(rings);           // from +z down
+        const float ph = 2.0f * float(M_PI) * float(j) / float(segments); // about z
+        const glm::vec3 p{std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
+        return MeshVertex{p, p, c};
+    };
+    for (int i = 0; i < rings; ++i) {
+        for (int j = 0; j < segments; ++j) {
+            const MeshVertex a = at(i, j), b = at(i + 1, j), d = at(i + 1, j + 1), e = at(i, j + 1);
+            v.insert(v.end(), {a, b, d, a, d, e}); // counter-clockwise seen from outside
+        }
+    }
+    return v;
+}
+
+// Sets attribute `index` of the bound VAO to `count` floats at byte `offset` of a `Stride` record.
+void floatAttrib(GLuint index, int count, size_t stride, size_t offset) {
+    glEnableVertexAttribArray(index);
+    glVertexAttribPointer(index, count, GL_FLOAT, GL_FALSE, GLsizei(stride), reinterpret_cast<const void*>(offset));
+}
+
+GLint uniform(const GlObject& prog, const char* name) { return glGetUniformLocation(prog.id(), name); }
+
+template <class V> void streamVertices(GLuint vao, GLuint vbo, const std::vector<V>& v) {
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    // Orphan and refill: the driver need not wait for the previous draw that used the buffer.
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(V)), v.data(), GL_STREAM_DRAW);
+}
+
+} // namespace
+
+Renderer::Renderer(const RendererConfig& config, const MeshData& model)
+    : fontPath_(config.fontPath.empty() ? defaultFontPath() : config.fontPath) {
+    const std::string dir = config.shaderDir.empty() ? defaultShaderDir() : config.shaderDir;
+    meshProgram_ = buildProgram(dir, "mesh");
+    lineProgram_ = buildProgram(dir, "line", true);
+    markerProgram_ = buildProgram(dir, "marker");
+    overlayProgram_ = buildProgram(dir, "overlay");
+    model_ = uploadMesh(model.vertices);
+    // 48 x 96 quads: the silhouette's polygon error 1 - cos(pi/96) ~ 5e-4 of the radius.
+    sphere_ = uploadMesh(sphereMesh(48, 96));
+    dynVao_ = GlObject::create(GlKind::VertexArray);
+    dynVbo_ = GlObject::create(GlKind::Buffer);
+    atlasFor(14.0f); // fail early (RenderError) when the font is missing
+    SLERPVIZ_GL_CHECK();
+}
+
+Renderer::Mesh Renderer::uploadMesh(const std::vector<MeshVertex>& v) {
+    Mesh m;
+    m.vao = GlObject::create(GlKind::VertexArray);
+    m.vbo = GlObject::create(GlKind::Buffer);
+    m.count = GLsizei(v.size());
+    glBindVertexArray(m.vao.id());
+    glBindBuffer(GL_ARRAY_BUFFER, m.vbo.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(MeshVertex)), v.data(), GL_STATIC_DRAW);
+    floatAttrib(0, 3, sizeof(MeshVertex), offsetof(MeshVertex, pos));
+    floatAttrib(1, 3, sizeof(MeshVertex), offsetof(MeshVertex, normal));
+    floatAttrib(2, 3, sizeof(MeshVertex), offsetof(MeshVertex, color));
+    glBindVertexArray(0);
+    SLERPVIZ_GL_CHECK();
+    return m;
+}
+
+const Renderer::Atlas& Renderer::atlasFor(float pixelSize) {
+    const int key = int(std::lround(pixelSize * 4.0f));
+    auto it = atlases_.find(key);
+    if (it != atlases_.end()) return it->second;
+    Atlas a;
+    try {
+        a.font = bakeFont(fontPath_, float(key) / 4.0f);
+    } catch (const std::runtime_error& e) {
+        throw RenderError(e.what());
+    }
+    a.texture = GlObject::create(GlKind::Texture);
+    glBindTexture(GL_TEXTURE_2D, a.texture.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, a.font.width, a.font.height, 0, GL_RED, GL_UNSIGNED_BYTE, a.font.pixels.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    SLERPVIZ_GL_CHECK();
+    return atlases_.emplace(key, std::move(a)).first->second;
+}
+
+void Renderer::drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& f, float alpha, float rim) {
+    glUseProgram(meshProgram_.id());
+    const glm::mat4 vp = f.camera.proj * f.camera.view;
+    // Key light from above, behind the camera's left shoulder.
+    const glm::vec3 light = glm::normalize(glm::vec3(glm::inverse(f.camera.view) * glm::vec4(-0.4f, 0.8f, 0.6f, 0.0f)));
+    glUniformMatrix4fv(uniform(meshProgram_, "uModel"), 1, GL_FALSE, glm::value_ptr(model));
+    glUniformMatrix4fv(uniform(meshProgram_, "uViewProj"), 1, GL_FALSE, glm::value_ptr(vp));
+    glUniform3fv(uniform(meshProgram_, "uEye"), 1, glm::value_ptr(f.camera.eye));
+    glUniform3fv(uniform(meshProgram_, "uLightDir"), 1, glm::value_ptr(light));
+    glUniform1f(uniform(meshProgram_, "uAlpha"), alpha);
+    glUniform1f(uniform(meshProgram_, "uRim"), rim);
+    glBindVertexArray(m.vao.id());
+    glDrawArrays(GL_TRIANGLES, 0, m.count);
+    SLERPVIZ_GL_CHECK();
+}
+
+void Renderer::drawLines(const std::vector<const Polyline*>& lines, const glm::mat4& mvp, const FrameData& f) {
+    std::vector<LineVertex> v;
+    for (const Polyline* l : lines) {
+        for (size_t i = 1; i < l->points.size(); ++i) {
+            v.push_back({l->points[i - 1], l->color, l->widthPx, l->backFade});
+            v.push_back({l->points[i], l->color, l->widthPx, l->backFade});
+        }
+    }
+    if (v.empty()) return;
+    streamVertices(dynVao_.id(), dynVbo_.id(), v);
+    floatAttrib(0, 3, sizeof(LineVertex), offsetof(LineVertex, pos));
+    floatAttrib(1, 4, sizeof(LineVertex), offsetof(LineVertex, color));
+    floatAttrib(2, 1, sizeof(LineVertex), offsetof(LineVertex, width));
+    floatAttrib(3, 1, sizeof(LineVertex), offsetof(LineVertex, fade));
+    glUseProgram(lineProgram_.id());
+    glUniformMatrix4fv(uniform(lineProgram_, "uMvp"), 1, GL_FALSE, glm::value_ptr(mvp));
+    glUniform3fv(uniform(lineProgram_, "uEye"), 1, glm::value_ptr(f.camera.eye));
+    glUniform2f(uniform(lineProgram_, "uViewport"), float(f.width), float(f.height));
+    glDrawArrays(GL_LINES, 0, GLsizei(v.size()));
+    SLERPVIZ_GL_CHECK();
+}
+
+void Renderer::drawMarkers(const std::vector<Marker>& markers, const glm::mat4& mvp, const FrameData& f) {
+    if (markers.empty()) return;
+    std::vector<MarkerVertex> v;
+    v.reserve(markers.size());
+    for (const Marker& m : markers) v.push_back({m.pos, m.color, m.sizePx, m.outlined ? 1.0f : 0.0f});
+    streamVertices(dynVao_.id(), dynVbo_.id(), v);
+    floatAttrib(0, 3, sizeof(MarkerVertex), offsetof(MarkerVertex, pos));
+    floatAttrib(1, 4, sizeof(MarkerVertex), offsetof(MarkerVertex, color));
+    floatAttrib(2, 1, sizeof(MarkerVertex), offsetof(MarkerVertex, size));
+    floatAttrib(3, 1, sizeof(MarkerVertex), offsetof(MarkerVertex, outlined));
+    glUseProgram(markerProgram_.id());
+    glUniformMatrix4fv(uniform(markerProgram_, "uMvp"), 1, GL_FALSE, glm::value_ptr(mvp));
+    // Markers in the 3D scene fade on the far side of the sphere; 2D ones (eye at 0) never do.
+    const bool is3d = &markers == &f.markers3d;
+    glUniform3fv(uniform(markerProgram_, "uEye"), 1, glm::value_ptr(is3d ? f.camera.eye : glm::vec3(0.0f)));
+    glUniform1f(uniform(markerProgram_, "uBackFade"), is3d ? 0.45f : 1.0f);
+    glDrawArrays(GL_POINTS, 0, GLsizei(v.size()));
+    SLERPVIZ_GL_CHECK();
+}
+
+void Renderer::drawOverlay(const FrameData& f) {
+    const glm::mat4 ortho = glm::ortho(0.0f, float(f.width), float(f.height), 0.0f, -1.0f, 1.0f);
+    std::vector<OverlayVertex> quads;
+    auto quad = [&](float x0, float y0, float x1, float y1, float u0, float v0, float u1, float v1, glm::vec4 c) {
+        const OverlayVertex a{{x0, y0}, {u0, v0}, c}, b{{x1, y0}, {u1, v0}, c}, d{{x1, y1}, {u1, v1}, c}, e{{x0, y1}, {u0, v1}, c};
+        quads.insert(quads.end(), {a, b, d, a, d, e});
+    };
+    auto drawQuads = [&](GLuint texture) {
+        if (quads.empty()) return;
+        streamVertices(dynVao_.id(), dynVbo_.id(), quads);
+        floatAttrib(0, 2, sizeof(OverlayVertex), offsetof(OverlayVertex, pos));
+        floatAttrib(1, 2, sizeof(OverlayVertex), offsetof(OverlayVertex, uv));
+        floatAttrib(2, 4, sizeof(OverlayVertex), offsetof(OverlayVertex, color));
+        glDisableVertexAttribArray(3);
+        glUseProgram(overlayProgram_.id());
+        glUniformMatrix4fv(uniform(overlayProgram_, "uOrtho"), 1, GL_FALSE, glm::value_ptr(ortho));
+        glUniform1i(uniform(overlayProgram_, "uAtlas"), 0);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, texture);
+        glDrawArrays(GL_TRIANGLES, 0, GLsizei(quads.size()));
+        quads.clear();
+        SLERPVIZ_GL_CHECK();
+    };
+
+    for (const FilledRect& r : f.overlay.rects) quad(r.rect.x0, r.rect.y0, r.rect.x1, r.rect.y1, -1, -1, -1, -1, r.color);
+    drawQuads(atlasFor(14.0f).texture.id());
+    std::vector<const Polyline*> lines;
+    for (const Polyline& l : f.overlay.lines) lines.push_back(&l);
+    drawLines(lines, ortho, f);
+    drawMarkers(f.overlay.markers, ortho, f);
+
+    // Text, one batch per font size.
+    std::map<int, std::vector<const TextItem*>> bySize;
+    for (const TextItem& t : f.overlay.texts) bySize[int(std::lround(t.sizePx * 4.0f))].push_back(&t);
+    std::vector<GlyphQuad> glyphs;
+    for (const auto& [key, items] : bySize) {
+        const Atlas& a = atlasFor(float(key) / 4.0f);
+        for (const TextItem* t : items) {
+            glyphs.clear();
+            const float width = layoutText(a.font, t->text, 0.0f, 0.0f, nullptr);
+            float x = t->pos.x;
+            if (t->align == TextAlign::Center) x -= 0.5f * width;
+            if (t->align == TextAlign::Right) x -= width;
+            // pos.y is the middle of the line: the baseline sits ~0.36 em below (DejaVu's cap
+            // height is 0.73 em). Whole pixels keep the glyphs sharp.
+            const float baseline = std::round(t->pos.y + 0.36f * a.font.pixelSize);
+            layoutText(a.font, t->text, std::round(x), baseline, &glyphs);
+            for (const GlyphQuad& g : glyphs) quad(g.x0, g.y0, g.x1, g.y1, g.u0, g.v0, g.u1, g.v1, t->color);
+        }
+        drawQuads(a.texture.id());
+    }
+}
+
+void Renderer::draw(const FrameData& f) {
+    glViewport(0, 0, f.width, f.height);
+    glClearColor(f.background.r, f.background.g, f.background.b, f.background.a);
+    glClearDepth(1.0);
+    glDepthMask(GL_TRUE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
+
+    const glm::mat4 vp = f.camera.proj * f.camera.view;
+    // 1. Opaque: the object and its axis triad.
+    drawMesh(model_, glm::mat4_cast(f.object.orientation), f, 1.0f, 0.0f);
+    std::vector<const Polyline*> triad;
+    for (const Polyline& l : f.axes) triad.push_back(&l);
+    drawLines(triad, vp, f);
+
+    // 2. The glass sphere (front faces, no depth write), its grid, then the traces and ticks.
+    glDepthMask(GL_FALSE);
+    if (f.showSphere) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        drawMesh(sphere_, glm::mat4(1.0f), f, f.sphereAlpha, 0.35f);
+        glDisable(GL_CULL_FACE);
+        std::vector<const Polyline*> grid;
+        for (const Polyline& l : f.sphereGrid) grid.push_back(&l);
+        drawLines(grid, vp, f);
+    }
+    std::vector<const Polyline*> traces;
+    for (const Polyline& l : f.lines3d) traces.push_back(&l);
+    drawLines(traces, vp, f);
+    drawMarkers(f.markers3d, vp, f);
+
+    // 3. Ghosts: a depth-only pass first so that only each ghost's nearest surface is blended.
+    for (const ModelInstance& g : f.ghosts) {
+        const glm::mat4 m = glm::translate(glm::mat4(1.0f), g.position) *
+                            glm::scale(glm::mat4(1.0f), glm::vec3(g.scale)) * glm::mat4_cast(g.orientation);
+        glDepthMask(GL_TRUE);
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        drawMesh(model_, m, f, g.alpha, 0.0f);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glDepthMask(GL_FALSE);
+        drawMesh(model_, m, f, g.alpha, 0.0f);
+    }
+
+    // 4. The 2D layer: graph panel and labels.
+    glDisable(GL_DEPTH_TEST);
+    drawOverlay(f);
+    glDepthMask(GL_TRUE);
+    glBindVertexArray(0);
+    glUseProgram(0);
+    SLERPVIZ_GL_CHECK();
+}
+
+} // namespace slerpviz

@@ -1,0 +1,53 @@
+// The GL renderer: draws a FrameData into whatever framebuffer is bound, at any size. It never
+// creates a context and knows nothing of windows or ImGui; the window, the headless renderer and
+// the tests all call draw(). Needs a current GL 3.3 core context loaded by glad.
+#pragma once
+
+#include "frame.hpp"
+#include "gl_util.hpp"
+#include "model.hpp"
+#include "text.hpp"
+
+#include <map>
+#include <string>
+
+namespace slerpviz {
+
+struct RendererConfig {
+    std::string shaderDir; // empty: defaultShaderDir()
+    std::string fontPath;  // empty: defaultFontPath()
+};
+
+class Renderer {
+public:
+    // Builds the programs and the static geometry (sphere, model). Throws RenderError.
+    Renderer(const RendererConfig& config, const MeshData& model);
+
+    // Draws f into the bound framebuffer, viewport (0, 0, f.width, f.height); clears it first.
+    // Leaves blending and depth test in the state ImGui's backend expects to set itself.
+    void draw(const FrameData& f);
+
+private:
+    struct Mesh {
+        GlObject vao, vbo;
+        GLsizei count = 0;
+    };
+    struct Atlas {
+        FontAtlas font;
+        GlObject texture;
+    };
+    Mesh uploadMesh(const std::vector<MeshVertex>& v);
+    const Atlas& atlasFor(float pixelSize);
+    void drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& f, float alpha, float rim);
+    void drawLines(const std::vector<const Polyline*>& lines, const glm::mat4& mvp, const FrameData& f);
+    void drawMarkers(const std::vector<Marker>& markers, const glm::mat4& mvp, const FrameData& f);
+    void drawOverlay(const FrameData& f);
+
+    std::string fontPath_;
+    GlObject meshProgram_, lineProgram_, markerProgram_, overlayProgram_;
+    Mesh model_, sphere_;
+    GlObject dynVao_, dynVbo_; // streamed lines, markers, overlay quads
+    std::map<int, Atlas> atlases_; // key: pixel size in 1/4 px
+};
+
+} // namespace slerpviz

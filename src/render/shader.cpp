@@ -1,0 +1,77 @@
+// Loading, compiling and linking shader files, with errors that name file, stage and log.
+#include "shader.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#ifndef SLERPVIZ_SHADER_DIR
+#error "SLERPVIZ_SHADER_DIR must be defined by the build (path of shaders/)"
+#endif
+
+namespace slerpviz {
+namespace {
+
+std::string readFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw RenderError("cannot read shader file " + path);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+std::string trimLog(std::string log) {
+    while (!log.empty() && (log.back() == '\n' || log.back() == '\0' || log.back() == ' ')) log.pop_back();
+    return log;
+}
+
+GlObject compile(GLenum stage, const char* stageName, const std::string& path) {
+    const std::string src = readFile(path);
+    GlObject sh(GlKind::Shader, glCreateShader(stage));
+    const char* text = src.c_str();
+    glShaderSource(sh.id(), 1, &text, nullptr);
+    glCompileShader(sh.id());
+    GLint ok = 0, len = 0;
+    glGetShaderiv(sh.id(), GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        glGetShaderiv(sh.id(), GL_INFO_LOG_LENGTH, &len);
+        std::vector<char> log(size_t(std::max(len, 1)));
+        glGetShaderInfoLog(sh.id(), GLsizei(log.size()), nullptr, log.data());
+        throw RenderError("shader " + path + " (" + stageName + " stage, GLSL 330 core) failed to compile: " +
+                          trimLog(std::string(log.data())));
+    }
+    return sh;
+}
+
+} // namespace
+
+std::string defaultShaderDir() {
+    if (const char* env = std::getenv("SLERPVIZ_SHADER_DIR"); env && *env) return env;
+    return SLERPVIZ_SHADER_DIR;
+}
+
+GlObject buildProgram(const std::string& dir, const std::string& name, bool withGeometry) {
+    const std::string base = dir + "/" + name;
+    std::vector<GlObject> stages;
+    stages.push_back(compile(GL_VERTEX_SHADER, "vertex", base + ".vert"));
+    if (withGeometry) stages.push_back(compile(GL_GEOMETRY_SHADER, "geometry", base + ".geom"));
+    stages.push_back(compile(GL_FRAGMENT_SHADER, "fragment", base + ".frag"));
+    GlObject prog = GlObject::create(GlKind::Program);
+    for (const GlObject& s : stages) glAttachShader(prog.id(), s.id());
+    glLinkProgram(prog.id());
+    GLint ok = 0, len = 0;
+    glGetProgramiv(prog.id(), GL_LINK_STATUS, &ok);
+    if (!ok) {
+        glGetProgramiv(prog.id(), GL_INFO_LOG_LENGTH, &len);
+        std::vector<char> log(size_t(std::max(len, 1)));
+        glGetProgramInfoLog(prog.id(), GLsizei(log.size()), nullptr, log.data());
+        throw RenderError("shader program " + base + ".* (link stage) failed to link: " +
+                          trimLog(std::string(log.data())));
+    }
+    for (const GlObject& s : stages) glDetachShader(prog.id(), s.id());
+    SLERPVIZ_GL_CHECK();
+    return prog;
+}
+
+} // namespace slerpviz

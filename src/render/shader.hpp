@@ -1,0 +1,20 @@
+// Shader programs built from files in the shader directory (shaders/ of the source tree by
+// default), so that they can be edited without a rebuild and a test can point at a broken one.
+#pragma once
+
+#include "gl_util.hpp"
+
+#include <string>
+
+namespace slerpviz {
+
+// The directory used when no explicit one is given: $SLERPVIZ_SHADER_DIR if set, else the
+// compile-time default (the source tree's shaders/).
+std::string defaultShaderDir();
+
+// Compiles dir/name.vert, dir/name.geom (when withGeometry) and dir/name.frag and links them.
+// Throws RenderError naming the file, the stage and the GL info log; never returns a broken
+// program.
+GlObject buildProgram(const std::string& dir, const std::string& name, bool withGeometry = false);
+
+} // namespace slerpviz

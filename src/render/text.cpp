@@ -1,0 +1,108 @@
+// stb_truetype atlas baking and text layout.
+#include "text.hpp"
+
+#include <stb_truetype.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+namespace slerpviz {
+namespace {
+
+// Baked code point ranges: ASCII, Latin-1 (degree sign, middle dot), Greek (omega, Omega, theta).
+struct Range {
+    int first, count;
+};
+constexpr Range kRanges[] = {{32, 95}, {0xA0, 96}, {0x391, 57}};
+constexpr int kRangeCount = int(std::size(kRanges));
+
+int glyphCount() {
+    int n = 0;
+    for (const Range& r : kRanges) n += r.count;
+    return n;
+}
+
+// Index of code point cp in the packed array, or -1.
+int glyphIndex(unsigned cp) {
+    int base = 0;
+    for (const Range& r : kRanges) {
+        if (cp >= unsigned(r.first) && cp < unsigned(r.first + r.count)) return base + int(cp) - r.first;
+        base += r.count;
+    }
+    return -1;
+}
+
+unsigned nextCodePoint(const std::string& s, size_t& i) {
+    const unsigned char c = static_cast<unsigned char>(s[i++]);
+    if (c < 0x80) return c;
+    int extra = (c >= 0xF0) ? 3 : (c >= 0xE0) ? 2 : (c >= 0xC0) ? 1 : 0;
+    unsigned cp = c & (0x3Fu >> extra);
+    while (extra-- > 0 && i < s.size()) cp = (cp << 6) | (static_cast<unsigned char>(s[i++]) & 0x3Fu);
+    return cp;
+}
+
+} // namespace
+
+std::string defaultFontPath() {
+    if (const char* env = std::getenv("SLERPVIZ_FONT"); env && *env) return env;
+    return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+}
+
+FontAtlas bakeFont(const std::string& ttfPath, float pixelSize) {
+    std::ifstream in(ttfPath, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot read font " + ttfPath + " (install fonts-dejavu-core or set SLERPVIZ_FONT)");
+    const std::vector<unsigned char> ttf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    stbtt_fontinfo info;
+    if (ttf.empty() || !stbtt_InitFont(&info, ttf.data(), stbtt_GetFontOffsetForIndex(ttf.data(), 0))) {
+        throw std::runtime_error("font " + ttfPath + " is not a TrueType font");
+    }
+    FontAtlas a;
+    a.pixelSize = pixelSize;
+    // 220 glyphs of up to ~pixelSize^2 each: a square side of 16 pixelSize has room to spare.
+    a.width = 64;
+    while (a.width < int(16.0f * pixelSize) && a.width < 4096) a.width *= 2;
+    a.height = a.width;
+    a.pixels.assign(size_t(a.width) * size_t(a.height), 0);
+    a.packed.resize(sizeof(stbtt_packedchar) * size_t(glyphCount()));
+    auto* chars = reinterpret_cast<stbtt_packedchar*>(a.packed.data());
+
+    stbtt_pack_context pc;
+    if (!stbtt_PackBegin(&pc, a.pixels.data(), a.width, a.height, 0, 1, nullptr)) throw std::runtime_error("font atlas: out of memory");
+    stbtt_pack_range ranges[kRangeCount];
+    int base = 0;
+    for (int i = 0; i < kRangeCount; ++i) {
+        std::memset(&ranges[i], 0, sizeof ranges[i]);
+        ranges[i].font_size = pixelSize;
+        ranges[i].first_unicode_codepoint_in_range = kRanges[i].first;
+        ranges[i].num_chars = kRanges[i].count;
+        ranges[i].chardata_for_range = chars + base;
+        base += kRanges[i].count;
+    }
+    stbtt_PackSetOversampling(&pc, 1, 1);
+    const int ok = stbtt_PackFontRanges(&pc, ttf.data(), 0, ranges, kRangeCount);
+    stbtt_PackEnd(&pc);
+    if (!ok) throw std::runtime_error("font " + ttfPath + ": glyphs do not fit the atlas");
+    int ascent = 0, descent = 0, gap = 0;
+    stbtt_GetFontVMetrics(&info, &ascent, &descent, &gap);
+    a.ascent = float(ascent) * stbtt_ScaleForPixelHeight(&info, pixelSize);
+    return a;
+}
+
+float layoutText(const FontAtlas& atlas, const std::string& utf8, float x, float baseline,
+                 std::vector<GlyphQuad>* out) {
+    const auto* chars = reinterpret_cast<const stbtt_packedchar*>(atlas.packed.data());
+    float penX = x, penY = baseline;
+    for (size_t i = 0; i < utf8.size();) {
+        int g = glyphIndex(nextCodePoint(utf8, i));
+        if (g < 0) g = glyphIndex('?');
+        stbtt_aligned_quad q;
+        stbtt_GetPackedQuad(chars, atlas.width, atlas.height, g, &penX, &penY, &q, 1);
+        if (out) out->push_back({q.x0, q.y0, q.x1, q.y1, q.s0, q.t0, q.s1, q.t1});
+    }
+    return penX - x;
+}
+
+} // namespace slerpviz
