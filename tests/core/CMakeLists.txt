@@ -1,0 +1,15 @@
+# Pure tests of the core (and the scene file, which needs nothing else): seeded sweeps and edge
+# cases, float and double. Label "core"; `ctest -L core` runs them in seconds.
+add_executable(slerpviz_core_tests
+  interpolate_test.cpp
+  edge_cases_test.cpp
+  measures_test.cpp
+  quat_functions_test.cpp
+  rotation_test.cpp
+  sequence_test.cpp
+  scene_io_test.cpp)
+target_link_libraries(slerpviz_core_tests PRIVATE slerpviz_core slerpviz_scene GTest::gtest_main
+                      slerpviz_warnings)
+gtest_discover_tests(slerpviz_core_tests
+  PROPERTIES LABELS core TIMEOUT 60
+  DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,286 @@
+// The scene file: round trip, one clear message per bad document (naming the field), and the atomic
+// writer that never leaves a temporary file or clobbers the target on failure.
+#include "test_support.hpp"
+
+#include "scene/scene_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <dirent.h>
+#include <functional>
+#include <set>
+#include <fstream>
+#include <sys/stat.h>
+
+namespace slerpviz::test {
+namespace {
+
+using nlohmann::json;
+
+json validDoc() {
+    return json::parse(R"({"format": "slerpviz-scene", "version": 1,
+        "keys": [{"time": 0, "quat": [1, 0, 0, 0]}, {"time": 1, "axis": [0, 0, 1], "angle_deg": 90}]})");
+}
+
+TEST(SceneFile, RoundTripKeepsEveryField) {
+    SceneState s;
+    s.sequence.keys = {{0.0, fromAxisAngleDeg({1, 0, 0}, 10)},
+                       {0.5, fromAxisAngleDeg({0, 1, 0}, 200)},
+                       {2.0, *safeNormalize(Quatd(0.1, 0.2, -0.3, 0.9))}};
+    s.methods = {Method::Form5, Method::Lerp, Method::EulerLerp};
+    s.sequenceKind = SequenceMethod::Squad;
+    s.signAlign = false;
+    s.path = Path::AsGiven;
+    s.eulerOrder = EulerOrder::ZYX;
+    s.h = 2.4;
+    s.extrapolate = true;
+    s.ticks = 7;
+    s.traceAxis = glm::normalize(Vec3d(0, 1, 1));
+    s.durationSec = 3.25;
+    s.playing = true;
+    s.playMode = PlayMode::Loop;
+    s.playSpeed = 0.5;
+    s.showUi = false;
+    s.uiScale = 1.5;
+    s.highContrast = true;
+    s.camera = {-120.0, 45.0, 9.5, 60.0};
+    s.modelPath = "assets/teapot.obj";
+    const std::string text = sceneToJson(s);
+    const SceneLoad l = parseScene(text);
+    ASSERT_TRUE(l.ok) << l.error;
+    EXPECT_EQ(l.exitCode, 0);
+    const SceneState& r = l.state;
+    ASSERT_EQ(r.sequence.keys.size(), 3u);
+    for (size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(r.sequence.keys[i].time, s.sequence.keys[i].time);
+        EXPECT_LE(maxComponentDiff(r.sequence.keys[i].q, s.sequence.keys[i].q), 2.3e-16); // renormalised
+    }
+    EXPECT_EQ(r.methods, s.methods);
+    EXPECT_EQ(r.sequenceKind, s.sequenceKind);
+    EXPECT_EQ(r.signAlign, s.signAlign);
+    EXPECT_EQ(r.path, s.path);
+    EXPECT_EQ(r.eulerOrder, s.eulerOrder);
+    EXPECT_EQ(r.h, s.h);
+    EXPECT_EQ(r.extrapolate, s.extrapolate);
+    EXPECT_EQ(r.ticks, s.ticks);
+    EXPECT_LE(glm::length(r.traceAxis - s.traceAxis), 2.3e-16);
+    EXPECT_EQ(r.durationSec, s.durationSec);
+    EXPECT_EQ(r.playing, s.playing);
+    EXPECT_EQ(r.playMode, s.playMode);
+    EXPECT_EQ(r.playSpeed, s.playSpeed);
+    EXPECT_EQ(r.showUi, s.showUi);
+    EXPECT_EQ(r.uiScale, s.uiScale);
+    EXPECT_EQ(r.highContrast, s.highContrast);
+    EXPECT_EQ(r.camera.yawDeg, s.camera.yawDeg);
+    EXPECT_EQ(r.camera.pitchDeg, s.camera.pitchDeg);
+    EXPECT_EQ(r.camera.distance, s.camera.distance);
+    EXPECT_EQ(r.camera.fovYDeg, s.camera.fovYDeg);
+    EXPECT_EQ(r.modelPath, s.modelPath);
+    EXPECT_EQ(sceneToJson(r), sceneToJson(parseScene(sceneToJson(r)).state)); // a fixed point
+    // The default state round trips too.
+    EXPECT_TRUE(parseScene(sceneToJson(SceneState{})).ok);
+}
+
+TEST(SceneFile, MinimalDocumentGetsDefaults) {
+    const SceneLoad l = parseScene(validDoc().dump());
+    ASSERT_TRUE(l.ok) << l.error;
+    EXPECT_LE(maxComponentDiff(l.state.q(), fromAxisAngleDeg({0, 0, 1}, 90)), 0.0);
+    EXPECT_EQ(l.state.methods, SceneState{}.methods);
+    EXPECT_EQ(l.state.h, 0.35);
+    // A non-unit quat in a file is normalised.
+    json d = validDoc();
+    d["keys"][0]["quat"] = {2, 0, 0, 0};
+    EXPECT_EQ(parseScene(d.dump()).state.p(), Quatd(1, 0, 0, 0));
+    // The other rotation forms.
+    d = validDoc();
+    d["keys"][1] = {{"time", 1}, {"axis", {0, 0, 2}}, {"angle_rad", M_PI / 2}};
+    EXPECT_LE(maxComponentDiff(parseScene(d.dump()).state.q(), fromAxisAngleDeg({0, 0, 1}, 90)), 2.3e-16);
+}
+
+struct BadDoc {
+    const char* name;
+    std::function<void(json&)> edit;
+    std::vector<const char*> message; // substrings of the error
+};
+
+TEST(SceneFile, EachBadDocumentGetsItsOwnMessage) {
+    const std::vector<BadDoc> bad = {
+        {"not an object", [](json& d) { d = json::array({1, 2}); }, {"(document)", "expected an object, got array"}},
+        {"unknown field", [](json& d) { d["colour"] = "red"; }, {"colour: unknown field"}},
+        {"missing format", [](json& d) { d.erase("format"); }, {"format: missing"}},
+        {"wrong format", [](json& d) { d["format"] = "slerpviz"; }, {"format: expected \"slerpviz-scene\", got \"slerpviz\""}},
+        {"format type", [](json& d) { d["format"] = 3; }, {"format: expected a string, got number"}},
+        {"missing version", [](json& d) { d.erase("version"); }, {"version: missing"}},
+        {"bad version", [](json& d) { d["version"] = 2; }, {"version: unsupported version 2"}},
+        {"version as string", [](json& d) { d["version"] = "1"; }, {"version: unsupported version \"1\""}},
+        {"missing keys", [](json& d) { d.erase("keys"); }, {"keys: missing"}},
+        {"keys type", [](json& d) { d["keys"] = json::object(); }, {"keys: expected an array, got object"}},
+        {"one key", [](json& d) { d["keys"].erase(1); }, {"keys: needs at least 2 keys, got 1"}},
+        {"key type", [](json& d) { d["keys"][1] = 5; }, {"keys[1]: expected an object, got number"}},
+        {"missing time", [](json& d) { d["keys"][0].erase("time"); }, {"keys[0].time: missing"}},
+        {"time type", [](json& d) { d["keys"][0]["time"] = "0"; }, {"keys[0].time: expected a number, got string"}},
+        {"times out of order", [](json& d) { d["keys"][1]["time"] = -1; }, {"keys[1].time: times out of order", "-1", "0"}},
+        {"equal times", [](json& d) { d["keys"][1]["time"] = 0; }, {"keys[1].time: times out of order"}},
+        {"quat size", [](json& d) { d["keys"][0]["quat"] = {1, 0, 0}; }, {"keys[0].quat: expected an array of 4 numbers"}},
+        {"quat element", [](json& d) { d["keys"][0]["quat"][2] = "x"; }, {"keys[0].quat[2]: expected a number, got string"}},
+        {"zero quaternion", [](json& d) { d["keys"][0]["quat"] = {0, 0, 0, 0}; }, {"keys[0].quat: zero-length quaternion"}},
+        {"quat and axis", [](json& d) { d["keys"][0]["axis"] = {1, 0, 0}; }, {"keys[0]: give exactly one of"}},
+        {"no rotation", [](json& d) { d["keys"][0].erase("quat"); }, {"keys[0]: give exactly one of"}},
+        {"zero axis", [](json& d) { d["keys"][1]["axis"] = {0, 0, 0}; }, {"keys[1].axis: zero-length axis"}},
+        {"axis without angle", [](json& d) { d["keys"][1].erase("angle_deg"); }, {"keys[1]: axis needs exactly one of"}},
+        {"two angles", [](json& d) { d["keys"][1]["angle_rad"] = 1; }, {"keys[1]: axis needs exactly one of"}},
+        {"angle type", [](json& d) { d["keys"][1]["angle_deg"] = true; }, {"keys[1].angle_deg: expected a number, got boolean"}},
+        {"unknown key field", [](json& d) { d["keys"][0]["weight"] = 1; }, {"keys[0].weight: unknown field"}},
+        {"unknown method", [](json& d) { d["methods"] = {"slerp", "squad"}; }, {"methods[1]: unknown method \"squad\""}},
+        {"empty methods", [](json& d) { d["methods"] = json::array(); }, {"methods: expected a non-empty array"}},
+        {"method type", [](json& d) { d["methods"] = {1}; }, {"methods[0]: expected a string, got number"}},
+        {"sequence kind", [](json& d) { d["sequence"] = "spline"; }, {"sequence: expected \"piecewise\" or \"squad\", got \"spline\""}},
+        {"sign_align type", [](json& d) { d["sign_align"] = "yes"; }, {"sign_align: expected true or false, got string"}},
+        {"path", [](json& d) { d["path"] = "long"; }, {"path: expected \"shortest\" or \"as-given\", got \"long\""}},
+        {"euler order", [](json& d) { d["euler_order"] = "XYX"; }, {"euler_order: expected one of XYZ", "\"XYX\""}},
+        {"h out of range", [](json& d) { d["h"] = 5; }, {"h: out of range [-0.5, 1.5]"}},
+        {"ticks", [](json& d) { d["ticks"] = 1.5; }, {"ticks: expected an integer from 0 to 1000"}},
+        {"negative ticks", [](json& d) { d["ticks"] = -1; }, {"ticks: expected an integer from 0 to 1000"}},
+        {"trace axis zero", [](json& d) { d["trace_axis"] = {0, 0, 0}; }, {"trace_axis: zero-length axis"}},
+        {"trace axis size", [](json& d) { d["trace_axis"] = {1, 0}; }, {"trace_axis: expected an array of 3 numbers"}},
+        {"duration", [](json& d) { d["duration_s"] = -1; }, {"duration_s: must be >= 0"}},
+        {"play type", [](json& d) { d["play"] = json::array(); }, {"play: expected an object, got array"}},
+        {"play mode", [](json& d) { d["play"] = {{"mode", "bounce"}}; }, {"play.mode: expected \"once\", \"loop\" or \"pingpong\", got \"bounce\""}},
+        {"play speed", [](json& d) { d["play"] = {{"speed", 0}}; }, {"play.speed: must be in (0, 100]"}},
+        {"play unknown", [](json& d) { d["play"] = {{"rate", 1}}; }, {"play.rate: unknown field"}},
+        {"ui scale", [](json& d) { d["view"] = {{"ui_scale", 10}}; }, {"view.ui_scale: must be in [0.5, 4]"}},
+        {"show_ui type", [](json& d) { d["view"] = {{"show_ui", 1}}; }, {"view.show_ui: expected true or false, got number"}},
+        {"pitch", [](json& d) { d["camera"] = {{"pitch_deg", 90}}; }, {"camera.pitch_deg: must be in [-89, 89]"}},
+        {"distance", [](json& d) { d["camera"] = {{"distance", 0.1}}; }, {"camera.distance: must be in [1.5, 100]"}},
+        {"fov", [](json& d) { d["camera"] = {{"fov_y_deg", 200}}; }, {"camera.fov_y_deg: must be in [5, 120]"}},
+        {"camera unknown", [](json& d) { d["camera"] = {{"roll_deg", 0}}; }, {"camera.roll_deg: unknown field"}},
+        {"model type", [](json& d) { d["model"] = 3; }, {"model: expected a string, got number"}},
+    };
+    std::set<std::string> seen;
+    for (const BadDoc& b : bad) {
+        json d = validDoc();
+        b.edit(d);
+        const SceneLoad l = parseScene(d.dump(2));
+        EXPECT_FALSE(l.ok) << b.name;
+        EXPECT_EQ(l.exitCode, 65) << b.name;
+        for (const char* m : b.message)
+            EXPECT_NE(l.error.find(m), std::string::npos)
+                << b.name << ": \"" << l.error << "\" lacks \"" << m << "\"";
+        seen.insert(l.error);
+    }
+    EXPECT_GE(seen.size(), bad.size() - 4) << "messages must tell the documents apart";
+}
+
+TEST(SceneFile, InvalidJsonGivesLineAndColumn) {
+    const std::string truncated = "{\"format\": \"slerpviz-scene\",\n\"version\": 1,\n\"keys\": [{\"time\": 0";
+    SceneLoad l = parseScene(truncated);
+    EXPECT_FALSE(l.ok);
+    EXPECT_EQ(l.exitCode, 65);
+    EXPECT_NE(l.error.find("invalid JSON"), std::string::npos) << l.error;
+    EXPECT_NE(l.error.find("line 3, column 20"), std::string::npos) << l.error;
+    l = parseScene("");
+    EXPECT_NE(l.error.find("invalid JSON"), std::string::npos) << l.error;
+    l = parseScene("{\"format\": \"slerpviz-scene\",, }");
+    EXPECT_NE(l.error.find("line 1, column 29"), std::string::npos) << l.error;
+}
+
+TEST(SceneFile, NumberOverflowIsAnErrorNotACrash) {
+    // nlohmann::json throws out_of_range (not parse_error) for a literal beyond double.
+    const SceneLoad l = parseScene(R"({"format": "slerpviz-scene", "version": 1,
+        "keys": [{"time": 1e999, "quat": [1, 0, 0, 0]}, {"time": 1, "quat": [1, 0, 0, 0]}]})");
+    EXPECT_FALSE(l.ok);
+    EXPECT_EQ(l.exitCode, 65);
+    EXPECT_NE(l.error.find("1e999"), std::string::npos) << l.error;
+}
+
+TEST(SceneFile, TinyAxisIsADirectionNotANaN) {
+    // |axis|^2 underflows to 0 for 1e-200: normalising must scale first (as parseRotation does).
+    json d = validDoc();
+    d["keys"][1]["axis"] = {0, 0, 1e-200};
+    d["trace_axis"] = {1e-200, 0, 0};
+    const SceneLoad l = parseScene(d.dump());
+    ASSERT_TRUE(l.ok) << l.error;
+    EXPECT_TRUE(isFinite(l.state.q()));
+    EXPECT_LE(maxComponentDiff(l.state.q(), fromAxisAngleDeg({0, 0, 1}, 90)), 2.3e-16);
+    EXPECT_EQ(l.state.traceAxis, Vec3d(1, 0, 0));
+}
+
+// A fresh directory under the test temp dir, removed with its files at the end.
+struct TempDir {
+    std::string path;
+    TempDir() {
+        std::string t = ::testing::TempDir() + "slerpviz-scene-XXXXXX";
+        path = mkdtemp(t.data());
+    }
+    ~TempDir() { std::system(("rm -rf '" + path + "'").c_str()); }
+    std::vector<std::string> entries() const {
+        std::vector<std::string> out;
+        if (DIR* d = opendir(path.c_str())) {
+            while (dirent* e = readdir(d))
+                if (std::string(e->d_name) != "." && std::string(e->d_name) != "..") out.push_back(e->d_name);
+            closedir(d);
+        }
+        std::sort(out.begin(), out.end());
+        return out;
+    }
+};
+
+std::string readAll(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(WriteFileAtomic, WritesReplacesAndLeavesNoTemporary) {
+    TempDir dir;
+    const std::string file = dir.path + "/scene.json";
+    ASSERT_EQ(writeFileAtomic(file, "first"), "");
+    EXPECT_EQ(readAll(file), "first");
+    ASSERT_EQ(writeFileAtomic(file, "second"), "");
+    EXPECT_EQ(readAll(file), "second");
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"scene.json"});
+    struct stat st {};
+    ASSERT_EQ(stat(file.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0644u);
+    // saveSceneFile + loadSceneFile
+    ASSERT_EQ(saveSceneFile(file, SceneState{}), "");
+    EXPECT_TRUE(loadSceneFile(file).ok) << loadSceneFile(file).error;
+}
+
+TEST(WriteFileAtomic, FailsCleanlyWithoutClobbering) {
+    TempDir dir;
+    // A missing directory and a path under a regular file (root ignores permissions, so these are
+    // the honest "cannot write" cases).
+    for (const std::string& bad : {dir.path + "/missing/x.json", std::string("/dev/null/x.json")}) {
+        const std::string err = writeFileAtomic(bad, "text");
+        EXPECT_NE(err.find(bad), std::string::npos) << err;
+        EXPECT_NE(err.find("cannot create a temporary file"), std::string::npos) << err;
+    }
+    EXPECT_TRUE(dir.entries().empty());
+    // The target is a directory with a file inside: the temporary is made, rename fails, the
+    // temporary is removed and the directory is untouched.
+    const std::string target = dir.path + "/taken";
+    ASSERT_EQ(mkdir(target.c_str(), 0755), 0);
+    ASSERT_EQ(writeFileAtomic(target + "/keep.txt", "kept"), "");
+    const std::string err = writeFileAtomic(target, "text");
+    EXPECT_NE(err.find("cannot replace"), std::string::npos) << err;
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"taken"});
+    EXPECT_EQ(readAll(target + "/keep.txt"), "kept");
+}
+
+TEST(SceneFile, LoadErrorsHaveExitCodes) {
+    TempDir dir;
+    SceneLoad l = loadSceneFile(dir.path + "/none.json");
+    EXPECT_FALSE(l.ok);
+    EXPECT_EQ(l.exitCode, 66);
+    EXPECT_NE(l.error.find("none.json: cannot open"), std::string::npos) << l.error;
+    const std::string bad = dir.path + "/bad.json";
+    ASSERT_EQ(writeFileAtomic(bad, "{\"format\": 1}"), "");
+    l = loadSceneFile(bad);
+    EXPECT_EQ(l.exitCode, 65);
+    EXPECT_NE(l.error.find("bad.json: format: expected a string"), std::string::npos) << l.error;
+}
+
+} // namespace
+} // namespace slerpviz::test
