@@ -91,7 +91,8 @@ double sequenceSpeed(const Sequence& s, const SequenceOptions& opt, double t, in
     const double tin = t + (side >= 0 ? 1e-12 : -1e-12);
     const Quatd a = unit(evaluateAligned(keys, tin, opt));
     const Quatd b = unit(evaluateAligned(keys, t2, opt));
-    return rotationAngleBetween(a, b) / d;
+    // Divide by the separation actually sampled (d - 1e-12), not d: that was a 1e-6 relative bias.
+    return rotationAngleBetween(a, b) / std::abs(t2 - tin);
 }
 
 std::vector<SequenceSample> sampleSequence(const Sequence& s, const SequenceOptions& opt,
