@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -66,6 +67,13 @@ void rejectUnknown(const json& obj, const std::set<std::string>& known, const st
             fail(where.empty() ? it.key() : where + "." + it.key(), "unknown field");
 }
 
+// Unit vector of a non-zero finite axis. Scaled by its largest component first: |a|^2 of an axis
+// like [1e-200, 0, 0] underflows to 0 and glm::normalize would return NaN.
+Vec3d unitAxis(const std::vector<double>& a) {
+    const double m = std::max({std::abs(a[0]), std::abs(a[1]), std::abs(a[2])});
+    return glm::normalize(Vec3d(a[0] / m, a[1] / m, a[2] / m));
+}
+
 Quatd readKeyRotation(const json& k, const std::string& where) {
     const bool hasQuat = k.contains("quat");
     const bool hasAxis = k.contains("axis");
@@ -81,7 +89,7 @@ Quatd readKeyRotation(const json& k, const std::string& where) {
     if (a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0) fail(where + ".axis", "zero-length axis");
     const bool deg = k.contains("angle_deg"), rad = k.contains("angle_rad");
     if (deg == rad) fail(where, "axis needs exactly one of \"angle_deg\" or \"angle_rad\"");
-    const Vec3d axis = glm::normalize(Vec3d(a[0], a[1], a[2]));
+    const Vec3d axis = unitAxis(a);
     return deg ? fromAxisAngleDeg(axis, number(k["angle_deg"], where + ".angle_deg"))
                : fromAxisAngleRad(axis, number(k["angle_rad"], where + ".angle_rad"));
 }
@@ -177,7 +185,7 @@ SceneState readScene(const json& root) {
     if (root.contains("trace_axis")) {
         const auto a = numbers(root["trace_axis"], 3, "trace_axis");
         if (a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0) fail("trace_axis", "zero-length axis");
-        s.traceAxis = glm::normalize(Vec3d(a[0], a[1], a[2]));
+        s.traceAxis = unitAxis(a);
     }
     if (root.contains("duration_s")) {
         s.durationSec = number(root["duration_s"], "duration_s");
