@@ -1,0 +1,156 @@
+// `slerpviz sample` run as a process: CSV shape and values (against formulas computed here, not
+// with the core), standard output, exit codes a script tests, and the notice on stderr.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace {
+
+struct Result {
+    int code = -1;
+    std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Runs `slerpviz sample <args>` through the shell (arguments are quoted by the caller).
+Result sample(const std::string& args) {
+    const std::string errPath = ::testing::TempDir() + "slerpviz-cli-stderr-" + std::to_string(getpid());
+    const std::string cmd = std::string("'") + SLERPVIZ_EXE + "' sample " + args + " 2>'" + errPath + "'";
+    Result r;
+    FILE* f = popen(cmd.c_str(), "r");
+    if (!f) return r;
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, f)) > 0) r.out.append(buf, n);
+    const int status = pclose(f);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.err = slurp(errPath);
+    std::remove(errPath.c_str());
+    return r;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+}
+
+std::vector<std::string> fields(const std::string& line) {
+    std::vector<std::string> out;
+    std::istringstream in(line);
+    for (std::string f; std::getline(in, f, ',');) out.push_back(f);
+    return out;
+}
+
+const char* kHeader = "h,method,w,x,y,z,angle_from_p,omega";
+
+TEST(SampleCommand, HeaderAndOneRowPerMethodAndStep) {
+    const Result r = sample("--method slerp --method nlerp --method lerp --steps 10 --out -");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto ls = lines(r.out);
+    ASSERT_EQ(ls.size(), 1u + 3u * 11u);
+    EXPECT_EQ(ls[0], kHeader);
+    EXPECT_EQ(fields(ls[1])[1], "slerp");
+    EXPECT_EQ(fields(ls[12])[1], "nlerp");
+    EXPECT_EQ(fields(ls[23])[1], "lerp");
+    for (size_t i = 1; i < ls.size(); ++i) EXPECT_EQ(fields(ls[i]).size(), 8u) << ls[i];
+    // Default method is slerp, default steps 100.
+    const Result d = sample("--out -");
+    ASSERT_EQ(d.code, 0) << d.err;
+    EXPECT_EQ(lines(d.out).size(), 1u + 101u);
+    EXPECT_TRUE(d.err.empty()) << d.err;
+}
+
+// p = identity, q = 90 deg about z (the defaults, also given explicitly): by hand, SLERP at h is
+// (cos(h pi/4), 0, 0, sin(h pi/4)), angle h pi/2, omega pi/2; NLERP at h is ((1-h) + h c, 0, 0, h s)
+// normalised (c = s = cos 45 deg), omega 2 sin(Omega) / ((1-h)^2 + 2h(1-h)c + h^2), Omega = pi/4.
+TEST(SampleCommand, RowsMatchAnIndependentComputation) {
+    const Result r = sample("--p 1,0,0,0 --q 0,0,1@90 --method slerp --method nlerp --steps 4 --out -");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto ls = lines(r.out);
+    ASSERT_EQ(ls.size(), 11u);
+    const double c = std::cos(M_PI / 4), s = std::sin(M_PI / 4);
+    for (int i = 0; i <= 4; ++i) {
+        const double h = i / 4.0;
+        auto f = fields(ls[size_t(1 + i)]);
+        ASSERT_EQ(f[1], "slerp");
+        EXPECT_NEAR(std::stod(f[0]), h, 1e-12);
+        EXPECT_NEAR(std::stod(f[2]), std::cos(h * M_PI / 4), 1e-11);
+        EXPECT_NEAR(std::stod(f[3]), 0.0, 1e-11);
+        EXPECT_NEAR(std::stod(f[4]), 0.0, 1e-11);
+        EXPECT_NEAR(std::stod(f[5]), std::sin(h * M_PI / 4), 1e-11);
+        EXPECT_NEAR(std::stod(f[6]), h * M_PI / 2, 1e-11);
+        EXPECT_NEAR(std::stod(f[7]), M_PI / 2, 1e-8);
+        f = fields(ls[size_t(6 + i)]);
+        ASSERT_EQ(f[1], "nlerp");
+        const double w = (1 - h) + h * c, z = h * s, n = std::hypot(w, z);
+        EXPECT_NEAR(std::stod(f[2]), w / n, 1e-11);
+        EXPECT_NEAR(std::stod(f[5]), z / n, 1e-11);
+        EXPECT_NEAR(std::stod(f[6]), 2 * std::atan2(z / n, w / n), 1e-11);
+        const double omega = 2 * s / ((1 - h) * (1 - h) + 2 * h * (1 - h) * c + h * h);
+        EXPECT_NEAR(std::stod(f[7]), omega, 1e-7 * omega);
+    }
+}
+
+TEST(SampleCommand, OutFileHasTheSameContentAsStdout) {
+    const std::string path = ::testing::TempDir() + "slerpviz-cli-" + std::to_string(getpid()) + ".csv";
+    const Result f = sample("--method form5 --steps 7 --out '" + path + "'");
+    ASSERT_EQ(f.code, 0) << f.err;
+    EXPECT_TRUE(f.out.empty());
+    const Result o = sample("--method form5 --steps 7 --out -");
+    EXPECT_EQ(slurp(path), o.out);
+    std::remove(path.c_str());
+}
+
+TEST(SampleCommand, NormalisationNoteOnStderr) {
+    const Result r = sample("--p 2,0,0,0 --steps 1 --out -");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("note: --p quaternion had norm 2 and was normalised"), std::string::npos) << r.err;
+    EXPECT_EQ(lines(r.out).size(), 3u);
+}
+
+struct Failure {
+    const char* args;
+    int code;
+    const char* message; // substring of stderr
+};
+
+TEST(SampleCommand, ExitCodesForBadInput) {
+    const Failure cases[] = {
+        {"--bogus --out -", 64, "--bogus"},
+        {"--steps 10", 64, "--out"}, // --out is required
+        {"--method squad --out -", 64, "unknown method 'squad'"},
+        {"--steps 0 --out -", 64, "--steps must be in 1..1000000"},
+        {"--steps 1000001 --out -", 64, "--steps must be in 1..1000000"},
+        {"--steps abc --out -", 64, "--steps"},
+        {"--shortest --as-given --out -", 64, "excludes"},
+        {"--p 0,0,0,0 --out -", 65, "--p '0,0,0,0': zero-length quaternion"},
+        {"--q nan,0,0,0 --out -", 65, "--q 'nan,0,0,0': not a finite number"},
+        {"--p garbage --out -", 65, "--p 'garbage'"},
+        {"--q 0,0,0@90 --out -", 65, "zero-length rotation axis"},
+        {"--scene /nonexistent/scene.json --out -", 66, "/nonexistent/scene.json: cannot open"},
+        {"--out /dev/null/x.csv", 73, "/dev/null/x.csv"},
+        {"--out /tmp", 73, "/tmp"}, // a directory
+    };
+    for (const Failure& c : cases) {
+        const Result r = sample(c.args);
+        EXPECT_EQ(r.code, c.code) << c.args << ": " << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": \"" << r.err << "\"";
+        EXPECT_TRUE(r.out.empty()) << c.args;
+    }
+}
+
+} // namespace
