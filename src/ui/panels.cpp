@@ -488,6 +488,8 @@ void advancePlayback(SceneState& s, UiState& ui, double dtSec) {
     const double unit = s.isTwoKey() ? 1.0 : (s.tMax() - s.tMin());
     const double secondsPerUnit = s.durationSec > 0.0 ? s.durationSec : (s.isTwoKey() ? 2.0 : unit);
     const double rate = unit / secondsPerUnit * std::max(s.playSpeed, 0.0);
+    // Only ping-pong runs backwards; switching to once or loop mid-way goes forwards again.
+    if (s.playMode != PlayMode::PingPong) ui.playDirection = 1.0;
     double h = s.h + ui.playDirection * rate * dtSec;
     switch (s.playMode) {
     case PlayMode::Once:
@@ -496,10 +498,8 @@ void advancePlayback(SceneState& s, UiState& ui, double dtSec) {
             s.playing = false;
         }
         if (h <= lo) h = lo;
-        ui.playDirection = 1.0;
         break;
     case PlayMode::Loop:
-        ui.playDirection = 1.0;
         if (h > hi) h = lo + std::fmod(h - lo, hi - lo);
         break;
     case PlayMode::PingPong:

@@ -1,0 +1,20 @@
+# App and UI tests. Label "ui": the panels driven through a backend-less ImGui context (no display,
+# no GL). Label "app": the real window under Xvfb (xvfb-run); on CI (CI=true) a missing xvfb-run is
+# a failure, elsewhere a skip.
+pkg_check_modules(APPTEST_STB REQUIRED IMPORTED_TARGET stb)
+
+add_executable(slerpviz_ui_tests ui_panels_test.cpp)
+target_link_libraries(slerpviz_ui_tests PRIVATE slerpviz_ui GTest::gtest_main slerpviz_warnings)
+gtest_discover_tests(slerpviz_ui_tests PROPERTIES LABELS ui TIMEOUT 60 DISCOVERY_TIMEOUT 30)
+
+add_executable(slerpviz_app_tests app_window_test.cpp)
+target_link_libraries(slerpviz_app_tests PRIVATE slerpviz_render slerpviz_scene PkgConfig::APPTEST_STB
+                      GTest::gtest_main slerpviz_warnings)
+target_compile_definitions(slerpviz_app_tests PRIVATE
+  SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
+  SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(slerpviz_app_tests slerpviz)
+# One Xvfb per test process; RUN_SERIAL keeps two servers from racing for a display number on
+# the shared 2-core machines and keeps the timings of the other tests honest.
+gtest_discover_tests(slerpviz_app_tests PROPERTIES LABELS app TIMEOUT 120 RUN_SERIAL TRUE
+                     DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,204 @@
+// The real window under Xvfb: `slerpviz --frames N --screenshot FILE` must start, draw the scene
+// and the panels, write the PNG and exit 0; and the failure paths must exit with their codes.
+// Label "app". Each test runs the executable through xvfb-run -a (its own server).
+#include "render/frame.hpp"
+#include "scene/presets.hpp"
+#include "scene/scene_io.hpp"
+
+#include <stb_image.h>
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace slerpviz {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+    int rc = -1;
+    std::string out; // stdout and stderr together
+};
+
+std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+RunResult runShell(const std::string& cmd, const fs::path& dir) {
+    const fs::path log = dir / "run.log";
+    const std::string full = "cd " + quote(dir.string()) + " && ( " + cmd + " ) >" + quote(log.string()) + " 2>&1";
+    RunResult r;
+    const int st = std::system(full.c_str());
+    r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    std::ifstream in(log);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    r.out = ss.str();
+    return r;
+}
+
+bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
+
+// On CI a missing Xvfb is a failure (the set-up script installs it), elsewhere a skip.
+#define REQUIRE_XVFB()                                                                             \
+    do {                                                                                           \
+        if (!haveXvfb()) {                                                                         \
+            const char* ci = std::getenv("CI");                                                    \
+            if (ci && std::string(ci) == "true") FAIL() << "xvfb-run is missing on CI";            \
+            GTEST_SKIP() << "xvfb-run is not installed";                                           \
+        }                                                                                          \
+    } while (0)
+
+struct Png {
+    int w = 0, h = 0;
+    std::vector<unsigned char> px; // RGBA
+    const unsigned char* at(int x, int y) const { return &px[(size_t(y) * size_t(w) + size_t(x)) * 4]; }
+};
+
+Png readPng(const fs::path& path) {
+    Png p;
+    int n = 0;
+    unsigned char* data = stbi_load(path.string().c_str(), &p.w, &p.h, &n, 4);
+    if (!data) return p;
+    p.px.assign(data, data + size_t(p.w) * size_t(p.h) * 4);
+    stbi_image_free(data);
+    return p;
+}
+
+bool near(const unsigned char* c, int r, int g, int b, int tol) {
+    return std::abs(c[0] - r) <= tol && std::abs(c[1] - g) <= tol && std::abs(c[2] - b) <= tol;
+}
+
+class WindowTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir = fs::temp_directory_path() / (std::string("slerpviz_app_") + info->name());
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    // The window under its own Xvfb, with a fresh config directory.
+    RunResult window(const std::string& args, const std::string& env = "") {
+        return runShell("env XDG_CONFIG_HOME=" + quote((dir / "config").string()) + " " + env +
+                            " xvfb-run -a -s '-screen 0 1600x1000x24' " + quote(SLERPVIZ_EXE) + " " + args,
+                        dir);
+    }
+    fs::path dir;
+};
+
+// WindowBg (0.07, 0.08, 0.10) at alpha 0.94 over the renderer's background (0.11, 0.12, 0.15).
+constexpr int kPanelR = 19, kPanelG = 21, kPanelB = 26;
+constexpr int kBgR = 28, kBgG = 31, kBgB = 38; // the renderer's background, 0.11, 0.12, 0.15
+
+TEST_F(WindowTest, ScreenshotShowsPanelsAndScene) {
+    REQUIRE_XVFB();
+    const RunResult r = window("--frames 5 --size 1280x720 --screenshot shot.png");
+    ASSERT_EQ(r.rc, 0) << r.out;
+    EXPECT_NE(r.out.find("shot.png"), std::string::npos) << r.out; // says where
+    const Png img = readPng(dir / "shot.png");
+    ASSERT_EQ(img.w, 1280);
+    ASSERT_EQ(img.h, 720);
+    EXPECT_FALSE(fs::exists(dir / "shot.png.tmp")); // written atomically, no leftovers
+
+    std::set<unsigned> colours;
+    for (size_t i = 0; i < img.px.size(); i += 4)
+        colours.insert(unsigned(img.px[i]) << 16 | unsigned(img.px[i + 1]) << 8 | img.px[i + 2]);
+    EXPECT_GT(colours.size(), 500u) << "image is (nearly) uniform";
+
+    // Controls column (panelsLayout: x in [8, 388]): mostly the panel background, with text.
+    int panel = 0, total = 0, bright = 0;
+    for (int y = 60; y < 700; y += 2)
+        for (int x = 12; x < 380; x += 2) {
+            ++total;
+            panel += near(img.at(x, y), kPanelR, kPanelG, kPanelB, 4);
+            bright += img.at(x, y)[0] > 150 || img.at(x, y)[1] > 150;
+        }
+    EXPECT_GT(panel, total * 3 / 10) << "no ImGui window in the controls column";
+    EXPECT_GT(bright, total / 200) << "no text in the controls column";
+
+    // Scene: around the scene's centre (frameLayout) the object and axes differ from the
+    // background; far in the bottom-left corner of the scene area it is background.
+    const FrameLayout lay = frameLayout(1280, 720);
+    int object = 0, box = 0;
+    for (int y = int(lay.sceneCenterPx.y) - 60; y < int(lay.sceneCenterPx.y) + 60; ++y)
+        for (int x = int(lay.sceneCenterPx.x) - 60; x < int(lay.sceneCenterPx.x) + 60; ++x) {
+            ++box;
+            object += !near(img.at(x, y), kBgR, kBgG, kBgB, 20);
+        }
+    EXPECT_GT(object, box / 5) << "no object at the scene's centre";
+}
+
+TEST_F(WindowTest, WithoutADisplayExits69AndPointsToRender) {
+    const RunResult r = runShell("env -u DISPLAY -u WAYLAND_DISPLAY " + quote(SLERPVIZ_EXE) + " --frames 1", dir);
+    EXPECT_EQ(r.rc, 69) << r.out;
+    EXPECT_NE(r.out.find("slerpviz render"), std::string::npos) << r.out;
+}
+
+TEST_F(WindowTest, MissingSceneFileExits66BeforeOpeningAWindow) {
+    const RunResult r = runShell("env -u DISPLAY " + quote(SLERPVIZ_EXE) + " --scene nowhere.json", dir);
+    EXPECT_EQ(r.rc, 66) << r.out;
+}
+
+TEST_F(WindowTest, ScreenshotWithoutFramesIsAUsageError) {
+    const RunResult r = runShell(quote(SLERPVIZ_EXE) + " --screenshot x.png", dir);
+    EXPECT_EQ(r.rc, 64) << r.out;
+}
+
+TEST_F(WindowTest, GlBelow33Exits69WithAClearMessage) {
+    REQUIRE_XVFB();
+    // Mesa then offers at most 3.0, so the 3.3 core context cannot be made.
+    const RunResult r = window("--frames 1", "MESA_GL_VERSION_OVERRIDE=3.0 MESA_GLSL_VERSION_OVERRIDE=130");
+    EXPECT_EQ(r.rc, 69) << r.out;
+    EXPECT_NE(r.out.find("OpenGL 3.3"), std::string::npos) << r.out;
+}
+
+TEST_F(WindowTest, BrokenShaderExits70WithFileStageAndLog) {
+    REQUIRE_XVFB();
+    const fs::path shaders = dir / "shaders";
+    fs::copy(fs::path(SLERPVIZ_SOURCE_DIR) / "shaders", shaders);
+    std::ofstream(shaders / "mesh.frag") << "#version 330 core\nvoid main() { this is not glsl; }\n";
+    const RunResult r = window("--frames 1 --screenshot never.png", "SLERPVIZ_SHADER_DIR=" + quote(shaders.string()));
+    EXPECT_EQ(r.rc, 70) << r.out;
+    EXPECT_NE(r.out.find("mesh.frag"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("fragment"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir / "never.png"));
+}
+
+TEST_F(WindowTest, WindowSizeAndUiScalePersist) {
+    REQUIRE_XVFB();
+    ASSERT_EQ(window("--frames 2 --size 1440x810 --ui-scale 1.5").rc, 0);
+    EXPECT_TRUE(fs::exists(dir / "config" / "slerpviz" / "window.json"));
+    const RunResult r = window("--frames 2 --screenshot again.png");
+    ASSERT_EQ(r.rc, 0) << r.out;
+    const Png img = readPng(dir / "again.png");
+    EXPECT_EQ(img.w, 1440);
+    EXPECT_EQ(img.h, 810);
+    std::ifstream in(dir / "config" / "slerpviz" / "window.json");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    EXPECT_NE(ss.str().find("\"ui_scale\": 1.5"), std::string::npos) << ss.str();
+}
+
+TEST_F(WindowTest, FlagsSetTheScene) {
+    REQUIRE_XVFB();
+    // A bad rotation flag is a data error before any window opens.
+    EXPECT_EQ(runShell(quote(SLERPVIZ_EXE) + " --q 0,0,0,0", dir).rc, 65);
+    const RunResult r = window("--frames 2 --size 1000x700 --q 0,0,1@90 --method lerp --method slerp --h 0.5 "
+                         "--screenshot flags.png");
+    ASSERT_EQ(r.rc, 0) << r.out;
+    EXPECT_EQ(readPng(dir / "flags.png").w, 1000);
+}
+
+} // namespace
+} // namespace slerpviz

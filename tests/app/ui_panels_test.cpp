@@ -1,0 +1,309 @@
+// The panels driven headlessly, as a user would: an ImGui context with no backend (fonts built,
+// nothing rendered), mouse and key input through io, and assertions on SceneState / UiState.
+// Label "ui": needs no display and no GL.
+#include "core/measures.hpp"
+#include "render/camera.hpp"
+#include "scene/presets.hpp"
+#include "scene/scene_io.hpp"
+#include "ui/arcball.hpp"
+#include "ui/panels.hpp"
+
+#include <imgui.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace slerpviz {
+namespace {
+
+class PanelsTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        io.IniFilename = nullptr;
+        io.DisplaySize = ImVec2(1600, 900);
+        io.DeltaTime = 1.0f / 60.0f;
+        ASSERT_TRUE(loadFonts(1.0f)) << "DejaVuSans.ttf missing (fonts-dejavu-core)";
+        applyUiStyle(1.0f, false);
+        unsigned char* px = nullptr;
+        int w = 0, h = 0;
+        io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
+        io.Fonts->SetTexID(ImTextureID(1));
+        frame(); // lay out once so that widgetRects are known
+    }
+    void TearDown() override { ImGui::DestroyContext(); }
+
+    void frame(int n = 1) {
+        for (int i = 0; i < n; ++i) {
+            ImGui::NewFrame();
+            drawPanels(scene, ui);
+            ImGui::Render();
+        }
+    }
+    PanelsRect rect(const std::string& name) {
+        auto it = ui.widgetRects.find(name);
+        EXPECT_NE(it, ui.widgetRects.end()) << "widget '" << name << "' was not drawn";
+        return it == ui.widgetRects.end() ? PanelsRect{} : it->second;
+    }
+    // Press and release the left button at (x, y), one frame each (and one to settle).
+    void click(float x, float y) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.MousePos = ImVec2(x, y);
+        frame();
+        io.MouseDown[0] = true;
+        frame();
+        io.MouseDown[0] = false;
+        frame();
+    }
+    void clickWidget(const std::string& name) {
+        frame(); // the layout may have changed since the last frame: where is it now?
+        const PanelsRect r = rect(name);
+        click(0.5f * (r.x0 + r.x1), 0.5f * (r.y0 + r.y1));
+    }
+    void pressKey(int key) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.KeysDown[key] = true;
+        frame();
+        io.KeysDown[key] = false;
+        frame();
+    }
+    void typeText(const char* text) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.AddInputCharactersUTF8(text);
+        frame();
+    }
+
+    SceneState scene;
+    UiState ui;
+};
+
+TEST_F(PanelsTest, DraggingTheHSliderSetsH) {
+    const PanelsRect r = rect("h slider");
+    ASSERT_GT(r.x1 - r.x0, 100.0f);
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = ImVec2(r.x0 + 5, 0.5f * (r.y0 + r.y1));
+    frame();
+    io.MouseDown[0] = true;
+    frame();
+    EXPECT_TRUE(io.WantCaptureMouse); // the window must not orbit while the slider is dragged
+    // The item's rect includes the label "h" on the right; the grab's centre runs over the frame
+    // less the grab's width, so at 80 % of the frame h is 0.8 within grab/frame (~0.05).
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const float frameW = r.x1 - r.x0 - ImGui::CalcTextSize("h").x - st.ItemInnerSpacing.x;
+    io.MousePos = ImVec2(r.x0 + 0.8f * frameW, 0.5f * (r.y0 + r.y1));
+    frame(2);
+    EXPECT_NEAR(scene.h, 0.8, 0.05);
+    io.MousePos = ImVec2(r.x0 - 200.0f, 0.5f * (r.y0 + r.y1)); // past the left end: h = 0
+    frame(2);
+    EXPECT_DOUBLE_EQ(scene.h, 0.0);
+    io.MouseDown[0] = false;
+    frame();
+    io.MousePos = ImVec2(800.0f, 450.0f); // after release, moving does not change h
+    frame();
+    EXPECT_DOUBLE_EQ(scene.h, 0.0);
+}
+
+TEST_F(PanelsTest, NumberKeyAppliesPreset) {
+    pressKey(kKeyDigit1 + 1); // key '2': LERP vs SLERP 170 deg
+    const SceneState want = presetScene(1);
+    EXPECT_EQ(ui.lastPreset, 1);
+    ASSERT_EQ(scene.sequence.keys.size(), 2u);
+    EXPECT_NEAR(rotationAngleBetween(scene.p(), scene.q()), 170.0 * M_PI / 180.0, 1e-9);
+    EXPECT_EQ(scene.methods, want.methods);
+    pressKey(kKeyDigit1 + 3); // key '4': q vs -q, as given
+    EXPECT_EQ(scene.path, Path::AsGiven);
+    EXPECT_LT(dot4(scene.p(), scene.q()), 0.0);
+}
+
+TEST_F(PanelsTest, ClickingAPresetRowAppliesIt) {
+    clickWidget("preset 6");
+    EXPECT_EQ(ui.lastPreset, 5);
+    EXPECT_EQ(scene.methods, presetScene(5).methods);
+}
+
+TEST_F(PanelsTest, ArrowKeysStepHByOneTick) {
+    scene.h = 0.5;
+    scene.ticks = 20;
+    pressKey(kKeyRight);
+    EXPECT_NEAR(scene.h, 0.55, 1e-12);
+    pressKey(kKeyLeft);
+    pressKey(kKeyLeft);
+    EXPECT_NEAR(scene.h, 0.45, 1e-12);
+    scene.h = 1.0;
+    pressKey(kKeyRight); // clamped at the end of [0, 1]
+    EXPECT_DOUBLE_EQ(scene.h, 1.0);
+}
+
+TEST_F(PanelsTest, HHidesAndShowsThePanels) {
+    const int withPanels = ImGui::GetDrawData()->TotalVtxCount;
+    pressKey(kKeyH);
+    EXPECT_FALSE(scene.showUi);
+    EXPECT_LT(ImGui::GetDrawData()->TotalVtxCount, withPanels / 10);
+    pressKey(kKeyH);
+    EXPECT_TRUE(scene.showUi);
+}
+
+TEST_F(PanelsTest, ShortcutKeysRaiseRequests) {
+    pressKey(kKeyS);
+    EXPECT_TRUE(ui.requestScreenshot);
+    pressKey(kKeyR);
+    EXPECT_TRUE(ui.requestResetView);
+    pressKey(kKeyF11);
+    EXPECT_TRUE(ui.requestFullscreenToggle);
+}
+
+TEST_F(PanelsTest, NegateQButtonFlipsTheSignOfPDotQ) {
+    const Quatd q0 = scene.q();
+    const double d0 = dot4(scene.p(), q0);
+    clickWidget("negate q");
+    EXPECT_DOUBLE_EQ(dot4(scene.p(), scene.q()), -d0);
+    EXPECT_DOUBLE_EQ(scene.q().w, -q0.w);
+}
+
+TEST_F(PanelsTest, MethodCheckboxTogglesTheMethod) {
+    ASSERT_EQ(std::count(scene.methods.begin(), scene.methods.end(), Method::Lerp), 0);
+    clickWidget("method lerp");
+    EXPECT_EQ(scene.methods.back(), Method::Lerp);
+    clickWidget("method slerp");
+    EXPECT_EQ(std::count(scene.methods.begin(), scene.methods.end(), Method::Slerp), 0);
+}
+
+TEST_F(PanelsTest, ZeroRawQuaternionIsAnErrorNotANaN) {
+    applyPreset(scene, ui, 0); // p = identity: typing w = 0 makes it (0, 0, 0, 0)
+    ui.editMode = KeyEditMode::Raw;
+    frame();
+    const PanelsRect r = rect("p raw");
+    // The first of the four fields is w; scalar inputs select all on a click, so typing replaces.
+    click(r.x0 + 6, 0.5f * (r.y0 + r.y1));
+    typeText("0");
+    frame();
+    EXPECT_TRUE(isFinite(scene.p()));
+    EXPECT_DOUBLE_EQ(scene.p().w, 1.0); // unchanged
+    EXPECT_NE(ui.edit[0].error.find("zero-length"), std::string::npos) << ui.edit[0].error;
+    // Typing a non-unit value applies it normalised.
+    typeText("1"); // field text is now "01"
+    frame();
+    EXPECT_TRUE(ui.edit[0].error.empty());
+    EXPECT_DOUBLE_EQ(scene.p().w, 1.0);
+}
+
+TEST_F(PanelsTest, RawNonUnitEntryIsNormalisedByTheButton) {
+    applyPreset(scene, ui, 0);
+    ui.editMode = KeyEditMode::Raw;
+    frame();
+    const PanelsRect r = rect("q raw");
+    click(r.x0 + 6, 0.5f * (r.y0 + r.y1));
+    typeText("3");
+    frame();
+    // q was (cos 45, 0, 0, sin 45): with w = 3 it is used normalised, and stays unit.
+    EXPECT_NEAR(norm4(scene.q()), 1.0, 1e-12);
+    EXPECT_NEAR(scene.q().w, 3.0 / std::sqrt(9.0 + 0.5), 1e-12);
+    EXPECT_DOUBLE_EQ(ui.edit[1].raw[0], 3.0);
+    clickWidget("q normalise");
+    EXPECT_NEAR(ui.edit[1].raw[0], scene.q().w, 1e-15);
+}
+
+TEST_F(PanelsTest, SaveAndLoadButtonsRoundTripAndKeepStateOnError) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "slerpviz_ui_test";
+    std::filesystem::create_directories(dir);
+    ui.scenePath = (dir / "saved.json").string();
+    applyPreset(scene, ui, 5);
+    clickWidget("header file");
+    ASSERT_TRUE(ui.widgetRects.count("save")) << "Scene file section did not open";
+    clickWidget("save");
+    ASSERT_FALSE(ui.statusIsError) << ui.status;
+    const SceneState saved = scene;
+    applyPreset(scene, ui, 0);
+    clickWidget("load");
+    ASSERT_FALSE(ui.statusIsError) << ui.status;
+    EXPECT_EQ(scene.methods, saved.methods);
+    EXPECT_DOUBLE_EQ(scene.q().x, saved.q().x);
+    // A broken file: the error is shown and the scene is kept.
+    std::ofstream(dir / "broken.json") << "{\"format\": \"slerpviz-scene\", \"version\": 1, \"keys\": [";
+    ui.scenePath = (dir / "broken.json").string();
+    const SceneState before = scene;
+    clickWidget("load");
+    EXPECT_TRUE(ui.statusIsError);
+    EXPECT_NE(ui.status.find("load failed"), std::string::npos);
+    EXPECT_EQ(scene.methods, before.methods);
+    EXPECT_DOUBLE_EQ(scene.q().x, before.q().x);
+}
+
+TEST_F(PanelsTest, FontsAreRasterisedAtTheScaledSize) {
+    ASSERT_TRUE(loadFonts(2.0f));
+    unsigned char* px = nullptr;
+    int w = 0, h = 0;
+    ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&px, &w, &h);
+    EXPECT_FLOAT_EQ(ImGui::GetIO().Fonts->Fonts[0]->FontSize, 32.0f);
+    // Greek letters of the readouts are baked (Omega, theta, omega).
+    for (ImWchar c : {ImWchar(0x03A9), ImWchar(0x03B8), ImWchar(0x03C9)})
+        EXPECT_NE(ImGui::GetIO().Fonts->Fonts[0]->FindGlyphNoFallback(c), nullptr) << int(c);
+}
+
+TEST(Presets, EveryPresetRoundTripsThroughTheSceneFile) {
+    for (int i = 0; i < kPresetCount; ++i) {
+        const SceneState s = presetScene(i);
+        EXPECT_STRNE(presetName(i), "");
+        const SceneLoad back = parseScene(sceneToJson(s));
+        ASSERT_TRUE(back.ok) << i << ": " << back.error;
+        ASSERT_EQ(back.state.sequence.keys.size(), s.sequence.keys.size());
+        for (size_t k = 0; k < s.sequence.keys.size(); ++k)
+            EXPECT_LT(diffNorm(back.state.sequence.keys[k].q, s.sequence.keys[k].q), 1e-12) << i;
+        EXPECT_EQ(back.state.methods, s.methods) << i;
+        EXPECT_EQ(back.state.path, s.path) << i;
+    }
+}
+
+TEST(Presets, ShowWhatTheirNamesSay) {
+    auto angleDeg = [](const SceneState& s) { return rotationAngleBetween(s.p(), s.q()) * 180.0 / M_PI; };
+    EXPECT_NEAR(angleDeg(presetScene(0)), 90.0, 1e-9);
+    EXPECT_NEAR(angleDeg(presetScene(1)), 170.0, 1e-9);
+    EXPECT_NEAR(angleDeg(presetScene(2)), 1.0, 1e-9);
+    EXPECT_NEAR(dot4(presetScene(4).p(), presetScene(4).q()), 0.0, 1e-15);
+    const EquivalenceReport differ = equivalenceReport(presetScene(5).p(), presetScene(5).q());
+    EXPECT_GT(differ.formResidual[4], 1e-3);
+    const EquivalenceReport same = equivalenceReport(presetScene(6).p(), presetScene(6).q());
+    EXPECT_LT(same.formResidual[4], kEquivalenceTolerance);
+}
+
+TEST(Playback, PingPongTurnsAtTheEndsAndOnceStops) {
+    SceneState s;
+    UiState ui;
+    s.playing = true;
+    s.playMode = PlayMode::PingPong;
+    s.durationSec = 2.0; // 0.5 h per second
+    s.h = 0.9;
+    advancePlayback(s, ui, 0.4); // +0.2 -> 1.1 -> reflected to 0.9, going back
+    EXPECT_NEAR(s.h, 0.9, 1e-12);
+    EXPECT_EQ(ui.playDirection, -1.0);
+    advancePlayback(s, ui, 0.2);
+    EXPECT_NEAR(s.h, 0.8, 1e-12);
+    s.playMode = PlayMode::Once;
+    s.h = 0.9;
+    advancePlayback(s, ui, 1.0);
+    EXPECT_DOUBLE_EQ(s.h, 1.0);
+    EXPECT_FALSE(s.playing);
+}
+
+TEST(Arcball, DragAcrossTheDiscTurnsTheFrontPointTowardsTheMouse) {
+    const CameraState cam;
+    const ObjectDisc d = objectDisc(cam, 1600, 900);
+    ASSERT_GT(d.radiusPx, 100.0f);
+    const Quatd q = arcballDelta(cam, d, d.centerPx, d.centerPx + glm::vec2(0.5f * d.radiusPx, 0.0f));
+    // The point under the centre (towards the eye) moves to the right of the screen by
+    // asin(0.5) = 30 degrees about the camera's up axis.
+    EXPECT_NEAR(rotationAngleBetween(q, Quatd(1, 0, 0, 0)) * 180.0 / M_PI, 30.0, 1e-3);
+    const glm::dvec3 back = glm::normalize(glm::dvec3(cameraEye(cam)));
+    const glm::dvec3 right = glm::normalize(glm::cross(glm::dvec3(0, 0, 1), back));
+    const Vec3d moved = rotateVector(q, back);
+    EXPECT_NEAR(glm::dot(moved, right), 0.5, 1e-6);
+}
+
+} // namespace
+} // namespace slerpviz
