@@ -302,37 +302,27 @@ Quatd displayedOrientation(const SceneState& s) {
 }
 
 std::vector<Polyline> dashed(const Polyline& line, float dashPx, float gapPx) {
+    const size_t n = line.points.size();
+    if (n < 2 || !(dashPx > 0.0f) || !(gapPx >= 0.0f) || dashPx + gapPx < 0.5f) return {line};
+    // Arc length at each vertex; dash k covers [k period, k period + dashPx].
+    std::vector<float> cum(n, 0.0f);
+    for (size_t i = 1; i < n; ++i) cum[i] = cum[i - 1] + glm::length(line.points[i] - line.points[i - 1]);
+    const float total = cum.back(), period = dashPx + gapPx;
+    size_t seg = 0; // segment [seg, seg + 1] holds the arc length asked for last (never goes back)
+    auto pointAt = [&](float a) {
+        while (seg + 2 < n && cum[seg + 1] < a) ++seg;
+        const float len = cum[seg + 1] - cum[seg];
+        const float t = len > 0.0f ? std::clamp((a - cum[seg]) / len, 0.0f, 1.0f) : 0.0f;
+        return line.points[seg] + (line.points[seg + 1] - line.points[seg]) * t;
+    };
     std::vector<Polyline> out;
-    if (line.points.size() < 2 || dashPx <= 0.0f) return {line};
-    const float period = dashPx + gapPx;
-    float along = 0.0f; // distance from the start of the line
-    Polyline cur{{}, line.color, line.widthPx, line.backFade};
-    auto inDash = [&](float d) { return std::fmod(d, period) < dashPx; };
-    if (inDash(0.0f)) cur.points.push_back(line.points[0]);
-    for (size_t i = 1; i < line.points.size(); ++i) {
-        const glm::vec3 a = line.points[i - 1], b = line.points[i];
-        const float len = glm::length(b - a);
-        float t = 0.0f;
-        while (t < len) {
-            const float phase = std::fmod(along + t, period);
-            const float toEdge = phase < dashPx ? dashPx - phase : period - phase;
-            const float step = std::min(toEdge, len - t);
-            const bool on = phase < dashPx;
-            t += step;
-            const glm::vec3 pt = a + (b - a) * (len > 0 ? t / len : 0.0f);
-            if (on) {
-                if (cur.points.empty()) cur.points.push_back(a + (b - a) * (len > 0 ? (t - step) / len : 0.0f));
-                cur.points.push_back(pt);
-                if (step == toEdge) { // dash ends here
-                    out.push_back(cur);
-                    cur.points.clear();
-                }
-            }
-            if (step <= 0.0f) break;
-        }
-        along += len;
+    for (int k = 0; float(k) * period < total; ++k) {
+        const float a0 = float(k) * period, a1 = std::min(a0 + dashPx, total);
+        Polyline d{{pointAt(a0)}, line.color, line.widthPx, line.backFade};
+        for (size_t i = seg + 1; i < n && cum[i] < a1; ++i) d.points.push_back(line.points[i]);
+        d.points.push_back(pointAt(a1));
+        out.push_back(std::move(d));
     }
-    if (cur.points.size() >= 2) out.push_back(cur);
     return out;
 }
 
@@ -353,7 +343,7 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
     for (Method m : s.methods) f.traces.push_back(buildTrace(s, m, axis));
     for (const MethodTrace& t : f.traces) {
         f.lines3d.push_back({t.path, t.color, 2.6f * f.pxScale, 0.35f});
-        for (const glm::vec3& tick : t.ticks) f.markers3d.push_back({tick * 1.004f, t.color, 6.0f * f.pxScale, false});
+        for (const glm::vec3& tick : t.ticks) f.markers3d.push_back({tick * kTickLift, t.color, kTickSizePx * f.pxScale, false});
     }
     // Current-h markers last so that they sit on top of the ticks.
     for (const MethodTrace& t : f.traces) f.markers3d.push_back({t.current * 1.006f, t.color, 14.0f * f.pxScale, true});

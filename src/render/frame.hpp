@@ -21,6 +21,10 @@ inline constexpr float kModelRadius = 0.72f;
 // Intervals of each trace polyline: 256 segments keep the chord error of a 180 degree arc below
 // 1 - cos(pi/512) ~ 2e-5 of the radius, far under a pixel at 8192 px.
 inline constexpr int kTraceSteps = 256;
+// Tick marks: diameter at 720 px (the trace line is 2.6 px there), and how far above the sphere
+// they sit so that the sphere's polygons never hide them (chord sag of 96 segments: 5e-4).
+inline constexpr float kTickSizePx = 7.5f;
+inline constexpr float kTickLift = 1.004f;
 // Samples of each graph curve.
 inline constexpr int kGraphSteps = 200;
 
@@ -99,6 +103,7 @@ struct FrameData {
     glm::vec4 background{0.11f, 0.12f, 0.15f, 1.0f};
     CameraMatrices camera;
     ModelInstance object;
+    bool showObject = true; // the object and its axis triad
     std::vector<ModelInstance> ghosts; // keyframes: small copies beside their axis tips
     bool showSphere = true;
     float sphereAlpha = 0.10f;

@@ -249,10 +249,12 @@ void Renderer::draw(const FrameData& f) {
 
     const glm::mat4 vp = f.camera.proj * f.camera.view;
     // 1. Opaque: the object and its axis triad.
-    drawMesh(model_, glm::mat4_cast(f.object.orientation), f, 1.0f, 0.0f);
-    std::vector<const Polyline*> triad;
-    for (const Polyline& l : f.axes) triad.push_back(&l);
-    drawLines(triad, vp, f);
+    if (f.showObject) {
+        drawMesh(model_, glm::mat4_cast(f.object.orientation), f, 1.0f, 0.0f);
+        std::vector<const Polyline*> triad;
+        for (const Polyline& l : f.axes) triad.push_back(&l);
+        drawLines(triad, vp, f);
+    }
 
     // 2. The glass sphere (front faces, no depth write), its grid, then the traces and ticks.
     glDepthMask(GL_FALSE);

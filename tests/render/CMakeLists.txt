@@ -1,0 +1,22 @@
+# GL tests of the renderer and the headless renderer. One context per test process (gl_env.cpp);
+# the GL tests run twice, under EGL and under OSMesa, so that both paths stay working. On CI
+# (CI=true) a missing context is a failure, not a skip.
+pkg_check_modules(TSTB REQUIRED IMPORTED_TARGET stb)
+
+add_executable(render_gl_tests gl_env.cpp geometry_test.cpp golden_test.cpp renderer_test.cpp)
+target_link_libraries(render_gl_tests PRIVATE slerpviz_headless slerpviz_render GTest::gtest_main
+                      PkgConfig::TSTB slerpviz_warnings)
+target_compile_definitions(render_gl_tests PRIVATE
+  SLERPVIZ_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
+  SLERPVIZ_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden-out")
+foreach(backend egl osmesa)
+  add_test(NAME render_gl_${backend} COMMAND render_gl_tests)
+  set_tests_properties(render_gl_${backend} PROPERTIES
+    ENVIRONMENT "SLERPVIZ_TEST_BACKEND=${backend}" LABELS "gl;golden" TIMEOUT 300)
+endforeach()
+
+add_executable(render_cli_tests render_cli_test.cpp)
+target_link_libraries(render_cli_tests PRIVATE GTest::gtest_main slerpviz_warnings)
+target_compile_definitions(render_cli_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>")
+add_dependencies(render_cli_tests slerpviz)
+gtest_discover_tests(render_cli_tests PROPERTIES LABELS gl TIMEOUT 120)

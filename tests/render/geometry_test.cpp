@@ -1,0 +1,142 @@
+// Geometry of the rendered image, independent of goldens: the core's tick positions projected with
+// the renderer's camera must carry the method's colour, NLERP and SLERP ticks part where they
+// should and meet where they should, and h = 0 shows the object at p.
+#include "gl_env.hpp"
+
+#include "render/palette.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
+namespace slerpviz::test {
+namespace {
+
+constexpr int kW = 1280, kH = 720; // ticks are 6 px wide here, the trace line 2.6 px
+
+SceneState twoKeyScene(Method m) {
+    SceneState s;
+    s.sequence.keys[0].q = fromAxisAngleDeg({0, 0, 1}, 0.0);
+    s.sequence.keys[1].q = fromAxisAngleDeg({0.3, 0.2, 1.0}, 170.0);
+    s.methods = {m};
+    s.showUi = false;
+    s.h = 0.0;
+    return s;
+}
+
+// A point 2.2 px beside tick i, across the trace: inside the 7.5 px tick disc but outside the
+// 2.6 px line, so only the tick itself can colour it.
+glm::vec2 besideTick(const FrameData& f, const MethodTrace& t, size_t i) {
+    const glm::vec3 c = projectToPixel(f.camera, t.ticks[i] * kTickLift);
+    const size_t k = std::min<size_t>(size_t(std::lround(double(i) / double(t.ticks.size() - 1) * kTraceSteps)), t.path.size() - 2);
+    const glm::vec3 a = projectToPixel(f.camera, t.path[k]), b = projectToPixel(f.camera, t.path[k + 1]);
+    glm::vec2 d = glm::normalize(glm::vec2(b - a));
+    return glm::vec2(c) + 2.2f * f.pxScale * glm::vec2(-d.y, d.x);
+}
+
+// Well on the near side (not faded, not at the limb where the disc is foreshortened).
+bool facesCamera(const FrameData& f, const glm::vec3& p) { return glm::dot(p, f.camera.eye) > 1.5f; }
+
+// The traces and ticks alone: the object and its axes would hide some ticks, the graph none.
+FrameData tracesOnly(FrameData f) {
+    f.showObject = false;
+    f.ghosts.clear();
+    f.overlay = {};
+    return f;
+}
+
+TEST(RenderGeometry, TicksCarryTheMethodColour) {
+    SLERPVIZ_REQUIRE_GL();
+    for (Method m : {Method::Slerp, Method::Nlerp}) {
+        const SceneState s = twoKeyScene(m);
+        const FrameData f = tracesOnly(buildFrame(s, kW, kH));
+        const Image img = drawFrame(f);
+        const MethodTrace& t = f.traces.at(0);
+        ASSERT_EQ(t.ticks.size(), size_t(s.ticks) + 1);
+        int checked = 0;
+        for (size_t i = 1; i + 1 < t.ticks.size(); ++i) {
+            if (!facesCamera(f, t.ticks[i])) continue; // far side: faded on purpose
+            const glm::vec2 p = besideTick(f, t, i);
+            // 60/255: the glass sphere and the rim tint the disc a little (measured <= 35).
+            EXPECT_LE(colorDistance(pixel(img, int(std::lround(p.x - 0.5f)), int(std::lround(p.y - 0.5f))), methodColor(m)), 60)
+                << methodName(m) << " tick " << i << " at " << p.x << "," << p.y;
+            ++checked;
+        }
+        EXPECT_GE(checked, 8) << "too few ticks on the visible side to mean anything";
+    }
+}
+
+TEST(RenderGeometry, NlerpAndSlerpTicksPartInsideAndMeetAtEndsAndMiddle) {
+    SLERPVIZ_REQUIRE_GL();
+    const FrameData fs = tracesOnly(buildFrame(twoKeyScene(Method::Slerp), kW, kH));
+    const FrameData fn = tracesOnly(buildFrame(twoKeyScene(Method::Nlerp), kW, kH));
+    const MethodTrace &ts = fs.traces.at(0), &tn = fn.traces.at(0);
+    const Image is = drawFrame(fs), in = drawFrame(fn);
+    const size_t mid = ts.ticks.size() / 2; // h = 0.5 with 20 ticks
+    for (size_t i = 0; i < ts.ticks.size(); ++i) {
+        const glm::vec3 a = projectToPixel(fs.camera, ts.ticks[i]), b = projectToPixel(fn.camera, tn.ticks[i]);
+        const float apart = glm::length(glm::vec2(a - b));
+        if (i == 0 || i == mid || i + 1 == ts.ticks.size()) {
+            EXPECT_LT(apart, 0.5f) << "tick " << i << " (h = " << ts.tickH[i] << ") must coincide";
+        } else if (i == 5 || i == 15) {
+            EXPECT_GT(apart, 6.0f) << "tick " << i << ": NLERP runs ahead/behind SLERP";
+        }
+    }
+    // In the pixels: beside SLERP's tick 5 the SLERP image has its tick and the NLERP image none;
+    // beside the middle tick both images have theirs.
+    for (size_t i : {size_t(5), mid}) {
+        if (!facesCamera(fs, ts.ticks[i])) continue;
+        const glm::vec2 p = besideTick(fs, ts, i);
+        EXPECT_LE(colorDistance(pixel(is, int(std::lround(p.x - 0.5f)), int(std::lround(p.y - 0.5f))), methodColor(Method::Slerp)), 60) << "tick " << i;
+        const int dn = colorDistance(pixel(in, int(std::lround(p.x - 0.5f)), int(std::lround(p.y - 0.5f))), methodColor(Method::Nlerp));
+        if (i == mid) EXPECT_LE(dn, 60) << "middle tick shared by NLERP";
+        else EXPECT_GT(dn, 90) << "NLERP has no tick at SLERP's tick 5";
+    }
+}
+
+// Only the object and its axes: no traces, ghosts, sphere, graph (those depend on q by design).
+FrameData objectOnly(FrameData f) {
+    f.ghosts.clear();
+    f.lines3d.clear();
+    f.markers3d.clear();
+    f.sphereGrid.clear();
+    f.showSphere = false;
+    f.overlay = {};
+    return f;
+}
+
+TEST(RenderGeometry, AtHZeroTheObjectIsAtP) {
+    SLERPVIZ_REQUIRE_GL();
+    SceneState a = twoKeyScene(Method::Slerp);
+    SceneState b = a;
+    b.sequence.keys[1].q = fromAxisAngleDeg({1, 0, 0}, 120.0);
+    const Image ia = drawFrame(objectOnly(buildFrame(a, 640, 360)));
+    const Image ib = drawFrame(objectOnly(buildFrame(b, 640, 360)));
+    EXPECT_EQ(compareImages(ia, ib).maxChannel, 0) << "h = 0 must not depend on q";
+    SceneState c = a;
+    c.h = 0.5;
+    const Image ic = drawFrame(objectOnly(buildFrame(c, 640, 360)));
+    EXPECT_GT(compareImages(ia, ic).maxChannel, 100) << "the object must move with h";
+
+    // A known face: the top of the left wing (orange) seen from above at p = identity.
+    const ModelLoad m = loadObjModel(defaultModelPath());
+    ASSERT_TRUE(m.ok) << m.error;
+    const glm::vec3 orange{1.00f, 0.55f, 0.10f};
+    const FrameData f = buildFrame(a, 640, 360);
+    int hits = 0;
+    for (size_t i = 0; i + 2 < m.mesh.vertices.size(); i += 3) {
+        const MeshVertex& v = m.mesh.vertices[i];
+        if (glm::length(v.color - orange) > 0.02f || v.normal.z < 0.9f) continue;
+        const glm::vec3 centroid = (v.pos + m.mesh.vertices[i + 1].pos + m.mesh.vertices[i + 2].pos) / 3.0f;
+        const glm::vec3 px = projectToPixel(f.camera, f.object.orientation * centroid);
+        const RGB col = pixel(ia, int(px.x), int(px.y));
+        EXPECT_GT(col.r, 150) << "left wing top at " << px.x << "," << px.y;
+        EXPECT_GT(col.r, col.g + 40);
+        EXPECT_GT(col.g, col.b + 30);
+        ++hits;
+    }
+    EXPECT_GE(hits, 2);
+}
+
+} // namespace
+} // namespace slerpviz::test

@@ -1,0 +1,109 @@
+// Golden images: fixed scenes at 320x240 (no ImGui panels: those belong to the ui tests and change
+// with them) compared with tests/golden/*.png under a measured tolerance.
+//
+// Bless new goldens: SLERPVIZ_BLESS=1 ctest -L golden (or run render_gl_tests with it set); the
+// files are rewritten in the source tree, review them with an image viewer before committing.
+// On failure the rendered image and a diff image (|a - b| x 8) are written to the build directory.
+#include "gl_env.hpp"
+
+#include "headless/png.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#ifndef SLERPVIZ_GOLDEN_DIR
+#error "SLERPVIZ_GOLDEN_DIR must point at tests/golden"
+#endif
+#ifndef SLERPVIZ_TEST_OUT_DIR
+#error "SLERPVIZ_TEST_OUT_DIR must point into the build tree"
+#endif
+
+namespace slerpviz::test {
+namespace {
+
+// Tolerances, measured: these scenes rendered under EGL (surfaceless, llvmpipe) and OSMesa
+// (llvmpipe), three runs each, plus LP_NUM_THREADS=1 and LP_NATIVE_VECTOR_WIDTH=128 (llvmpipe's
+// SSE path, as on a CPU without AVX2), Mesa 22.3.6 / LLVM 15, x86-64: max 0 and mean 0.0000
+// channel levels every time (all drive the same deterministic rasteriser). For scale, 19 ticks
+// instead of 20 gives max 222 / mean 0.17, h 0.35 -> 0.36 max 242 / mean 0.84 at 320x240.
+// The margins allow another Mesa's rounding of antialiased edges (isolated pixels, < 1/4 MSAA
+// coverage step ~ 48 levels on a bright line) while still catching a single moved tick.
+constexpr int kMaxChannelTolerance = 48;
+constexpr double kMeanChannelTolerance = 0.05;
+
+struct GoldenCase {
+    const char* name;
+    SceneState scene;
+};
+
+SceneState base() {
+    SceneState s;
+    s.showUi = false;
+    return s;
+}
+
+std::vector<GoldenCase> cases() {
+    std::vector<GoldenCase> c;
+    c.push_back({"default_slerp_nlerp", base()});
+    SceneState lerpEuler = base();
+    lerpEuler.methods = {Method::Lerp, Method::EulerLerp, Method::Slerp};
+    lerpEuler.sequence.keys[1].q = fromAxisAngleDeg({1, 1, 0}, 120.0);
+    lerpEuler.h = 0.7;
+    lerpEuler.durationSec = 2.0;
+    c.push_back({"lerp_euler_deg_per_s", lerpEuler});
+    SceneState seq = base();
+    seq.sequence.keys = {{0.0, fromAxisAngleDeg({0, 0, 1}, 0)},
+                         {1.0, fromAxisAngleDeg({0, 1, 0}, 90)},
+                         {2.5, fromAxisAngleDeg({1, 0, 1}, 150)}};
+    seq.methods = {Method::Slerp};
+    seq.h = 1.4;
+    c.push_back({"sequence_three_keys", seq});
+    return c;
+}
+
+Image diffImage(const Image& a, const Image& b) {
+    Image d = a;
+    for (size_t i = 0; i < d.rgba.size(); ++i) {
+        if (i % 4 == 3) continue;
+        d.rgba[i] = std::uint8_t(std::min(255, 8 * std::abs(int(a.rgba[i]) - int(b.rgba[i]))));
+    }
+    return d;
+}
+
+TEST(RenderGolden, MatchesGoldenImages) {
+    SLERPVIZ_REQUIRE_GL();
+    const bool bless = std::getenv("SLERPVIZ_BLESS") && std::string(std::getenv("SLERPVIZ_BLESS")) == "1";
+    const std::string backend = headlessBackendName(testBackend());
+    for (const GoldenCase& gc : cases()) {
+        const Image img = renderScene(gc.scene, 320, 240);
+        const std::string golden = std::string(SLERPVIZ_GOLDEN_DIR) + "/" + gc.name + ".png";
+        if (bless) {
+            ASSERT_EQ(writePngAtomic(golden, img), "");
+            continue;
+        }
+        Image want;
+        ASSERT_TRUE(loadPng(golden, want)) << "missing golden " << golden << " (bless with SLERPVIZ_BLESS=1)";
+        const ImageDiff d = compareImages(img, want);
+        std::printf("golden %s [%s]: max %d, mean %.4f\n", gc.name, backend.c_str(), d.maxChannel, d.meanChannel);
+        if (d.maxChannel > kMaxChannelTolerance || d.meanChannel > kMeanChannelTolerance) {
+            const std::string out = std::string(SLERPVIZ_TEST_OUT_DIR) + "/" + gc.name + "." + backend;
+            std::filesystem::create_directories(SLERPVIZ_TEST_OUT_DIR);
+            writePngAtomic(out + ".actual.png", img);
+            if (d.sameSize) writePngAtomic(out + ".diff.png", diffImage(img, want));
+            ADD_FAILURE() << gc.name << ": max channel difference " << d.maxChannel << " (tolerance "
+                          << kMaxChannelTolerance << "), mean " << d.meanChannel << " (tolerance "
+                          << kMeanChannelTolerance << "); see " << out << ".{actual,diff}.png";
+        }
+    }
+}
+
+TEST(RenderGolden, RepeatedRendersAreIdentical) {
+    SLERPVIZ_REQUIRE_GL();
+    const SceneState s = base();
+    const ImageDiff d = compareImages(renderScene(s, 320, 240), renderScene(s, 320, 240));
+    EXPECT_EQ(d.maxChannel, 0);
+}
+
+} // namespace
+} // namespace slerpviz::test

@@ -1,0 +1,162 @@
+// `slerpviz render` as a script sees it: every exit code, one-line messages, no partial files,
+// --frames sequences. Runs the built executable (SLERPVIZ_EXE).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <algorithm>
+#include <set>
+#include <string>
+
+#ifndef SLERPVIZ_EXE
+#error "SLERPVIZ_EXE must be the path of the slerpviz executable"
+#endif
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+    int code = -1;
+    std::string err;
+};
+
+// env: "NAME=value " prefixes for the shell.
+CliRun render(const std::string& args, const std::string& env = "") {
+    const fs::path errFile = fs::temp_directory_path() / ("slerpviz-cli-" + std::to_string(::getpid()) + ".err");
+    const std::string cmd = env + "'" SLERPVIZ_EXE "' render " + args + " 2>'" + errFile.string() + "' >/dev/null";
+    const int status = std::system(cmd.c_str());
+    CliRun r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(errFile);
+    r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    fs::remove(errFile);
+    return r;
+}
+
+bool haveGl() { return render("--no-ui --size 16x16 --out /dev/null/probe.png").code == 73; }
+
+void requireGl() {
+    if (haveGl()) return;
+    if (const char* ci = std::getenv("CI"); ci && std::string(ci) == "true") FAIL() << "no headless GL context on CI";
+    GTEST_SKIP() << "no headless GL context";
+}
+
+class RenderCli : public ::testing::Test {
+protected:
+    fs::path dir;
+    void SetUp() override {
+        dir = fs::temp_directory_path() / ("slerpviz-render-cli-" + std::to_string(::getpid()));
+        fs::create_directories(dir);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+    std::string out(const std::string& name) const { return "'" + (dir / name).string() + "'"; }
+    void expectOneLine(const CliRun& r) {
+        EXPECT_EQ(r.err.rfind("slerpviz render: ", 0), 0u) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    }
+};
+
+TEST_F(RenderCli, Ok0WritesAPng) {
+    requireGl();
+    const CliRun r = render("--no-ui --size 64x48 --out " + out("a.png"));
+    EXPECT_EQ(r.code, 0) << r.err;
+    std::ifstream in(dir / "a.png", std::ios::binary);
+    char sig[8] = {};
+    in.read(sig, 8);
+    EXPECT_EQ(std::string(sig + 1, 3), "PNG");
+}
+
+TEST_F(RenderCli, HelpIs0) { EXPECT_EQ(render("--help").code, 0); }
+
+TEST_F(RenderCli, Usage64) {
+    for (const char* args : {"--bogus --out x.png", "", "--size 10x10 --out x.png", "--size 9000x100 --out x.png",
+                             "--size big --out x.png", "--method sideways --out x.png", "--backend vulkan --out x.png",
+                             "--frames 3 --out nonumber.png", "--h abc --out x.png"}) {
+        const CliRun r = render(std::string(args));
+        EXPECT_EQ(r.code, 64) << args << ": " << r.err;
+        expectOneLine(r);
+    }
+}
+
+TEST_F(RenderCli, BadData65) {
+    for (const char* args : {"--p 1,2 --out x.png", "--q 0,0,0,0 --out x.png", "--q 0,0,0@90 --out x.png"}) {
+        const CliRun r = render(std::string(args));
+        EXPECT_EQ(r.code, 65) << args << ": " << r.err;
+        expectOneLine(r);
+        EXPECT_NE(r.err.find(std::string(args).substr(0, 3)), std::string::npos) << "names the flag: " << r.err;
+    }
+    std::ofstream(dir / "bad.json") << "{ not json";
+    EXPECT_EQ(render("--scene " + out("bad.json") + " --out " + out("x.png")).code, 65);
+    std::ofstream(dir / "bad.obj") << "nothing here\n";
+    EXPECT_EQ(render("--model " + out("bad.obj") + " --out " + out("x.png")).code, 65);
+    EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
+TEST_F(RenderCli, MissingInput66) {
+    EXPECT_EQ(render("--scene " + out("none.json") + " --out " + out("x.png")).code, 66);
+    const CliRun r = render("--model " + out("none.obj") + " --out " + out("x.png"));
+    EXPECT_EQ(r.code, 66);
+    expectOneLine(r);
+}
+
+TEST_F(RenderCli, NoContext69NamesEachBackend) {
+    const CliRun r = render("--out " + out("x.png"), "SLERPVIZ_EGL_LIBRARY=/nonexistent/libEGL.so SLERPVIZ_OSMESA_LIBRARY=/nonexistent/libOSMesa.so ");
+    EXPECT_EQ(r.code, 69) << r.err;
+    expectOneLine(r);
+    EXPECT_NE(r.err.find("egl:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("osmesa:"), std::string::npos) << r.err;
+    const CliRun e = render("--backend egl --out " + out("x.png"), "SLERPVIZ_EGL_LIBRARY=/nonexistent/libEGL.so ");
+    EXPECT_EQ(e.code, 69);
+    EXPECT_EQ(e.err.find("osmesa"), std::string::npos) << "--backend egl tries EGL only: " << e.err;
+    EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
+TEST_F(RenderCli, CannotWrite73LeavesNoFile) {
+    requireGl();
+    // Root may write anywhere chmod allows, so unwritable means: under a regular file, or a directory.
+    for (const std::string& target : {std::string("/dev/null/x.png"), dir.string()}) {
+        const CliRun r = render("--no-ui --size 32x32 --out '" + target + "'");
+        EXPECT_EQ(r.code, 73) << target << ": " << r.err;
+        expectOneLine(r);
+    }
+    EXPECT_EQ(render("--no-ui --size 32x32 --frames 2 --out '/dev/null/f_{04}.png'").code, 73);
+    for (const auto& e : fs::directory_iterator(dir)) ADD_FAILURE() << "left behind: " << e.path();
+}
+
+TEST_F(RenderCli, FramesWritesNumberedDistinctImages) {
+    requireGl();
+    const CliRun r = render("--no-ui --size 48x32 --frames 4 --out " + out("frame_{04}.png"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::set<std::string> contents;
+    for (int i = 0; i < 4; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%04d.png", i);
+        std::ifstream in(dir / name, std::ios::binary);
+        ASSERT_TRUE(in) << name;
+        contents.insert(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    }
+    EXPECT_EQ(contents.size(), 4u) << "each frame shows a different h";
+    EXPECT_FALSE(fs::exists(dir / "frame_0004.png"));
+}
+
+TEST_F(RenderCli, GifThroughFfmpegOr69) {
+    requireGl();
+    const CliRun r = render("--no-ui --size 48x32 --frames 3 --out " + out("a.gif"));
+    if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
+        EXPECT_EQ(r.code, 0) << r.err;
+        EXPECT_TRUE(fs::exists(dir / "a.gif"));
+    } else {
+        EXPECT_EQ(r.code, 69) << r.err;
+    }
+    const CliRun noFfmpeg = render("--no-ui --size 48x32 --frames 2 --out " + out("b.gif"), "PATH=/nonexistent ");
+    EXPECT_EQ(noFfmpeg.code, 69) << noFfmpeg.err;
+    EXPECT_FALSE(fs::exists(dir / "b.gif"));
+}
+
+} // namespace
