@@ -46,6 +46,7 @@ struct WindowOptions {
     std::string scenePath, screenshotPath, size, pText, qText;
     std::vector<std::string> methodNames;
     std::optional<double> h, uiScale;
+    std::string tab;
     int frames = 0; // 0: run until closed
     bool fullscreen = false, asGiven = false, shortest = false;
 };
@@ -229,6 +230,8 @@ int runWindowCommand(int argc, char** argv) {
     cli.add_option("--size", o.size, "window size WxH, e.g. 1600x900");
     cli.add_flag("--fullscreen", o.fullscreen, "start fullscreen on the primary monitor");
     cli.add_option("--ui-scale", o.uiScale, "size of the panels' text and widgets (0.5..4)");
+    cli.add_option("--tab", o.tab, "readouts tab shown first: live, equivalence or homework")
+        ->check(CLI::IsMember({"live", "equivalence", "homework"}));
     cli.add_option("--frames", o.frames, "run this many frames, then exit (0: until closed)")
         ->check(CLI::NonNegativeNumber);
     cli.add_option("--screenshot", o.screenshotPath,
@@ -248,6 +251,7 @@ int runWindowCommand(int argc, char** argv) {
         ui.editMode = KeyEditMode(w->editMode);
     }
     if (int rc = buildScene(o, scene); rc >= 0) return rc;
+    if (!o.tab.empty()) ui.selectTab = o.tab == "live" ? 0 : (o.tab == "equivalence" ? 1 : 2);
     if (!o.size.empty()) {
         if (!parseSize(o.size, app.geometry.width, app.geometry.height))
             return fail(kCmd, kExitUsage, "--size '" + o.size + "': expected WxH, e.g. 1600x900 (at least 200x150)");

@@ -14,11 +14,11 @@ struct PresetInfo {
 };
 
 constexpr std::array<PresetInfo, kPresetCount> kPresets{{
-    {"LERP vs SLERP 90 deg",
+    {"LERP/SLERP, 90 deg",
      "Equal steps of h: SLERP's ticks are evenly spaced, LERP's bunch at the ends."},
-    {"LERP vs SLERP 170 deg",
+    {"LERP/SLERP, 170 deg",
      "Near 180 deg the raw LERP shrinks towards 0 mid-way and its speed peaks in the middle."},
-    {"near-identical (1 deg)",
+    {"keys 1 deg apart",
      "All methods agree when p and q are close: the difference only shows for large angles."},
     {"q vs -q: long way",
      "q is given with p.q < 0 and used as given: a 300 deg turn instead of the 60 deg short arc."},
@@ -30,7 +30,7 @@ constexpr std::array<PresetInfo, kPresetCount> kPresets{{
      "Rotations about one axis commute, so all five forms give SLERP."},
     {"homework: r^h",
      "SLERP = p (p^-1 q)^h: r = p^-1 q, and r^h by the closed form (cos(h theta/2), u sin(h theta/2))."},
-    {"Euler LERP vs SLERP",
+    {"Euler LERP",
      "Lerping Euler angles gives neither a great circle nor a constant speed."},
 }};
 

@@ -10,7 +10,7 @@ inline constexpr int kPresetCount = 9;
 
 // index in 0..kPresetCount-1 (key 1 is index 0). Out of range: the default SceneState.
 SceneState presetScene(int index);
-// Short name for buttons (ASCII, at most 22 characters), e.g. "LERP vs SLERP 90 deg".
+// Short name for buttons (ASCII, at most 19 characters), e.g. "LERP/SLERP, 90 deg".
 const char* presetName(int index);
 // One sentence for the teacher: what to look at.
 const char* presetHint(int index);

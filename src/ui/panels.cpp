@@ -287,7 +287,7 @@ void parameterSection(SceneState& s, UiState& ui) {
 
 // One method's checkbox in its colour. Short labels ("form 1") keep the grid narrow; the
 // formula is in the tooltip and in the Equivalence tab.
-void methodCheckbox(SceneState& s, UiState& ui, Method m, const char* label) {
+void methodCheckbox(SceneState& s, UiState& ui, Method m) {
     const auto it = std::find(s.methods.begin(), s.methods.end(), m);
     bool on = it != s.methods.end();
     const ImVec4 c = methodImColor(m);
@@ -296,7 +296,7 @@ void methodCheckbox(SceneState& s, UiState& ui, Method m, const char* label) {
     ImGui::PushStyleColor(ImGuiCol_CheckMark, c);
     ImGui::PushStyleColor(ImGuiCol_Border, c);
     ImGui::PushStyleVar(ImGuiStyleVar_FrameBorderSize, std::max(1.0f, ImGui::GetFontSize() / 10.0f));
-    const bool clicked = ImGui::Checkbox(label, &on);
+    const bool clicked = ImGui::Checkbox(shortMethodLabel(m), &on);
     ImGui::PopStyleVar();
     ImGui::PopStyleColor(3);
     ImGui::PopID();
@@ -313,13 +313,9 @@ void methodCheckbox(SceneState& s, UiState& ui, Method m, const char* label) {
 void methodsSection(SceneState& s, UiState& ui) {
     const float col = ImGui::GetContentRegionAvail().x / 3.0f;
     const float x0 = ImGui::GetCursorPosX();
-    const std::pair<Method, const char*> grid[] = {
-        {Method::Lerp, "raw LERP"}, {Method::Nlerp, "NLERP"}, {Method::Slerp, "SLERP"},
-        {Method::EulerLerp, "Euler LERP"}, {Method::Form1, "form 1"}, {Method::Form2, "form 2"},
-        {Method::Form3, "form 3"}, {Method::Form4, "form 4"}, {Method::Form5, "form 5"}};
-    for (size_t i = 0; i < std::size(grid); ++i) {
+    for (size_t i = 0; i < kMethods.size(); ++i) {
         if (i % 3 != 0) ImGui::SameLine(x0 + col * float(i % 3));
-        methodCheckbox(s, ui, grid[i].first, grid[i].second);
+        methodCheckbox(s, ui, kMethods[i]);
     }
     if (std::find(s.methods.begin(), s.methods.end(), Method::EulerLerp) != s.methods.end()) {
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);

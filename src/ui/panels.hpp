@@ -90,6 +90,9 @@ struct UiState {
     std::string status;
     bool statusIsError = false;
 
+    // Readouts tab to bring to the front on the next frame (0 Live, 1 Equivalence, 2 Homework;
+    // -1: leave as the user chose). Reset to -1 once applied.
+    int selectTab = -1;
     int lastPreset = -1;           // index of the last preset applied (for the title line)
     bool fullscreen = false;       // shown in the classroom panel; set by the window
     double playDirection = 1.0;    // ping-pong: +1 forwards, -1 backwards

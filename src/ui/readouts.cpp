@@ -38,13 +38,13 @@ void twoKeyReadouts(const SceneState& s) {
     const double sinOmega = std::sin(omega);
     ImGui::Text("cos " OMEGA_UC " = p" CDOT "q = %+.4f%s", c,
                 s.path == Path::Shortest && dot4(p, s.q()) < 0.0 ? "  (with -q)" : "");
-    ImGui::SameLine(ImGui::GetFontSize() * 15.0f);
+    ImGui::SameLine(ImGui::GetFontSize() * 12.5f);
     ImGui::Text(OMEGA_UC " = %.2f" DEG "   rotation " THETA " = 2" OMEGA_UC " = %.2f" DEG,
                 omega * kRadToDeg, 2.0 * omega * kRadToDeg);
     // sin(Omega) below ~1e-12: the weights' limits (1-h, h) are what slerpSin uses.
     if (sinOmega > 1e-12) {
-        ImGui::Text("sin weights at h = %.3f:  sin((1-h)" OMEGA_UC ")/sin " OMEGA_UC
-                    " = %.4f,  sin(h" OMEGA_UC ")/sin " OMEGA_UC " = %.4f",
+        ImGui::Text("weights at h = %.3f:  sin((1-h)" OMEGA_UC ")/sin " OMEGA_UC " = %.4f,  sin(h" OMEGA_UC
+                    ")/sin " OMEGA_UC " = %.4f",
                     s.h, std::sin((1.0 - s.h) * omega) / sinOmega, std::sin(s.h * omega) / sinOmega);
     } else {
         ImGui::Text("sin weights at h = %.3f: sin " OMEGA_UC " = 0, limits (1-h, h) = (%.4f, %.4f)",
@@ -59,7 +59,7 @@ void twoKeyReadouts(const SceneState& s) {
 void methodsTable(const SceneState& s) {
     const bool two = s.isTwoKey();
     const ImGuiTableFlags flags = ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg |
-                                  ImGuiTableFlags_SizingStretchProp;
+                                  ImGuiTableFlags_SizingFixedFit;
     if (!ImGui::BeginTable("methods", two ? 5 : 3, flags)) return;
     ImGui::TableSetupColumn("method");
     ImGui::TableSetupColumn("q(h) = (w, x, y, z)");
@@ -76,9 +76,11 @@ void methodsTable(const SceneState& s) {
         const Quatd qh = orientationAt(s, m, s.h);
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
-        ImGui::TextColored(methodImColor(m), "%s", methodLabel(m));
+        ImGui::TextColored(methodImColor(m), "%s", shortMethodLabel(m));
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", methodLabel(m));
         ImGui::TableNextColumn();
         ImGui::Text("%+.3f %+.3f %+.3f %+.3f", qh.w, qh.x, qh.y, qh.z);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", formatQuat(qh).c_str());
         ImGui::TableNextColumn();
         ImGui::Text("%.4f", norm4(qh));
         if (!two) continue;
@@ -97,7 +99,7 @@ void methodsTable(const SceneState& s) {
         else if (lo < 1e-9 * hi)
             ImGui::Text("\xE2\x88\x9E");
         else
-            ImGui::Text("%.3f%s", hi / lo, hi / lo < 1.0 + 1e-6 ? "  constant" : "");
+            ImGui::Text("%.3f", hi / lo);
     }
     ImGui::EndTable();
 }
@@ -108,6 +110,21 @@ void sequenceReadouts(const SceneState& s) {
                 s.h, seg.index, seg.index + 1, seg.h);
     ImGui::Text("%s%s", s.sequenceKind == SequenceMethod::Squad ? "SQUAD (C1 through the keys)" : "piecewise",
                 s.signAlign ? ", keys sign-aligned" : "");
+}
+
+// One line of the Equivalence tab for the Live tab: do the five forms agree with SLERP here?
+void equivalenceSummary(const SceneState& s) {
+    const EquivalenceReport r = equivalenceReport(s.p(), s.q(), 50, s.path);
+    int agree = 0;
+    for (double res : r.formResidual) agree += res < kEquivalenceTolerance;
+    ImGui::Spacing();
+    ImGui::PushTextWrapPos(0.0f);
+    if (agree == 5)
+        ImGui::TextColored(kOkColor, "all five lecture forms agree with SLERP here");
+    else
+        ImGui::TextColored(kWarnColor, "%d of the five forms agree with SLERP%s (see Equivalence)", agree,
+                           r.formResidual[4] >= kEquivalenceTolerance ? "; form 5 departs: pq \xE2\x89\xA0 qp" : "");
+    ImGui::PopTextWrapPos();
 }
 
 void equivalenceTab(const SceneState& s) {
@@ -211,23 +228,26 @@ void drawReadoutsWindow(SceneState& s, UiState& ui, const PanelsRect& r) {
                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
     if (ImGui::Begin("Readouts###readouts", nullptr, fixed)) {
         if (ImGui::BeginTabBar("tabs")) {
-            if (ImGui::BeginTabItem("Live")) {
+            auto flag = [&](int tab) { return ui.selectTab == tab ? ImGuiTabItemFlags_SetSelected : 0; };
+            if (ImGui::BeginTabItem("Live", nullptr, flag(0))) {
                 if (s.isTwoKey())
                     twoKeyReadouts(s);
                 else
                     sequenceReadouts(s);
                 methodsTable(s);
+                if (s.isTwoKey()) equivalenceSummary(s);
                 ImGui::EndTabItem();
             }
-            if (ImGui::BeginTabItem("Equivalence")) {
+            if (ImGui::BeginTabItem("Equivalence", nullptr, flag(1))) {
                 equivalenceTab(s);
                 ImGui::EndTabItem();
             }
-            if (ImGui::BeginTabItem("Homework")) {
+            if (ImGui::BeginTabItem("Homework", nullptr, flag(2))) {
                 homeworkTab(s, ui);
                 ImGui::EndTabItem();
             }
             ImGui::EndTabBar();
+            ui.selectTab = -1;
         }
     }
     ImGui::End();

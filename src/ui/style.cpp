@@ -57,8 +57,9 @@ void applyUiStyle(float scale, bool highContrast) {
         c[ImGuiCol_TitleBg] = black;
         c[ImGuiCol_TitleBgActive] = ImVec4(0.20f, 0.20f, 0.20f, 1);
         c[ImGuiCol_CheckMark] = yellow;
-        c[ImGuiCol_SliderGrab] = yellow;
-        c[ImGuiCol_SliderGrabActive] = white;
+        // Cyan, not yellow: the slider's white value text stays readable where the grab is.
+        c[ImGuiCol_SliderGrab] = ImVec4(0.0f, 0.55f, 0.85f, 1);
+        c[ImGuiCol_SliderGrabActive] = ImVec4(0.2f, 0.7f, 1.0f, 1);
         c[ImGuiCol_Button] = ImVec4(0.22f, 0.22f, 0.22f, 1);
         c[ImGuiCol_ButtonHovered] = ImVec4(0.45f, 0.40f, 0.0f, 1);
         c[ImGuiCol_ButtonActive] = ImVec4(0.65f, 0.58f, 0.0f, 1);

@@ -19,6 +19,22 @@ inline const ImVec4 kErrorColor(1.0f, 0.38f, 0.33f, 1.0f);
 inline const ImVec4 kWarnColor(1.0f, 0.78f, 0.25f, 1.0f);
 inline const ImVec4 kOkColor(0.45f, 0.92f, 0.45f, 1.0f);
 
+// Short names for the narrow places (method grid, readouts table); methodLabel() has the formula.
+inline const char* shortMethodLabel(Method m) {
+    switch (m) {
+    case Method::Lerp: return "raw LERP";
+    case Method::Nlerp: return "NLERP";
+    case Method::Slerp: return "SLERP";
+    case Method::EulerLerp: return "Euler LERP";
+    case Method::Form1: return "form 1";
+    case Method::Form2: return "form 2";
+    case Method::Form3: return "form 3";
+    case Method::Form4: return "form 4";
+    case Method::Form5: return "form 5";
+    }
+    return "";
+}
+
 void drawReadoutsWindow(SceneState& s, UiState& ui, const PanelsRect& r);
 
 } // namespace slerpviz::uidetail

@@ -200,5 +200,37 @@ TEST_F(WindowTest, FlagsSetTheScene) {
     EXPECT_EQ(readPng(dir / "flags.png").w, 1000);
 }
 
+// The window's screenshot and `slerpviz render --scene` of the same saved state show the same
+// image. Measured on Xvfb + llvmpipe (Mesa 22.3.6), 1280x720, default lesson: mean 0.60 channel
+// levels, 0.07 % of channels off by more than 96. The difference is antialiasing only: the
+// headless target is 4x MSAA, Xvfb's GLX visual has no multisampling, so edges of lines differ
+// by up to a full level step while everything else is identical. Tolerances: the golden tests'
+// mean (0.75) and 0.5 % of channels beyond their max (96): a moved panel, a missing trace or a
+// different h moves several percent of the image.
+TEST_F(WindowTest, ScreenshotMatchesHeadlessRenderOfTheSavedScene) {
+    REQUIRE_XVFB();
+    SceneState s = presetScene(5); // different axes: form 5 departs
+    s.h = 0.6;
+    ASSERT_EQ(saveSceneFile((dir / "scene.json").string(), s), "");
+    const RunResult w = window("--scene scene.json --frames 3 --size 1280x720 --screenshot window.png");
+    ASSERT_EQ(w.rc, 0) << w.out;
+    const RunResult h = runShell(quote(SLERPVIZ_EXE) + " render --scene scene.json --size 1280x720 --out headless.png", dir);
+    ASSERT_EQ(h.rc, 0) << h.out;
+    const Png a = readPng(dir / "window.png"), b = readPng(dir / "headless.png");
+    ASSERT_EQ(a.w, b.w);
+    ASSERT_EQ(a.h, b.h);
+    double sum = 0.0;
+    size_t over = 0, n = 0;
+    for (size_t i = 0; i < a.px.size(); ++i) {
+        if (i % 4 == 3) continue;
+        const int d = std::abs(int(a.px[i]) - int(b.px[i]));
+        sum += d;
+        over += d > 96;
+        ++n;
+    }
+    EXPECT_LE(sum / double(n), 0.75);
+    EXPECT_LE(double(over) / double(n), 0.005);
+}
+
 } // namespace
 } // namespace slerpviz
