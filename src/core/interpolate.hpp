@@ -12,6 +12,7 @@
 #include <array>
 #include <optional>
 #include <string_view>
+#include <type_traits>
 
 namespace slerpviz {
 
@@ -71,19 +72,25 @@ template <class T> Quat<T> orthogonalTo(const Quat<T>& p) {
     return Quat<T>(-p.x, p.w, -p.z, p.y);
 }
 
-// SLERP by the sin-weighted formula, with Omega from atan2(|p - q|, |p + q|) (accurate at every
-// angle) and sin(Omega) = |p - q||p + q| / 2 (exact identity for unit p, q; one sin fewer).
+// SLERP by the sin-weighted formula. Omega comes from the chord lengths a = |p - q| and
+// b = |p + q| (a^2 + b^2 = 4 for unit p, q): Omega/2 = asin(a/2) = acos(b/2), and asin is taken of
+// the smaller of a/2, b/2 (<= 1/sqrt(2), where asin is well conditioned: acos(p.q) would lose half
+// the digits near p.q = +-1, and one asin costs less than the atan2 it replaces).
+// sin(Omega) = a b / 2 exactly for unit p, q (one sin fewer). In float the weighted sum is formed
+// in double: one rounding at the end instead of three, worth ~0.6e-7 rad of the 3e-7 budget.
 // Exact at dot = 0; at Omega = 0 (p = q) the weights' limits (1-h, h) are used; at Omega = pi
 // (q = -p as given) the path through orthogonalTo(p) is taken. No NaN anywhere.
 template <class T> Quat<T> slerpSin(const Quat<T>& p, const Quat<T>& q, T h) {
+    using Acc = std::conditional_t<std::is_same_v<T, float>, double, T>;
     const T a = diffNorm(p, q), b = sumNorm(p, q);
-    const T omega = T(2) * std::atan2(a, b);
+    const T omega = a <= b ? T(2) * std::asin(a * T(0.5)) : T(M_PI) - T(2) * std::asin(b * T(0.5));
     const T sinOmega = a * b * T(0.5);
     if (sinOmega > std::numeric_limits<T>::min() * T(16)) {
-        const T w0 = std::sin((T(1) - h) * omega) / sinOmega;
-        const T w1 = std::sin(h * omega) / sinOmega;
-        return Quat<T>(w0 * p.w + w1 * q.w, w0 * p.x + w1 * q.x, w0 * p.y + w1 * q.y,
-                       w0 * p.z + w1 * q.z);
+        const T inv = T(1) / sinOmega;
+        const Acc w0 = Acc(std::sin((T(1) - h) * omega) * inv);
+        const Acc w1 = Acc(std::sin(h * omega) * inv);
+        return Quat<T>(T(w0 * p.w + w1 * q.w), T(w0 * p.x + w1 * q.x), T(w0 * p.y + w1 * q.y),
+                       T(w0 * p.z + w1 * q.z));
     }
     if (b >= a) return lerpRaw(p, q, h); // p == q (to the last bit): any weights summing to 1
     const Quat<T> r = orthogonalTo(p);

@@ -42,9 +42,8 @@ std::vector<Sample> sampleMethod(Method m, const Quatd& p, const Quatd& q, int s
 std::vector<Vec3d> traceAxis(const std::vector<Sample>& samples, const Vec3d& bodyAxis);
 Vec3d rotateVector(const Quatd& q, const Vec3d& v); // q normalised first
 
-// Curvature of the curve h -> q(h) in R^4 (geodesic curvature plus 1 for a great circle of S^3 is
-// not what is meant: this is the plain space-curve curvature, which the lecture says is 1 for
-// SLERP on the unit sphere S^3). Central differences with step 1e-4.
+// Curvature of the curve h -> q(h) as a space curve in R^4: the lecture's "curvature 1" (a great
+// circle of the unit sphere S^3 is a unit circle). Central differences with step 1e-4.
 double curvatureS3(Method m, const Quatd& p, const Quatd& q, double h,
                    const InterpOptions& opt = {});
 
@@ -55,7 +54,10 @@ struct EquivalenceReport {
     std::array<double, 5> formResidual{}; // forms 1..5
     double sinFormulaResidual = 0.0;      // Method::Slerp (the sin-weighted formula)
     double symmetryResidual = 0.0;
-    bool pqCommute = false;               // |p q - q p| < 1e-9: form 5 is then exact
+    // |p q - q p| < 1e-9. Necessary for form 5 to agree, not sufficient: log() takes angles in
+    // [0, pi], so keys on one axis whose logs point opposite ways (e.g. 150 deg about u and
+    // 170 deg about -u, short arc) commute while p^(1-h) q^h runs the other way round.
+    bool pqCommute = false;
     double commutatorNorm = 0.0;          // |p q - q p|
     int steps = 0;
 };

@@ -90,7 +90,9 @@ Vec3d toEuler(const Quatd& q, EulerOrder order) {
     double a, b, c;
     b = std::asin(sb);
     const double cb = std::sqrt(at(i, i) * at(i, i) + at(i, j) * at(i, j));
-    if (cb > 1e-9) {
+    // Switch at sqrt(eps) ~ 1.5e-8: above it the atan2s lose eps/cb (<= 1.5e-8 rad); below it the
+    // lock formula ignores a rotation of about cb (< 1.5e-8 rad). Both errors then stay <= 1.5e-8.
+    if (cb > 1.5e-8) {
         a = std::atan2(-e * at(j, k), at(k, k));
         c = std::atan2(-e * at(i, j), at(i, i));
     } else {

@@ -39,7 +39,8 @@ std::vector<Keyframe> alignedKeys(const Sequence& s, bool signAlign);
 // log(q_i^-1 q_{i-1})) / 4); end keys use themselves as their outer neighbour.
 Quatd squadControl(const Quatd& prev, const Quatd& cur, const Quatd& next);
 
-// Segment index i (keys i, i+1) and local h for time t; t is clamped to the key range.
+// Segment index i (keys i, i+1) and local h for time t. Before the first key or after the last,
+// the end segment is used and h extrapolates (h < 0 or h > 1).
 struct SegmentAt {
     int index = 0;
     double h = 0.0;
