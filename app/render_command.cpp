@@ -23,6 +23,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -102,11 +103,42 @@ struct Session {
     std::unique_ptr<HeadlessUi> ui;
 };
 
-Image renderOne(Session& s, SceneState& scene, int width, int height, bool withUi) {
+// Seconds spent in each phase, printed with SLERPVIZ_TIMING=1 (for the benchmark figures).
+struct Timing {
+    double build = 0, draw = 0, readback = 0, png = 0;
+    int frames = 0;
+};
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+Image renderOne(Session& s, SceneState& scene, int width, int height, bool withUi, Timing& t) {
+    const double t0 = now();
+    const FrameData f = buildFrame(scene, width, height);
+    const double t1 = now();
     s.target->bind();
-    s.renderer->draw(buildFrame(scene, width, height));
+    s.renderer->draw(f);
     if (withUi && s.ui) s.ui->draw(scene, width, height);
-    return s.target->readback();
+    glFinish(); // so that draw time is not billed to the readback
+    const double t2 = now();
+    Image img = s.target->readback();
+    t.build += t1 - t0;
+    t.draw += t2 - t1;
+    t.readback += now() - t2;
+    ++t.frames;
+    return img;
+}
+
+std::string writeTimed(const std::string& path, const Image& img, Timing& t) {
+    const double t0 = now();
+    std::string e = writePngAtomic(path, img);
+    t.png += now() - t0;
+    return e;
+}
+
+void printTiming(const Timing& t) {
+    if (!std::getenv("SLERPVIZ_TIMING") || t.frames == 0) return;
+    const double k = 1000.0 / t.frames;
+    std::fprintf(stderr, "slerpviz render: %d frames, ms per frame: build %.2f, draw %.2f, readback %.2f, png %.2f\n",
+                 t.frames, t.build * k, t.draw * k, t.readback * k, t.png * k);
 }
 
 } // namespace
@@ -211,9 +243,11 @@ int runRenderCommand(int argc, char** argv) {
         s.target = std::make_unique<OffscreenTarget>(width, height, 4);
         if (scene.showUi) s.ui = std::make_unique<HeadlessUi>(*s.context, scene, defaultShaderDir());
 
+        Timing timing;
         if (frames == 0) {
-            const Image img = renderOne(s, scene, width, height, scene.showUi);
-            if (std::string e = writePngAtomic(out, img); !e.empty()) return fail(kCmd, kExitCantCreate, e);
+            const Image img = renderOne(s, scene, width, height, scene.showUi, timing);
+            if (std::string e = writeTimed(out, img, timing); !e.empty()) return fail(kCmd, kExitCantCreate, e);
+            printTiming(timing);
             return kExitOk;
         }
 
@@ -235,12 +269,13 @@ int runRenderCommand(int argc, char** argv) {
         const double t0 = scene.isTwoKey() ? 0.0 : scene.tMin(), t1 = scene.isTwoKey() ? 1.0 : scene.tMax();
         for (int i = 0; i < frames; ++i) {
             scene.h = frames == 1 ? scene.h : t0 + (t1 - t0) * double(i) / double(frames - 1);
-            const Image img = renderOne(s, scene, width, height, scene.showUi);
-            if (std::string e = writePngAtomic(*numbered(pattern, i), img); !e.empty()) {
+            const Image img = renderOne(s, scene, width, height, scene.showUi, timing);
+            if (std::string e = writeTimed(*numbered(pattern, i), img, timing); !e.empty()) {
                 cleanup();
                 return fail(kCmd, kExitCantCreate, e);
             }
         }
+        printTiming(timing);
         if (video) {
             const std::string tmpOut = (tmpDir / (endsWith(out, ".gif") ? "out.gif" : "out.mp4")).string();
             std::vector<std::string> args{"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", "30",
