@@ -30,8 +30,10 @@ int main(int argc, char** argv) {
             return slerpviz::kExitOk;
         }
         if (cmd[0] != '-') {
-            std::fprintf(stderr, "slerpviz: unknown command '%s'\n", cmd);
-            printUsage(stderr);
+            std::fprintf(stderr,
+                         "slerpviz: unknown command '%s' (commands: render, sample, window; "
+                         "see 'slerpviz help')\n",
+                         cmd);
             return slerpviz::kExitUsage;
         }
     }

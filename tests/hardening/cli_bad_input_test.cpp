@@ -104,7 +104,7 @@ const BadInput kRenderCases[] = {
     {"render_unknown_backend", {"render", "--backend", "vulkan", "--out", "@DIR/a.png"}, 64, "vulkan"},
     {"render_missing_out", {"render"}, 64, "--out"},
     {"render_frames_zero", {"render", "--frames", "0", "--out", "@DIR/f_{04}.png"}, 64, "--frames"},
-    {"render_h_nan", {"render", "--h", "nan", "--out", "@DIR/a.png"}, 64, "--h"},
+    {"render_h_nan", {"render", "--h", "nan", "--out", "@DIR/a.png"}, 65, "--h"},
     {"render_zero_quaternion", {"render", "--p", "0,0,0,0", "--out", "@DIR/precious.png"}, 65, "zero-length quaternion"},
     {"render_missing_scene", {"render", "--scene", "@DIR/nope.json", "--out", "@DIR/a.png"}, 66, "cannot open"},
     {"render_truncated_scene", {"render", "--scene", "@DIR/truncated.json", "--out", "@DIR/precious.png"}, 65, "invalid JSON"},
