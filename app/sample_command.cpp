@@ -4,28 +4,15 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
-#include "core/measures.hpp"
+#include "scene/csv_export.hpp"
 #include "scene/scene_io.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <iostream>
-#include <sstream>
 
 namespace slerpviz {
-
-namespace {
-
-void writeRow(std::ostringstream& out, double h, const char* method, const Quatd& q, double angle,
-              double omega) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%.9g,%s,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n", h, method, q.w,
-                  q.x, q.y, q.z, angle, omega);
-    out << buf;
-}
-
-} // namespace
 
 int runSampleCommand(int argc, char** argv) {
     CLI::App app{"Sample interpolation curves as CSV: h, method, w, x, y, z, angle from p (rad), "
@@ -69,21 +56,10 @@ int runSampleCommand(int argc, char** argv) {
     if (asGiven) opt.path = Path::AsGiven;
     if (shortest) opt.path = Path::Shortest;
 
-    std::ostringstream csv;
+    // The CSV writer is shared with the window's export button (scene/csv_export.hpp).
+    std::string csv;
     if (haveScene && !scene.isTwoKey()) {
-        // A sequence: time instead of h, angle from the first key, omega in rad/s.
-        csv << "time,method,w,x,y,z,angle_from_first,omega\n";
-        for (Method m : methods) {
-            SequenceOptions so;
-            so.method = m;
-            so.kind = scene.sequenceKind;
-            so.signAlign = scene.signAlign;
-            so.interp = opt;
-            const char* name = so.kind == SequenceMethod::Squad ? "squad" : methodName(m);
-            for (const SequenceSample& s : sampleSequence(scene.sequence, so, steps))
-                writeRow(csv, s.time, name, s.q, s.angleFromFirst, s.omega);
-            if (so.kind == SequenceMethod::Squad) break; // one SQUAD curve whatever the methods
-        }
+        csv = sequenceCsv(scene, methods, steps, opt);
     } else {
         Quatd p, q;
         if (haveScene) {
@@ -94,19 +70,16 @@ int runSampleCommand(int argc, char** argv) {
             if (!parseRotationFlag("sample", "--p", pText, p, err)) return fail("sample", kExitDataErr, err);
             if (!parseRotationFlag("sample", "--q", qText, q, err)) return fail("sample", kExitDataErr, err);
         }
-        csv << "h,method,w,x,y,z,angle_from_p,omega\n";
-        for (Method m : methods)
-            for (const Sample& s : sampleMethod(m, p, q, steps, opt))
-                writeRow(csv, s.h, methodName(m), s.q, s.angleFromP, s.omega);
+        csv = pairCsv(p, q, methods, steps, opt);
     }
 
     if (out == "-") {
-        std::cout << csv.str();
+        std::cout << csv;
         std::cout.flush();
         if (!std::cout) return fail("sample", kExitCantCreate, "cannot write to standard output");
         return kExitOk;
     }
-    if (std::string err = writeFileAtomic(out, csv.str()); !err.empty())
+    if (std::string err = writeFileAtomic(out, csv); !err.empty())
         return fail("sample", kExitCantCreate, err);
     return kExitOk;
 }
