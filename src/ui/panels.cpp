@@ -34,137 +34,6 @@ void clampH(SceneState& s) {
     s.h = std::clamp(s.h, lo, hi);
 }
 
-void setStatus(UiState& ui, std::string text, bool isError) {
-    std::fprintf(isError ? stderr : stdout, "slerpviz: %s\n", text.c_str());
-    ui.status = std::move(text);
-    ui.statusIsError = isError;
-}
-
-// Remembers where the last item was drawn (see UiState::widgetRects).
-void noteRect(UiState& ui, const std::string& name) {
-    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-    ui.widgetRects[name] = PanelsRect{a.x, a.y, b.x, b.y};
-}
-
-// ---- keys ----------------------------------------------------------------------------------
-
-void fillBuffer(KeyEditBuffer& b, int key, const Quatd& q, EulerOrder order) {
-    const AxisAngle aa = toAxisAngle(q);
-    b.key = key;
-    for (int i = 0; i < 3; ++i) b.axis[i] = aa.axis[i];
-    b.angleDeg = aa.angleRad * kRadToDeg;
-    const Vec3d e = toEuler(q, order);
-    for (int i = 0; i < 3; ++i) b.eulerDeg[i] = e[i] * kRadToDeg;
-    b.raw[0] = q.w;
-    b.raw[1] = q.x;
-    b.raw[2] = q.y;
-    b.raw[3] = q.z;
-    b.error.clear();
-    b.synced = q;
-    b.syncedOrder = order;
-}
-
-bool sameQuat(const Quatd& a, const Quatd& b) {
-    return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z;
-}
-
-// One key's editor. Returns true when the key changed.
-bool keyEditor(const char* label, const char* name, SceneState& s, UiState& ui, KeyEditBuffer& b,
-               int key) {
-    Quatd& q = s.sequence.keys[size_t(key)].q;
-    if (b.key != key || !sameQuat(b.synced, q) || b.syncedOrder != ui.editEulerOrder)
-        fillBuffer(b, key, q, ui.editEulerOrder);
-
-    ImGui::PushID(label);
-    ImGui::TextUnformatted(label);
-    bool changed = false;
-    std::optional<Quatd> next;
-    const float w = ImGui::GetContentRegionAvail().x;
-    switch (ui.editMode) {
-    case KeyEditMode::AxisAngle: {
-        ImGui::SetNextItemWidth(w * 0.62f);
-        const bool a = ImGui::InputScalarN("axis", ImGuiDataType_Double, b.axis, 3, nullptr,
-                                           nullptr, "%.3f");
-        noteRect(ui, std::string(name) + " axis");
-        ImGui::SetNextItemWidth(w * 0.62f);
-        const bool g = ImGui::DragScalar("angle (deg)", ImGuiDataType_Double, &b.angleDeg, 0.5f,
-                                         nullptr, nullptr, "%.2f");
-        noteRect(ui, std::string(name) + " angle");
-        if (a || g) {
-            const Vec3d axis(b.axis[0], b.axis[1], b.axis[2]);
-            const double len = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
-            if (!(len > 1e-12) || !std::isfinite(len) || !std::isfinite(b.angleDeg))
-                b.error = "zero-length axis: not applied (key unchanged)";
-            else
-                next = fromAxisAngleDeg(axis, b.angleDeg);
-        }
-        break;
-    }
-    case KeyEditMode::Euler: {
-        ImGui::SetNextItemWidth(w * 0.62f);
-        char lbl[32];
-        std::snprintf(lbl, sizeof lbl, "%s (deg)", eulerOrderName(ui.editEulerOrder));
-        const bool edited = ImGui::DragScalarN(lbl, ImGuiDataType_Double, b.eulerDeg, 3, 0.5f,
-                                               nullptr, nullptr, "%.1f");
-        noteRect(ui, std::string(name) + " euler");
-        if (edited) {
-            const Vec3d e(b.eulerDeg[0] * kDegToRad, b.eulerDeg[1] * kDegToRad,
-                          b.eulerDeg[2] * kDegToRad);
-            if (std::isfinite(e.x) && std::isfinite(e.y) && std::isfinite(e.z))
-                next = fromEuler(e, ui.editEulerOrder);
-            else
-                b.error = "angles must be finite numbers";
-        }
-        break;
-    }
-    case KeyEditMode::Raw: {
-        ImGui::SetNextItemWidth(w * 0.70f);
-        const bool edited = ImGui::InputScalarN("w,x,y,z", ImGuiDataType_Double, b.raw, 4,
-                                                nullptr, nullptr, "%.4f");
-        noteRect(ui, std::string(name) + " raw");
-        if (edited) {
-            const auto unit = safeNormalize(Quatd(b.raw[0], b.raw[1], b.raw[2], b.raw[3]));
-            if (!unit)
-                b.error = "zero-length quaternion: not applied (key unchanged)";
-            else
-                next = *unit;
-        }
-        const double n = std::sqrt(b.raw[0] * b.raw[0] + b.raw[1] * b.raw[1] +
-                                   b.raw[2] * b.raw[2] + b.raw[3] * b.raw[3]);
-        const bool normalise = ImGui::Button("normalise");
-        noteRect(ui, std::string(name) + " normalise");
-        if (normalise) {
-            if (auto unit = safeNormalize(Quatd(b.raw[0], b.raw[1], b.raw[2], b.raw[3]))) {
-                b.raw[0] = unit->w;
-                b.raw[1] = unit->x;
-                b.raw[2] = unit->y;
-                b.raw[3] = unit->z;
-                next = *unit;
-            } else {
-                b.error = "zero-length quaternion: cannot normalise";
-            }
-        }
-        ImGui::SameLine();
-        // |input| - 1 beyond 1e-9 is what parseRotation also calls "not unit".
-        if (std::isfinite(n) && std::fabs(n - 1.0) > 1e-9 && n > 0.0)
-            ImGui::TextColored(kWarnColor, "|input| = %.4f, used normalised", n);
-        else if (n > 0.0)
-            ImGui::TextDisabled("|input| = 1");
-        break;
-    }
-    }
-    if (next) {
-        q = *next;
-        b.synced = q;
-        b.error.clear();
-        changed = true;
-    }
-    if (!b.error.empty()) ImGui::TextColored(kErrorColor, "%s", b.error.c_str());
-    ImGui::TextDisabled("= (%.4f, %.4f, %.4f, %.4f)", q.w, q.x, q.y, q.z);
-    ImGui::PopID();
-    return changed;
-}
-
 void keysSection(SceneState& s, UiState& ui) {
     int mode = int(ui.editMode);
     ImGui::RadioButton("axis-angle", &mode, int(KeyEditMode::AxisAngle));
@@ -183,16 +52,17 @@ void keysSection(SceneState& s, UiState& ui) {
         }
     }
 
-    const int n = int(s.sequence.keys.size());
+    // The keyframe list (keyframes.cpp): p and q are its two-key case.
+    keyframeList(s, ui);
+    sequenceControls(s, ui);
     if (s.isTwoKey()) {
         keyEditor("p (start, h = 0)", "p", s, ui, ui.edit[0], 0);
         keyEditor("q (end, h = 1)", "q", s, ui, ui.edit[1], 1);
     } else {
-        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
-        ImGui::SliderInt("selected key", &s.selectedKey, 0, n - 1);
+        const int n = int(s.sequence.keys.size());
         s.selectedKey = std::clamp(s.selectedKey, 0, n - 1);
         char lbl[64];
-        std::snprintf(lbl, sizeof lbl, "key %d (t = %.2f s)", s.selectedKey,
+        std::snprintf(lbl, sizeof lbl, "key %d (t = %.3f s)", s.selectedKey + 1,
                       s.sequence.keys[size_t(s.selectedKey)].time);
         keyEditor(lbl, "key", s, ui, ui.edit[0], s.selectedKey);
     }
@@ -212,9 +82,15 @@ void keysSection(SceneState& s, UiState& ui) {
 
     const Quatd& p = s.p();
     const Quatd& q = s.q();
-    const bool negate = ImGui::Button(s.isTwoKey() ? "negate q" : "negate last key");
+    // Sequences: negate the selected key (what sign alignment undoes).
+    char negLabel[32];
+    std::snprintf(negLabel, sizeof negLabel, "negate key %d", s.selectedKey + 1);
+    const bool negate = ImGui::Button(s.isTwoKey() ? "negate q" : negLabel);
     noteRect(ui, "negate q");
-    if (negate) s.sequence.keys.back().q = -q;
+    if (negate) {
+        Quatd& k = s.isTwoKey() ? s.sequence.keys.back().q : s.sequence.keys[size_t(s.selectedKey)].q;
+        k = -k;
+    }
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("-q is the same rotation as q, on the other side of S^3:\n"
                           "with 'shortest arc' off the path goes the long way round.");
@@ -226,7 +102,8 @@ void keysSection(SceneState& s, UiState& ui) {
         ImGui::SetTooltip("On: if p.q < 0, q is replaced by -q (same rotation, short arc).\n"
                           "Off: q is used as given.");
 
-    // The sign of p.q: always visible, it decides the arc.
+    // The sign of p.q: always visible, it decides the arc (sequences: see sign align above).
+    if (!s.isTwoKey()) return;
     const double d = dot4(p, q);
     if (d < 0.0) {
         ImGui::TextColored(kWarnColor, "p\xC2\xB7q = %+.4f  < 0: %s", d,
@@ -246,6 +123,7 @@ void parameterSection(SceneState& s, UiState& ui) {
     ImGui::SliderScalar(s.isTwoKey() ? "h" : "t", ImGuiDataType_Double, &s.h, &lo, &hi,
                         s.isTwoKey() ? "h = %.3f" : "t = %.3f s");
     noteRect(ui, "h slider");
+    timeline(s, ui);
     if (s.isTwoKey() && ImGui::Checkbox("extrapolate: h in [-0.5, 1.5]", &s.extrapolate)) clampH(s);
 
     const bool playPressed = ImGui::Button(s.playing ? "pause" : "play", ImVec2(ImGui::GetFontSize() * 4.0f, 0));
@@ -391,6 +269,7 @@ void fileSection(SceneState& s, UiState& ui) {
             setStatus(ui, "load failed (scene kept): " + loaded.error, true);
         }
     }
+    csvExportRow(s, ui);
 }
 
 void presetsSection(SceneState& s, UiState& ui) {

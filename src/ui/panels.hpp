@@ -78,8 +78,17 @@ struct UiState {
     bool arcballEnabled = true;
     bool arcballDragging = false;
 
-    // Scene file box.
+    // Scene file box, and the CSV export beside it (the bytes of `slerpviz sample --scene`).
     std::string scenePath = "scene.json";
+    std::string csvPath = "samples.csv";
+    int csvSteps = 100;
+
+    // Keyframe list: the time being typed into key timeEditKey's field (applied, or refused with
+    // a message, when the field is left), and the last edit's message.
+    int timeEditKey = -1;
+    double timeEditValue = 0.0;
+    std::string keyframeMessage;
+    bool keyframeMessageIsError = false;
 
     // Homework panel: r = (axis, angle), r^h by the closed form and by exp(h log r).
     double hwAxis[3] = {0, 0, 1};

@@ -6,6 +6,8 @@
 
 #include <imgui.h>
 
+#include <string>
+
 namespace slerpviz::uidetail {
 
 inline ImVec4 toImVec4(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a); }
@@ -36,5 +38,22 @@ inline const char* shortMethodLabel(Method m) {
 }
 
 void drawReadoutsWindow(SceneState& s, UiState& ui, const PanelsRect& r);
+
+// ui_common.cpp: the status line (also printed), and where the last item was drawn
+// (UiState::widgetRects).
+void setStatus(UiState& ui, std::string text, bool isError);
+void noteRect(UiState& ui, const std::string& name);
+
+// key_editor.cpp: the editor of key `key` in ui.editMode; name prefixes its widget rects
+// ("p axis", "key raw", ...). Returns true when the key changed.
+bool keyEditor(const char* label, const char* name, SceneState& s, UiState& ui, KeyEditBuffer& b,
+               int key);
+
+// keyframes.cpp: the keyframe list with its buttons, the sequence method (piecewise / SQUAD) and
+// sign alignment, the timeline scrubber over [tMin, tMax] with key markers, and the CSV export.
+void keyframeList(SceneState& s, UiState& ui);
+void sequenceControls(SceneState& s, UiState& ui);
+void timeline(SceneState& s, UiState& ui);
+void csvExportRow(SceneState& s, UiState& ui);
 
 } // namespace slerpviz::uidetail
