@@ -1,0 +1,92 @@
+// Soak: one process draws 2,000 headless frames (scene and ImGui panels) while h and the visible
+// methods change every frame. Resident memory must not grow past a small bound after warm-up, and
+// GL must raise no error. What a teacher's hour-long session in front of a class does, compressed.
+#include "headless/context.hpp"
+#include "headless/imgui_overlay.hpp"
+#include "headless/offscreen.hpp"
+#include "render/frame.hpp"
+#include "render/model.hpp"
+#include "render/renderer.hpp"
+#include "scene/presets.hpp"
+
+#include <glad/gl.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+namespace slerpviz {
+namespace {
+
+// Resident set size in KiB, from /proc/self/statm (pages).
+long residentKiB() {
+    std::ifstream in("/proc/self/statm");
+    long size = 0, resident = 0;
+    in >> size >> resident;
+    return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+bool onCi() {
+    const char* ci = std::getenv("CI");
+    return ci && std::string(ci) == "true";
+}
+
+TEST(Soak, TwoThousandFramesWithoutGrowthOrGlError) {
+    ContextResult ctx = createHeadlessContext(HeadlessBackend::Auto);
+    if (!ctx.context) {
+        if (onCi()) FAIL() << "no headless GL context on CI: " << ctx.error;
+        GTEST_SKIP() << "no headless GL context: " << ctx.error;
+    }
+    constexpr int kW = 320, kH = 240, kFrames = 2000, kWarmup = 200;
+    const ModelLoad model = loadObjModel(defaultModelPath());
+    ASSERT_TRUE(model.ok) << model.error;
+    Renderer renderer(RendererConfig{}, model.mesh);
+    OffscreenTarget target(kW, kH, 4);
+    SceneState scene = presetScene(1);
+    HeadlessUi ui(*ctx.context, scene, "");
+
+    long afterWarmup = 0, peak = 0;
+    for (int i = 0; i < kFrames; ++i) {
+        // h sweeps back and forth; the method set cycles through every single method and pairs,
+        // and every 100 frames a different preset (keys, path, options) comes in.
+        if (i % 100 == 0) scene = presetScene((i / 100) % kPresetCount);
+        scene.h = 0.5 + 0.5 * std::sin(i * 0.05);
+        const Method m = kMethods[size_t(i) % kMethods.size()];
+        const Method m2 = kMethods[size_t(i / 9) % kMethods.size()];
+        scene.methods = m == m2 ? std::vector<Method>{m} : std::vector<Method>{m, m2};
+        scene.showUi = (i % 3) != 0;
+
+        target.bind();
+        renderer.draw(buildFrame(scene, kW, kH));
+        if (scene.showUi) ui.draw(scene, kW, kH);
+        const Image img = target.readback();
+        ASSERT_EQ(img.rgba.size(), size_t(kW) * kH * 4);
+        const GLenum err = glGetError();
+        ASSERT_EQ(err, GLenum(GL_NO_ERROR)) << "GL error 0x" << std::hex << err << " at frame " << std::dec << i;
+
+        const long rss = residentKiB();
+        if (i == kWarmup) afterWarmup = rss;
+        if (i > kWarmup) peak = std::max(peak, rss);
+    }
+    std::printf("soak: RSS after %d warm-up frames %ld KiB, peak over the next %d frames %ld KiB "
+                "(+%ld KiB)\n",
+                kWarmup, afterWarmup, kFrames - kWarmup, peak, peak - afterWarmup);
+#if defined(__SANITIZE_ADDRESS__)
+    // Under ASan freed memory sits in the quarantine (up to 256 MiB by default), so RSS grows by
+    // design; LeakSanitizer checks for leaks at exit instead.
+    GTEST_LOG_(INFO) << "ASan build: RSS bound not asserted (quarantine); leaks checked by LSan";
+#else
+    // 2 MiB: measured growth after warm-up is ~0.4 MiB (allocator and driver noise); a leak of
+    // 1.2 KiB a frame (one small vector) would add 2.1 MiB over the 1,800 frames, one image a
+    // frame (300 KiB) 500 MiB.
+    EXPECT_LE(peak - afterWarmup, 2 * 1024) << "resident memory grew after warm-up";
+#endif
+}
+
+} // namespace
+} // namespace slerpviz
