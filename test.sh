@@ -1,11 +1,38 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the whole test suite with CTest.
-# Exits non-zero on any failure. Preset: release (default), or e.g. SLERPVIZ_PRESET=asan ./test.sh
+# Installs what is missing, builds, and runs the whole test suite with CTest; exits non-zero on any
+# failure. This is what CI runs:
+#   1. the Release build (preset $SLERPVIZ_PRESET, default "release"): every test;
+#   2. the same suite again under AddressSanitizer + UndefinedBehaviorSanitizer (preset "asan");
+#   3. the libFuzzer targets (clang): replay of the committed corpus, then 60 s of fuzzing each.
+# ./test.sh --quick runs step 1 only.
 set -euo pipefail
 cd "$(dirname "$0")"
 preset="${SLERPVIZ_PRESET:-release}"
+quick=0
+[ "${1:-}" = "--quick" ] && quick=1
 
-./.ci/deps.sh
+SLERPVIZ_DEPS_EXTRA=hardening ./.ci/deps.sh
+
+step() { printf '\n=== test.sh: %s ===\n' "$*"; }
+
+step "build ($preset)"
 cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset"
-ctest --preset "$preset" -j2 "$@"
+step "tests ($preset)"
+ctest --preset "$preset" -j2
+
+if [ "$quick" = 1 ]; then exit 0; fi
+
+step "build (asan: ASan + UBSan)"
+cmake --preset asan >/dev/null
+cmake --build --preset asan
+step "tests (asan)"
+ctest --preset asan -j2
+
+step "fuzzers (clang, libFuzzer)"
+cmake -S . -B build/fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSLERPVIZ_WITH_GL=OFF -DSLERPVIZ_BUILD_BENCHMARKS=OFF \
+  -DSLERPVIZ_FUZZ=ON -DSLERPVIZ_SANITIZE=address,undefined,fuzzer-no-link \
+  -DSLERPVIZ_FUZZ_SECONDS="${SLERPVIZ_FUZZ_SECONDS:-60}" >/dev/null
+cmake --build build/fuzz -j2
+ctest --test-dir build/fuzz -L fuzz -j2 --output-on-failure
