@@ -3,8 +3,13 @@
 # a failure, elsewhere a skip.
 pkg_check_modules(APPTEST_STB REQUIRED IMPORTED_TARGET stb)
 
-add_executable(slerpviz_ui_tests ui_panels_test.cpp)
+add_executable(slerpviz_ui_tests ui_panels_test.cpp ui_keyframes_test.cpp)
 target_link_libraries(slerpviz_ui_tests PRIVATE slerpviz_ui GTest::gtest_main slerpviz_warnings)
+# The keyframe tests compare the window's CSV export with `slerpviz sample` and load the lessons.
+target_compile_definitions(slerpviz_ui_tests PRIVATE
+  SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
+  SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(slerpviz_ui_tests slerpviz)
 gtest_discover_tests(slerpviz_ui_tests PROPERTIES LABELS ui TIMEOUT 60 DISCOVERY_TIMEOUT 30)
 
 add_executable(slerpviz_app_tests app_window_test.cpp)

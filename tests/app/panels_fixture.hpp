@@ -1,0 +1,77 @@
+// The fixture of the headless panel tests: an ImGui context with no backend (fonts built, nothing
+// rendered), mouse and key input through io, and the SceneState / UiState the panels edit.
+#pragma once
+
+#include "ui/panels.hpp"
+
+#include <imgui.h>
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace slerpviz {
+
+class PanelsTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        io.IniFilename = nullptr;
+        io.DisplaySize = ImVec2(1600, 900);
+        io.DeltaTime = 1.0f / 60.0f;
+        ASSERT_TRUE(loadFonts(1.0f)) << "DejaVuSans.ttf missing (fonts-dejavu-core)";
+        applyUiStyle(1.0f, false);
+        unsigned char* px = nullptr;
+        int w = 0, h = 0;
+        io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
+        io.Fonts->SetTexID(ImTextureID(1));
+        frame(); // lay out once so that widgetRects are known
+    }
+    void TearDown() override { ImGui::DestroyContext(); }
+
+    void frame(int n = 1) {
+        for (int i = 0; i < n; ++i) {
+            ImGui::NewFrame();
+            drawPanels(scene, ui);
+            ImGui::Render();
+        }
+    }
+    PanelsRect rect(const std::string& name) {
+        auto it = ui.widgetRects.find(name);
+        EXPECT_NE(it, ui.widgetRects.end()) << "widget '" << name << "' was not drawn";
+        return it == ui.widgetRects.end() ? PanelsRect{} : it->second;
+    }
+    // Press and release the left button at (x, y), one frame each (and one to settle).
+    void click(float x, float y) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.MousePos = ImVec2(x, y);
+        frame();
+        io.MouseDown[0] = true;
+        frame();
+        io.MouseDown[0] = false;
+        frame();
+    }
+    void clickWidget(const std::string& name) {
+        frame(); // the layout may have changed since the last frame: where is it now?
+        const PanelsRect r = rect(name);
+        click(0.5f * (r.x0 + r.x1), 0.5f * (r.y0 + r.y1));
+    }
+    void pressKey(int key) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.KeysDown[key] = true;
+        frame();
+        io.KeysDown[key] = false;
+        frame();
+    }
+    void typeText(const char* text) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.AddInputCharactersUTF8(text);
+        frame();
+    }
+
+    SceneState scene;
+    UiState ui;
+};
+
+} // namespace slerpviz
