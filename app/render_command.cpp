@@ -11,6 +11,7 @@
 #include "exit_codes.hpp"
 
 #include "headless/context.hpp"
+#include "headless/frame_writer.hpp"
 #include "headless/imgui_overlay.hpp"
 #include "headless/offscreen.hpp"
 #include "headless/png.hpp"
@@ -105,12 +106,13 @@ struct Session {
 
 // Seconds spent in each phase, printed with SLERPVIZ_TIMING=1 (for the benchmark figures).
 struct Timing {
-    double build = 0, draw = 0, readback = 0, png = 0;
+    double build = 0, draw = 0, resolve = 0, read = 0, encode = 0, write = 0, wait = 0;
     int frames = 0;
 };
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-Image renderOne(Session& s, SceneState& scene, int width, int height, bool withUi, Timing& t) {
+// Draws the scene at its current h and reads it into img (whose storage is reused).
+void renderInto(Session& s, SceneState& scene, int width, int height, bool withUi, Image& img, Timing& t) {
     const double t0 = now();
     const FrameData f = buildFrame(scene, width, height);
     const double t1 = now();
@@ -119,26 +121,26 @@ Image renderOne(Session& s, SceneState& scene, int width, int height, bool withU
     if (withUi && s.ui) s.ui->draw(scene, width, height);
     glFinish(); // so that draw time is not billed to the readback
     const double t2 = now();
-    Image img = s.target->readback();
+    s.target->resolve();
+    glFinish();
+    const double t3 = now();
+    s.target->readInto(img);
     t.build += t1 - t0;
     t.draw += t2 - t1;
-    t.readback += now() - t2;
+    t.resolve += t3 - t2;
+    t.read += now() - t3;
     ++t.frames;
-    return img;
 }
 
-std::string writeTimed(const std::string& path, const Image& img, Timing& t) {
-    const double t0 = now();
-    std::string e = writePngAtomic(path, img);
-    t.png += now() - t0;
-    return e;
-}
-
-void printTiming(const Timing& t) {
+void printTiming(const Timing& t, double wallSec) {
     if (!std::getenv("SLERPVIZ_TIMING") || t.frames == 0) return;
     const double k = 1000.0 / t.frames;
-    std::fprintf(stderr, "slerpviz render: %d frames, ms per frame: build %.2f, draw %.2f, readback %.2f, png %.2f\n",
-                 t.frames, t.build * k, t.draw * k, t.readback * k, t.png * k);
+    std::fprintf(stderr,
+                 "slerpviz render: %d frames, ms per frame: build %.2f, draw %.2f, resolve %.2f, read %.2f, "
+                 "png encode %.2f, file write %.2f (encode and write on worker threads), drawing thread waited "
+                 "%.2f; wall %.2f\n",
+                 t.frames, t.build * k, t.draw * k, t.resolve * k, t.read * k, t.encode * k, t.write * k, t.wait * k,
+                 wallSec * k);
 }
 
 } // namespace
@@ -151,7 +153,7 @@ int runRenderCommand(int argc, char** argv) {
     std::string pText, qText, out, scenePath, sizeText = "1280x720", backendName = "auto", modelPath;
     std::vector<std::string> methodNames;
     double h = 0.0, duration = 0.0;
-    int frames = 0, ticks = 20;
+    int frames = 0, ticks = 20, msaa = 4, encodeThreads = 0;
     bool shortest = false, asGiven = false, noUi = false;
     double yaw = 0, pitch = 0, distance = 0;
     app.add_option("--p", pText, "start rotation p (default: the scene's, or identity)");
@@ -173,6 +175,10 @@ int runRenderCommand(int argc, char** argv) {
                                        "numbering (frame_{04}.png), or ends in .gif/.mp4 (default 60)");
     app.add_option("--out", out, "output file: .png (or numbered pattern), .gif, .mp4")->required();
     app.add_flag("--no-ui", noUi, "leave out the ImGui panels (the graph and its labels stay)");
+    app.add_option("--msaa", msaa, "multisample antialiasing: samples a pixel, 0 (off), 2, 4 (default) or 8; "
+                                   "the context may offer fewer (llvmpipe: 4)");
+    app.add_option("--encode-threads", encodeThreads, "--frames: threads encoding PNG frames while the next is "
+                                                      "drawn, 1..64 (default: the cores less one, at least 1)");
     app.add_option("--backend", backendName, "headless context: auto (EGL, then OSMesa), egl, osmesa");
     app.add_option("--model", modelPath, "OBJ model to rotate instead of the default airplane");
 
@@ -190,6 +196,9 @@ int runRenderCommand(int argc, char** argv) {
     if (app.count("--frames") && !video && !numbered(out, 0))
         return fail(kCmd, kExitUsage, "--frames needs a numbered --out such as frame_{04}.png (or .gif/.mp4)");
     if (video && !app.count("--frames")) frames = 60;
+    if (msaa != 0 && msaa != 1 && msaa != 2 && msaa != 4 && msaa != 8) return fail(kCmd, kExitUsage, "--msaa must be 0, 1, 2, 4 or 8");
+    if (app.count("--encode-threads") && (encodeThreads < 1 || encodeThreads > 64))
+        return fail(kCmd, kExitUsage, "--encode-threads must be in 1..64");
     if (app.count("--ticks") && (ticks < 1 || ticks > 1000)) return fail(kCmd, kExitUsage, "--ticks must be in 1..1000");
 
     SceneState scene;
@@ -239,15 +248,25 @@ int runRenderCommand(int argc, char** argv) {
     if (std::getenv("SLERPVIZ_VERBOSE")) std::fprintf(stderr, "slerpviz render: %s\n", s.context->description().c_str());
     try {
         s.renderer = std::make_unique<Renderer>(RendererConfig{}, model.mesh);
-        // 4 samples: llvmpipe's MSAA cost grows with the count; 4 smooths lines and edges well.
-        s.target = std::make_unique<OffscreenTarget>(width, height, 4);
+        // 4 samples by default: llvmpipe's MSAA cost grows with the count; 4 smooths lines and
+        // edges well (and llvmpipe offers no other count above 1).
+        s.target = std::make_unique<OffscreenTarget>(width, height, msaa);
         if (scene.showUi) s.ui = std::make_unique<HeadlessUi>(*s.context, scene, defaultShaderDir());
 
         Timing timing;
+        const double wall0 = now();
         if (frames == 0) {
-            const Image img = renderOne(s, scene, width, height, scene.showUi, timing);
-            if (std::string e = writeTimed(out, img, timing); !e.empty()) return fail(kCmd, kExitCantCreate, e);
-            printTiming(timing);
+            Image img;
+            renderInto(s, scene, width, height, scene.showUi, img, timing);
+            const double t0 = now();
+            PngEncoder encoder;
+            const std::vector<std::uint8_t>& bytes = encoder.encode(img);
+            const double t1 = now();
+            if (bytes.empty()) return fail(kCmd, kExitCantCreate, "cannot encode " + out + " as PNG");
+            if (std::string e = writeFileAtomic(out, bytes); !e.empty()) return fail(kCmd, kExitCantCreate, e);
+            timing.encode = t1 - t0;
+            timing.write = now() - t1;
+            printTiming(timing, now() - wall0);
             return kExitOk;
         }
 
@@ -267,15 +286,26 @@ int runRenderCommand(int argc, char** argv) {
             }
         };
         const double t0 = scene.isTwoKey() ? 0.0 : scene.tMin(), t1 = scene.isTwoKey() ? 1.0 : scene.tMax();
-        for (int i = 0; i < frames; ++i) {
-            scene.h = frames == 1 ? scene.h : t0 + (t1 - t0) * double(i) / double(frames - 1);
-            const Image img = renderOne(s, scene, width, height, scene.showUi, timing);
-            if (std::string e = writeTimed(*numbered(pattern, i), img, timing); !e.empty()) {
+        {
+            // Frame i is encoded and written on a worker while frame i + 1 is drawn. A failed
+            // write stops the drawing; the lowest-numbered failure is the one reported.
+            FrameWriter writer(app.count("--encode-threads") ? encodeThreads : defaultEncodeThreads());
+            for (int i = 0; i < frames; ++i) {
+                scene.h = frames == 1 ? scene.h : t0 + (t1 - t0) * double(i) / double(frames - 1);
+                Image img = writer.takeImage();
+                renderInto(s, scene, width, height, scene.showUi, img, timing);
+                if (!writer.submit(i, *numbered(pattern, i), std::move(img))) break;
+            }
+            const std::string e = writer.finish();
+            timing.encode = writer.encodeSeconds();
+            timing.write = writer.writeSeconds();
+            timing.wait = writer.waitSeconds();
+            if (!e.empty()) {
                 cleanup();
                 return fail(kCmd, kExitCantCreate, e);
             }
         }
-        printTiming(timing);
+        printTiming(timing, now() - wall0);
         if (video) {
             const std::string tmpOut = (tmpDir / (endsWith(out, ".gif") ? "out.gif" : "out.mp4")).string();
             std::vector<std::string> args{"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", "30",

@@ -2,6 +2,8 @@
 #include "offscreen.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cstring>
 #include <string>
 
@@ -12,6 +14,9 @@ void checkComplete(const char* what) {
     const GLenum s = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (s != GL_FRAMEBUFFER_COMPLETE) throw RenderError(std::string(what) + " framebuffer incomplete (status " + std::to_string(s) + ")");
 }
+
+// Alpha's byte of an RGBA pixel read as a native (little- or big-endian) 32-bit word.
+constexpr std::uint32_t kOpaque = std::endian::native == std::endian::little ? 0xff000000u : 0x000000ffu;
 
 GlObject renderbuffer(GLenum format, int w, int h, int samples) {
     GlObject rb = GlObject::create(GlKind::Renderbuffer);
@@ -52,34 +57,47 @@ void OffscreenTarget::bind() {
     glViewport(0, 0, width_, height_);
 }
 
-Image OffscreenTarget::readback() {
+void OffscreenTarget::resolve() {
     if (samples_ > 1) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, msFbo_.id());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.id());
         glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
+    SLERPVIZ_GL_CHECK();
+}
+
+void OffscreenTarget::readInto(Image& img) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
-    Image img;
+    const size_t row = size_t(width_) * 4, bytes = row * size_t(height_);
+    // The scratch buffer and the image keep their pages from frame to frame: a fresh 8 MB
+    // vector a frame costs its page faults (several ms at 1920x1080) and a zero fill.
+    if (scratch_.size() != bytes) scratch_.resize(bytes);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
+    SLERPVIZ_GL_CHECK();
     img.width = width_;
     img.height = height_;
-    img.rgba.resize(size_t(width_) * size_t(height_) * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
-    SLERPVIZ_GL_CHECK();
-    // GL's rows go bottom-up; images go top-down.
-    const size_t row = size_t(width_) * 4;
-    std::vector<std::uint8_t> tmp(row);
-    for (int y = 0; y < height_ / 2; ++y) {
-        std::uint8_t* a = img.rgba.data() + size_t(y) * row;
-        std::uint8_t* b = img.rgba.data() + size_t(height_ - 1 - y) * row;
-        std::memcpy(tmp.data(), a, row);
-        std::memcpy(a, b, row);
-        std::memcpy(b, tmp.data(), row);
+    if (img.rgba.size() != bytes) img.rgba.resize(bytes);
+    // One pass: GL's rows go bottom-up, images go top-down; and the background is opaque, so
+    // alpha is forced to 255 (blended translucent overlays must not leave a partly transparent
+    // PNG). Words, so that the compiler vectorises the OR.
+    for (int y = 0; y < height_; ++y) {
+        const std::uint8_t* src = scratch_.data() + size_t(height_ - 1 - y) * row;
+        std::uint8_t* dst = img.rgba.data() + size_t(y) * row;
+        for (size_t x = 0; x < row; x += 4) {
+            std::uint32_t px;
+            std::memcpy(&px, src + x, 4);
+            px |= kOpaque;
+            std::memcpy(dst + x, &px, 4);
+        }
     }
-    // The background is opaque; force alpha 255 so that blended translucent overlays over it do
-    // not leave a partly transparent PNG.
-    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
     glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msFbo_.id() : fbo_.id());
+}
+
+Image OffscreenTarget::readback() {
+    resolve();
+    Image img;
+    readInto(img);
     return img;
 }
 

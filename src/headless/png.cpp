@@ -1,7 +1,7 @@
-// stb_image_write (its implementation is in Debian's libstb) + mkstemp + rename.
+// PNG encoding (libdeflate for the deflate stream and the CRCs) + mkstemp + rename.
 #include "png.hpp"
 
-#include <stb_image_write.h>
+#include <libdeflate.h>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -10,34 +10,104 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <vector>
+#include <new>
 
 namespace slerpviz {
 namespace {
 
-void appendBytes(void* context, void* data, int size) {
-    auto* out = static_cast<std::vector<unsigned char>*>(context);
-    const auto* p = static_cast<const unsigned char*>(data);
-    out->insert(out->end(), p, p + size);
+constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+
+void put32(std::uint8_t* p, std::uint32_t v) {
+    p[0] = std::uint8_t(v >> 24);
+    p[1] = std::uint8_t(v >> 16);
+    p[2] = std::uint8_t(v >> 8);
+    p[3] = std::uint8_t(v);
+}
+
+// Appends a chunk (length, type, data, CRC of type + data).
+void appendChunk(std::vector<std::uint8_t>& out, const char type[4], const std::uint8_t* data, size_t n) {
+    const size_t at = out.size();
+    out.resize(at + 12 + n);
+    put32(&out[at], std::uint32_t(n));
+    std::memcpy(&out[at + 4], type, 4);
+    if (n) std::memcpy(&out[at + 8], data, n);
+    put32(&out[at + 8 + n], std::uint32_t(libdeflate_crc32(0, &out[at + 4], 4 + n)));
 }
 
 } // namespace
 
-std::string writePngAtomic(const std::string& path, const Image& img) {
-    // stb's defaults (zlib level 8, best of 5 filters per row): 266 ms for a 1920x1080 frame on
-    // the 2-core dev box; level 2 with the Paeth filter alone: 223 ms, 0.3 MB. stb's own deflate
-    // is the bottleneck (system zlib at level 1 would be the next step).
-    stbi_write_png_compression_level = 2;
-    stbi_write_force_png_filter = 4;
-    std::vector<unsigned char> bytes;
-    if (!stbi_write_png_to_func(appendBytes, &bytes, img.width, img.height, 4, img.rgba.data(), img.width * 4)) {
-        return "cannot encode " + path + " as PNG";
+PngEncoder::PngEncoder() {
+    // Level 1 on the renderer's frames (flat background, smooth shading, unfiltered rows): 2.5x
+    // faster than level 6 for 10% more bytes; zlib's level 1 is ~1.4x slower for ~20% more bytes.
+    compressor_ = libdeflate_alloc_compressor(1);
+    if (!compressor_) throw std::bad_alloc();
+}
+
+PngEncoder::~PngEncoder() { libdeflate_free_compressor(compressor_); }
+
+const std::vector<std::uint8_t>& PngEncoder::encode(const Image& img) {
+    file_.clear();
+    const size_t pixels = size_t(img.width > 0 ? img.width : 0) * size_t(img.height > 0 ? img.height : 0);
+    if (pixels == 0 || img.rgba.size() < pixels * 4) return file_;
+    const std::uint8_t* src = img.rgba.data();
+    bool opaque = true;
+    for (size_t i = 3; i < pixels * 4 && opaque; i += 4) opaque = src[i] == 255;
+    const size_t channels = opaque ? 3 : 4, row = size_t(img.width) * channels;
+    // Rows for the deflate stream: a filter byte (0: none) and the pixels. Row filters (Up, Sub,
+    // Paeth) make these images larger under level 1 and cost a pass; none it is.
+    const size_t raw = (row + 1) * size_t(img.height);
+    if (rows_.size() != raw) rows_.resize(raw);
+    for (int y = 0; y < img.height; ++y) {
+        std::uint8_t* d = rows_.data() + (row + 1) * size_t(y);
+        const std::uint8_t* s = src + size_t(y) * size_t(img.width) * 4;
+        *d++ = 0;
+        if (channels == 4) {
+            std::memcpy(d, s, row);
+        } else {
+            for (int x = 0; x < img.width; ++x, d += 3, s += 4) {
+                d[0] = s[0];
+                d[1] = s[1];
+                d[2] = s[2];
+            }
+        }
     }
+
+    std::uint8_t ihdr[13];
+    put32(ihdr, std::uint32_t(img.width));
+    put32(ihdr + 4, std::uint32_t(img.height));
+    ihdr[8] = 8;                      // bits per channel
+    ihdr[9] = opaque ? 2 : 6;         // colour type: RGB, RGBA
+    ihdr[10] = ihdr[11] = ihdr[12] = 0; // deflate, adaptive filtering, no interlace
+    file_.insert(file_.end(), std::begin(kSignature), std::end(kSignature));
+    appendChunk(file_, "IHDR", ihdr, sizeof ihdr);
+
+    // IDAT: compressed straight into place after its length and type; CRC and IEND after it.
+    const size_t bound = libdeflate_zlib_compress_bound(compressor_, raw);
+    const size_t at = file_.size();
+    file_.resize(at + 8 + bound + 4 + 12);
+    std::memcpy(&file_[at + 4], "IDAT", 4);
+    const size_t n = libdeflate_zlib_compress(compressor_, rows_.data(), raw, &file_[at + 8], bound);
+    if (n == 0 || n > 0x7fffffffu) {
+        file_.clear();
+        return file_;
+    }
+    put32(&file_[at], std::uint32_t(n));
+    put32(&file_[at + 8 + n], std::uint32_t(libdeflate_crc32(0, &file_[at + 4], 4 + n)));
+    file_.resize(at + 12 + n);
+    appendChunk(file_, "IEND", nullptr, 0);
+    return file_;
+}
+
+std::string writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
     const std::filesystem::path target(path);
     std::error_code ec;
     if (std::filesystem::is_directory(target, ec)) return "cannot write " + path + ": is a directory";
     const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-    std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+    // ".NAME.tmp-XXXXXX", built by appending (GCC 12's -Wrestrict misfires on "." + string here).
+    std::string name(1, '.');
+    name += target.filename().string();
+    name += ".tmp-XXXXXX";
+    std::string tmpl = (dir / name).string();
     const int fd = mkstemp(tmpl.data());
     if (fd < 0) return "cannot write " + path + ": " + std::strerror(errno);
     size_t done = 0;
@@ -69,6 +139,17 @@ std::string writePngAtomic(const std::string& path, const Image& img) {
         return "cannot write " + path + ": " + why;
     }
     return {};
+}
+
+std::string writePngAtomic(const std::string& path, const Image& img, PngEncoder& encoder) {
+    const std::vector<std::uint8_t>& bytes = encoder.encode(img);
+    if (bytes.empty()) return "cannot encode " + path + " as PNG";
+    return writeFileAtomic(path, bytes);
+}
+
+std::string writePngAtomic(const std::string& path, const Image& img) {
+    PngEncoder encoder;
+    return writePngAtomic(path, img, encoder);
 }
 
 } // namespace slerpviz

@@ -4,11 +4,41 @@
 
 #include "offscreen.hpp"
 
+#include <cstdint>
 #include <string>
+#include <vector>
+
+struct libdeflate_compressor;
 
 namespace slerpviz {
 
+// Encodes images as PNG: 8-bit RGB when every pixel is opaque (what the renderer reads back),
+// else RGBA; no row filter, one deflate stream (libdeflate, level 1). A 1920x1080 frame of the
+// default lesson: ~9 ms on one core, ~0.2 MB. Keeps its buffers and compressor from one image to
+// the next (a sequence pays their allocation and page faults once). Not thread-safe: one per
+// encoding thread.
+class PngEncoder {
+public:
+    PngEncoder();
+    ~PngEncoder();
+    PngEncoder(const PngEncoder&) = delete;
+    PngEncoder& operator=(const PngEncoder&) = delete;
+
+    // The PNG file's bytes, valid until the next encode(); empty when the image is unusable
+    // (no pixels, or fewer bytes than width x height x 4).
+    const std::vector<std::uint8_t>& encode(const Image& img);
+
+private:
+    libdeflate_compressor* compressor_ = nullptr;
+    std::vector<std::uint8_t> rows_, file_;
+};
+
+// Writes bytes to path through a temporary file in the same directory and a rename. Returns an
+// error message ("cannot write /x/y.png: No such file or directory"), empty on success.
+std::string writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes);
+
 // Returns an error message ("cannot write /x/y.png: No such file or directory"), empty on success.
 std::string writePngAtomic(const std::string& path, const Image& img);
+std::string writePngAtomic(const std::string& path, const Image& img, PngEncoder& encoder);
 
 } // namespace slerpviz
