@@ -43,7 +43,11 @@ double niceCeil(double v) {
 
 std::string formatNumber(double v, double step) {
     char buf[32];
-    const int decimals = step >= 1.0 ? 0 : step >= 0.1 ? 1 : step >= 0.01 ? 2 : 3;
+    // As many decimals as the step needs (0.25 -> 2: "0.25", not a rounded "0.3"), at most 3.
+    int decimals = 0;
+    while (decimals < 3 && std::abs(step * std::pow(10.0, decimals) -
+                                    std::round(step * std::pow(10.0, decimals))) > 1e-6)
+        ++decimals;
     std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
     return buf;
 }
@@ -68,6 +72,20 @@ SequenceOptions sequenceOptions(const SceneState& s, Method m) {
     return o;
 }
 
+bool isSquad(const SceneState& s) { return !s.isTwoKey() && s.sequenceKind == SequenceMethod::Squad; }
+
+// The methods drawn: SQUAD ignores the method, so a SQUAD sequence shows one curve.
+std::vector<Method> shownMethods(const SceneState& s) {
+    if (!isSquad(s)) return s.methods;
+    if (s.methods.empty()) return {};
+    return {s.methods.front()};
+}
+glm::vec4 curveColor(const SceneState& s, Method m) { return isSquad(s) ? squadColor() : methodColor(m); }
+std::string curveLabel(const SceneState& s, Method m) {
+    if (isSquad(s)) return "SQUAD";
+    return s.isTwoKey() ? methodLabel(m) : std::string(methodLabel(m)) + " piecewise";
+}
+
 // The h range shown: [0, 1] for two keys ([-0.5, 1.5] when extrapolating), key times otherwise.
 void hRange(const SceneState& s, double& h0, double& h1) {
     if (s.isTwoKey()) {
@@ -82,7 +100,7 @@ void hRange(const SceneState& s, double& h0, double& h1) {
 MethodTrace buildTrace(const SceneState& s, Method m, const Vec3d& axis) {
     MethodTrace t;
     t.method = m;
-    t.color = methodColor(m);
+    t.color = curveColor(s, m);
     const int ticks = std::clamp(s.ticks, 1, 1000);
     double h0 = 0, h1 = 1;
     hRange(s, h0, h1);
@@ -120,9 +138,20 @@ Curve buildCurve(const SceneState& s, Method m, double h0, double h1) {
             for (double h : c.x) c.closedForm.push_back(speedClosedForm(m, s.p(), s.q(), h, s.interpOptions()).value_or(0.0));
         }
     } else {
-        for (const SequenceSample& smp : sampleSequence(s.sequence, sequenceOptions(s, m), kGraphSteps)) {
-            c.x.push_back(smp.time);
-            c.omega.push_back(smp.omega);
+        // Segment by segment, each end taken from its own side (sequenceSpeed one-sided), so that
+        // two points share a key's time: a jump of omega there is drawn as a vertical step, not
+        // as a slope over one sample. About kGraphSteps samples in all, at least 8 a segment.
+        const SequenceOptions opt = sequenceOptions(s, m);
+        const auto& keys = s.sequence.keys;
+        const double span = s.tMax() - s.tMin();
+        for (size_t i = 0; i + 1 < keys.size(); ++i) {
+            const double a = keys[i].time, b = keys[i + 1].time;
+            const int n = std::max(8, int(std::lround(kGraphSteps * (b - a) / span)));
+            for (int j = 0; j <= n; ++j) {
+                const double t = j == n ? b : a + (b - a) * double(j) / double(n);
+                c.x.push_back(t);
+                c.omega.push_back(sequenceSpeed(s.sequence, opt, t, j == n ? -1 : +1));
+            }
         }
     }
     return c;
@@ -194,12 +223,24 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     const double yScale = !degPerSec ? 1.0 : (180.0 / M_PI) / (s.isTwoKey() ? s.durationSec : 1.0);
     g.yUnit = degPerSec ? "deg/s" : "rad per unit h";
 
+    const std::vector<Method> shown = shownMethods(s);
     std::vector<Curve> curves;
     double maxOmega = 0.0;
-    for (Method m : s.methods) {
+    auto grow = [&](const Curve& c) {
+        for (double w : c.omega) if (std::isfinite(w)) maxOmega = std::max(maxOmega, w * yScale);
+        for (double w : c.closedForm) if (std::isfinite(w)) maxOmega = std::max(maxOmega, w * yScale);
+    };
+    for (Method m : shown) {
         curves.push_back(buildCurve(s, m, h0, h1));
-        for (double w : curves.back().omega) if (std::isfinite(w)) maxOmega = std::max(maxOmega, w * yScale);
-        for (double w : curves.back().closedForm) if (std::isfinite(w)) maxOmega = std::max(maxOmega, w * yScale);
+        grow(curves.back());
+    }
+    // SQUAD is drawn over piecewise SLERP through the same keys (dashed): the steps it smooths.
+    std::optional<Curve> reference;
+    if (isSquad(s)) {
+        SceneState pw = s;
+        pw.sequenceKind = SequenceMethod::Piecewise;
+        reference = buildCurve(pw, Method::Slerp, h0, h1);
+        grow(*reference);
     }
     g.yMax = niceCeil(maxOmega * 1.08);
     Overlay2D& o = f.overlay;
@@ -222,19 +263,39 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
         o.lines.push_back({{toPx(g.xMin, y), toPx(g.xMax, y)}, gridColor, 1.0f * f.pxScale});
         o.texts.push_back({formatNumber(y, yStep), {p.x0 - 0.4f * font, toPx(g.xMin, y).y}, dimText, small, TextAlign::Right});
     }
-    // x grid: quarters of the range.
-    for (int i = 0; i <= 4; ++i) {
-        const double x = g.xMin + (g.xMax - g.xMin) * i / 4.0;
+    // x grid: quarters of h; for sequences (any key times) a nice step of at most a fifth, so
+    // that the labels stay short.
+    const double xStep = s.isTwoKey() ? (g.xMax - g.xMin) / 4.0 : niceCeil((g.xMax - g.xMin) / 5.0);
+    // Integer steps: no "-0.0" from ceil(-tiny), no drift from adding up.
+    const long firstStep = std::lround(std::ceil(g.xMin / xStep - 1e-9));
+    for (long k = firstStep; double(k) * xStep <= g.xMax + 1e-9 * xStep; ++k) {
+        const double x = double(k) * xStep;
         o.lines.push_back({{toPx(x, 0.0), toPx(x, g.yMax)}, gridColor, 1.0f * f.pxScale});
-        o.texts.push_back({formatNumber(x, (g.xMax - g.xMin) / 4.0), {toPx(x, 0).x, p.y1 + 0.75f * font}, dimText, small, TextAlign::Center});
+        o.texts.push_back({formatNumber(x, xStep), {toPx(x, 0).x, p.y1 + 0.75f * font}, dimText, small, TextAlign::Center});
     }
     o.texts.push_back({seconds ? "t [s]" : "h", {0.5f * (p.x0 + p.x1), p.y1 + 1.75f * font}, textColor, font, TextAlign::Center});
+    // Key markers: a dashed vertical line at each key's time, its number above the plot.
+    if (!s.isTwoKey()) {
+        const glm::vec4 keyLine{0.95f, 0.95f, 0.97f, 0.50f};
+        for (size_t i = 0; i < s.sequence.keys.size(); ++i) {
+            const double kt = s.sequence.keys[i].time;
+            g.keyMarkers.push_back(kt);
+            const Polyline l{{toPx(kt, 0.0), toPx(kt, g.yMax)}, keyLine, 1.2f * f.pxScale};
+            for (Polyline& d : dashed(l, 5.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
+            o.texts.push_back({std::to_string(i + 1), {toPx(kt, 0).x, p.y0 - 0.55f * font}, textColor, small, TextAlign::Center});
+        }
+    }
     o.texts.push_back({std::string("angular speed \xCF\x89  [") + g.yUnit + "]", {g.panel.x0 + 0.7f * font, g.panel.y0 + 0.95f * font}, textColor, font, TextAlign::Left});
 
     // Curves: measured (solid), closed form (thin dashes, lighter) on top.
     const double hNow = s.h * (s.isTwoKey() ? xScale : 1.0);
+    if (reference) {
+        Polyline ref{{}, towardsWhite(methodColor(Method::Slerp), 0.25f), 1.5f * f.pxScale};
+        for (size_t i = 0; i < reference->x.size(); ++i) ref.points.push_back(toPx(reference->x[i], reference->omega[i] * yScale));
+        for (Polyline& d : dashed(ref, 6.0f * f.pxScale, 4.0f * f.pxScale)) o.lines.push_back(std::move(d));
+    }
     for (size_t k = 0; k < curves.size(); ++k) {
-        const glm::vec4 c = methodColor(s.methods[k]);
+        const glm::vec4 c = curveColor(s, shown[k]);
         Polyline measured{{}, c, 2.2f * f.pxScale};
         for (size_t i = 0; i < curves[k].x.size(); ++i) measured.points.push_back(toPx(curves[k].x[i] * (s.isTwoKey() ? xScale : 1.0), curves[k].omega[i] * yScale));
         o.lines.push_back(measured);
@@ -246,18 +307,24 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     }
     // Cursor at the current h, with a dot on each curve.
     o.lines.push_back({{toPx(hNow, 0.0), toPx(hNow, g.yMax)}, {1.0f, 1.0f, 1.0f, 0.75f}, 1.5f * f.pxScale});
-    for (Method m : s.methods) {
+    for (Method m : shown) {
         double w = s.isTwoKey() ? angularSpeed(m, s.p(), s.q(), s.h, s.interpOptions())
                                 : sequenceSpeed(s.sequence, sequenceOptions(s, m), s.h, +1);
         if (!std::isfinite(w)) continue;
-        o.markers.push_back({toPx(hNow, w * yScale), methodColor(m), 7.0f * f.pxScale, true});
+        o.markers.push_back({toPx(hNow, w * yScale), curveColor(s, m), 7.0f * f.pxScale, true});
     }
     // Legend, top-right inside the plot.
     float ly = p.y0 + 0.9f * font;
     const float lx1 = p.x1 - 0.5f * font;
-    for (Method m : s.methods) {
-        o.texts.push_back({methodLabel(m), {lx1 - 2.2f * font, ly}, textColor, small, TextAlign::Right});
-        o.lines.push_back({{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)}, methodColor(m), 2.5f * f.pxScale});
+    for (Method m : shown) {
+        o.texts.push_back({curveLabel(s, m), {lx1 - 2.2f * font, ly}, textColor, small, TextAlign::Right});
+        o.lines.push_back({{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)}, curveColor(s, m), 2.5f * f.pxScale});
+        ly += 1.25f * font;
+    }
+    if (reference) {
+        o.texts.push_back({"piecewise SLERP", {lx1 - 2.2f * font, ly}, dimText, small, TextAlign::Right});
+        Polyline ref{{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)}, towardsWhite(methodColor(Method::Slerp), 0.25f), 1.5f * f.pxScale};
+        for (Polyline& d : dashed(ref, 4.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
         ly += 1.25f * font;
     }
     bool anyClosed = false;
@@ -340,7 +407,16 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
     addAxisTriad(f, f.object.orientation);
 
     const Vec3d axis = unitTraceAxis(s);
-    for (Method m : s.methods) f.traces.push_back(buildTrace(s, m, axis));
+    for (Method m : shownMethods(s)) f.traces.push_back(buildTrace(s, m, axis));
+    if (isSquad(s)) {
+        // The corners SQUAD rounds: piecewise SLERP's path through the same keys, thin and faint.
+        SceneState pw = s;
+        pw.sequenceKind = SequenceMethod::Piecewise;
+        const MethodTrace ref = buildTrace(pw, Method::Slerp, axis);
+        glm::vec4 c = methodColor(Method::Slerp);
+        c.a = 0.45f;
+        f.lines3d.push_back({ref.path, c, 1.2f * f.pxScale, 0.35f});
+    }
     for (const MethodTrace& t : f.traces) {
         f.lines3d.push_back({t.path, t.color, 2.6f * f.pxScale, 0.35f});
         for (const glm::vec3& tick : t.ticks) f.markers3d.push_back({tick * kTickLift, t.color, kTickSizePx * f.pxScale, false});
@@ -350,14 +426,29 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
 
     // Key tips on the sphere, labelled p and q (1, 2, 3... for sequences), each with a small
     // translucent copy of the object at that key's orientation just outside the sphere.
-    const glm::vec4 keyColor{0.95f, 0.95f, 0.97f, 1.0f};
+    // Keys whose tips coincide (same traced axis, e.g. a turn about that axis) share one label
+    // ("1, 3") and their ghosts stack outwards, so that every key stays visible.
+    const glm::vec3 keyColor{0.95f, 0.95f, 0.97f};
+    std::vector<glm::vec3> tips;
+    std::vector<size_t> labelOf; // index into f.overlay.texts of the label at tips[j]
+    std::vector<int> stacked;    // ghosts already at tips[j]
     for (size_t i = 0; i < s.sequence.keys.size(); ++i) {
         const Quatd g = normalisedOrIdentity(s.sequence.keys[i].q);
         const glm::vec3 tip = toVec3f(rotateVector(g, axis));
-        f.ghosts.push_back({glm::quat(float(g.w), float(g.x), float(g.y), float(g.z)), tip * 1.42f, 0.36f, 0.55f});
-        const glm::vec3 px = projectToPixel(f.camera, tip * 1.10f);
-        std::string name = s.isTwoKey() ? (i == 0 ? "p" : "q") : std::to_string(i + 1);
-        f.overlay.texts.push_back({name, {px.x, px.y}, keyColor, 15.0f * f.pxScale, TextAlign::Center});
+        const std::string name = s.isTwoKey() ? (i == 0 ? "p" : "q") : std::to_string(i + 1);
+        size_t j = 0;
+        while (j < tips.size() && glm::length(tips[j] - tip) > 0.05f) ++j; // 0.05: ~3 degrees
+        if (j == tips.size()) {
+            tips.push_back(tip);
+            stacked.push_back(0);
+            const glm::vec3 px = projectToPixel(f.camera, tip * 1.10f);
+            labelOf.push_back(f.overlay.texts.size());
+            f.overlay.texts.push_back({name, {px.x, px.y}, glm::vec4(keyColor, 1.0f), 15.0f * f.pxScale, TextAlign::Center});
+        } else {
+            f.overlay.texts[labelOf[j]].text += ", " + name;
+        }
+        const float out = 1.42f + 0.42f * float(stacked[j]++);
+        f.ghosts.push_back({glm::quat(float(g.w), float(g.x), float(g.y), float(g.z)), tip * out, 0.36f, 0.55f});
     }
     addGraph(f, s, lay);
     return f;

@@ -78,7 +78,8 @@ struct ModelInstance {
     float alpha = 1.0f;                            // < 1: a translucent ghost
 };
 
-// One method's trace of the body axis tip on the unit sphere.
+// One method's trace of the body axis tip on the unit sphere. A SQUAD sequence has one trace,
+// whatever the methods (method: the first one; colour: squadColor()).
 struct MethodTrace {
     Method method = Method::Slerp;
     glm::vec4 color{1.0f};
@@ -95,6 +96,9 @@ struct GraphLayout {
     double xMin = 0.0, xMax = 1.0; // in h (or seconds)
     double yMax = 1.0;             // in the shown unit
     std::string yUnit;             // "rad per unit h" or "deg/s"
+    // Sequences: a vertical marker line at each key's time (x in seconds), labelled with its
+    // number; empty for two keys.
+    std::vector<double> keyMarkers;
 };
 
 struct FrameData {
@@ -104,7 +108,8 @@ struct FrameData {
     CameraMatrices camera;
     ModelInstance object;
     bool showObject = true; // the object and its axis triad
-    std::vector<ModelInstance> ghosts; // keyframes: small copies beside their axis tips
+    std::vector<ModelInstance> ghosts; // one per key: a small copy beside its axis tip (keys whose
+                                       // tips coincide are stacked outwards)
     bool showSphere = true;
     float sphereAlpha = 0.10f;
     std::vector<Polyline> sphereGrid;  // drawn before the traces

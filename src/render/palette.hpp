@@ -25,6 +25,9 @@ inline glm::vec4 methodColor(Method m) {
     return {1.0f, 1.0f, 1.0f, 1.0f};
 }
 
+// SQUAD across a sequence: one curve whatever the methods, in a colour no method uses.
+inline glm::vec4 squadColor() { return {0.80f, 0.45f, 1.00f, 1.0f}; } // violet
+
 // The body-axis triad: x red, y green, z blue.
 inline glm::vec4 axisColor(int axis) {
     switch (axis) {

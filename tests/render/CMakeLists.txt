@@ -3,12 +3,14 @@
 # (CI=true) a missing context is a failure, not a skip.
 pkg_check_modules(TSTB REQUIRED IMPORTED_TARGET stb)
 
-add_executable(render_gl_tests gl_env.cpp geometry_test.cpp golden_test.cpp renderer_test.cpp)
-target_link_libraries(render_gl_tests PRIVATE slerpviz_headless slerpviz_render GTest::gtest_main
+add_executable(render_gl_tests gl_env.cpp geometry_test.cpp golden_test.cpp renderer_test.cpp
+               sequence_render_test.cpp)
+target_link_libraries(render_gl_tests PRIVATE slerpviz_headless slerpviz_render slerpviz_scene GTest::gtest_main
                       PkgConfig::TSTB slerpviz_warnings)
 target_compile_definitions(render_gl_tests PRIVATE
   SLERPVIZ_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
-  SLERPVIZ_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden-out")
+  SLERPVIZ_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden-out"
+  SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(backend egl osmesa)
   add_test(NAME render_gl_${backend} COMMAND render_gl_tests)
   set_tests_properties(render_gl_${backend} PROPERTIES
