@@ -18,6 +18,10 @@ void checkComplete(const char* what) {
 // Alpha's byte of an RGBA pixel read as a native (little- or big-endian) 32-bit word.
 constexpr std::uint32_t kOpaque = std::endian::native == std::endian::little ? 0xff000000u : 0x000000ffu;
 
+// Depth only: nothing draws with a stencil, and clearing the depth of a packed depth-stencil
+// buffer makes llvmpipe keep the stencil bits (a read-modify-write of every sample).
+constexpr GLenum kDepthFormat = GL_DEPTH_COMPONENT24;
+
 GlObject renderbuffer(GLenum format, int w, int h, int samples) {
     GlObject rb = GlObject::create(GlKind::Renderbuffer);
     glBindRenderbuffer(GL_RENDERBUFFER, rb.id());
@@ -36,18 +40,20 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
     if (samples_ > 1) {
         msFbo_ = GlObject::create(GlKind::Framebuffer);
         msColor_ = renderbuffer(GL_RGBA8, width, height, samples_);
-        msDepth_ = renderbuffer(GL_DEPTH24_STENCIL8, width, height, samples_);
+        msDepth_ = renderbuffer(kDepthFormat, width, height, samples_);
         glBindFramebuffer(GL_FRAMEBUFFER, msFbo_.id());
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor_.id());
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msDepth_.id());
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msDepth_.id());
         checkComplete("multisampled");
     }
     fbo_ = GlObject::create(GlKind::Framebuffer);
     color_ = renderbuffer(GL_RGBA8, width, height, 0);
-    depth_ = renderbuffer(GL_DEPTH24_STENCIL8, width, height, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+    if (samples_ <= 1) { // drawn into directly; as a resolve target it needs no depth
+        depth_ = renderbuffer(kDepthFormat, width, height, 0);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+    }
     checkComplete("resolve");
     SLERPVIZ_GL_CHECK();
 }

@@ -32,22 +32,32 @@ struct OverlayVertex {
     glm::vec4 color;
 };
 
-std::vector<MeshVertex> sphereMesh(int rings, int segments) {
-    std::vector<MeshVertex> v;
+// The unit sphere as a (rings + 1) x (segments + 1) vertex grid and the triangles indexing it:
+// the same triangles as one vertex per corner, with ~6x fewer vertex shader runs (llvmpipe runs
+// vertex work on the drawing thread: this was ~3 ms a frame).
+struct IndexedMesh {
+    std::vector<MeshVertex> vertices;
+    std::vector<GLuint> indices;
+};
+IndexedMesh sphereMesh(int rings, int segments) {
+    IndexedMesh m;
     const glm::vec3 c{0.50f, 0.62f, 0.85f};
-    auto at = [&](int i, int j) {
-        const float th = float(M_PI) * float(i) / float(rings);           // from +z down
-        const float ph = 2.0f * float(M_PI) * float(j) / float(segments); // about z
-        const glm::vec3 p{std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
-        return MeshVertex{p, p, c};
-    };
-    for (int i = 0; i < rings; ++i) {
-        for (int j = 0; j < segments; ++j) {
-            const MeshVertex a = at(i, j), b = at(i + 1, j), d = at(i + 1, j + 1), e = at(i, j + 1);
-            v.insert(v.end(), {a, b, d, a, d, e}); // counter-clockwise seen from outside
+    for (int i = 0; i <= rings; ++i) {
+        for (int j = 0; j <= segments; ++j) {
+            const float th = float(M_PI) * float(i) / float(rings);           // from +z down
+            const float ph = 2.0f * float(M_PI) * float(j) / float(segments); // about z
+            const glm::vec3 p{std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
+            m.vertices.push_back(MeshVertex{p, p, c});
         }
     }
-    return v;
+    auto at = [&](int i, int j) { return GLuint(i * (segments + 1) + j); };
+    for (int i = 0; i < rings; ++i) {
+        for (int j = 0; j < segments; ++j) {
+            const GLuint a = at(i, j), b = at(i + 1, j), d = at(i + 1, j + 1), e = at(i, j + 1);
+            m.indices.insert(m.indices.end(), {a, b, d, a, d, e}); // counter-clockwise seen from outside
+        }
+    }
+    return m;
 }
 
 // Sets attribute `index` of the bound VAO to `count` floats at byte `offset` of a `Stride` record.
@@ -76,21 +86,27 @@ Renderer::Renderer(const RendererConfig& config, const MeshData& model)
     overlayProgram_ = buildProgram(dir, "overlay");
     model_ = uploadMesh(model.vertices);
     // 48 x 96 quads: the silhouette's polygon error 1 - cos(pi/96) ~ 5e-4 of the radius.
-    sphere_ = uploadMesh(sphereMesh(48, 96));
+    const IndexedMesh sphere = sphereMesh(48, 96);
+    sphere_ = uploadMesh(sphere.vertices, sphere.indices);
     dynVao_ = GlObject::create(GlKind::VertexArray);
     dynVbo_ = GlObject::create(GlKind::Buffer);
     atlasFor(14.0f); // fail early (RenderError) when the font is missing
     SLERPVIZ_GL_CHECK();
 }
 
-Renderer::Mesh Renderer::uploadMesh(const std::vector<MeshVertex>& v) {
+Renderer::Mesh Renderer::uploadMesh(const std::vector<MeshVertex>& v, const std::vector<GLuint>& indices) {
     Mesh m;
     m.vao = GlObject::create(GlKind::VertexArray);
     m.vbo = GlObject::create(GlKind::Buffer);
-    m.count = GLsizei(v.size());
+    m.count = GLsizei(indices.empty() ? v.size() : indices.size());
     glBindVertexArray(m.vao.id());
     glBindBuffer(GL_ARRAY_BUFFER, m.vbo.id());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(MeshVertex)), v.data(), GL_STATIC_DRAW);
+    if (!indices.empty()) {
+        m.ebo = GlObject::create(GlKind::Buffer);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo.id()); // recorded in the VAO
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(GLuint)), indices.data(), GL_STATIC_DRAW);
+    }
     floatAttrib(0, 3, sizeof(MeshVertex), offsetof(MeshVertex, pos));
     floatAttrib(1, 3, sizeof(MeshVertex), offsetof(MeshVertex, normal));
     floatAttrib(2, 3, sizeof(MeshVertex), offsetof(MeshVertex, color));
@@ -133,7 +149,8 @@ void Renderer::drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& 
     glUniform1f(uniform(meshProgram_, "uAlpha"), alpha);
     glUniform1f(uniform(meshProgram_, "uRim"), rim);
     glBindVertexArray(m.vao.id());
-    glDrawArrays(GL_TRIANGLES, 0, m.count);
+    if (m.ebo) glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
+    else glDrawArrays(GL_TRIANGLES, 0, m.count);
     SLERPVIZ_GL_CHECK();
 }
 

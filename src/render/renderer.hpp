@@ -29,14 +29,14 @@ public:
 
 private:
     struct Mesh {
-        GlObject vao, vbo;
-        GLsizei count = 0;
+        GlObject vao, vbo, ebo; // ebo: indices (absent: one vertex per corner)
+        GLsizei count = 0;      // vertices drawn (indices when indexed)
     };
     struct Atlas {
         FontAtlas font;
         GlObject texture;
     };
-    Mesh uploadMesh(const std::vector<MeshVertex>& v);
+    Mesh uploadMesh(const std::vector<MeshVertex>& v, const std::vector<GLuint>& indices = {});
     const Atlas& atlasFor(float pixelSize);
     void drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& f, float alpha, float rim);
     void drawLines(const std::vector<const Polyline*>& lines, const glm::mat4& mvp, const FrameData& f);

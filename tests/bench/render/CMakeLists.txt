@@ -1,3 +1,12 @@
 # Render benchmarks (programs, not tests). Add with: if(SLERPVIZ_WITH_GL) add_subdirectory(render)
 add_executable(bench_minimal_egl bench_minimal_egl.cpp)
 target_link_libraries(bench_minimal_egl PRIVATE slerpviz_headless slerpviz_warnings)
+
+# Per-frame cost of a --frames sequence (1920x1080, 60 frames, 5 runs; see frames_bench.sh for
+# SIZE, FRAMES, RUNS). Not part of `all`, never run by ctest.
+add_custom_target(bench_frames
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/frames_bench.sh $<TARGET_FILE:slerpviz>
+  DEPENDS slerpviz
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  USES_TERMINAL
+  COMMENT "slerpviz render --frames: ms per frame")
