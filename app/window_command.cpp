@@ -4,6 +4,7 @@
 // `slerpviz render` uses; this file only adds the window, the mouse and the screenshot.
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "headless/library_pin.hpp"
 #include "exit_codes.hpp"
 #include "window_settings.hpp"
 
@@ -266,6 +267,7 @@ int runWindowCommand(int argc, char** argv) {
                     "no display (DISPLAY and WAYLAND_DISPLAY are not set). To draw without a display "
                     "use `slerpviz render --out FILE.png` (same options), or run under xvfb-run.");
     glfwSetErrorCallback(glfwErrorCallback);
+    pinGlLibraries(); // before GLFW can dlclose libGL (see library_pin.hpp)
     if (!glfwInit())
         return fail(kCmd, kExitUnavailable,
                     "cannot open the display (glfwInit failed). To draw without a display use "
@@ -285,6 +287,7 @@ int runWindowCommand(int argc, char** argv) {
     }
     if (app.geometry.x >= 0 && app.geometry.y >= 0) glfwSetWindowPos(app.window, app.geometry.x, app.geometry.y);
     glfwMakeContextCurrent(app.window);
+    pinGlLibraries(); // the driver GLX loaded for this context
     glfwSwapInterval(1); // vsync
     const int glVersion = gladLoadGL(glfwGetProcAddress);
     if (!glVersion || GLAD_VERSION_MAJOR(glVersion) * 10 + GLAD_VERSION_MINOR(glVersion) < 33) {

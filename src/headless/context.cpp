@@ -1,5 +1,6 @@
 // Backend choice for headless contexts.
 #include "context.hpp"
+#include "library_pin.hpp"
 
 #include "backends.hpp"
 
@@ -22,17 +23,22 @@ const char* headlessBackendName(HeadlessBackend b) {
 }
 
 ContextResult createHeadlessContext(HeadlessBackend backend) {
+    pinGlLibraries();
     ContextResult r;
     std::string err;
     if (backend == HeadlessBackend::Auto || backend == HeadlessBackend::Egl) {
         r.context = headless_detail::createEglContext(err);
-        if (r.context) return r;
+        if (r.context) {
+            pinGlLibraries(); // now the driver EGL loaded
+            return r;
+        }
         r.error = "egl: " + err;
     }
     if (backend == HeadlessBackend::Auto || backend == HeadlessBackend::OsMesa) {
         err.clear();
         r.context = headless_detail::createOsMesaContext(err);
         if (r.context) {
+            pinGlLibraries();
             r.error.clear();
             return r;
         }
