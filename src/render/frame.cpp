@@ -86,17 +86,6 @@ std::string curveLabel(const SceneState& s, Method m) {
     return s.isTwoKey() ? methodLabel(m) : std::string(methodLabel(m)) + " piecewise";
 }
 
-// The h range shown: [0, 1] for two keys ([-0.5, 1.5] when extrapolating), key times otherwise.
-void hRange(const SceneState& s, double& h0, double& h1) {
-    if (s.isTwoKey()) {
-        h0 = s.extrapolate ? -0.5 : 0.0;
-        h1 = s.extrapolate ? 1.5 : 1.0;
-    } else {
-        h0 = s.tMin();
-        h1 = s.tMax();
-    }
-}
-
 MethodTrace buildTrace(const SceneState& s, Method m, const Vec3d& axis) {
     MethodTrace t;
     t.method = m;

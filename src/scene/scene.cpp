@@ -3,6 +3,16 @@
 
 namespace slerpviz {
 
+void hRange(const SceneState& s, double& hMin, double& hMax) {
+    if (s.isTwoKey()) {
+        hMin = s.extrapolate ? -0.5 : 0.0;
+        hMax = s.extrapolate ? 1.5 : 1.0;
+    } else {
+        hMin = s.tMin();
+        hMax = s.tMax();
+    }
+}
+
 Quatd orientationAt(const SceneState& s, Method m, double h) {
     SequenceOptions opt;
     opt.method = m;

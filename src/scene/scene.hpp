@@ -56,6 +56,10 @@ struct SceneState {
     InterpOptions interpOptions() const { return {path, eulerOrder}; }
 };
 
+// The range h moves over: [0, 1] for two keys ([-0.5, 1.5] when extrapolating), the key times
+// of a sequence otherwise. The slider, playback and the drawn traces and graph all use it.
+void hRange(const SceneState& s, double& hMin, double& hMax);
+
 // Orientation of the object for method m at parameter h (time for sequences).
 Quatd orientationAt(const SceneState& s, Method m, double h);
 

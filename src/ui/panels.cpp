@@ -326,16 +326,6 @@ PanelsLayout panelsLayout(float displayW, float displayH, float uiScale) {
     return l;
 }
 
-void hRange(const SceneState& s, double& hMin, double& hMax) {
-    if (s.isTwoKey()) {
-        hMin = s.extrapolate ? -0.5 : 0.0;
-        hMax = s.extrapolate ? 1.5 : 1.0;
-    } else {
-        hMin = s.tMin();
-        hMax = s.tMax();
-    }
-}
-
 void applyPreset(SceneState& s, UiState& ui, int index) {
     if (index < 0 || index >= kPresetCount) return;
     SceneState next = presetScene(index);

@@ -130,7 +130,4 @@ void advancePlayback(SceneState& s, UiState& ui, double dtSec);
 // camera); sets the status line.
 void applyPreset(SceneState& s, UiState& ui, int index);
 
-// The range of the h slider: [0, 1] (or the key times of a sequence); extrapolate: [-0.5, 1.5].
-void hRange(const SceneState& s, double& hMin, double& hMax);
-
 } // namespace slerpviz
