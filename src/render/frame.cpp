@@ -81,9 +81,14 @@ std::vector<Method> shownMethods(const SceneState& s) {
     return {s.methods.front()};
 }
 glm::vec4 curveColor(const SceneState& s, Method m) { return isSquad(s) ? squadColor() : methodColor(m); }
+// Legend text: short, so it never runs into the curves ("form 5", not the whole formula, which
+// the panels spell out).
 std::string curveLabel(const SceneState& s, Method m) {
     if (isSquad(s)) return "SQUAD";
-    return s.isTwoKey() ? methodLabel(m) : std::string(methodLabel(m)) + " piecewise";
+    const bool form = m >= Method::Form1 && m <= Method::Form5;
+    const std::string label =
+        form ? "form " + std::to_string(int(m) - int(Method::Form1) + 1) : methodLabel(m);
+    return s.isTwoKey() ? label : label + " piecewise";
 }
 
 MethodTrace buildTrace(const SceneState& s, Method m, const Vec3d& axis) {
