@@ -91,6 +91,16 @@ std::string curveLabel(const SceneState& s, Method m) {
     return s.isTwoKey() ? label : label + " piecewise";
 }
 
+// Where method m's q(h) puts the traced body axis: q v q*, the rotation applied to v. For a unit
+// q that is the rotated axis on the unit sphere; raw LERP's q is not unit, and q v q* has length
+// |q|^2, so its trace is the chord that cuts inside the sphere (radius cos^2(Omega/2) at h = 1/2)
+// while pointing where NLERP's does: the lesson's "LERP leaves the sphere", in three dimensions.
+glm::vec3 axisTip(const SceneState& s, Method m, double h, const Vec3d& axis) {
+    const Quatd q = orientationAt(s, m, h);
+    const double scale = m == Method::Lerp ? dot4(q, q) : 1.0;
+    return toVec3f(rotateVector(q, axis) * scale);
+}
+
 MethodTrace buildTrace(const SceneState& s, Method m, const Vec3d& axis) {
     MethodTrace t;
     t.method = m;
@@ -98,26 +108,16 @@ MethodTrace buildTrace(const SceneState& s, Method m, const Vec3d& axis) {
     const int ticks = std::clamp(s.ticks, 1, 1000);
     double h0 = 0, h1 = 1;
     hRange(s, h0, h1);
-    if (s.isTwoKey()) {
-        // Raw LERP's samples are not unit; traceAxis normalises each one, so the trace shows the
-        // direction of the lerp, i.e. the rotation it stands for (identical path to NLERP).
-        const auto path = traceAxis(sampleMethod(m, s.p(), s.q(), kTraceSteps, s.interpOptions(), h0, h1), axis);
-        for (const Vec3d& v : path) t.path.push_back(toVec3f(v));
-        const auto tickSamples = sampleMethod(m, s.p(), s.q(), ticks, s.interpOptions(), 0.0, 1.0);
-        const auto tickPts = traceAxis(tickSamples, axis);
-        for (size_t i = 0; i < tickPts.size(); ++i) {
-            t.tickH.push_back(tickSamples[i].h);
-            t.ticks.push_back(toVec3f(tickPts[i]));
-        }
-    } else {
-        const int steps = kTraceSteps * int(s.sequence.keys.size() - 1);
-        for (double h : hValues(h0, h1, steps)) t.path.push_back(toVec3f(rotateVector(orientationAt(s, m, h), axis)));
-        for (double h : hValues(h0, h1, ticks)) {
-            t.tickH.push_back(h);
-            t.ticks.push_back(toVec3f(rotateVector(orientationAt(s, m, h), axis)));
-        }
+    // Two keys: kTraceSteps intervals over the h range; sequences: as many per segment.
+    const int steps = kTraceSteps * int(s.sequence.keys.size() - 1);
+    for (double h : hValues(h0, h1, steps)) t.path.push_back(axisTip(s, m, h, axis));
+    // Equal-h ticks over [0, 1] for two keys (also when extrapolating), the key times otherwise.
+    const double t0 = s.isTwoKey() ? 0.0 : h0, t1 = s.isTwoKey() ? 1.0 : h1;
+    for (double h : hValues(t0, t1, ticks)) {
+        t.tickH.push_back(h);
+        t.ticks.push_back(axisTip(s, m, h, axis));
     }
-    t.current = toVec3f(rotateVector(orientationAt(s, m, s.h), axis));
+    t.current = axisTip(s, m, s.h, axis);
     return t;
 }
 
