@@ -35,7 +35,7 @@ Vec3d unitTraceAxis(const SceneState& s) {
 double niceCeil(double v) {
     if (!(v > 0.0) || !std::isfinite(v)) return 1.0;
     const double p = std::pow(10.0, std::floor(std::log10(v)));
-    for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    for (double m : {1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0}) { // fifths stay readable
         if (m * p >= v * (1.0 - 1e-12)) return m * p;
     }
     return 10.0 * p;
@@ -236,7 +236,15 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
         reference = buildCurve(pw, Method::Slerp, h0, h1);
         grow(*reference);
     }
-    g.yMax = niceCeil(maxOmega * 1.08);
+    // Headroom: the legend sits in the plot's top-right corner, so the curves are kept below its
+    // last row (rows of 1.25 font from 0.9 font down; capped so a long legend cannot flatten the
+    // curves to nothing), then rounded up to a nice scale.
+    const bool anyClosedForm = std::any_of(curves.begin(), curves.end(),
+                                           [](const Curve& c) { return !c.closedForm.empty(); });
+    const int legendRows = int(shown.size()) + (reference ? 1 : 0) + (anyClosedForm ? 1 : 0);
+    const double legendFrac =
+        std::min(0.3, (0.9 + 1.25 * legendRows) * double(font) / std::max(1.0, double(g.plot.height())));
+    g.yMax = niceCeil(maxOmega * 1.04 / (1.0 - legendFrac));
     Overlay2D& o = f.overlay;
     const RectPx& p = g.plot;
     auto toPx = [&](double x, double y) {
@@ -321,9 +329,7 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
         for (Polyline& d : dashed(ref, 4.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
         ly += 1.25f * font;
     }
-    bool anyClosed = false;
-    for (const Curve& c : curves) anyClosed = anyClosed || !c.closedForm.empty();
-    if (anyClosed) {
+    if (anyClosedForm) {
         o.texts.push_back({"closed form", {lx1 - 2.2f * font, ly}, dimText, small, TextAlign::Right});
         Polyline cf{{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)}, {0.9f, 0.9f, 0.9f, 1.0f}, 1.3f * f.pxScale};
         for (Polyline& d : dashed(cf, 4.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
