@@ -38,4 +38,18 @@ bool parseRotationFlag(const char* command, const char* flag, const std::string&
     return true;
 }
 
+bool parseMethodFlags(const std::vector<std::string>& names, std::vector<Method>& out,
+                      std::string& error) {
+    out.clear();
+    for (const std::string& n : names) {
+        const auto m = parseMethod(n);
+        if (!m) {
+            error = "--method: unknown method '" + n + "' (see --help)";
+            return false;
+        }
+        out.push_back(*m);
+    }
+    return true;
+}
+
 } // namespace slerpviz

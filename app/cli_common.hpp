@@ -4,11 +4,13 @@
 
 #include "exit_codes.hpp"
 
+#include "core/interpolate.hpp"
 #include "core/rotation.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 namespace slerpviz {
 
@@ -21,5 +23,10 @@ int fail(const char* command, int code, const std::string& message);
 // Parses a rotation flag; on success prints the normalisation notice (if any) on stderr.
 bool parseRotationFlag(const char* command, const char* flag, const std::string& text, Quatd& out,
                        std::string& error);
+
+// Parses repeated --method names into out (cleared first); on an unknown name returns false with
+// error "--method: unknown method 'x' (see --help)" (a usage error, 64).
+bool parseMethodFlags(const std::vector<std::string>& names, std::vector<Method>& out,
+                      std::string& error);
 
 } // namespace slerpviz

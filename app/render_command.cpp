@@ -214,14 +214,8 @@ int runRenderCommand(int argc, char** argv) {
         if (!std::isfinite(h)) return fail(kCmd, kExitDataErr, "--h must be a finite number");
         scene.h = h;
     }
-    if (!methodNames.empty()) {
-        scene.methods.clear();
-        for (const std::string& n : methodNames) {
-            const auto m = parseMethod(n);
-            if (!m) return fail(kCmd, kExitUsage, "--method: unknown method '" + n + "' (see --help)");
-            scene.methods.push_back(*m);
-        }
-    }
+    if (!methodNames.empty() && !parseMethodFlags(methodNames, scene.methods, err))
+        return fail(kCmd, kExitUsage, err);
     if (asGiven) scene.path = Path::AsGiven;
     if (shortest) scene.path = Path::Shortest;
     if (app.count("--ticks")) scene.ticks = ticks;

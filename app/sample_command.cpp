@@ -46,11 +46,7 @@ int runSampleCommand(int argc, char** argv) {
         haveScene = true;
     }
     std::vector<Method> methods;
-    for (const std::string& n : methodNames) {
-        const auto m = parseMethod(n);
-        if (!m) return fail("sample", kExitUsage, "--method: unknown method '" + n + "' (see --help)");
-        methods.push_back(*m);
-    }
+    if (std::string err; !parseMethodFlags(methodNames, methods, err)) return fail("sample", kExitUsage, err);
     if (methods.empty()) methods = haveScene ? scene.methods : std::vector<Method>{Method::Slerp};
     InterpOptions opt = haveScene ? scene.interpOptions() : InterpOptions{};
     if (asGiven) opt.path = Path::AsGiven;

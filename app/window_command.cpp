@@ -24,6 +24,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -116,17 +117,14 @@ int buildScene(const WindowOptions& o, SceneState& s) {
         if (!o.qText.empty() && !parseRotationFlag(kCmd, "--q", o.qText, q, err)) return fail(kCmd, kExitDataErr, err);
         s.sequence.keys = {{0.0, p}, {1.0, q}};
     }
-    if (!o.methodNames.empty()) {
-        s.methods.clear();
-        for (const std::string& n : o.methodNames) {
-            const auto m = parseMethod(n);
-            if (!m) return fail(kCmd, kExitUsage, "--method: unknown method '" + n + "' (see --help)");
-            s.methods.push_back(*m);
-        }
-    }
+    if (!o.methodNames.empty() && !parseMethodFlags(o.methodNames, s.methods, err))
+        return fail(kCmd, kExitUsage, err);
     if (o.asGiven) s.path = Path::AsGiven;
     if (o.shortest) s.path = Path::Shortest;
-    if (o.h) s.h = *o.h;
+    if (o.h) {
+        if (!std::isfinite(*o.h)) return fail(kCmd, kExitDataErr, "--h must be a finite number");
+        s.h = *o.h;
+    }
     if (o.uiScale) {
         if (!(*o.uiScale >= 0.5 && *o.uiScale <= 4.0)) return fail(kCmd, kExitUsage, "--ui-scale must be in 0.5..4");
         s.uiScale = *o.uiScale;

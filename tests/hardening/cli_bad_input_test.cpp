@@ -95,6 +95,10 @@ const BadInput kSampleCases[] = {
     {"out_under_file", {"sample", "--out", "/dev/null/x.csv"}, 73, "/dev/null/x.csv"},
     {"out_is_directory", {"sample", "--out", "@DIR/adir"}, 73, "adir"},
     {"out_missing_dir", {"sample", "--out", "@DIR/no/such/dir/x.csv"}, 73, "x.csv"},
+    // The window checks its flags before it looks for a display.
+    {"window_h_nan", {"--h", "nan"}, 65, "--h must be a finite number"},
+    {"window_unknown_method", {"--method", "warp"}, 64, "unknown method 'warp'"},
+    {"window_zero_quaternion", {"--q", "0,0,0,0"}, 65, "zero-length quaternion"},
 };
 
 const BadInput kRenderCases[] = {
