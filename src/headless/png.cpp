@@ -1,6 +1,8 @@
 // PNG encoding (libdeflate for the deflate stream and the CRCs) + mkstemp + rename.
 #include "png.hpp"
 
+#include "scene/scene_io.hpp"
+
 #include <libdeflate.h>
 
 #include <sys/stat.h>
@@ -99,46 +101,10 @@ const std::vector<std::uint8_t>& PngEncoder::encode(const Image& img) {
 }
 
 std::string writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-    const std::filesystem::path target(path);
-    std::error_code ec;
-    if (std::filesystem::is_directory(target, ec)) return "cannot write " + path + ": is a directory";
-    const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-    // ".NAME.tmp-XXXXXX", built by appending (GCC 12's -Wrestrict misfires on "." + string here).
-    std::string name(1, '.');
-    name += target.filename().string();
-    name += ".tmp-XXXXXX";
-    std::string tmpl = (dir / name).string();
-    const int fd = mkstemp(tmpl.data());
-    if (fd < 0) return "cannot write " + path + ": " + std::strerror(errno);
-    size_t done = 0;
-    while (done < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            const std::string why = std::strerror(n < 0 ? errno : ENOSPC);
-            ::close(fd);
-            ::unlink(tmpl.c_str());
-            return "cannot write " + path + ": " + why;
-        }
-        done += size_t(n);
-    }
-    // mkstemp makes the file 0600; give it the mode a plain fopen would (0666 less the umask).
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    ::fchmod(fd, 0666 & ~mask);
-    // No fsync: the rename is atomic for other processes, which is what a half-written image
-    // would break; durability across a power cut is not worth ~ms a frame of a sequence.
-    if (::close(fd) != 0) {
-        const std::string why = std::strerror(errno);
-        ::unlink(tmpl.c_str());
-        return "cannot write " + path + ": " + why;
-    }
-    if (std::rename(tmpl.c_str(), path.c_str()) != 0) {
-        const std::string why = std::strerror(errno);
-        ::unlink(tmpl.c_str());
-        return "cannot write " + path + ": " + why;
-    }
-    return {};
+    // The project's one atomic writer (scene_io), without fsync: a sequence writes many frames,
+    // and the rename alone keeps anyone from seeing a half-written image.
+    return writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                           /*sync=*/false);
 }
 
 std::string writePngAtomic(const std::string& path, const Image& img, PngEncoder& encoder) {

@@ -344,31 +344,38 @@ std::string sceneToJson(const SceneState& s) {
     return root.dump(2) + "\n";
 }
 
-std::string writeFileAtomic(const std::string& path, const std::string& text) {
+std::string writeFileAtomic(const std::string& path, std::string_view bytes, bool sync) {
     std::string tmpl = path + ".tmp-XXXXXX";
     const int fd = mkstemp(tmpl.data());
     if (fd < 0) return path + ": cannot create a temporary file beside it (" + std::strerror(errno) + ")";
-    const char* p = text.data();
-    size_t left = text.size();
+    auto failWith = [&](const std::string& what) {
+        const std::string err = std::strerror(errno);
+        ::close(fd);
+        ::unlink(tmpl.c_str());
+        return path + ": " + what + " (" + err + ")";
+    };
+    const char* p = bytes.data();
+    size_t left = bytes.size();
     while (left > 0) {
         const ssize_t n = ::write(fd, p, left);
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            const std::string err = std::strerror(errno);
-            ::close(fd);
-            ::unlink(tmpl.c_str());
-            return path + ": write failed (" + err + ")";
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            if (n == 0) errno = ENOSPC;
+            return failWith("write failed");
         }
         p += n;
         left -= size_t(n);
     }
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    // mkstemp creates 0600; a scene, CSV or image is an ordinary user file.
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::fchmod(fd, 0666 & ~mask);
+    if (sync && ::fsync(fd) != 0) return failWith("write failed");
+    if (::close(fd) != 0) {
         const std::string err = std::strerror(errno);
         ::unlink(tmpl.c_str());
         return path + ": write failed (" + err + ")";
     }
-    // mkstemp creates 0600; a scene or image is an ordinary user file.
-    ::chmod(tmpl.c_str(), 0644);
     if (std::rename(tmpl.c_str(), path.c_str()) != 0) {
         const std::string err = std::strerror(errno);
         ::unlink(tmpl.c_str());

@@ -6,6 +6,7 @@
 #include "scene.hpp"
 
 #include <string>
+#include <string_view>
 
 namespace slerpviz {
 
@@ -24,9 +25,12 @@ SceneLoad loadSceneFile(const std::string& path);
 
 std::string sceneToJson(const SceneState& s);
 
-// Writes text to path atomically (path + ".tmp-XXXXXX" then rename). Returns an error message,
-// empty on success; on failure the previous file, if any, is untouched.
-std::string writeFileAtomic(const std::string& path, const std::string& text);
+// Writes bytes to path atomically (path + ".tmp-XXXXXX" beside it, then rename), with the mode a
+// plain fopen would give (0666 less the umask). Returns an error message, empty on success; on
+// failure the previous file, if any, is untouched and no temporary is left. sync: fsync before
+// the rename (durable across a power cut; image sequences skip it, the rename alone already keeps
+// other processes from ever seeing a half-written file).
+std::string writeFileAtomic(const std::string& path, std::string_view bytes, bool sync = true);
 std::string saveSceneFile(const std::string& path, const SceneState& s);
 
 } // namespace slerpviz
