@@ -124,7 +124,7 @@ void renderInto(Session& s, SceneState& scene, int width, int height, bool withU
     s.target->resolve();
     glFinish();
     const double t3 = now();
-    s.target->readInto(img);
+    s.target->readRawInto(img); // GL's rows: the PNG encoder flips them on its own thread
     t.build += t1 - t0;
     t.draw += t2 - t1;
     t.resolve += t3 - t2;
@@ -175,8 +175,10 @@ int runRenderCommand(int argc, char** argv) {
                                        "numbering (frame_{04}.png), or ends in .gif/.mp4 (default 60)");
     app.add_option("--out", out, "output file: .png (or numbered pattern), .gif, .mp4")->required();
     app.add_flag("--no-ui", noUi, "leave out the ImGui panels (the graph and its labels stay)");
-    app.add_option("--msaa", msaa, "multisample antialiasing: samples a pixel, 0 (off), 2, 4 (default) or 8; "
-                                   "the context may offer fewer (llvmpipe: 4)");
+    app.add_option("--msaa", msaa, "multisample antialiasing: samples a pixel, 0 (off), 2, 4 or 8; the "
+                                   "context may offer fewer (llvmpipe: 4). Default 4, but 0 for --frames "
+                                   "on a software rasteriser such as llvmpipe (lines, dots and text are "
+                                   "smooth without it; 4 samples make each frame ~4x as slow there)");
     app.add_option("--encode-threads", encodeThreads, "--frames: threads encoding PNG frames while the next is "
                                                       "drawn, 1..64 (default: the cores less one, at least 1)");
     app.add_option("--backend", backendName, "headless context: auto (EGL, then OSMesa), egl, osmesa");
@@ -242,8 +244,10 @@ int runRenderCommand(int argc, char** argv) {
     if (std::getenv("SLERPVIZ_VERBOSE")) std::fprintf(stderr, "slerpviz render: %s\n", s.context->description().c_str());
     try {
         s.renderer = std::make_unique<Renderer>(RendererConfig{}, model.mesh);
-        // 4 samples by default: llvmpipe's MSAA cost grows with the count; 4 smooths lines and
-        // edges well (and llvmpipe offers no other count above 1).
+        // 4 samples by default (they smooth the object's edges; lines, dots and text are smoothed
+        // in their shaders either way). A sequence on a CPU rasteriser goes without: there they
+        // cost ~4x the frame, and a sequence is where the cost per frame counts.
+        if (!app.count("--msaa")) msaa = frames > 0 && isSoftwareRasterizer() ? 0 : 4;
         s.target = std::make_unique<OffscreenTarget>(width, height, msaa);
         if (scene.showUi) s.ui = std::make_unique<HeadlessUi>(*s.context, scene, defaultShaderDir());
 

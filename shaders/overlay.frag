@@ -1,9 +1,7 @@
+// Text: glyph quads over the single-channel coverage atlas (rectangles go through flat.frag).
 #version 330 core
 in vec2 vUv;
 in vec4 vColor;
-uniform sampler2D uAtlas; // single channel glyph coverage
+uniform sampler2D uAtlas;
 out vec4 fragColor;
-void main() {
-    float cover = vUv.x < 0.0 ? 1.0 : texture(uAtlas, vUv).r;
-    fragColor = vec4(vColor.rgb, vColor.a * cover);
-}
+void main() { fragColor = vec4(vColor.rgb, vColor.a * texture(uAtlas, vUv).r); }

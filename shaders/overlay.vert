@@ -1,4 +1,4 @@
-// The 2D layer in pixels (origin top-left): filled rectangles and text quads.
+// Text quads of the 2D layer, in pixels (origin top-left).
 #version 330 core
 layout(location = 0) in vec2 aPos;
 layout(location = 1) in vec2 aUv; // u < 0: solid fill, no texture

@@ -83,6 +83,7 @@ void OffscreenTarget::readInto(Image& img) {
     SLERPVIZ_GL_CHECK();
     img.width = width_;
     img.height = height_;
+    img.bottomUp = false;
     if (img.rgba.size() != bytes) img.rgba.resize(bytes);
     // One pass: GL's rows go bottom-up, images go top-down; and the background is opaque, so
     // alpha is forced to 255 (blended translucent overlays must not leave a partly transparent
@@ -98,6 +99,19 @@ void OffscreenTarget::readInto(Image& img) {
         }
     }
     glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msFbo_.id() : fbo_.id());
+}
+
+void OffscreenTarget::readRawInto(Image& img) {
+    const size_t bytes = size_t(width_) * size_t(height_) * 4;
+    if (img.rgba.size() != bytes) img.rgba.resize(bytes);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msFbo_.id() : fbo_.id());
+    SLERPVIZ_GL_CHECK();
+    img.width = width_;
+    img.height = height_;
+    img.bottomUp = true;
 }
 
 Image OffscreenTarget::readback() {

@@ -11,7 +11,11 @@ namespace slerpviz {
 
 struct Image {
     int width = 0, height = 0;
-    std::vector<std::uint8_t> rgba; // rows top to bottom, 4 bytes a pixel
+    std::vector<std::uint8_t> rgba; // 4 bytes a pixel; rows top to bottom unless bottomUp
+    // As GL reads them (OffscreenTarget::readRawInto): rows bottom to top, and the alpha channel
+    // not to be trusted (blending may leave 254 over an opaque background): an opaque image.
+    // The PNG encoder flips and drops alpha as it copies rows, so the drawing thread need not.
+    bool bottomUp = false;
 };
 
 class OffscreenTarget {
@@ -24,6 +28,11 @@ public:
     void resolve();             // multisampled: blit into the single-sample buffer (else nothing)
     void readInto(Image& img);  // reads the resolved pixels into img (its storage reused when it
                                 // is large enough): rows top-down, alpha forced to 255
+    // The fast half for sequences: the resolved pixels as GL has them, straight into img with
+    // bottomUp set (no flip, no pass over the pixels on the drawing thread: llvmpipe's
+    // glReadPixels of RGBA bytes is one copy, ~0.3 ms at 1920x1080, and the flip that readInto()
+    // does took several times that). The PNG encoder flips as it copies rows.
+    void readRawInto(Image& img);
     int samples() const { return samples_; }
     int width() const { return width_; }
     int height() const { return height_; }

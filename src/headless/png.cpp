@@ -52,8 +52,8 @@ const std::vector<std::uint8_t>& PngEncoder::encode(const Image& img) {
     const size_t pixels = size_t(img.width > 0 ? img.width : 0) * size_t(img.height > 0 ? img.height : 0);
     if (pixels == 0 || img.rgba.size() < pixels * 4) return file_;
     const std::uint8_t* src = img.rgba.data();
-    bool opaque = true;
-    for (size_t i = 3; i < pixels * 4 && opaque; i += 4) opaque = src[i] == 255;
+    bool opaque = true; // a bottomUp image is opaque by definition (its alpha is not trusted)
+    for (size_t i = 3; i < pixels * 4 && opaque && !img.bottomUp; i += 4) opaque = src[i] == 255;
     const size_t channels = opaque ? 3 : 4, row = size_t(img.width) * channels;
     // Rows for the deflate stream: a filter byte (0: none) and the pixels. Row filters (Up, Sub,
     // Paeth) make these images larger under level 1 and cost a pass; none it is.
@@ -61,7 +61,8 @@ const std::vector<std::uint8_t>& PngEncoder::encode(const Image& img) {
     if (rows_.size() != raw) rows_.resize(raw);
     for (int y = 0; y < img.height; ++y) {
         std::uint8_t* d = rows_.data() + (row + 1) * size_t(y);
-        const std::uint8_t* s = src + size_t(y) * size_t(img.width) * 4;
+        const int from = img.bottomUp ? img.height - 1 - y : y; // PNG rows go top-down
+        const std::uint8_t* s = src + size_t(from) * size_t(img.width) * 4;
         *d++ = 0;
         if (channels == 4) {
             std::memcpy(d, s, row);

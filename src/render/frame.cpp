@@ -195,6 +195,20 @@ void addAxisTriad(FrameData& f, const glm::quat& q) {
     }
 }
 
+// The translucent panel with the plot box on it, as rectangles that do not overlap, so that each
+// pixel is blended once (a software rasteriser pays for every blended pixel): four strips of
+// the panel around the box, and the box in the colour of its fill over the panel's, which the
+// "over" operator composes into one: alpha A = a + b(1 - a), colour (a c_a + b(1 - a) c_b) / A.
+void addPanelFills(Overlay2D& o, const RectPx& panel, const glm::vec4& panelColor, const RectPx& box, const glm::vec4& boxColor) {
+    const float a = boxColor.a, b = panelColor.a * (1.0f - a), alpha = a + b;
+    const glm::vec3 rgb = alpha > 0.0f ? (a * glm::vec3(boxColor) + b * glm::vec3(panelColor)) / alpha : glm::vec3(0.0f);
+    o.rects.push_back({{panel.x0, panel.y0, panel.x1, box.y0}, panelColor}); // above the box
+    o.rects.push_back({{panel.x0, box.y1, panel.x1, panel.y1}, panelColor}); // below
+    o.rects.push_back({{panel.x0, box.y0, box.x0, box.y1}, panelColor});     // left
+    o.rects.push_back({{box.x1, box.y0, panel.x1, box.y1}, panelColor});     // right
+    o.rects.push_back({box, glm::vec4(rgb, alpha)});
+}
+
 void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     GraphLayout& g = f.graph;
     g.visible = lay.graphPanel.width() > 40.0f && lay.graphPanel.height() > 40.0f;
@@ -253,8 +267,7 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
         return glm::vec3(float(p.x0 + tx * p.width()), float(p.y1 - ty * p.height()), 0.0f);
     };
 
-    o.rects.push_back({g.panel, {0.07f, 0.08f, 0.10f, 0.88f}});
-    o.rects.push_back({p, {0.04f, 0.05f, 0.06f, 0.90f}});
+    addPanelFills(o, g.panel, {0.07f, 0.08f, 0.10f, 0.88f}, p, {0.04f, 0.05f, 0.06f, 0.90f});
     const glm::vec4 gridColor{0.55f, 0.60f, 0.70f, 0.22f};
     const glm::vec4 textColor{0.88f, 0.90f, 0.94f, 1.0f};
     const glm::vec4 dimText{0.70f, 0.73f, 0.80f, 1.0f};

@@ -1,6 +1,8 @@
 // RAII for GL names and the debug GL error check.
 #include "gl_util.hpp"
 
+#include <cctype>
+
 #include <string>
 
 namespace slerpviz {
@@ -42,6 +44,16 @@ void GlObject::reset() {
     case GlKind::Shader: glDeleteShader(id_); break;
     }
     id_ = 0;
+}
+
+bool isSoftwareRasterizer() {
+    const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    if (!r) return false;
+    std::string name(r);
+    for (char& c : name) c = char(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* cpu : {"llvmpipe", "softpipe", "swrast", "swiftshader", "software"})
+        if (name.find(cpu) != std::string::npos) return true;
+    return false;
 }
 
 void checkGlError(const char* file, int line) {

@@ -2,6 +2,7 @@
 // streamed each frame through one dynamic buffer.
 #include "renderer.hpp"
 
+#include "line_mesh.hpp"
 #include "shader.hpp"
 
 #include <glm/ext/matrix_transform.hpp>
@@ -14,12 +15,6 @@
 namespace slerpviz {
 namespace {
 
-struct LineVertex {
-    glm::vec3 pos;
-    glm::vec4 color;
-    float width;
-    float fade;
-};
 struct MarkerVertex {
     glm::vec3 pos;
     glm::vec4 color;
@@ -32,29 +27,41 @@ struct OverlayVertex {
     glm::vec4 color;
 };
 
-// The unit sphere as a (rings + 1) x (segments + 1) vertex grid and the triangles indexing it:
-// the same triangles as one vertex per corner, with ~6x fewer vertex shader runs (llvmpipe runs
-// vertex work on the drawing thread: this was ~3 ms a frame).
+// The part of the unit sphere the eye sees, as a cap about the +z axis that glass.vert turns to
+// face the eye: vertex (cos phi, sin phi, t), t = 0 at the cap's centre, 1 on the silhouette.
+// Rings crowd towards the silhouette, where the rim light changes fastest; the outer rings have
+// 128 segments (the silhouette within 0.13 px of a circle at 1080 px), inner ones fewer, so that
+// the triangles stay fat: llvmpipe's cost is per triangle and per 4x4 block a triangle touches,
+// and a latitude-longitude sphere of this silhouette quality drew 9,000 triangles and culled half.
 struct IndexedMesh {
     std::vector<MeshVertex> vertices;
     std::vector<GLuint> indices;
 };
-IndexedMesh sphereMesh(int rings, int segments) {
+IndexedMesh sphereCapMesh() {
+    struct Ring {
+        float t;
+        int segments;
+    };
+    static constexpr Ring kRings[] = {{0.0f, 1}, {0.3f, 16}, {0.55f, 32}, {0.75f, 64}, {0.88f, 128}, {0.96f, 128}, {1.0f, 128}};
     IndexedMesh m;
     const glm::vec3 c{0.50f, 0.62f, 0.85f};
-    for (int i = 0; i <= rings; ++i) {
-        for (int j = 0; j <= segments; ++j) {
-            const float th = float(M_PI) * float(i) / float(rings);           // from +z down
-            const float ph = 2.0f * float(M_PI) * float(j) / float(segments); // about z
-            const glm::vec3 p{std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
-            m.vertices.push_back(MeshVertex{p, p, c});
+    std::vector<GLuint> first; // index of each ring's first vertex
+    for (const Ring& r : kRings) {
+        first.push_back(GLuint(m.vertices.size()));
+        for (int j = 0; j < r.segments; ++j) {
+            const float ph = 2.0f * float(M_PI) * float(j) / float(r.segments);
+            m.vertices.push_back(MeshVertex{{std::cos(ph), std::sin(ph), r.t}, {0.0f, 0.0f, 1.0f}, c});
         }
     }
-    auto at = [&](int i, int j) { return GLuint(i * (segments + 1) + j); };
-    for (int i = 0; i < rings; ++i) {
-        for (int j = 0; j < segments; ++j) {
-            const GLuint a = at(i, j), b = at(i + 1, j), d = at(i + 1, j + 1), e = at(i, j + 1);
-            m.indices.insert(m.indices.end(), {a, b, d, a, d, e}); // counter-clockwise seen from outside
+    // Between rings of n and k*n segments (k = 1 or 2, or the centre to the first ring): walk
+    // the outer ring, fanning each outer edge to the inner vertex at its start angle.
+    for (size_t i = 0; i + 1 < std::size(kRings); ++i) {
+        const int n = kRings[i].segments, o = kRings[i + 1].segments, k = o / n;
+        auto inner = [&](int j) { return first[i] + GLuint(j % n); };
+        auto outer = [&](int j) { return first[i + 1] + GLuint(j % o); };
+        for (int j = 0; j < o; ++j) {
+            m.indices.insert(m.indices.end(), {inner(j / k), outer(j), outer(j + 1)});
+            if ((j + 1) % k == 0 && n > 1) m.indices.insert(m.indices.end(), {inner(j / k), outer(j + 1), inner(j / k + 1)});
         }
     }
     return m;
@@ -67,6 +74,11 @@ void floatAttrib(GLuint index, int count, size_t stride, size_t offset) {
 }
 
 GLint uniform(const GlObject& prog, const char* name) { return glGetUniformLocation(prog.id(), name); }
+
+// Key light from above, behind the camera's left shoulder (world space, unit).
+glm::vec3 keyLight(const FrameData& f) {
+    return glm::normalize(glm::vec3(glm::inverse(f.camera.view) * glm::vec4(-0.4f, 0.8f, 0.6f, 0.0f)));
+}
 
 template <class V> void streamVertices(GLuint vao, GLuint vbo, const std::vector<V>& v) {
     glBindVertexArray(vao);
@@ -81,13 +93,13 @@ Renderer::Renderer(const RendererConfig& config, const MeshData& model)
     : fontPath_(config.fontPath.empty() ? defaultFontPath() : config.fontPath) {
     const std::string dir = config.shaderDir.empty() ? defaultShaderDir() : config.shaderDir;
     meshProgram_ = buildProgram(dir, "mesh");
-    lineProgram_ = buildProgram(dir, "line", true);
+    glassProgram_ = buildProgram(dir, "glass");
+    flatProgram_ = buildProgram(dir, "flat");
     markerProgram_ = buildProgram(dir, "marker");
     overlayProgram_ = buildProgram(dir, "overlay");
     model_ = uploadMesh(model.vertices);
-    // 48 x 96 quads: the silhouette's polygon error 1 - cos(pi/96) ~ 5e-4 of the radius.
-    const IndexedMesh sphere = sphereMesh(48, 96);
-    sphere_ = uploadMesh(sphere.vertices, sphere.indices);
+    const IndexedMesh cap = sphereCapMesh();
+    sphereCap_ = uploadMesh(cap.vertices, cap.indices);
     dynVao_ = GlObject::create(GlKind::VertexArray);
     dynVbo_ = GlObject::create(GlKind::Buffer);
     atlasFor(14.0f); // fail early (RenderError) when the font is missing
@@ -137,17 +149,15 @@ const Renderer::Atlas& Renderer::atlasFor(float pixelSize) {
     return atlases_.emplace(key, std::move(a)).first->second;
 }
 
-void Renderer::drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& f, float alpha, float rim) {
+void Renderer::drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& f, float alpha) {
     glUseProgram(meshProgram_.id());
     const glm::mat4 vp = f.camera.proj * f.camera.view;
-    // Key light from above, behind the camera's left shoulder.
-    const glm::vec3 light = glm::normalize(glm::vec3(glm::inverse(f.camera.view) * glm::vec4(-0.4f, 0.8f, 0.6f, 0.0f)));
+    const glm::vec3 light = keyLight(f);
     glUniformMatrix4fv(uniform(meshProgram_, "uModel"), 1, GL_FALSE, glm::value_ptr(model));
     glUniformMatrix4fv(uniform(meshProgram_, "uViewProj"), 1, GL_FALSE, glm::value_ptr(vp));
     glUniform3fv(uniform(meshProgram_, "uEye"), 1, glm::value_ptr(f.camera.eye));
     glUniform3fv(uniform(meshProgram_, "uLightDir"), 1, glm::value_ptr(light));
     glUniform1f(uniform(meshProgram_, "uAlpha"), alpha);
-    glUniform1f(uniform(meshProgram_, "uRim"), rim);
     glBindVertexArray(m.vao.id());
     if (m.ebo) glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
     else glDrawArrays(GL_TRIANGLES, 0, m.count);
@@ -155,24 +165,43 @@ void Renderer::drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& 
 }
 
 void Renderer::drawLines(const std::vector<const Polyline*>& lines, const glm::mat4& mvp, const FrameData& f) {
-    std::vector<LineVertex> v;
-    for (const Polyline* l : lines) {
-        for (size_t i = 1; i < l->points.size(); ++i) {
-            v.push_back({l->points[i - 1], l->color, l->widthPx, l->backFade});
-            v.push_back({l->points[i], l->color, l->widthPx, l->backFade});
-        }
-    }
-    if (v.empty()) return;
-    streamVertices(dynVao_.id(), dynVbo_.id(), v);
-    floatAttrib(0, 3, sizeof(LineVertex), offsetof(LineVertex, pos));
-    floatAttrib(1, 4, sizeof(LineVertex), offsetof(LineVertex, color));
-    floatAttrib(2, 1, sizeof(LineVertex), offsetof(LineVertex, width));
-    floatAttrib(3, 1, sizeof(LineVertex), offsetof(LineVertex, fade));
-    glUseProgram(lineProgram_.id());
-    glUniformMatrix4fv(uniform(lineProgram_, "uMvp"), 1, GL_FALSE, glm::value_ptr(mvp));
-    glUniform3fv(uniform(lineProgram_, "uEye"), 1, glm::value_ptr(f.camera.eye));
-    glUniform2f(uniform(lineProgram_, "uViewport"), float(f.width), float(f.height));
-    glDrawArrays(GL_LINES, 0, GLsizei(v.size()));
+    flat_.clear();
+    const glm::vec2 viewport(float(f.width), float(f.height));
+    for (const Polyline* l : lines) appendLine(flat_, *l, mvp, f.camera.eye, viewport);
+    drawFlat();
+}
+
+void Renderer::drawFlat() {
+    if (flat_.empty()) return;
+    streamVertices(dynVao_.id(), dynVbo_.id(), flat_);
+    floatAttrib(0, 4, sizeof(FlatVertex), offsetof(FlatVertex, clip));
+    floatAttrib(1, 4, sizeof(FlatVertex), offsetof(FlatVertex, color));
+    floatAttrib(2, 2, sizeof(FlatVertex), offsetof(FlatVertex, edge));
+    glDisableVertexAttribArray(3);
+    glUseProgram(flatProgram_.id());
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(flat_.size()));
+    flat_.clear();
+    SLERPVIZ_GL_CHECK();
+}
+
+void Renderer::drawGlassSphere(const FrameData& f) {
+    const float dist = glm::length(f.camera.eye);
+    if (!(dist > 1.0001f)) return; // the eye on or inside the sphere: no outside to see
+    // The cap's frame: w towards the eye, u and v across it (u x v = w).
+    const glm::vec3 w = f.camera.eye / dist;
+    const glm::vec3 u = glm::normalize(std::fabs(w.z) < 0.9f ? glm::cross(glm::vec3(0, 0, 1), w) : glm::cross(glm::vec3(1, 0, 0), w));
+    const glm::mat3 frame(u, glm::cross(w, u), w);
+    glUseProgram(glassProgram_.id());
+    const glm::mat4 vp = f.camera.proj * f.camera.view;
+    glUniformMatrix4fv(uniform(glassProgram_, "uViewProj"), 1, GL_FALSE, glm::value_ptr(vp));
+    glUniformMatrix3fv(uniform(glassProgram_, "uCapFrame"), 1, GL_FALSE, glm::value_ptr(frame));
+    glUniform1f(uniform(glassProgram_, "uThetaMax"), std::acos(1.0f / dist)); // where x . eye = 1
+    glUniform3fv(uniform(glassProgram_, "uEye"), 1, glm::value_ptr(f.camera.eye));
+    glUniform3fv(uniform(glassProgram_, "uLightDir"), 1, glm::value_ptr(keyLight(f)));
+    glUniform1f(uniform(glassProgram_, "uAlpha"), f.sphereAlpha);
+    glUniform1f(uniform(glassProgram_, "uRim"), 0.35f);
+    glBindVertexArray(sphereCap_.vao.id());
+    glDrawElements(GL_TRIANGLES, sphereCap_.count, GL_UNSIGNED_INT, nullptr);
     SLERPVIZ_GL_CHECK();
 }
 
@@ -220,8 +249,9 @@ void Renderer::drawOverlay(const FrameData& f) {
         SLERPVIZ_GL_CHECK();
     };
 
-    for (const FilledRect& r : f.overlay.rects) quad(r.rect.x0, r.rect.y0, r.rect.x1, r.rect.y1, -1, -1, -1, -1, r.color);
-    drawQuads(atlasFor(14.0f).texture.id());
+    flat_.clear();
+    for (const FilledRect& r : f.overlay.rects) appendRect(flat_, r.rect, r.color, ortho);
+    drawFlat();
     std::vector<const Polyline*> lines;
     for (const Polyline& l : f.overlay.lines) lines.push_back(&l);
     drawLines(lines, ortho, f);
@@ -267,7 +297,7 @@ void Renderer::draw(const FrameData& f) {
     const glm::mat4 vp = f.camera.proj * f.camera.view;
     // 1. Opaque: the object and its axis triad.
     if (f.showObject) {
-        drawMesh(model_, glm::mat4_cast(f.object.orientation), f, 1.0f, 0.0f);
+        drawMesh(model_, glm::mat4_cast(f.object.orientation), f, 1.0f);
         std::vector<const Polyline*> triad;
         for (const Polyline& l : f.axes) triad.push_back(&l);
         drawLines(triad, vp, f);
@@ -276,10 +306,7 @@ void Renderer::draw(const FrameData& f) {
     // 2. The glass sphere (front faces, no depth write), its grid, then the traces and ticks.
     glDepthMask(GL_FALSE);
     if (f.showSphere) {
-        glEnable(GL_CULL_FACE);
-        glCullFace(GL_BACK);
-        drawMesh(sphere_, glm::mat4(1.0f), f, f.sphereAlpha, 0.35f);
-        glDisable(GL_CULL_FACE);
+        drawGlassSphere(f);
         std::vector<const Polyline*> grid;
         for (const Polyline& l : f.sphereGrid) grid.push_back(&l);
         drawLines(grid, vp, f);
@@ -295,10 +322,10 @@ void Renderer::draw(const FrameData& f) {
                             glm::scale(glm::mat4(1.0f), glm::vec3(g.scale)) * glm::mat4_cast(g.orientation);
         glDepthMask(GL_TRUE);
         glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-        drawMesh(model_, m, f, g.alpha, 0.0f);
+        drawMesh(model_, m, f, g.alpha);
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glDepthMask(GL_FALSE);
-        drawMesh(model_, m, f, g.alpha, 0.0f);
+        drawMesh(model_, m, f, g.alpha);
     }
 
     // 4. The 2D layer: graph panel and labels.

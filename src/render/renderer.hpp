@@ -5,6 +5,7 @@
 
 #include "frame.hpp"
 #include "gl_util.hpp"
+#include "line_mesh.hpp"
 #include "model.hpp"
 #include "text.hpp"
 
@@ -38,15 +39,18 @@ private:
     };
     Mesh uploadMesh(const std::vector<MeshVertex>& v, const std::vector<GLuint>& indices = {});
     const Atlas& atlasFor(float pixelSize);
-    void drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& f, float alpha, float rim);
+    void drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& f, float alpha);
+    void drawGlassSphere(const FrameData& f);
     void drawLines(const std::vector<const Polyline*>& lines, const glm::mat4& mvp, const FrameData& f);
+    void drawFlat(); // flat_, then clears it
     void drawMarkers(const std::vector<Marker>& markers, const glm::mat4& mvp, const FrameData& f);
     void drawOverlay(const FrameData& f);
 
     std::string fontPath_;
-    GlObject meshProgram_, lineProgram_, markerProgram_, overlayProgram_;
-    Mesh model_, sphere_;
+    GlObject meshProgram_, glassProgram_, flatProgram_, markerProgram_, overlayProgram_;
+    Mesh model_, sphereCap_;
     GlObject dynVao_, dynVbo_; // streamed lines, markers, overlay quads
+    std::vector<FlatVertex> flat_; // lines and fills of one draw call (its storage kept)
     std::map<int, Atlas> atlases_; // key: pixel size in 1/4 px
 };
 

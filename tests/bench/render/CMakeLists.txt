@@ -10,3 +10,8 @@ add_custom_target(bench_frames
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   USES_TERMINAL
   COMMENT "slerpviz render --frames: ms per frame")
+
+# One frame of the renderer and the cost of each layer, no PNG encoding (see bench_render.cpp).
+find_package(benchmark REQUIRED)
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE slerpviz_headless slerpviz_render benchmark::benchmark slerpviz_warnings)

@@ -1,0 +1,130 @@
+// What one frame of the renderer costs, and what each of its layers adds: draw the default
+// lesson at 1920x1080 into an offscreen target, wait for it (glFinish) and read it back, with
+// no PNG encoding. A benchmark, not a test: it prints figures and judges nothing.
+//
+//   build/release/tests/bench/render/bench_render --benchmark_repetitions=5
+//       --benchmark_report_aggregates_only=true (--benchmark_filter=full: the whole frame only)
+// env: SLERPVIZ_BENCH_SIZE (1920x1080), SLERPVIZ_BENCH_MSAA (0), SLERPVIZ_BENCH_BACKEND (auto,
+// egl or osmesa).
+#include "headless/context.hpp"
+#include "headless/offscreen.hpp"
+#include "render/frame.hpp"
+#include "render/renderer.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace slerpviz;
+
+struct Setup {
+    std::unique_ptr<HeadlessContext> context;
+    std::unique_ptr<Renderer> renderer;
+    std::unique_ptr<OffscreenTarget> target;
+    SceneState scene; // what `slerpviz render` draws with no flags
+    int width = 1920, height = 1080;
+    Image image;
+};
+
+Setup& setup() {
+    static Setup* s = [] {
+        auto* n = new Setup;
+        if (const char* size = std::getenv("SLERPVIZ_BENCH_SIZE")) std::sscanf(size, "%dx%d", &n->width, &n->height);
+        const char* msaa = std::getenv("SLERPVIZ_BENCH_MSAA");
+        const char* backend = std::getenv("SLERPVIZ_BENCH_BACKEND");
+        ContextResult ctx = createHeadlessContext(parseHeadlessBackend(backend ? backend : "auto").value_or(HeadlessBackend::Auto));
+        if (!ctx.context) {
+            std::fprintf(stderr, "bench_render: no headless GL context: %s\n", ctx.error.c_str());
+            std::exit(69);
+        }
+        n->context = std::move(ctx.context);
+        std::fprintf(stderr, "bench_render: %s, %dx%d, msaa %s\n", n->context->description().c_str(), n->width, n->height, msaa ? msaa : "0");
+        const ModelLoad model = loadObjModel(defaultModelPath());
+        n->renderer = std::make_unique<Renderer>(RendererConfig{}, model.mesh);
+        n->target = std::make_unique<OffscreenTarget>(n->width, n->height, msaa ? std::atoi(msaa) : 0);
+        // Warm up: llvmpipe compiles each shader variant on first use.
+        for (int i = 0; i < 10; ++i) {
+            n->target->bind();
+            n->renderer->draw(buildFrame(n->scene, n->width, n->height));
+            n->target->readRawInto(n->image);
+        }
+        return n;
+    }();
+    return *s;
+}
+
+// One frame: build, draw, resolve, read back (readRawInto waits for the GL to finish). `edit` takes layers out of the frame.
+void frame(benchmark::State& state, const std::function<void(FrameData&)>& edit) {
+    Setup& s = setup();
+    int i = 0;
+    for (auto _ : state) {
+        s.scene.h = double(i++ % 60) / 59.0; // a --frames sequence's h values
+        FrameData f = buildFrame(s.scene, s.width, s.height);
+        edit(f);
+        s.target->bind();
+        s.renderer->draw(f);
+        s.target->resolve();
+        s.target->readRawInto(s.image); // as the --frames loop reads: GL's rows, flipped by the encoder
+        benchmark::DoNotOptimize(s.image.rgba.data());
+    }
+}
+
+void noGraph(FrameData& f) {
+    f.overlay = {};
+    f.graph.visible = false;
+}
+
+void full(benchmark::State& st) { frame(st, [](FrameData&) {}); }
+void withoutGraphPanel(benchmark::State& st) { frame(st, [](FrameData& f) { noGraph(f); }); }
+void withoutPanelFills(benchmark::State& st) { frame(st, [](FrameData& f) { f.overlay.rects.clear(); }); }
+void withoutPanelLines(benchmark::State& st) { frame(st, [](FrameData& f) { f.overlay.lines.clear(); }); }
+void withoutPanelText(benchmark::State& st) { frame(st, [](FrameData& f) { f.overlay.texts.clear(); }); }
+void withoutSphereAndGrid(benchmark::State& st) { frame(st, [](FrameData& f) { f.showSphere = false; }); }
+void withoutTracesAndTicks(benchmark::State& st) {
+    frame(st, [](FrameData& f) {
+        f.lines3d.clear();
+        f.markers3d.clear();
+    });
+}
+void withoutGhosts(benchmark::State& st) { frame(st, [](FrameData& f) { f.ghosts.clear(); }); }
+void withoutObject(benchmark::State& st) { frame(st, [](FrameData& f) { f.showObject = false; }); }
+void withoutObjectAndGhosts(benchmark::State& st) {
+    frame(st, [](FrameData& f) {
+        f.showObject = false;
+        f.ghosts.clear();
+    });
+}
+void clearOnly(benchmark::State& st) {
+    frame(st, [](FrameData& f) {
+        noGraph(f);
+        f.showSphere = f.showObject = false;
+        f.lines3d.clear();
+        f.markers3d.clear();
+        f.ghosts.clear();
+    });
+}
+
+double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+
+} // namespace
+
+BENCHMARK(full)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(withoutGraphPanel)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(withoutPanelFills)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(withoutPanelLines)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(withoutPanelText)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(withoutSphereAndGrid)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(withoutTracesAndTicks)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(withoutGhosts)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(withoutObject)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(withoutObjectAndGhosts)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(clearOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK_MAIN();
