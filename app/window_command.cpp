@@ -270,12 +270,28 @@ int runWindowCommand(int argc, char** argv) {
         return fail(kCmd, kExitUnavailable,
                     "cannot open the display (glfwInit failed). To draw without a display use "
                     "`slerpviz render --out FILE.png`.");
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_SAMPLES, 4);
-    app.window = glfwCreateWindow(app.geometry.width, app.geometry.height, "slerpviz: SLERP vs LERP", nullptr, nullptr);
+    // The window is made hidden with 4 samples, and made again without them when the driver is a
+    // CPU rasteriser (a projector PC with no GPU driver gets llvmpipe): there multisampling
+    // multiplies every frame's cost (~4x), while lines, dots and text are smooth without it.
+    auto openWindow = [&](int samples) {
+        glfwDefaultWindowHints();
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+        glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+        glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+        glfwWindowHint(GLFW_SAMPLES, samples);
+        glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+        app.window = glfwCreateWindow(app.geometry.width, app.geometry.height, "slerpviz: SLERP vs LERP", nullptr, nullptr);
+        if (!app.window) return 0;
+        glfwMakeContextCurrent(app.window);
+        pinGlLibraries(); // the driver GLX loaded for this context
+        return gladLoadGL(glfwGetProcAddress);
+    };
+    int glVersion = openWindow(4);
+    if (app.window && glVersion && isSoftwareRasterizer()) {
+        glfwDestroyWindow(app.window);
+        glVersion = openWindow(0);
+    }
     if (!app.window) {
         glfwTerminate();
         return fail(kCmd, kExitUnavailable,
@@ -283,16 +299,14 @@ int runWindowCommand(int argc, char** argv) {
                     "(see the GLFW error above). `slerpviz render` may still work (Mesa's software "
                     "renderer).");
     }
-    if (app.geometry.x >= 0 && app.geometry.y >= 0) glfwSetWindowPos(app.window, app.geometry.x, app.geometry.y);
-    glfwMakeContextCurrent(app.window);
-    pinGlLibraries(); // the driver GLX loaded for this context
-    glfwSwapInterval(1); // vsync
-    const int glVersion = gladLoadGL(glfwGetProcAddress);
     if (!glVersion || GLAD_VERSION_MAJOR(glVersion) * 10 + GLAD_VERSION_MINOR(glVersion) < 33) {
         glfwDestroyWindow(app.window);
         glfwTerminate();
         return fail(kCmd, kExitUnavailable, "OpenGL 3.3 core is needed; the context offers less.");
     }
+    if (app.geometry.x >= 0 && app.geometry.y >= 0) glfwSetWindowPos(app.window, app.geometry.x, app.geometry.y);
+    glfwShowWindow(app.window);
+    glfwSwapInterval(1); // vsync
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();

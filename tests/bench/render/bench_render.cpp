@@ -88,6 +88,7 @@ void withoutPanelFills(benchmark::State& st) { frame(st, [](FrameData& f) { f.ov
 void withoutPanelLines(benchmark::State& st) { frame(st, [](FrameData& f) { f.overlay.lines.clear(); }); }
 void withoutPanelText(benchmark::State& st) { frame(st, [](FrameData& f) { f.overlay.texts.clear(); }); }
 void withoutSphereAndGrid(benchmark::State& st) { frame(st, [](FrameData& f) { f.showSphere = false; }); }
+void withoutSphereGrid(benchmark::State& st) { frame(st, [](FrameData& f) { f.sphereGrid.clear(); }); }
 void withoutTracesAndTicks(benchmark::State& st) {
     frame(st, [](FrameData& f) {
         f.lines3d.clear();
@@ -122,6 +123,7 @@ BENCHMARK(withoutPanelFills)->Unit(benchmark::kMillisecond)->UseRealTime()->Comp
 BENCHMARK(withoutPanelLines)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK(withoutPanelText)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK(withoutSphereAndGrid)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(withoutSphereGrid)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK(withoutTracesAndTicks)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK(withoutGhosts)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK(withoutObject)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
