@@ -178,7 +178,7 @@ int runRenderCommand(int argc, char** argv) {
     app.add_option("--msaa", msaa, "multisample antialiasing: samples a pixel, 0 (off), 2, 4 or 8; the "
                                    "context may offer fewer (llvmpipe: 4). Default 4, but 0 for --frames "
                                    "on a software rasteriser such as llvmpipe (lines, dots and text are "
-                                   "smooth without it; 4 samples make each frame ~4x as slow there)");
+                                   "smooth without it; 4 samples make each frame ~2.5x as slow there)");
     app.add_option("--encode-threads", encodeThreads, "--frames: threads encoding PNG frames while the next is "
                                                       "drawn, 1..64 (default: the cores less one, at least 1)");
     app.add_option("--backend", backendName, "headless context: auto (EGL, then OSMesa), egl, osmesa");
@@ -246,9 +246,10 @@ int runRenderCommand(int argc, char** argv) {
         s.renderer = std::make_unique<Renderer>(RendererConfig{}, model.mesh);
         // 4 samples by default (they smooth the object's edges; lines, dots and text are smoothed
         // in their shaders either way). A sequence on a CPU rasteriser goes without: there they
-        // cost ~4x the frame, and a sequence is where the cost per frame counts.
+        // cost 2.5-3x the frame, and a sequence is where the cost per frame counts.
         if (!app.count("--msaa")) msaa = frames > 0 && isSoftwareRasterizer() ? 0 : 4;
         s.target = std::make_unique<OffscreenTarget>(width, height, msaa);
+        if (std::getenv("SLERPVIZ_VERBOSE")) std::fprintf(stderr, "slerpviz render: %dx%d, %d samples\n", width, height, s.target->samples());
         if (scene.showUi) s.ui = std::make_unique<HeadlessUi>(*s.context, scene, defaultShaderDir());
 
         Timing timing;

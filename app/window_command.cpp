@@ -272,7 +272,7 @@ int runWindowCommand(int argc, char** argv) {
                     "`slerpviz render --out FILE.png`.");
     // The window is made hidden with 4 samples, and made again without them when the driver is a
     // CPU rasteriser (a projector PC with no GPU driver gets llvmpipe): there multisampling
-    // multiplies every frame's cost (~4x), while lines, dots and text are smooth without it.
+    // multiplies every frame's cost (2.5-3x at 1080p), while lines, dots and text are smooth without it.
     auto openWindow = [&](int samples) {
         glfwDefaultWindowHints();
         glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);

@@ -43,7 +43,7 @@ private:
 
 // True when the current context's GL_RENDERER is a CPU rasteriser (Mesa's llvmpipe, softpipe or
 // swrast, SwiftShader, or one that calls itself "software"): there every pixel and every sample
-// costs CPU time, and multisampling multiplies a frame's cost (~4x for 4 samples on llvmpipe).
+// costs CPU time, and multisampling multiplies a frame's cost (2.5-3x for 4 samples on llvmpipe at 1080p).
 bool isSoftwareRasterizer();
 
 // Throws RenderError naming the GL error and where it was seen, when glGetError reports one.

@@ -145,6 +145,33 @@ TEST_F(RenderCli, FramesWritesNumberedDistinctImages) {
     EXPECT_FALSE(fs::exists(dir / "frame_0004.png"));
 }
 
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Multisampling: 4 samples by default, none for a sequence on a CPU rasteriser (llvmpipe) unless
+// --msaa says otherwise; and with the same samples a sequence's frame is the single image's,
+// byte for byte (the two paths share readback and encoder).
+TEST_F(RenderCli, SequencesOnACpuRasteriserGoWithoutMultisampling) {
+    requireGl();
+    const std::string base = "--no-ui --size 64x48 --h 0.3 ";
+    const CliRun one = render(base + "--out " + out("one.png"), "SLERPVIZ_VERBOSE=1 ");
+    ASSERT_EQ(one.code, 0) << one.err;
+    const bool cpu = one.err.find("llvmpipe") != std::string::npos || one.err.find("softpipe") != std::string::npos;
+    EXPECT_NE(one.err.find("64x48, 4 samples"), std::string::npos) << one.err;
+    const CliRun seq = render(base + "--frames 1 --out " + out("seq_{04}.png"), "SLERPVIZ_VERBOSE=1 ");
+    ASSERT_EQ(seq.code, 0) << seq.err;
+    EXPECT_NE(seq.err.find(cpu ? "64x48, 0 samples" : "64x48, 4 samples"), std::string::npos) << seq.err;
+    const CliRun seq4 = render(base + "--frames 1 --msaa 4 --out " + out("seq4_{04}.png"), "SLERPVIZ_VERBOSE=1 ");
+    ASSERT_EQ(seq4.code, 0) << seq4.err;
+    EXPECT_NE(seq4.err.find("64x48, 4 samples"), std::string::npos) << seq4.err;
+    EXPECT_EQ(slurp(dir / "seq4_0000.png"), slurp(dir / "one.png"));
+    if (cpu) {
+        EXPECT_NE(slurp(dir / "seq_0000.png"), slurp(dir / "one.png"));
+    }
+}
+
 TEST_F(RenderCli, GifThroughFfmpegOr69) {
     requireGl();
     const CliRun r = render("--no-ui --size 48x32 --frames 3 --out " + out("a.gif"));
