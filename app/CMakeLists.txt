@@ -10,7 +10,7 @@ add_executable(slerpviz main.cpp)
 target_link_libraries(slerpviz PRIVATE slerpviz_cli slerpviz_warnings)
 
 if(SLERPVIZ_WITH_GL)
-  target_sources(slerpviz PRIVATE render_command.cpp window_command.cpp window_settings.cpp)
+  target_sources(slerpviz PRIVATE program_pipe.cpp render_command.cpp window_command.cpp window_settings.cpp)
   target_link_libraries(slerpviz PRIVATE slerpviz_render slerpviz_headless slerpviz_ui glfw)
 else()
   target_sources(slerpviz PRIVATE no_gl_commands.cpp)

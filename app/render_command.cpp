@@ -9,6 +9,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "program_pipe.hpp"
 
 #include "headless/context.hpp"
 #include "headless/frame_writer.hpp"
@@ -21,14 +22,17 @@
 
 #include <CLI/CLI.hpp>
 
-#include <sys/wait.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <regex>
 #include <string>
@@ -80,22 +84,6 @@ bool onPath(const std::string& program) {
     return false;
 }
 
-// Runs argv (no shell); returns the exit status, or -1 when it could not run.
-int runProgram(const std::vector<std::string>& args) {
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const pid_t pid = fork();
-    if (pid < 0) return -1;
-    if (pid == 0) {
-        execvp(argv[0], argv.data());
-        _exit(127);
-    }
-    int status = 0;
-    if (waitpid(pid, &status, 0) < 0) return -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 // Everything a frame needs, made once and reused across a sequence.
 struct Session {
     std::unique_ptr<HeadlessContext> context;
@@ -108,6 +96,7 @@ struct Session {
 struct Timing {
     double build = 0, draw = 0, resolve = 0, read = 0, encode = 0, write = 0, wait = 0;
     int frames = 0;
+    bool toFfmpeg = false; // write: time spent writing frames into ffmpeg's pipe
 };
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
@@ -135,12 +124,62 @@ void renderInto(Session& s, SceneState& scene, int width, int height, bool withU
 void printTiming(const Timing& t, double wallSec) {
     if (!std::getenv("SLERPVIZ_TIMING") || t.frames == 0) return;
     const double k = 1000.0 / t.frames;
-    std::fprintf(stderr,
-                 "slerpviz render: %d frames, ms per frame: build %.2f, draw %.2f, resolve %.2f, read %.2f, "
-                 "png encode %.2f, file write %.2f (encode and write on worker threads), drawing thread waited "
-                 "%.2f; wall %.2f\n",
-                 t.frames, t.build * k, t.draw * k, t.resolve * k, t.read * k, t.encode * k, t.write * k, t.wait * k,
-                 wallSec * k);
+    std::fprintf(stderr, "slerpviz render: %d frames, ms per frame: build %.2f, draw %.2f, resolve %.2f, read %.2f, ",
+                 t.frames, t.build * k, t.draw * k, t.resolve * k, t.read * k);
+    if (t.toFfmpeg)
+        std::fprintf(stderr, "handed to ffmpeg %.2f; wall %.2f\n", t.write * k, wallSec * k);
+    else
+        std::fprintf(stderr,
+                     "png encode %.2f, file write %.2f (encode and write on worker threads), drawing thread "
+                     "waited %.2f; wall %.2f\n",
+                     t.encode * k, t.write * k, t.wait * k, wallSec * k);
+}
+
+// .gif/.mp4: the frames go to ffmpeg raw, through a pipe (GL's bottom-up rows: ffmpeg flips
+// them; rgb0: the fourth byte ignored), and ffmpeg writes a temporary file beside `out` that is
+// renamed to it only when ffmpeg succeeded. Returns the exit code (messages printed).
+int renderVideo(Session& s, SceneState& scene, int width, int height, int frames,
+                const std::function<double(int)>& hAt, const std::string& out, Timing& timing) {
+    if (!onPath("ffmpeg")) return fail(kCmd, kExitUnavailable, "writing " + out + " needs ffmpeg on the PATH (or render PNG frames with --out frame_{04}.png)");
+    const bool gif = endsWith(out, ".gif");
+    std::string tmp = out + ".tmp-XXXXXX";
+    const int fd = mkstemp(tmp.data());
+    if (fd < 0) return fail(kCmd, kExitCantCreate, "cannot write " + out + ": " + std::strerror(errno));
+    const mode_t mask = ::umask(0); // mkstemp makes 0600; a video is an ordinary user file
+    ::umask(mask);
+    ::fchmod(fd, 0666 & ~mask);
+    ::close(fd);
+    std::vector<std::string> args{"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb0",
+                                  "-s", std::to_string(width) + "x" + std::to_string(height), "-framerate", "30", "-i", "pipe:0"};
+    if (gif) args.insert(args.end(), {"-vf", "vflip,split[a][b];[a]palettegen[p];[b][p]paletteuse", "-f", "gif"});
+    else args.insert(args.end(), {"-vf", "vflip,pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", "-f", "mp4"});
+    args.push_back(tmp);
+    ProgramPipe ffmpeg;
+    if (std::string e = ffmpeg.start(args); !e.empty()) {
+        std::remove(tmp.c_str());
+        return fail(kCmd, kExitUnavailable, e);
+    }
+    timing.toFfmpeg = true;
+    Image img;
+    bool fed = true;
+    for (int i = 0; i < frames && fed; ++i) {
+        scene.h = hAt(i);
+        renderInto(s, scene, width, height, scene.showUi, img, timing);
+        const double w0 = now();
+        fed = ffmpeg.write(img.rgba.data(), img.rgba.size());
+        timing.write += now() - w0;
+    }
+    const int rc = ffmpeg.finish();
+    if (!fed || rc != 0) {
+        std::remove(tmp.c_str());
+        return fail(kCmd, kExitCantCreate, "ffmpeg failed to encode " + out + " (exit " + std::to_string(rc) + ")");
+    }
+    if (std::rename(tmp.c_str(), out.c_str()) != 0) {
+        const std::string why = std::strerror(errno);
+        std::remove(tmp.c_str());
+        return fail(kCmd, kExitCantCreate, "cannot write " + out + ": " + why);
+    }
+    return kExitOk;
 }
 
 } // namespace
@@ -269,66 +308,30 @@ int runRenderCommand(int argc, char** argv) {
             return kExitOk;
         }
 
-        std::filesystem::path tmpDir;
-        std::string pattern = out;
-        if (video) {
-            if (!onPath("ffmpeg")) return fail(kCmd, kExitUnavailable, "writing " + out + " needs ffmpeg on the PATH (or render PNG frames with --out frame_{04}.png)");
-            std::string tmpl = (std::filesystem::temp_directory_path() / "slerpviz-frames-XXXXXX").string();
-            if (!mkdtemp(tmpl.data())) return fail(kCmd, kExitCantCreate, "cannot make a temporary directory for the frames");
-            tmpDir = tmpl;
-            pattern = (tmpDir / "frame_{05}.png").string();
-        }
-        auto cleanup = [&] {
-            if (!tmpDir.empty()) {
-                std::error_code ec;
-                std::filesystem::remove_all(tmpDir, ec);
-            }
-        };
         const double t0 = scene.isTwoKey() ? 0.0 : scene.tMin(), t1 = scene.isTwoKey() ? 1.0 : scene.tMax();
+        auto hAt = [&](int i) { return frames == 1 ? scene.h : t0 + (t1 - t0) * double(i) / double(frames - 1); };
+        if (video) {
+            const int rc = renderVideo(s, scene, width, height, frames, hAt, out, timing);
+            if (rc == kExitOk) printTiming(timing, now() - wall0);
+            return rc;
+        }
         {
             // Frame i is encoded and written on a worker while frame i + 1 is drawn. A failed
             // write stops the drawing; the lowest-numbered failure is the one reported.
             FrameWriter writer(app.count("--encode-threads") ? encodeThreads : defaultEncodeThreads());
             for (int i = 0; i < frames; ++i) {
-                scene.h = frames == 1 ? scene.h : t0 + (t1 - t0) * double(i) / double(frames - 1);
+                scene.h = hAt(i);
                 Image img = writer.takeImage();
                 renderInto(s, scene, width, height, scene.showUi, img, timing);
-                if (!writer.submit(i, *numbered(pattern, i), std::move(img))) break;
+                if (!writer.submit(i, *numbered(out, i), std::move(img))) break;
             }
             const std::string e = writer.finish();
             timing.encode = writer.encodeSeconds();
             timing.write = writer.writeSeconds();
             timing.wait = writer.waitSeconds();
-            if (!e.empty()) {
-                cleanup();
-                return fail(kCmd, kExitCantCreate, e);
-            }
+            if (!e.empty()) return fail(kCmd, kExitCantCreate, e);
         }
         printTiming(timing, now() - wall0);
-        if (video) {
-            const std::string tmpOut = (tmpDir / (endsWith(out, ".gif") ? "out.gif" : "out.mp4")).string();
-            std::vector<std::string> args{"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", "30",
-                                          "-i", (tmpDir / "frame_%05d.png").string()};
-            if (endsWith(out, ".gif")) {
-                args.insert(args.end(), {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse"});
-            } else {
-                args.insert(args.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p"});
-            }
-            args.push_back(tmpOut);
-            const int rc = runProgram(args);
-            std::error_code ec;
-            if (rc != 0) {
-                cleanup();
-                return fail(kCmd, kExitCantCreate, "ffmpeg failed to encode " + out + " (exit " + std::to_string(rc) + ")");
-            }
-            std::filesystem::copy_file(tmpOut, out + ".tmp", std::filesystem::copy_options::overwrite_existing, ec);
-            if (!ec) std::filesystem::rename(out + ".tmp", out, ec);
-            cleanup();
-            if (ec) {
-                std::filesystem::remove(out + ".tmp", ec);
-                return fail(kCmd, kExitCantCreate, "cannot write " + out + ": " + ec.message());
-            }
-        }
         return kExitOk;
     } catch (const RenderError& e) {
         return fail(kCmd, kExitSoftware, e.what());

@@ -172,6 +172,41 @@ TEST_F(RenderCli, SequencesOnACpuRasteriserGoWithoutMultisampling) {
     }
 }
 
+// .mp4: every frame reaches ffmpeg (its frame count), and nothing is left beside the output.
+TEST_F(RenderCli, Mp4HasEveryFrameAndLeavesNothingBehind) {
+    requireGl();
+    if (std::system("command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1") != 0) {
+        if (const char* ci = std::getenv("CI"); ci && std::string(ci) == "true") FAIL() << "no ffmpeg on CI";
+        GTEST_SKIP() << "no ffmpeg/ffprobe";
+    }
+    const CliRun r = render("--no-ui --size 50x30 --frames 7 --out " + out("a.mp4"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string probe = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                              "stream=nb_read_frames,width,height -of csv=p=0 " + out("a.mp4") + " > " + out("probe.txt");
+    ASSERT_EQ(std::system(probe.c_str()), 0);
+    EXPECT_EQ(slurp(dir / "probe.txt"), "50,30,7\n"); // odd sizes are padded to even only when needed
+    fs::remove(dir / "probe.txt");
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename(), "a.mp4") << "left behind: " << e.path();
+}
+
+// ffmpeg failing (here a stand-in that exits at once) is exit 73, the user's file stays as it
+// was, and the temporary file is gone.
+TEST_F(RenderCli, FailingFfmpegIs73AndKeepsTheOldFile) {
+    requireGl();
+    const fs::path bin = dir / "bin";
+    fs::create_directories(bin);
+    std::ofstream(bin / "ffmpeg") << "#!/bin/sh\nexit 3\n";
+    fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
+    std::ofstream(dir / "keep.gif") << "the user's file";
+    const CliRun r = render("--no-ui --size 48x32 --frames 40 --out " + out("keep.gif"), "PATH='" + bin.string() + "':\"$PATH\" ");
+    EXPECT_EQ(r.code, 73) << r.err;
+    EXPECT_NE(r.err.find("ffmpeg failed to encode"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(dir / "keep.gif"), "the user's file");
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_TRUE(e.path().filename() == "keep.gif" || e.path().filename() == "bin") << "left behind: " << e.path();
+}
+
 TEST_F(RenderCli, GifThroughFfmpegOr69) {
     requireGl();
     const CliRun r = render("--no-ui --size 48x32 --frames 3 --out " + out("a.gif"));
