@@ -13,7 +13,7 @@ add_dependencies(slerpviz_ui_tests slerpviz)
 gtest_discover_tests(slerpviz_ui_tests PROPERTIES LABELS ui TIMEOUT 60 DISCOVERY_TIMEOUT 30)
 
 add_executable(slerpviz_app_tests app_window_test.cpp)
-target_link_libraries(slerpviz_app_tests PRIVATE slerpviz_render slerpviz_scene PkgConfig::APPTEST_STB
+target_link_libraries(slerpviz_app_tests PRIVATE slerpviz_test_support slerpviz_render slerpviz_scene PkgConfig::APPTEST_STB
                       GTest::gtest_main slerpviz_warnings)
 target_compile_definitions(slerpviz_app_tests PRIVATE
   SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"

@@ -2,6 +2,7 @@
 // and the panels, write the PNG and exit 0; and the failure paths must exit with their codes.
 // Label "app". Each test runs the executable through xvfb-run -a (its own server).
 #include "render/frame.hpp"
+#include "run_process.hpp"
 #include "scene/presets.hpp"
 #include "scene/scene_io.hpp"
 
@@ -9,7 +10,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -29,23 +29,12 @@ struct RunResult {
     std::string out; // stdout and stderr together
 };
 
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
+std::string quote(const std::string& s) { return test::shellQuote(s); }
 
+// cmd through /bin/sh in dir; stdout and stderr together (the tests look for messages in either).
 RunResult runShell(const std::string& cmd, const fs::path& dir) {
-    const fs::path log = dir / "run.log";
-    const std::string full = "cd " + quote(dir.string()) + " && ( " + cmd + " ) >" + quote(log.string()) + " 2>&1";
-    RunResult r;
-    const int st = std::system(full.c_str());
-    r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    std::ifstream in(log);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    r.out = ss.str();
-    return r;
+    const test::ProcessResult p = test::runShell("cd " + quote(dir.string()) + " && " + cmd);
+    return {p.exitCode, p.out + p.err};
 }
 
 bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
@@ -88,10 +77,13 @@ protected:
         fs::remove_all(dir);
         fs::create_directories(dir);
     }
-    // The window under its own Xvfb, with a fresh config directory.
+    // The window under its own Xvfb, with a fresh config directory. The X authority file is the
+    // test's own (-f): xvfb-run's temporary directory for it failed to be removed once in a CI
+    // run (`rm -r` racing the server's exit; xvfb-run then exits 5 whatever the window did).
     RunResult window(const std::string& args, const std::string& env = "") {
         return runShell("env XDG_CONFIG_HOME=" + quote((dir / "config").string()) + " " + env +
-                            " xvfb-run -a -s '-screen 0 1600x1000x24' " + quote(SLERPVIZ_EXE) + " " + args,
+                            " xvfb-run -a -f " + quote((dir / "Xauthority").string()) +
+                            " -s '-screen 0 1600x1000x24' " + quote(SLERPVIZ_EXE) + " " + args,
                         dir);
     }
     fs::path dir;

@@ -1,8 +1,9 @@
 // `slerpviz sample` run as a process: CSV shape and values (against formulas computed here, not
 // with the core), standard output, exit codes a script tests, and the notice on stderr.
+#include "run_process.hpp"
+
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
@@ -26,19 +27,8 @@ std::string slurp(const std::string& path) {
 
 // Runs `slerpviz sample <args>` through the shell (arguments are quoted by the caller).
 Result sample(const std::string& args) {
-    const std::string errPath = ::testing::TempDir() + "slerpviz-cli-stderr-" + std::to_string(getpid());
-    const std::string cmd = std::string("'") + SLERPVIZ_EXE + "' sample " + args + " 2>'" + errPath + "'";
-    Result r;
-    FILE* f = popen(cmd.c_str(), "r");
-    if (!f) return r;
-    char buf[4096];
-    size_t n;
-    while ((n = fread(buf, 1, sizeof buf, f)) > 0) r.out.append(buf, n);
-    const int status = pclose(f);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = slurp(errPath);
-    std::remove(errPath.c_str());
-    return r;
+    const slerpviz::test::ProcessResult p = slerpviz::test::runShell(slerpviz::test::shellQuote(SLERPVIZ_EXE) + " sample " + args);
+    return {p.exitCode, p.out, p.err};
 }
 
 std::vector<std::string> lines(const std::string& text) {

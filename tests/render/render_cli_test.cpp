@@ -1,8 +1,9 @@
 // `slerpviz render` as a script sees it: every exit code, one-line messages, no partial files,
 // --frames sequences. Runs the built executable (SLERPVIZ_EXE).
+#include "run_process.hpp"
+
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -28,15 +29,9 @@ struct CliRun {
 
 // env: "NAME=value " prefixes for the shell.
 CliRun render(const std::string& args, const std::string& env = "") {
-    const fs::path errFile = fs::temp_directory_path() / ("slerpviz-cli-" + std::to_string(::getpid()) + ".err");
-    const std::string cmd = env + "'" SLERPVIZ_EXE "' render " + args + " 2>'" + errFile.string() + "' >/dev/null";
-    const int status = std::system(cmd.c_str());
-    CliRun r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream in(errFile);
-    r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    fs::remove(errFile);
-    return r;
+    const slerpviz::test::ProcessResult p =
+        slerpviz::test::runShell(env + slerpviz::test::shellQuote(SLERPVIZ_EXE) + " render " + args + " >/dev/null");
+    return {p.exitCode, p.err};
 }
 
 bool haveGl() { return render("--no-ui --size 16x16 --out /dev/null/probe.png").code == 73; }

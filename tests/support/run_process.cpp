@@ -75,4 +75,14 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::vector
     return r;
 }
 
+ProcessResult runShell(const std::string& command, const std::vector<std::string>& env) {
+    return runProcess({"/bin/sh", "-c", command}, env);
+}
+
+std::string shellQuote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
 } // namespace slerpviz::test

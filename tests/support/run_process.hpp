@@ -1,5 +1,6 @@
 // Runs a program with arguments and an optional environment, capturing its exit code, stdout and
-// stderr: what a course's own test suite sees when it calls slerpviz.
+// stderr: what a course's own test suite sees when it calls slerpviz. The one process runner of
+// the test suites (cli, render, app, hardening).
 #pragma once
 
 #include <string>
@@ -16,5 +17,12 @@ struct ProcessResult {
 // env entries "NAME=value" are added to (or replace in) the current environment.
 ProcessResult runProcess(const std::vector<std::string>& argv,
                          const std::vector<std::string>& env = {});
+
+// The same through /bin/sh -c: for tests that want redirections, `cd`, or variables set before
+// the command ("NAME=value cmd"). The caller quotes (shellQuote).
+ProcessResult runShell(const std::string& command, const std::vector<std::string>& env = {});
+
+// s in single quotes for /bin/sh, quotes inside it escaped.
+std::string shellQuote(const std::string& s);
 
 } // namespace slerpviz::test
