@@ -162,12 +162,18 @@ int renderVideo(Session& s, SceneState& scene, int width, int height, int frames
     timing.toFfmpeg = true;
     Image img;
     bool fed = true;
-    for (int i = 0; i < frames && fed; ++i) {
-        scene.h = hAt(i);
-        renderInto(s, scene, width, height, scene.showUi, img, timing);
-        const double w0 = now();
-        fed = ffmpeg.write(img.rgba.data(), img.rgba.size());
-        timing.write += now() - w0;
+    try {
+        for (int i = 0; i < frames && fed; ++i) {
+            scene.h = hAt(i);
+            renderInto(s, scene, width, height, scene.showUi, img, timing);
+            const double w0 = now();
+            fed = ffmpeg.write(img.rgba.data(), img.rgba.size());
+            timing.write += now() - w0;
+        }
+    } catch (...) { // a renderer error: no half-made video left beside the target
+        ffmpeg.finish();
+        std::remove(tmp.c_str());
+        throw;
     }
     const int rc = ffmpeg.finish();
     if (!fed || rc != 0) {
@@ -218,7 +224,7 @@ int runRenderCommand(int argc, char** argv) {
                                    "context may offer fewer (llvmpipe: 4). Default 4, but 0 for --frames "
                                    "on a software rasteriser such as llvmpipe (lines, dots and text are "
                                    "smooth without it; 4 samples make each frame ~2.5x as slow there)");
-    app.add_option("--encode-threads", encodeThreads, "--frames: threads encoding PNG frames while the next is "
+    app.add_option("--encode-threads", encodeThreads, "--frames with PNG output: threads encoding frames while the next is "
                                                       "drawn, 1..64 (default: the cores less one, at least 1)");
     app.add_option("--backend", backendName, "headless context: auto (EGL, then OSMesa), egl, osmesa");
     app.add_option("--model", modelPath, "OBJ model to rotate instead of the default airplane");
