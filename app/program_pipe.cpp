@@ -2,6 +2,7 @@
 // failed write (EPIPE) rather than the end of slerpviz.
 #include "program_pipe.hpp"
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -40,6 +41,11 @@ std::string ProgramPipe::start(const std::vector<std::string>& args) {
     ::close(fds[0]);
     pid_ = pid;
     fd_ = fds[1];
+#ifdef F_SETPIPE_SZ
+    // A frame is megabytes: a 1 MiB pipe (Linux's default cap for unprivileged users) instead of
+    // 64 KiB means 16x fewer wake-ups of the reader. Best effort: a smaller pipe still works.
+    ::fcntl(fd_, F_SETPIPE_SZ, 1 << 20);
+#endif
     oldSigpipe_ = std::signal(SIGPIPE, SIG_IGN);
     return {};
 }
