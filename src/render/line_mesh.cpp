@@ -1,4 +1,4 @@
-// CPU-built line quads: the maths line.geom used to do, once per segment.
+// CPU-built line quads: each segment projected, widened across its screen direction, capped.
 #include "line_mesh.hpp"
 
 #include <glm/geometric.hpp>
