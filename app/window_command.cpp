@@ -74,20 +74,17 @@ struct App {
     ViewInput view;
 };
 
-// Reads the back buffer (the finished frame, ImGui included) into an Image, rows top to bottom.
+// Reads the back buffer (the finished frame, ImGui included) as GL has it: bottom-up rows,
+// which the PNG encoder flips (and writes as opaque RGB).
 Image readBackBuffer(int width, int height) {
     Image img;
     img.width = width;
     img.height = height;
+    img.bottomUp = true;
     img.rgba.resize(size_t(width) * size_t(height) * 4);
-    std::vector<std::uint8_t> rows(img.rgba.size());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadBuffer(GL_BACK);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-    const size_t stride = size_t(width) * 4;
-    for (int y = 0; y < height; ++y)
-        std::copy_n(rows.data() + size_t(height - 1 - y) * stride, stride, img.rgba.data() + size_t(y) * stride);
-    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255; // the window is opaque
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
     return img;
 }
 

@@ -2,7 +2,6 @@
 #include "offscreen.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -14,9 +13,6 @@ void checkComplete(const char* what) {
     const GLenum s = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (s != GL_FRAMEBUFFER_COMPLETE) throw RenderError(std::string(what) + " framebuffer incomplete (status " + std::to_string(s) + ")");
 }
-
-// Alpha's byte of an RGBA pixel read as a native (little- or big-endian) 32-bit word.
-constexpr std::uint32_t kOpaque = std::endian::native == std::endian::little ? 0xff000000u : 0x000000ffu;
 
 // Depth only: nothing draws with a stencil, and clearing the depth of a packed depth-stencil
 // buffer makes llvmpipe keep the stencil bits (a read-modify-write of every sample).
@@ -72,35 +68,6 @@ void OffscreenTarget::resolve() {
     SLERPVIZ_GL_CHECK();
 }
 
-void OffscreenTarget::readInto(Image& img) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
-    const size_t row = size_t(width_) * 4, bytes = row * size_t(height_);
-    // The scratch buffer and the image keep their pages from frame to frame: a fresh 8 MB
-    // vector a frame costs its page faults (several ms at 1920x1080) and a zero fill.
-    if (scratch_.size() != bytes) scratch_.resize(bytes);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
-    SLERPVIZ_GL_CHECK();
-    img.width = width_;
-    img.height = height_;
-    img.bottomUp = false;
-    if (img.rgba.size() != bytes) img.rgba.resize(bytes);
-    // One pass: GL's rows go bottom-up, images go top-down; and the background is opaque, so
-    // alpha is forced to 255 (blended translucent overlays must not leave a partly transparent
-    // PNG). Words, so that the compiler vectorises the OR.
-    for (int y = 0; y < height_; ++y) {
-        const std::uint8_t* src = scratch_.data() + size_t(height_ - 1 - y) * row;
-        std::uint8_t* dst = img.rgba.data() + size_t(y) * row;
-        for (size_t x = 0; x < row; x += 4) {
-            std::uint32_t px;
-            std::memcpy(&px, src + x, 4);
-            px |= kOpaque;
-            std::memcpy(dst + x, &px, 4);
-        }
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msFbo_.id() : fbo_.id());
-}
-
 void OffscreenTarget::readRawInto(Image& img) {
     const size_t bytes = size_t(width_) * size_t(height_) * 4;
     if (img.rgba.size() != bytes) img.rgba.resize(bytes);
@@ -117,8 +84,25 @@ void OffscreenTarget::readRawInto(Image& img) {
 Image OffscreenTarget::readback() {
     resolve();
     Image img;
-    readInto(img);
+    readRawInto(img);
+    toTopDown(img);
     return img;
+}
+
+void toTopDown(Image& img) {
+    if (!img.bottomUp) return;
+    const size_t row = size_t(img.width) * 4;
+    std::vector<std::uint8_t> upper(row);
+    for (int y = 0; y < img.height / 2; ++y) { // swap row y with its mirror
+        std::uint8_t* a = img.rgba.data() + size_t(y) * row;
+        std::uint8_t* b = img.rgba.data() + size_t(img.height - 1 - y) * row;
+        std::memcpy(upper.data(), a, row);
+        std::memcpy(a, b, row);
+        std::memcpy(b, upper.data(), row);
+    }
+    // The background is opaque: blended overlays must not leave a partly transparent image.
+    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+    img.bottomUp = false;
 }
 
 } // namespace slerpviz

@@ -18,20 +18,20 @@ struct Image {
     bool bottomUp = false;
 };
 
+// A bottomUp image in the ordinary form: rows top to bottom, alpha 255. Nothing for others.
+void toTopDown(Image& img);
+
 class OffscreenTarget {
 public:
     // samples: requested MSAA samples, clamped to GL_MAX_SAMPLES (0 or 1: no multisampling).
     OffscreenTarget(int width, int height, int samples = 4);
     void bind();          // binds the framebuffer to draw into, viewport set
-    Image readback();     // resolve() then readInto() a new image
-    // The two halves of readback(), so that a caller can time them apart and reuse an image:
-    void resolve();             // multisampled: blit into the single-sample buffer (else nothing)
-    void readInto(Image& img);  // reads the resolved pixels into img (its storage reused when it
-                                // is large enough): rows top-down, alpha forced to 255
-    // The fast half for sequences: the resolved pixels as GL has them, straight into img with
-    // bottomUp set (no flip, no pass over the pixels on the drawing thread: llvmpipe's
-    // glReadPixels of RGBA bytes is one copy, ~0.3 ms at 1920x1080, and the flip that readInto()
-    // does took several times that). The PNG encoder flips as it copies rows.
+    Image readback();     // resolve(), readRawInto() and toTopDown(): a new top-down image
+    void resolve();       // multisampled: blit into the single-sample buffer (else nothing)
+    // The resolved pixels as GL has them, straight into img (its storage reused) with bottomUp
+    // set: no pass over the pixels on the drawing thread. llvmpipe's glReadPixels of RGBA bytes
+    // is one copy, ~0.3 ms at 1920x1080; a flip there took several times that, so sequences
+    // leave it to the PNG encoder, which flips as it copies rows.
     void readRawInto(Image& img);
     int samples() const { return samples_; }
     int width() const { return width_; }
@@ -41,7 +41,6 @@ private:
     int width_, height_, samples_;
     GlObject msFbo_, msColor_, msDepth_; // multisampled (absent when samples_ <= 1)
     GlObject fbo_, color_, depth_;       // resolve target, or the target itself
-    std::vector<std::uint8_t> scratch_;  // GL's bottom-up rows, reused across frames
 };
 
 } // namespace slerpviz

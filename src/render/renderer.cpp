@@ -164,10 +164,10 @@ void Renderer::drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& 
     SLERPVIZ_GL_CHECK();
 }
 
-void Renderer::drawLines(const std::vector<const Polyline*>& lines, const glm::mat4& mvp, const FrameData& f) {
+void Renderer::drawLines(const std::vector<Polyline>& lines, const glm::mat4& mvp, const FrameData& f) {
     flat_.clear();
     const glm::vec2 viewport(float(f.width), float(f.height));
-    for (const Polyline* l : lines) appendLine(flat_, *l, mvp, f.camera.eye, viewport);
+    for (const Polyline& l : lines) appendLine(flat_, l, mvp, f.camera.eye, viewport);
     drawFlat();
 }
 
@@ -205,7 +205,7 @@ void Renderer::drawGlassSphere(const FrameData& f) {
     SLERPVIZ_GL_CHECK();
 }
 
-void Renderer::drawMarkers(const std::vector<Marker>& markers, const glm::mat4& mvp, const FrameData& f) {
+void Renderer::drawMarkers(const std::vector<Marker>& markers, const glm::mat4& mvp, const FrameData& f, bool onSphere) {
     if (markers.empty()) return;
     std::vector<MarkerVertex> v;
     v.reserve(markers.size());
@@ -217,10 +217,9 @@ void Renderer::drawMarkers(const std::vector<Marker>& markers, const glm::mat4& 
     floatAttrib(3, 1, sizeof(MarkerVertex), offsetof(MarkerVertex, outlined));
     glUseProgram(markerProgram_.id());
     glUniformMatrix4fv(uniform(markerProgram_, "uMvp"), 1, GL_FALSE, glm::value_ptr(mvp));
-    // Markers in the 3D scene fade on the far side of the sphere; 2D ones (eye at 0) never do.
-    const bool is3d = &markers == &f.markers3d;
-    glUniform3fv(uniform(markerProgram_, "uEye"), 1, glm::value_ptr(is3d ? f.camera.eye : glm::vec3(0.0f)));
-    glUniform1f(uniform(markerProgram_, "uBackFade"), is3d ? 0.45f : 1.0f);
+    // Markers on the sphere fade on its far side; 2D ones (eye at 0) never do.
+    glUniform3fv(uniform(markerProgram_, "uEye"), 1, glm::value_ptr(onSphere ? f.camera.eye : glm::vec3(0.0f)));
+    glUniform1f(uniform(markerProgram_, "uBackFade"), onSphere ? 0.45f : 1.0f);
     glDrawArrays(GL_POINTS, 0, GLsizei(v.size()));
     SLERPVIZ_GL_CHECK();
 }
@@ -252,10 +251,8 @@ void Renderer::drawOverlay(const FrameData& f) {
     flat_.clear();
     for (const FilledRect& r : f.overlay.rects) appendRect(flat_, r.rect, r.color, ortho);
     drawFlat();
-    std::vector<const Polyline*> lines;
-    for (const Polyline& l : f.overlay.lines) lines.push_back(&l);
-    drawLines(lines, ortho, f);
-    drawMarkers(f.overlay.markers, ortho, f);
+    drawLines(f.overlay.lines, ortho, f);
+    drawMarkers(f.overlay.markers, ortho, f, /*onSphere=*/false);
 
     // Text, one batch per font size.
     std::map<int, std::vector<const TextItem*>> bySize;
@@ -298,23 +295,17 @@ void Renderer::draw(const FrameData& f) {
     // 1. Opaque: the object and its axis triad.
     if (f.showObject) {
         drawMesh(model_, glm::mat4_cast(f.object.orientation), f, 1.0f);
-        std::vector<const Polyline*> triad;
-        for (const Polyline& l : f.axes) triad.push_back(&l);
-        drawLines(triad, vp, f);
+        drawLines(f.axes, vp, f);
     }
 
-    // 2. The glass sphere (front faces, no depth write), its grid, then the traces and ticks.
+    // 2. The glass sphere (the cap the eye sees, no depth write), its grid, the traces and ticks.
     glDepthMask(GL_FALSE);
     if (f.showSphere) {
         drawGlassSphere(f);
-        std::vector<const Polyline*> grid;
-        for (const Polyline& l : f.sphereGrid) grid.push_back(&l);
-        drawLines(grid, vp, f);
+        drawLines(f.sphereGrid, vp, f);
     }
-    std::vector<const Polyline*> traces;
-    for (const Polyline& l : f.lines3d) traces.push_back(&l);
-    drawLines(traces, vp, f);
-    drawMarkers(f.markers3d, vp, f);
+    drawLines(f.lines3d, vp, f);
+    drawMarkers(f.markers3d, vp, f, /*onSphere=*/true);
 
     // 3. Ghosts: a depth-only pass first so that only each ghost's nearest surface is blended.
     for (const ModelInstance& g : f.ghosts) {

@@ -41,9 +41,9 @@ private:
     const Atlas& atlasFor(float pixelSize);
     void drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& f, float alpha);
     void drawGlassSphere(const FrameData& f);
-    void drawLines(const std::vector<const Polyline*>& lines, const glm::mat4& mvp, const FrameData& f);
+    void drawLines(const std::vector<Polyline>& lines, const glm::mat4& mvp, const FrameData& f);
     void drawFlat(); // flat_, then clears it
-    void drawMarkers(const std::vector<Marker>& markers, const glm::mat4& mvp, const FrameData& f);
+    void drawMarkers(const std::vector<Marker>& markers, const glm::mat4& mvp, const FrameData& f, bool onSphere);
     void drawOverlay(const FrameData& f);
 
     std::string fontPath_;
