@@ -101,13 +101,13 @@ struct Timing {
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 // Draws the scene at its current h and reads it into img (whose storage is reused).
-void renderInto(Session& s, SceneState& scene, int width, int height, bool withUi, Image& img, Timing& t) {
+void renderInto(Session& s, SceneState& scene, int width, int height, Image& img, Timing& t) {
     const double t0 = now();
     const FrameData f = buildFrame(scene, width, height);
     const double t1 = now();
     s.target->bind();
     s.renderer->draw(f);
-    if (withUi && s.ui) s.ui->draw(scene, width, height);
+    if (s.ui) s.ui->draw(scene, width, height); // made only when the scene shows its panels
     glFinish(); // so that draw time is not billed to the readback
     const double t2 = now();
     s.target->resolve();
@@ -165,7 +165,7 @@ int renderVideo(Session& s, SceneState& scene, int width, int height, int frames
     try {
         for (int i = 0; i < frames && fed; ++i) {
             scene.h = hAt(i);
-            renderInto(s, scene, width, height, scene.showUi, img, timing);
+            renderInto(s, scene, width, height, img, timing);
             const double w0 = now();
             fed = ffmpeg.write(img.rgba.data(), img.rgba.size());
             timing.write += now() - w0;
@@ -301,7 +301,7 @@ int runRenderCommand(int argc, char** argv) {
         const double wall0 = now();
         if (frames == 0) {
             Image img;
-            renderInto(s, scene, width, height, scene.showUi, img, timing);
+            renderInto(s, scene, width, height, img, timing);
             const double t0 = now();
             PngEncoder encoder;
             const std::vector<std::uint8_t>& bytes = encoder.encode(img);
@@ -328,7 +328,7 @@ int runRenderCommand(int argc, char** argv) {
             for (int i = 0; i < frames; ++i) {
                 scene.h = hAt(i);
                 Image img = writer.takeImage();
-                renderInto(s, scene, width, height, scene.showUi, img, timing);
+                renderInto(s, scene, width, height, img, timing);
                 if (!writer.submit(i, *numbered(out, i), std::move(img))) break;
             }
             const std::string e = writer.finish();
