@@ -23,7 +23,6 @@ void appendLine(std::vector<FlatVertex>& out, const Polyline& line, const glm::m
         const bool behind = line.backFade < 1.0f && glm::dot(x, eye) < glm::dot(x, x);
         return glm::vec4(glm::vec3(line.color), line.color.a * (behind ? line.backFade : 1.0f));
     };
-    out.reserve(out.size() + 6 * (line.points.size() - 1));
     glm::vec4 c0 = mvp * glm::vec4(line.points[0], 1.0f);
     glm::vec4 col0 = colorAt(line.points[0]);
     for (size_t i = 1; i < line.points.size(); ++i) {

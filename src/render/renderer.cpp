@@ -165,7 +165,6 @@ void Renderer::drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& 
 }
 
 void Renderer::drawLines(const std::vector<Polyline>& lines, const glm::mat4& mvp, const FrameData& f) {
-    flat_.clear();
     const glm::vec2 viewport(float(f.width), float(f.height));
     for (const Polyline& l : lines) appendLine(flat_, l, mvp, f.camera.eye, viewport);
     drawFlat();
@@ -248,7 +247,6 @@ void Renderer::drawOverlay(const FrameData& f) {
         SLERPVIZ_GL_CHECK();
     };
 
-    flat_.clear();
     for (const FilledRect& r : f.overlay.rects) appendRect(flat_, r.rect, r.color, ortho);
     drawFlat();
     drawLines(f.overlay.lines, ortho, f);

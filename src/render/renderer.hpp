@@ -50,7 +50,7 @@ private:
     GlObject meshProgram_, glassProgram_, flatProgram_, markerProgram_, overlayProgram_;
     Mesh model_, sphereCap_;
     GlObject dynVao_, dynVbo_; // streamed lines, markers, overlay quads
-    std::vector<FlatVertex> flat_; // lines and fills of one draw call (its storage kept)
+    std::vector<FlatVertex> flat_; // lines and fills of one draw call; empty between calls (drawFlat clears it), storage kept
     std::map<int, Atlas> atlases_; // key: pixel size in 1/4 px
 };
 
