@@ -13,10 +13,10 @@ struct libdeflate_compressor;
 namespace slerpviz {
 
 // Encodes images as PNG: 8-bit RGB when every pixel is opaque (what the renderer reads back) or
-// the image is bottomUp (GL's rows, flipped here as they are copied), else RGBA; no row filter, one deflate stream (libdeflate, level 1). A 1920x1080 frame of the
-// default lesson: ~9 ms on one core, ~0.2 MB. Keeps its buffers and compressor from one image to
-// the next (a sequence pays their allocation and page faults once). Not thread-safe: one per
-// encoding thread.
+// the image is bottomUp (GL's rows, flipped here as they are copied), else RGBA; no row filter,
+// one deflate stream (libdeflate, level 1). A 1920x1080 frame of the default lesson: ~9 ms on
+// one core, ~0.2 MB. Keeps its buffers and compressor from one image to the next (a sequence
+// pays their allocation and page faults once). Not thread-safe: one per encoding thread.
 class PngEncoder {
 public:
     PngEncoder();
