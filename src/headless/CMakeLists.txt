@@ -1,6 +1,6 @@
 # Headless GL contexts (EGL, OSMesa; both dlopened, never GLFW), the offscreen target, PNG
 # writing (and its worker threads for sequences) and the ImGui overlay of headless images.
-# libdeflate: the PNG encoder's deflate and CRC (Debian: libdeflate-dev).
+# libdeflate: the PNG encoder's CRC-32 and Adler-32 (Debian: libdeflate-dev).
 pkg_check_modules(HDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(Threads REQUIRED)
 add_library(slerpviz_headless STATIC
@@ -8,6 +8,7 @@ add_library(slerpviz_headless STATIC
   backends.cpp
   offscreen.cpp
   png.cpp
+  row_deflate.cpp
   frame_writer.cpp
   imgui_overlay.cpp
   imgui_draw_gl.cpp)

@@ -1,4 +1,4 @@
-// PNG encoding (libdeflate for the deflate stream and the CRCs) + mkstemp + rename.
+// PNG encoding (RowDeflater for the deflate stream, libdeflate's CRC) + mkstemp + rename.
 #include "png.hpp"
 
 #include "scene/scene_io.hpp"
@@ -12,7 +12,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <new>
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the row copies and the deflater read words little-endian");
 
 namespace slerpviz {
 namespace {
@@ -36,16 +37,45 @@ void appendChunk(std::vector<std::uint8_t>& out, const char type[4], const std::
     put32(&out[at + 8 + n], std::uint32_t(libdeflate_crc32(0, &out[at + 4], 4 + n)));
 }
 
-} // namespace
+// RGBA -> RGB, n pixels. The compiler's own loop does ~1 ns a pixel; these ~0.2-0.3 ns.
+// Two pixels a step as one 64-bit word, stored 8 bytes wide for 6 (the next step overwrites
+// the 2 extra): 2 pixels must be left for the plain tail loop.
+void rgbaToRgbWords(const std::uint8_t* s, std::uint8_t* d, size_t n) {
+    size_t x = 0;
+    for (; x + 3 <= n; x += 2, s += 8, d += 6) {
+        std::uint64_t p;
+        std::memcpy(&p, s, 8);
+        const std::uint64_t w = (p & 0xffffffull) | (p >> 8 & 0xffffff000000ull);
+        std::memcpy(d, &w, 8);
+    }
+    for (; x < n; ++x, s += 4, d += 3) std::memcpy(d, s, 3);
+}
+#if defined(__x86_64__)
+// Four pixels a step with one byte shuffle (SSSE3's pshufb: every x86-64 CPU since 2006; checked
+// at run time), stored 16 bytes wide for 12.
+__attribute__((target("ssse3"))) void rgbaToRgbShuffle(const std::uint8_t* s, std::uint8_t* d, size_t n) {
+    using Bytes = std::uint8_t __attribute__((vector_size(16)));
+    constexpr Bytes kKeepRgb = {0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, 15, 15, 15, 15};
+    size_t x = 0;
+    for (; x + 6 <= n; x += 4, s += 16, d += 12) {
+        Bytes v;
+        std::memcpy(&v, s, 16);
+        const Bytes rgb = __builtin_shuffle(v, kKeepRgb);
+        std::memcpy(d, &rgb, 16);
+    }
+    rgbaToRgbWords(s, d, n - x);
+}
+#endif
 
-PngEncoder::PngEncoder() {
-    // Level 1 on the renderer's frames (flat background, smooth shading, unfiltered rows): 2.5x
-    // faster than level 6 for 10% more bytes; zlib's level 1 is ~1.4x slower for ~20% more bytes.
-    compressor_ = libdeflate_alloc_compressor(1);
-    if (!compressor_) throw std::bad_alloc();
+void rgbaToRgb(const std::uint8_t* s, std::uint8_t* d, size_t n) {
+#if defined(__x86_64__)
+    static const bool ssse3 = __builtin_cpu_supports("ssse3");
+    if (ssse3) return rgbaToRgbShuffle(s, d, n);
+#endif
+    rgbaToRgbWords(s, d, n);
 }
 
-PngEncoder::~PngEncoder() { libdeflate_free_compressor(compressor_); }
+} // namespace
 
 const std::vector<std::uint8_t>& PngEncoder::encode(const Image& img) {
     file_.clear();
@@ -55,8 +85,9 @@ const std::vector<std::uint8_t>& PngEncoder::encode(const Image& img) {
     bool opaque = true; // a bottomUp image is opaque by definition (its alpha is not trusted)
     for (size_t i = 3; i < pixels * 4 && opaque && !img.bottomUp; i += 4) opaque = src[i] == 255;
     const size_t channels = opaque ? 3 : 4, row = size_t(img.width) * channels;
-    // Rows for the deflate stream: a filter byte (0: none) and the pixels. Row filters (Up, Sub,
-    // Paeth) make these images larger under level 1 and cost a pass; none it is.
+    // Rows for the deflate stream: a filter byte (0: none) and the pixels. Row filters (Up, Sub)
+    // would only turn the deflater's row-above and pixel-left copies into runs of zeros, for a
+    // pass more and larger files (measured); none it is.
     const size_t raw = (row + 1) * size_t(img.height);
     if (rows_.size() != raw) rows_.resize(raw);
     for (int y = 0; y < img.height; ++y) {
@@ -67,11 +98,7 @@ const std::vector<std::uint8_t>& PngEncoder::encode(const Image& img) {
         if (channels == 4) {
             std::memcpy(d, s, row);
         } else {
-            for (int x = 0; x < img.width; ++x, d += 3, s += 4) {
-                d[0] = s[0];
-                d[1] = s[1];
-                d[2] = s[2];
-            }
+            rgbaToRgb(s, d, size_t(img.width));
         }
     }
 
@@ -85,18 +112,18 @@ const std::vector<std::uint8_t>& PngEncoder::encode(const Image& img) {
     appendChunk(file_, "IHDR", ihdr, sizeof ihdr);
 
     // IDAT: compressed straight into place after its length and type; CRC and IEND after it.
-    const size_t bound = libdeflate_zlib_compress_bound(compressor_, raw);
     const size_t at = file_.size();
-    file_.resize(at + 8 + bound + 4 + 12);
+    file_.resize(at + 8);
     std::memcpy(&file_[at + 4], "IDAT", 4);
-    const size_t n = libdeflate_zlib_compress(compressor_, rows_.data(), raw, &file_[at + 8], bound);
-    if (n == 0 || n > 0x7fffffffu) {
+    deflater_.compress(rows_.data(), raw, row + 1, channels, file_);
+    const size_t n = file_.size() - at - 8;
+    if (n > 0x7fffffffu) {
         file_.clear();
         return file_;
     }
     put32(&file_[at], std::uint32_t(n));
+    file_.resize(file_.size() + 4);
     put32(&file_[at + 8 + n], std::uint32_t(libdeflate_crc32(0, &file_[at + 4], 4 + n)));
-    file_.resize(at + 12 + n);
     appendChunk(file_, "IEND", nullptr, 0);
     return file_;
 }

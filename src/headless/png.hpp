@@ -3,24 +3,22 @@
 #pragma once
 
 #include "offscreen.hpp"
+#include "row_deflate.hpp"
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-struct libdeflate_compressor;
-
 namespace slerpviz {
 
 // Encodes images as PNG: 8-bit RGB when every pixel is opaque (what the renderer reads back) or
 // the image is bottomUp (GL's rows, flipped here as they are copied), else RGBA; no row filter,
-// one deflate stream (libdeflate, level 1). A 1920x1080 frame of the default lesson: ~9 ms on
-// one core, ~0.2 MB. Keeps its buffers and compressor from one image to the next (a sequence
-// pays their allocation and page faults once). Not thread-safe: one per encoding thread.
+// deflated by RowDeflater (row-above and pixel-left copies). A 1920x1080 frame of the default
+// lesson: ~3.5 ms on one core, ~0.3 MB. Keeps its buffers from one image to the next (a
+// sequence pays their allocation and page faults once). Not thread-safe: one per thread.
 class PngEncoder {
 public:
-    PngEncoder();
-    ~PngEncoder();
+    PngEncoder() = default;
     PngEncoder(const PngEncoder&) = delete;
     PngEncoder& operator=(const PngEncoder&) = delete;
 
@@ -29,7 +27,7 @@ public:
     const std::vector<std::uint8_t>& encode(const Image& img);
 
 private:
-    libdeflate_compressor* compressor_ = nullptr;
+    RowDeflater deflater_;
     std::vector<std::uint8_t> rows_, file_;
 };
 

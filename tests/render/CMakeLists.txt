@@ -2,11 +2,12 @@
 # the GL tests run twice, under EGL and under OSMesa, so that both paths stay working. On CI
 # (CI=true) a missing context is a failure, not a skip.
 pkg_check_modules(TSTB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(TDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 add_executable(render_gl_tests gl_env.cpp geometry_test.cpp golden_test.cpp line_mesh_test.cpp renderer_test.cpp
                sequence_render_test.cpp)
 target_link_libraries(render_gl_tests PRIVATE slerpviz_headless slerpviz_render slerpviz_scene GTest::gtest_main
-                      PkgConfig::TSTB slerpviz_warnings)
+                      PkgConfig::TSTB PkgConfig::TDEFLATE slerpviz_warnings)
 target_compile_definitions(render_gl_tests PRIVATE
   SLERPVIZ_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
   SLERPVIZ_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden-out"
@@ -22,3 +23,9 @@ target_link_libraries(render_cli_tests PRIVATE slerpviz_test_support GTest::gtes
 target_compile_definitions(render_cli_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>")
 add_dependencies(render_cli_tests slerpviz)
 gtest_discover_tests(render_cli_tests PROPERTIES LABELS gl TIMEOUT 120)
+
+# The PNG encoder's deflater (no GL): decoded by stb_image's and libdeflate's inflate.
+add_executable(row_deflate_tests row_deflate_test.cpp)
+target_link_libraries(row_deflate_tests PRIVATE slerpviz_headless GTest::gtest_main PkgConfig::TSTB PkgConfig::TDEFLATE
+                      slerpviz_warnings)
+gtest_discover_tests(row_deflate_tests PROPERTIES TIMEOUT 120)

@@ -14,4 +14,6 @@ add_custom_target(bench_frames
 # One frame of the renderer and the cost of each layer, no PNG encoding (see bench_render.cpp).
 find_package(benchmark REQUIRED)
 add_executable(bench_render bench_render.cpp)
-target_link_libraries(bench_render PRIVATE slerpviz_headless slerpviz_render benchmark::benchmark slerpviz_warnings)
+pkg_check_modules(BDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+target_link_libraries(bench_render PRIVATE slerpviz_headless slerpviz_render benchmark::benchmark PkgConfig::BDEFLATE
+                      slerpviz_warnings)

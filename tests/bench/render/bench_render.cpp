@@ -1,6 +1,7 @@
 // What one frame of the renderer costs, and what each of its layers adds: draw the default
 // lesson at 1920x1080 into an offscreen target, wait for it (glFinish) and read it back, with
-// no PNG encoding. A benchmark, not a test: it prints figures and judges nothing.
+// no PNG encoding; and, apart, what encoding that frame as PNG costs (encodePng, deflate*).
+// A benchmark, not a test: it prints figures and judges nothing.
 //
 //   build/release/tests/bench/render/bench_render --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true (--benchmark_filter=full: the whole frame only)
@@ -8,10 +9,13 @@
 // egl or osmesa).
 #include "headless/context.hpp"
 #include "headless/offscreen.hpp"
+#include "headless/png.hpp"
+#include "headless/row_deflate.hpp"
 #include "render/frame.hpp"
 #include "render/renderer.hpp"
 
 #include <benchmark/benchmark.h>
+#include <libdeflate.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -113,6 +117,56 @@ void clearOnly(benchmark::State& st) {
     });
 }
 
+// The PNG of one frame (h = 0.5) as a sequence writes it: GL's rows flipped and stripped to RGB
+// as they are copied, then deflated. Counter "bytes": the file's size.
+void encodePng(benchmark::State& state) {
+    Setup& s = setup();
+    s.scene.h = 0.5;
+    s.target->bind();
+    s.renderer->draw(buildFrame(s.scene, s.width, s.height));
+    s.target->readRawInto(s.image);
+    PngEncoder encoder;
+    size_t bytes = 0;
+    for (auto _ : state) bytes = encoder.encode(s.image).size();
+    state.counters["bytes"] = double(bytes);
+}
+
+// The deflate stream alone, of the same frame's PNG rows (filter byte + RGB): RowDeflater, and
+// for comparison libdeflate at level 1, its fastest.
+std::vector<std::uint8_t> pngRows() {
+    Setup& s = setup();
+    s.scene.h = 0.5;
+    s.target->bind();
+    s.renderer->draw(buildFrame(s.scene, s.width, s.height));
+    s.target->readRawInto(s.image);
+    const size_t row = size_t(s.width) * 3 + 1;
+    std::vector<std::uint8_t> rows(row * size_t(s.height));
+    for (int y = 0; y < s.height; ++y)
+        for (int x = 0; x < s.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                rows[row * size_t(y) + 1 + size_t(x) * 3 + size_t(c)] = s.image.rgba[(size_t(s.height - 1 - y) * size_t(s.width) + size_t(x)) * 4 + size_t(c)];
+    return rows;
+}
+void deflateRowDeflater(benchmark::State& state) {
+    const std::vector<std::uint8_t> rows = pngRows();
+    RowDeflater deflater;
+    std::vector<std::uint8_t> out;
+    for (auto _ : state) {
+        out.clear();
+        deflater.compress(rows.data(), rows.size(), size_t(setup().width) * 3 + 1, 3, out);
+    }
+    state.counters["bytes"] = double(out.size());
+}
+void deflateLibdeflate1(benchmark::State& state) {
+    const std::vector<std::uint8_t> rows = pngRows();
+    libdeflate_compressor* c = libdeflate_alloc_compressor(1);
+    std::vector<std::uint8_t> out(libdeflate_zlib_compress_bound(c, rows.size()));
+    size_t n = 0;
+    for (auto _ : state) n = libdeflate_zlib_compress(c, rows.data(), rows.size(), out.data(), out.size());
+    libdeflate_free_compressor(c);
+    state.counters["bytes"] = double(n);
+}
+
 double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
 } // namespace
@@ -129,4 +183,7 @@ BENCHMARK(withoutGhosts)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeS
 BENCHMARK(withoutObject)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK(withoutObjectAndGhosts)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK(clearOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(encodePng)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(deflateRowDeflater)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(deflateLibdeflate1)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK_MAIN();
