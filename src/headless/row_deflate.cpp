@@ -8,6 +8,10 @@
 #include <cstring>
 #include <utility>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace slerpviz {
 namespace {
 
@@ -54,9 +58,23 @@ int distanceSymbol(size_t distance) {
     return k;
 }
 
+#if defined(__SSE2__)
+// Bit i set: a[i] == b[i], for i in [0, 16).
+inline unsigned equalMask(const std::uint8_t* a, const std::uint8_t* b) {
+    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a));
+    const __m128i y = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b));
+    return unsigned(_mm_movemask_epi8(_mm_cmpeq_epi8(x, y)));
+}
+#endif
+
 // Length of the common prefix of a and b, at most max bytes; 8 bytes at a time.
 inline size_t commonPrefix(const std::uint8_t* a, const std::uint8_t* b, size_t max) {
     size_t n = 0;
+#if defined(__SSE2__)
+    // 16 bytes a step (SSE2 is part of x86-64): runs of background are most of a frame.
+    for (; n + 16 <= max; n += 16)
+        if (const unsigned differ = ~equalMask(a + n, b + n) & 0xffffu) return n + size_t(__builtin_ctz(differ));
+#endif
     for (; n + 8 <= max; n += 8) {
         std::uint64_t x, y;
         std::memcpy(&x, a + n, 8);
@@ -222,7 +240,23 @@ void RowDeflater::compress(const std::uint8_t* data, size_t size, size_t stride,
         const size_t blockStart = pos;
         std::uint32_t litFreq[kLitLenSymbols] = {}, distFreq[kDistSymbols] = {};
         size_t count = 0;
-        while (pos < size && count + 2 < kBlockTokens) {
+        while (pos < size && count + 16 < kBlockTokens) {
+#if defined(__SSE2__)
+            // Literals 14 at a time: the 16-byte masks of equal bytes (row above, pixel left)
+            // show where the next 3-byte copy starts; every byte before it is a literal. Byte by
+            // byte, each literal cost two mispredicted branches.
+            if (pos + 16 <= size) {
+                const unsigned up = stride && pos >= stride ? equalMask(data + pos, data + pos - stride) : 0;
+                const unsigned left = pixel && pos >= pixel ? equalMask(data + pos, data + pos - pixel) : 0;
+                const unsigned starts = ((up & up >> 1 & up >> 2) | (left & left >> 1 & left >> 2)) & 0x3fffu;
+                const unsigned literals = starts ? unsigned(__builtin_ctz(starts)) : 14u;
+                for (unsigned k = 0; k < literals; ++k) {
+                    ++litFreq[data[pos]];
+                    tokens_[count++] = data[pos++];
+                }
+                if (!starts) continue;
+            }
+#endif
             const size_t max = std::min(size - pos, kMaxMatch);
             const size_t up = stride && pos >= stride ? commonPrefix(data + pos, data + pos - stride, max) : 0;
             const size_t left = pixel && pos >= pixel && up < max ? commonPrefix(data + pos, data + pos - pixel, max) : 0;
