@@ -90,6 +90,9 @@ struct Session {
     std::unique_ptr<Renderer> renderer;
     std::unique_ptr<OffscreenTarget> target;
     std::unique_ptr<HeadlessUi> ui;
+    // What the target holds when only the renderer drew into it (no panels), for the next frame
+    // of a sequence to redraw only where it differs (Renderer::drawOver).
+    std::optional<FrameData> drawn;
 };
 
 // Seconds spent in each phase, printed with SLERPVIZ_TIMING=1 (for the benchmark figures).
@@ -103,11 +106,18 @@ double now() { return std::chrono::duration<double>(std::chrono::steady_clock::n
 // Draws the scene at its current h and reads it into img (whose storage is reused).
 void renderInto(Session& s, SceneState& scene, int width, int height, Image& img, Timing& t) {
     const double t0 = now();
-    const FrameData f = buildFrame(scene, width, height);
+    FrameData f = buildFrame(scene, width, height);
     const double t1 = now();
     s.target->bind();
-    s.renderer->draw(f);
-    if (s.ui) s.ui->draw(scene, width, height); // made only when the scene shows its panels
+    if (s.ui) {
+        // Whole frames: the panels blend over the scene, and kept pixels would get them twice.
+        s.renderer->draw(f);
+        s.ui->draw(scene, width, height); // made only when the scene shows its panels
+    } else {
+        if (s.drawn) s.renderer->drawOver(*s.drawn, f);
+        else s.renderer->draw(f);
+        s.drawn = std::move(f);
+    }
     glFinish(); // so that draw time is not billed to the readback
     const double t2 = now();
     s.target->resolve();

@@ -1,10 +1,11 @@
 # The scene renderer: GL 3.3 core through glad. Draws into the bound framebuffer; no context,
-# window or ImGui here. frame/camera/palette/model/text/line_mesh are GL-free (tests use them directly).
+# window or ImGui here. frame/camera/palette/model/text/line_mesh/damage are GL-free (tests use them directly).
 find_package(tinyobjloader REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_library(slerpviz_render STATIC
   frame.cpp
+  damage.cpp
   line_mesh.cpp
   model.cpp
   text.cpp

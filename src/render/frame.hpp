@@ -32,6 +32,7 @@ struct RectPx {
     float x0 = 0, y0 = 0, x1 = 0, y1 = 0; // pixels, origin top-left, y down
     float width() const { return x1 - x0; }
     float height() const { return y1 - y0; }
+    bool operator==(const RectPx&) const = default;
 };
 
 struct Polyline {
@@ -39,6 +40,7 @@ struct Polyline {
     glm::vec4 color{1.0f};
     float widthPx = 1.0f;
     float backFade = 1.0f; // 3D only: alpha factor for points on the far side of the unit sphere
+    bool operator==(const Polyline&) const = default;
 };
 
 struct Marker {
@@ -46,6 +48,7 @@ struct Marker {
     glm::vec4 color{1.0f};
     float sizePx = 4.0f; // diameter
     bool outlined = false;
+    bool operator==(const Marker&) const = default;
 };
 
 enum class TextAlign { Left, Center, Right };
@@ -56,11 +59,13 @@ struct TextItem {
     glm::vec4 color{1.0f};
     float sizePx = 14.0f;
     TextAlign align = TextAlign::Left;
+    bool operator==(const TextItem&) const = default;
 };
 
 struct FilledRect {
     RectPx rect;
     glm::vec4 color{1.0f};
+    bool operator==(const FilledRect&) const = default;
 };
 
 // 2D layer drawn last, in pixels.
@@ -76,6 +81,7 @@ struct ModelInstance {
     glm::vec3 position{0.0f};                      // world units
     float scale = 1.0f;
     float alpha = 1.0f;                            // < 1: a translucent ghost
+    bool operator==(const ModelInstance&) const = default;
 };
 
 // One method's trace of the body axis tip on the unit sphere. A SQUAD sequence has one trace,

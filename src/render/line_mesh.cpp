@@ -14,7 +14,7 @@ float lineCoverage(glm::vec2 edge) {
 }
 
 void appendLine(std::vector<FlatVertex>& out, const Polyline& line, const glm::mat4& mvp, const glm::vec3& eye,
-                glm::vec2 viewport) {
+                glm::vec2 viewport, const RectPx* keepWithin) {
     if (line.points.size() < 2) return;
     const float half = 0.5f * line.widthPx, reach = half + kLineFringePx;
     const float cap = line.color.a > 0.99f ? half : 0.0f;
@@ -31,6 +31,17 @@ void appendLine(std::vector<FlatVertex>& out, const Polyline& line, const glm::m
         if (c0.w > 0.0f && c1.w > 0.0f) {
             const glm::vec2 s0 = glm::vec2(c0) / c0.w * 0.5f * viewport;
             const glm::vec2 s1 = glm::vec2(c1) / c1.w * 0.5f * viewport;
+            if (keepWithin) {
+                // The quad's box in pixels (s0, s1 are from the centre, y up), with a pixel for rounding.
+                const float pad = reach + cap + 1.0f;
+                const float x0 = std::min(s0.x, s1.x) + 0.5f * viewport.x - pad, x1 = std::max(s0.x, s1.x) + 0.5f * viewport.x + pad;
+                const float y0 = 0.5f * viewport.y - std::max(s0.y, s1.y) - pad, y1 = 0.5f * viewport.y - std::min(s0.y, s1.y) + pad;
+                if (x1 < keepWithin->x0 || x0 > keepWithin->x1 || y1 < keepWithin->y0 || y0 > keepWithin->y1) {
+                    c0 = c1;
+                    col0 = col1;
+                    continue;
+                }
+            }
             glm::vec2 d = s1 - s0;
             const float len = glm::length(d);
             d = len > 1e-4f ? d / len : glm::vec2(1.0f, 0.0f);

@@ -35,8 +35,10 @@ float lineCoverage(glm::vec2 edge);
 // unit sphere is on its far side when dot(x, eye) < dot(x, x)). Segments with an end behind the
 // eye (w <= 0) are left out. Opaque lines get square caps (half a width past each end) so that
 // the joints of a polyline have no notches; translucent ones none (the overlap would show).
+// keepWithin (pixels, origin top-left, y down): segments that cannot touch it are left out too
+// (a pass that redraws only that part of the image).
 void appendLine(std::vector<FlatVertex>& out, const Polyline& line, const glm::mat4& mvp, const glm::vec3& eye,
-                glm::vec2 viewport);
+                glm::vec2 viewport, const RectPx* keepWithin = nullptr);
 
 // Appends a filled rectangle (pixels, origin top-left) through `ortho`.
 void appendRect(std::vector<FlatVertex>& out, const RectPx& rect, const glm::vec4& color, const glm::mat4& ortho);

@@ -5,6 +5,7 @@
 #include "line_mesh.hpp"
 #include "shader.hpp"
 
+#include <glm/common.hpp>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
@@ -98,6 +99,13 @@ Renderer::Renderer(const RendererConfig& config, const MeshData& model)
     markerProgram_ = buildProgram(dir, "marker");
     overlayProgram_ = buildProgram(dir, "overlay");
     model_ = uploadMesh(model.vertices);
+    if (!model.vertices.empty()) {
+        modelBox_.lo = modelBox_.hi = model.vertices.front().pos;
+        for (const MeshVertex& v : model.vertices) {
+            modelBox_.lo = glm::min(modelBox_.lo, v.pos);
+            modelBox_.hi = glm::max(modelBox_.hi, v.pos);
+        }
+    }
     const IndexedMesh cap = sphereCapMesh();
     sphereCap_ = uploadMesh(cap.vertices, cap.indices);
     dynVao_ = GlObject::create(GlKind::VertexArray);
@@ -166,7 +174,7 @@ void Renderer::drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& 
 
 void Renderer::drawLines(const std::vector<Polyline>& lines, const glm::mat4& mvp, const FrameData& f) {
     const glm::vec2 viewport(float(f.width), float(f.height));
-    for (const Polyline& l : lines) appendLine(flat_, l, mvp, f.camera.eye, viewport);
+    for (const Polyline& l : lines) appendLine(flat_, l, mvp, f.camera.eye, viewport, within_ ? &withinPx_ : nullptr);
     drawFlat();
 }
 
@@ -208,7 +216,9 @@ void Renderer::drawMarkers(const std::vector<Marker>& markers, const glm::mat4& 
     if (markers.empty()) return;
     std::vector<MarkerVertex> v;
     v.reserve(markers.size());
-    for (const Marker& m : markers) v.push_back({m.pos, m.color, m.sizePx, m.outlined ? 1.0f : 0.0f});
+    for (const Marker& m : markers)
+        if (touches(footprint(m, /*is3d=*/onSphere, f))) v.push_back({m.pos, m.color, m.sizePx, m.outlined ? 1.0f : 0.0f});
+    if (v.empty()) return;
     streamVertices(dynVao_.id(), dynVbo_.id(), v);
     floatAttrib(0, 3, sizeof(MarkerVertex), offsetof(MarkerVertex, pos));
     floatAttrib(1, 4, sizeof(MarkerVertex), offsetof(MarkerVertex, color));
@@ -247,14 +257,16 @@ void Renderer::drawOverlay(const FrameData& f) {
         SLERPVIZ_GL_CHECK();
     };
 
-    for (const FilledRect& r : f.overlay.rects) appendRect(flat_, r.rect, r.color, ortho);
+    for (const FilledRect& r : f.overlay.rects)
+        if (touches(footprint(r))) appendRect(flat_, r.rect, r.color, ortho);
     drawFlat();
     drawLines(f.overlay.lines, ortho, f);
     drawMarkers(f.overlay.markers, ortho, f, /*onSphere=*/false);
 
     // Text, one batch per font size.
     std::map<int, std::vector<const TextItem*>> bySize;
-    for (const TextItem& t : f.overlay.texts) bySize[int(std::lround(t.sizePx * 4.0f))].push_back(&t);
+    for (const TextItem& t : f.overlay.texts)
+        if (touches(footprint(t))) bySize[int(std::lround(t.sizePx * 4.0f))].push_back(&t);
     std::vector<GlyphQuad> glyphs;
     for (const auto& [key, items] : bySize) {
         const Atlas& a = atlasFor(float(key) / 4.0f);
@@ -274,12 +286,39 @@ void Renderer::drawOverlay(const FrameData& f) {
     }
 }
 
-void Renderer::draw(const FrameData& f) {
+void Renderer::draw(const FrameData& f) { drawPass(f, nullptr); }
+
+std::optional<std::vector<PixelRect>> Renderer::drawOver(const FrameData& previous, const FrameData& next) {
+    std::optional<std::vector<PixelRect>> rects = damagedRects(previous, next, modelBox_);
+    // Multisampled framebuffers are drawn whole: llvmpipe's scissored clear leaves some samples
+    // of the pixels on a rectangle's edge that its scissored draws then reach (measured: seams
+    // of up to 46 levels along the edges), and on GPUs the whole frame is cheap anyway.
+    GLint samples = 0;
+    glGetIntegerv(GL_SAMPLES, &samples);
+    if (samples > 1) rects.reset();
+    if (!rects) {
+        draw(next);
+        return rects;
+    }
+    // Overlapping rectangles are fine: each pass clears its rectangle and draws all of it.
+    for (const PixelRect& r : *rects) drawPass(next, &r);
+    return rects;
+}
+
+void Renderer::drawPass(const FrameData& f, const PixelRect* within) {
     glViewport(0, 0, f.width, f.height);
     glClearColor(f.background.r, f.background.g, f.background.b, f.background.a);
     glClearDepth(1.0);
     glDepthMask(GL_TRUE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    within_ = within ? std::optional(*within) : std::nullopt;
+    if (within) { // GL's scissor box counts rows from the bottom
+        withinPx_ = {float(within->x0), float(within->y0), float(within->x1), float(within->y1)};
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(within->x0, f.height - within->y1, within->x1 - within->x0, within->y1 - within->y0);
+    } else {
+        glDisable(GL_SCISSOR_TEST);
+    }
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
@@ -287,19 +326,18 @@ void Renderer::draw(const FrameData& f) {
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glEnable(GL_PROGRAM_POINT_SIZE);
     glDisable(GL_CULL_FACE);
-    glDisable(GL_SCISSOR_TEST);
 
     const glm::mat4 vp = f.camera.proj * f.camera.view;
     // 1. Opaque: the object and its axis triad.
     if (f.showObject) {
-        drawMesh(model_, glm::mat4_cast(f.object.orientation), f, 1.0f);
+        if (touches(footprint(f.object, f, modelBox_))) drawMesh(model_, glm::mat4_cast(f.object.orientation), f, 1.0f);
         drawLines(f.axes, vp, f);
     }
 
     // 2. The glass sphere (the cap the eye sees, no depth write), its grid, the traces and ticks.
     glDepthMask(GL_FALSE);
     if (f.showSphere) {
-        drawGlassSphere(f);
+        if (touches(ballFootprint(glm::vec3(0.0f), 1.0f, f))) drawGlassSphere(f);
         drawLines(f.sphereGrid, vp, f);
     }
     drawLines(f.lines3d, vp, f);
@@ -307,6 +345,7 @@ void Renderer::draw(const FrameData& f) {
 
     // 3. Ghosts: a depth-only pass first so that only each ghost's nearest surface is blended.
     for (const ModelInstance& g : f.ghosts) {
+        if (!touches(footprint(g, f, modelBox_))) continue;
         const glm::mat4 m = glm::translate(glm::mat4(1.0f), g.position) *
                             glm::scale(glm::mat4(1.0f), glm::vec3(g.scale)) * glm::mat4_cast(g.orientation);
         glDepthMask(GL_TRUE);
@@ -321,6 +360,8 @@ void Renderer::draw(const FrameData& f) {
     glDisable(GL_DEPTH_TEST);
     drawOverlay(f);
     glDepthMask(GL_TRUE);
+    glDisable(GL_SCISSOR_TEST);
+    within_.reset();
     glBindVertexArray(0);
     glUseProgram(0);
     SLERPVIZ_GL_CHECK();

@@ -3,6 +3,7 @@
 // the tests all call draw(). Needs a current GL 3.3 core context loaded by glad.
 #pragma once
 
+#include "damage.hpp"
 #include "frame.hpp"
 #include "gl_util.hpp"
 #include "line_mesh.hpp"
@@ -10,7 +11,9 @@
 #include "text.hpp"
 
 #include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace slerpviz {
 
@@ -28,6 +31,16 @@ public:
     // Leaves blending and depth test in the state ImGui's backend expects to set itself.
     void draw(const FrameData& f);
 
+    // Precondition: the bound framebuffer holds `previous` exactly as draw() left it (nothing
+    // drawn over it since). Makes it hold `next`, as draw(next) would, by clearing and drawing
+    // the whole scene again only inside damagedRects(previous, next), each rectangle a scissored
+    // pass; draws it whole when those are nullopt, or the framebuffer is multisampled. Returns
+    // the rectangles redrawn (nullopt: drawn whole).
+    std::optional<std::vector<PixelRect>> drawOver(const FrameData& previous, const FrameData& next);
+
+    // The box of the model's vertices (what a frame's object can touch: see damage.hpp).
+    const ModelBox& modelBox() const { return modelBox_; }
+
 private:
     struct Mesh {
         GlObject vao, vbo, ebo; // ebo: indices (absent: one vertex per corner)
@@ -37,6 +50,12 @@ private:
         FontAtlas font;
         GlObject texture;
     };
+    void drawPass(const FrameData& f, const PixelRect* within); // within: scissor to it
+    // Whether an item with this footprint can touch the pass's rectangle (always in a whole
+    // pass, and when the footprint is not known).
+    bool touches(const std::optional<PixelRect>& footprint) const {
+        return !within_ || !footprint || footprint->overlaps(*within_);
+    }
     Mesh uploadMesh(const std::vector<MeshVertex>& v, const std::vector<GLuint>& indices = {});
     const Atlas& atlasFor(float pixelSize);
     void drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& f, float alpha);
@@ -49,9 +68,13 @@ private:
     std::string fontPath_;
     GlObject meshProgram_, glassProgram_, flatProgram_, markerProgram_, overlayProgram_;
     Mesh model_, sphereCap_;
+    ModelBox modelBox_; // the model's vertices' box (for what a frame's object can touch)
     GlObject dynVao_, dynVbo_; // streamed lines, markers, overlay quads
     std::vector<FlatVertex> flat_; // lines and fills of one draw call; empty between calls (drawFlat clears it), storage kept
     std::map<int, Atlas> atlases_; // key: pixel size in 1/4 px
+    // The rectangle a scissored pass redraws (drawOver): what cannot touch it is not drawn.
+    std::optional<PixelRect> within_;
+    RectPx withinPx_;
 };
 
 } // namespace slerpviz

@@ -167,6 +167,24 @@ TEST_F(RenderCli, SequencesOnACpuRasteriserGoWithoutMultisampling) {
     }
 }
 
+// A sequence draws each frame over the one before, only where they differ: its PNGs are the
+// single images of the same h, byte for byte (no multisampling on either side).
+TEST_F(RenderCli, SequenceFramesAreTheSingleImagesOfTheirH) {
+    requireGl();
+    const std::string base = "--no-ui --size 200x120 --msaa 0 ";
+    const CliRun seq = render(base + "--frames 5 --out " + out("s_{02}.png"));
+    ASSERT_EQ(seq.code, 0) << seq.err;
+    for (int i = 0; i < 5; ++i) {
+        const std::string h = std::to_string(double(i) / 4.0); // 0, 0.25, 0.5, 0.75, 1: exact
+        const std::string name = "one_" + std::to_string(i) + ".png";
+        const CliRun one = render(base + "--h " + h + " --out " + out(name));
+        ASSERT_EQ(one.code, 0) << one.err;
+        char frame[16];
+        std::snprintf(frame, sizeof frame, "s_%02d.png", i);
+        EXPECT_EQ(slurp(dir / frame), slurp(dir / name)) << "frame " << i << " (h " << h << ")";
+    }
+}
+
 // .mp4: every frame reaches ffmpeg (its frame count), and nothing is left beside the output.
 TEST_F(RenderCli, Mp4HasEveryFrameAndLeavesNothingBehind) {
     requireGl();

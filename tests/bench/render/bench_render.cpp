@@ -81,6 +81,35 @@ void frame(benchmark::State& state, const std::function<void(FrameData&)>& edit)
     }
 }
 
+// A frame of a sequence as `render --frames` draws it: over the previous frame (h one step of 60
+// back), redrawing only where the two differ (Renderer::drawOver).
+void sequenceFrame(benchmark::State& state) {
+    Setup& s = setup();
+    int i = 0;
+    s.scene.h = 0.0;
+    FrameData previous = buildFrame(s.scene, s.width, s.height);
+    s.target->bind();
+    s.renderer->draw(previous);
+    size_t rects = 0;
+    long long area = 0;
+    for (auto _ : state) {
+        s.scene.h = double(++i % 60) / 59.0;
+        FrameData f = buildFrame(s.scene, s.width, s.height);
+        s.target->bind();
+        const auto damaged = s.renderer->drawOver(previous, f);
+        s.target->resolve();
+        s.target->readRawInto(s.image);
+        benchmark::DoNotOptimize(s.image.rgba.data());
+        if (damaged) {
+            rects += damaged->size();
+            for (const PixelRect& r : *damaged) area += r.area();
+        }
+        previous = std::move(f);
+    }
+    state.counters["rects"] = double(rects) / double(state.iterations());
+    state.counters["damaged"] = double(area) / double(state.iterations()) / (double(s.width) * double(s.height));
+}
+
 void noGraph(FrameData& f) {
     f.overlay = {};
     f.graph.visible = false;
@@ -171,6 +200,7 @@ double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(
 
 } // namespace
 
+BENCHMARK(sequenceFrame)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK(full)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK(withoutGraphPanel)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK(withoutPanelFills)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);

@@ -1,0 +1,51 @@
+// Where two frames differ on screen, so that a sequence need only redraw there (GL-free).
+//
+// Frame by frame through h, most of the picture stays: the sphere, its grid, the traces and
+// ticks, the ghosts, the graph's curves and labels. What moves is the object with its triad, the
+// current-h dots and the graph's cursor. damagedRects() compares two FrameData item by item and
+// returns rectangles that cover every pixel an item that changed can touch, in either frame;
+// everything outside them is drawn from the same primitives in both frames, so it comes out the
+// same. Renderer::drawOver() redraws inside them only.
+#pragma once
+
+#include "frame.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace slerpviz {
+
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0; // pixels, origin top-left, y down; x1 and y1 exclusive
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    long long area() const { return empty() ? 0 : (long long)(x1 - x0) * (y1 - y0); }
+    bool operator==(const PixelRect&) const = default;
+    bool overlaps(const PixelRect& o) const { return x1 > o.x0 && x0 < o.x1 && y1 > o.y0 && y0 < o.y1; }
+};
+
+// A model's box in its own coordinates, every vertex inside. The default is the cube around the
+// ball of kModelRadius that every normalised model fits in; the renderer knows its model's own.
+struct ModelBox {
+    glm::vec3 lo{-kModelRadius}, hi{kModelRadius};
+};
+
+// At most this many rectangles come back (each costs the renderer one pass over the scene).
+inline constexpr int kMaxDamageRects = 4;
+
+// The pixels where drawing `next` can differ from drawing `previous`, as at most kMaxDamageRects
+// disjoint-or-not rectangles inside the image; empty when nothing differs. nullopt when a change
+// reaches (nearly) everywhere, so that drawing it whole is as cheap: another size, camera,
+// background or sphere, a point behind the eye, or rectangles that would cover over half the image.
+std::optional<std::vector<PixelRect>> damagedRects(const FrameData& previous, const FrameData& next,
+                                                   const ModelBox& model = {});
+
+// The pixels an item can touch when drawn into `f` (exposed for the tests); nullopt: not known
+// (a point behind the eye).
+std::optional<PixelRect> footprint(const Polyline& line, bool is3d, const FrameData& f);
+std::optional<PixelRect> footprint(const Marker& marker, bool is3d, const FrameData& f);
+std::optional<PixelRect> footprint(const ModelInstance& model, const FrameData& f, const ModelBox& box = {});
+std::optional<PixelRect> ballFootprint(const glm::vec3& centre, float radius, const FrameData& f);
+PixelRect footprint(const TextItem& text);
+PixelRect footprint(const FilledRect& rect);
+
+} // namespace slerpviz
