@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
 #include <limits>
 
 namespace slerpviz {
@@ -133,14 +134,12 @@ std::optional<PixelRect> footprint(const Marker& m, bool is3d, const FrameData& 
 
 namespace {
 
-// The box [lo, hi] placed by `place`: its 8 corners project to a box around its every pixel
-// (the projection of a convex solid lies within the hull of its corners' projections).
+// The box of the projections of points placed by `place`.
 template <class Place>
-std::optional<PixelRect> boxFootprint(const glm::vec3& lo, const glm::vec3& hi, const FrameData& f, Place place) {
+std::optional<PixelRect> pointsFootprint(const std::vector<glm::vec3>& points, const FrameData& f, Place place) {
     Box box;
-    for (int i = 0; i < 8; ++i) {
-        const glm::vec3 corner = place(glm::vec3(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z));
-        const auto px = toPixel(f, corner);
+    for (const glm::vec3& p : points) {
+        const auto px = toPixel(f, place(p));
         if (!px) return std::nullopt;
         box.add(px->x, px->y);
     }
@@ -149,12 +148,38 @@ std::optional<PixelRect> boxFootprint(const glm::vec3& lo, const glm::vec3& hi, 
 
 } // namespace
 
-std::optional<PixelRect> footprint(const ModelInstance& m, const FrameData& f, const ModelBox& box) {
-    return boxFootprint(box.lo, box.hi, f, [&](const glm::vec3& v) { return m.position + m.orientation * (m.scale * v); });
+std::vector<glm::vec3> ModelHull::cubeCorners(const glm::vec3& lo, const glm::vec3& hi) {
+    std::vector<glm::vec3> c;
+    for (int i = 0; i < 8; ++i) c.emplace_back(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
+    return c;
+}
+
+ModelHull hullOf(const std::vector<glm::vec3>& vertices) {
+    ModelHull h;
+    if (vertices.empty()) return h;
+    std::vector<glm::vec3> v = vertices;
+    auto less = [](const glm::vec3& a, const glm::vec3& b) {
+        return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
+    };
+    std::sort(v.begin(), v.end(), less);
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    if (v.size() <= kMaxHullPoints) {
+        h.points = std::move(v);
+        return h;
+    }
+    glm::vec3 lo = v.front(), hi = v.front();
+    for (const glm::vec3& p : v) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    h.points = ModelHull::cubeCorners(lo, hi);
+    return h;
+}
+
+std::optional<PixelRect> footprint(const ModelInstance& m, const FrameData& f, const ModelHull& hull) {
+    return pointsFootprint(hull.points, f, [&](const glm::vec3& v) { return m.position + m.orientation * (m.scale * v); });
 }
 
 std::optional<PixelRect> ballFootprint(const glm::vec3& centre, float r, const FrameData& f) {
-    return boxFootprint(glm::vec3(-r), glm::vec3(r), f, [&](const glm::vec3& v) { return centre + v; });
+    static const std::vector<glm::vec3> unitCube = ModelHull::cubeCorners(glm::vec3(-1.0f), glm::vec3(1.0f));
+    return pointsFootprint(unitCube, f, [&](const glm::vec3& v) { return centre + r * v; });
 }
 
 PixelRect footprint(const TextItem& t) {
@@ -177,7 +202,7 @@ PixelRect footprint(const FilledRect& r) {
     return box.grown(1.0f);
 }
 
-std::optional<std::vector<PixelRect>> damagedRects(const FrameData& a, const FrameData& b, const ModelBox& modelBox) {
+std::optional<std::vector<PixelRect>> damagedRects(const FrameData& a, const FrameData& b, const ModelHull& modelHull) {
     // Changes that reach everywhere (or nearly): draw the frame whole.
     if (a.width != b.width || a.height != b.height || a.pxScale != b.pxScale || a.background != b.background ||
         a.camera.view != b.camera.view || a.camera.proj != b.camera.proj || a.camera.eye != b.camera.eye ||
@@ -189,7 +214,7 @@ std::optional<std::vector<PixelRect>> damagedRects(const FrameData& a, const Fra
     auto line2d = [](const Polyline& l, const FrameData& f) { return footprint(l, false, f); };
     auto marker3d = [](const Marker& m, const FrameData& f) { return footprint(m, true, f); };
     auto marker2d = [](const Marker& m, const FrameData& f) { return footprint(m, false, f); };
-    auto model = [&](const ModelInstance& m, const FrameData& f) { return footprint(m, f, modelBox); };
+    auto model = [&](const ModelInstance& m, const FrameData& f) { return footprint(m, f, modelHull); };
     auto text = [](const TextItem& t, const FrameData&) { return std::optional(footprint(t)); };
     auto rect = [](const FilledRect& r, const FrameData&) { return std::optional(footprint(r)); };
 

@@ -23,11 +23,18 @@ struct PixelRect {
     bool overlaps(const PixelRect& o) const { return x1 > o.x0 && x0 < o.x1 && y1 > o.y0 && y0 < o.y1; }
 };
 
-// A model's box in its own coordinates, every vertex inside. The default is the cube around the
-// ball of kModelRadius that every normalised model fits in; the renderer knows its model's own.
-struct ModelBox {
-    glm::vec3 lo{-kModelRadius}, hi{kModelRadius};
+// Points of a model in its own coordinates whose convex hull holds every vertex: the model's
+// footprint is the box of their projections (a convex solid projects inside the hull of its
+// corners' projections). The default: the 8 corners of the cube around the ball of kModelRadius
+// that every normalised model fits in; the renderer makes its model's own (hullOf()).
+struct ModelHull {
+    std::vector<glm::vec3> points = cubeCorners(glm::vec3(-kModelRadius), glm::vec3(kModelRadius));
+    static std::vector<glm::vec3> cubeCorners(const glm::vec3& lo, const glm::vec3& hi);
 };
+// The distinct vertices themselves when there are at most kMaxHullPoints (a tight footprint),
+// else the corners of their box (projecting many points each frame would cost more than it saves).
+inline constexpr size_t kMaxHullPoints = 512;
+ModelHull hullOf(const std::vector<glm::vec3>& vertices);
 
 // At most this many rectangles come back (each costs the renderer one pass over the scene).
 inline constexpr int kMaxDamageRects = 4;
@@ -37,13 +44,13 @@ inline constexpr int kMaxDamageRects = 4;
 // reaches (nearly) everywhere, so that drawing it whole is as cheap: another size, camera,
 // background or sphere, a point behind the eye, or rectangles that would cover over half the image.
 std::optional<std::vector<PixelRect>> damagedRects(const FrameData& previous, const FrameData& next,
-                                                   const ModelBox& model = {});
+                                                   const ModelHull& model = {});
 
 // The pixels an item can touch when drawn into `f` (exposed for the tests); nullopt: not known
 // (a point behind the eye).
 std::optional<PixelRect> footprint(const Polyline& line, bool is3d, const FrameData& f);
 std::optional<PixelRect> footprint(const Marker& marker, bool is3d, const FrameData& f);
-std::optional<PixelRect> footprint(const ModelInstance& model, const FrameData& f, const ModelBox& box = {});
+std::optional<PixelRect> footprint(const ModelInstance& model, const FrameData& f, const ModelHull& hull = {});
 std::optional<PixelRect> ballFootprint(const glm::vec3& centre, float radius, const FrameData& f);
 PixelRect footprint(const TextItem& text);
 PixelRect footprint(const FilledRect& rect);

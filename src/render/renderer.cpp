@@ -5,7 +5,6 @@
 #include "line_mesh.hpp"
 #include "shader.hpp"
 
-#include <glm/common.hpp>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
@@ -99,13 +98,10 @@ Renderer::Renderer(const RendererConfig& config, const MeshData& model)
     markerProgram_ = buildProgram(dir, "marker");
     overlayProgram_ = buildProgram(dir, "overlay");
     model_ = uploadMesh(model.vertices);
-    if (!model.vertices.empty()) {
-        modelBox_.lo = modelBox_.hi = model.vertices.front().pos;
-        for (const MeshVertex& v : model.vertices) {
-            modelBox_.lo = glm::min(modelBox_.lo, v.pos);
-            modelBox_.hi = glm::max(modelBox_.hi, v.pos);
-        }
-    }
+    std::vector<glm::vec3> positions;
+    positions.reserve(model.vertices.size());
+    for (const MeshVertex& v : model.vertices) positions.push_back(v.pos);
+    modelHull_ = hullOf(positions);
     const IndexedMesh cap = sphereCapMesh();
     sphereCap_ = uploadMesh(cap.vertices, cap.indices);
     dynVao_ = GlObject::create(GlKind::VertexArray);
@@ -289,7 +285,7 @@ void Renderer::drawOverlay(const FrameData& f) {
 void Renderer::draw(const FrameData& f) { drawPass(f, nullptr); }
 
 std::optional<std::vector<PixelRect>> Renderer::drawOver(const FrameData& previous, const FrameData& next) {
-    std::optional<std::vector<PixelRect>> rects = damagedRects(previous, next, modelBox_);
+    std::optional<std::vector<PixelRect>> rects = damagedRects(previous, next, modelHull_);
     // Multisampled framebuffers are drawn whole: llvmpipe's scissored clear leaves some samples
     // of the pixels on a rectangle's edge that its scissored draws then reach (measured: seams
     // of up to 46 levels along the edges), and on GPUs the whole frame is cheap anyway.
@@ -330,7 +326,7 @@ void Renderer::drawPass(const FrameData& f, const PixelRect* within) {
     const glm::mat4 vp = f.camera.proj * f.camera.view;
     // 1. Opaque: the object and its axis triad.
     if (f.showObject) {
-        if (touches(footprint(f.object, f, modelBox_))) drawMesh(model_, glm::mat4_cast(f.object.orientation), f, 1.0f);
+        if (touches(footprint(f.object, f, modelHull_))) drawMesh(model_, glm::mat4_cast(f.object.orientation), f, 1.0f);
         drawLines(f.axes, vp, f);
     }
 
@@ -345,7 +341,7 @@ void Renderer::drawPass(const FrameData& f, const PixelRect* within) {
 
     // 3. Ghosts: a depth-only pass first so that only each ghost's nearest surface is blended.
     for (const ModelInstance& g : f.ghosts) {
-        if (!touches(footprint(g, f, modelBox_))) continue;
+        if (!touches(footprint(g, f, modelHull_))) continue;
         const glm::mat4 m = glm::translate(glm::mat4(1.0f), g.position) *
                             glm::scale(glm::mat4(1.0f), glm::vec3(g.scale)) * glm::mat4_cast(g.orientation);
         glDepthMask(GL_TRUE);

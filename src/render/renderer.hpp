@@ -38,8 +38,8 @@ public:
     // the rectangles redrawn (nullopt: drawn whole).
     std::optional<std::vector<PixelRect>> drawOver(const FrameData& previous, const FrameData& next);
 
-    // The box of the model's vertices (what a frame's object can touch: see damage.hpp).
-    const ModelBox& modelBox() const { return modelBox_; }
+    // The model's hull points (what a frame's object can touch: see damage.hpp).
+    const ModelHull& modelHull() const { return modelHull_; }
 
 private:
     struct Mesh {
@@ -68,7 +68,7 @@ private:
     std::string fontPath_;
     GlObject meshProgram_, glassProgram_, flatProgram_, markerProgram_, overlayProgram_;
     Mesh model_, sphereCap_;
-    ModelBox modelBox_; // the model's vertices' box (for what a frame's object can touch)
+    ModelHull modelHull_; // the model's vertices, or their box (for what a frame's object can touch)
     GlObject dynVao_, dynVbo_; // streamed lines, markers, overlay quads
     std::vector<FlatVertex> flat_; // lines and fills of one draw call; empty between calls (drawFlat clears it), storage kept
     std::map<int, Atlas> atlases_; // key: pixel size in 1/4 px

@@ -8,6 +8,7 @@
 #include "scene/scene_io.hpp"
 
 #include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
 
 #include <random>
 
@@ -30,6 +31,23 @@ std::vector<SceneState> lessons() {
 
 // The h values a sequence runs through (time for keyframe sequences).
 double hAt(const SceneState& s, double u) { return s.isTwoKey() ? u : s.tMin() + (s.tMax() - s.tMin()) * u; }
+
+TEST(ModelHull, TheVerticesThemselvesOrTheirBox) {
+    std::vector<glm::vec3> few = {{0, 0, 0}, {1, 2, 3}, {1, 2, 3}, {-1, 0.5f, 2}};
+    const ModelHull h = hullOf(few);
+    EXPECT_EQ(h.points.size(), 3u); // distinct points
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    std::vector<glm::vec3> many;
+    for (size_t i = 0; i < kMaxHullPoints + 1; ++i) many.emplace_back(u(rng), 2.0f * u(rng), 0.5f * u(rng));
+    const ModelHull box = hullOf(many);
+    ASSERT_EQ(box.points.size(), 8u); // the corners of their box
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (const glm::vec3& p : box.points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    for (const glm::vec3& p : many) EXPECT_TRUE(glm::all(glm::lessThanEqual(lo, p)) && glm::all(glm::lessThanEqual(p, hi)));
+    EXPECT_GT(hi.y - lo.y, 3.5f);
+    EXPECT_EQ(hullOf({}).points.size(), 8u); // nothing known: the ball's cube
+}
 
 TEST(DamagedRects, NoneForTheSameFrame) {
     const FrameData f = buildFrame(noPanels(SceneState{}), 640, 360);
@@ -56,7 +74,7 @@ TEST(DamagedRects, ChangesThatReachEverywhereRedrawTheWhole) {
     EXPECT_FALSE(damagedRects(f, other).has_value());
 }
 
-// One step of a 60-frame sequence of the default lesson at 1080p, the airplane's own box: a few
+// One step of a 60-frame sequence of the default lesson at 1080p, the airplane's own hull: a few
 // rectangles inside the image, a small part of it (measured: ~9 %).
 TEST(DamagedRects, AStepOfHDamagesASmallPart) {
     SceneState s = noPanels(SceneState{});
@@ -66,9 +84,9 @@ TEST(DamagedRects, AStepOfHDamagesASmallPart) {
     const FrameData b = buildFrame(s, 1920, 1080);
     const ModelLoad model = loadObjModel(defaultModelPath());
     ASSERT_TRUE(model.ok) << model.error;
-    ModelBox box{model.mesh.vertices.front().pos, model.mesh.vertices.front().pos};
-    for (const MeshVertex& v : model.mesh.vertices) box.lo = glm::min(box.lo, v.pos), box.hi = glm::max(box.hi, v.pos);
-    const auto r = damagedRects(a, b, box);
+    std::vector<glm::vec3> positions;
+    for (const MeshVertex& v : model.mesh.vertices) positions.push_back(v.pos);
+    const auto r = damagedRects(a, b, hullOf(positions));
     ASSERT_TRUE(r.has_value());
     ASSERT_FALSE(r->empty());
     EXPECT_LE(r->size(), size_t(kMaxDamageRects));
@@ -84,7 +102,7 @@ TEST(DamagedRects, AStepOfHDamagesASmallPart) {
     EXPECT_LT(double(area), 0.2 * 1920 * 1080);
 }
 
-// The footprint of a model (from the box of its vertices) holds every pixel of it: the object
+// The footprint of a model (from its hull points) holds every pixel of it: the object
 // drawn alone, at random orientations, leaves the background everywhere outside.
 TEST(DamagedRects, TheObjectStaysInsideItsFootprint) {
     SLERPVIZ_REQUIRE_GL();
@@ -101,7 +119,7 @@ TEST(DamagedRects, TheObjectStaysInsideItsFootprint) {
         f.overlay = {};
         f.object.orientation = glm::normalize(glm::quat(n(rng), n(rng), n(rng), n(rng)));
         const Image img = drawFrame(f);
-        const auto fp = footprint(f.object, f, sharedRenderer()->modelBox());
+        const auto fp = footprint(f.object, f, sharedRenderer()->modelHull());
         ASSERT_TRUE(fp.has_value());
         const RGB bg = pixel(img, 0, 0);
         int outside = 0, inside = 0;
