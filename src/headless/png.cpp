@@ -90,18 +90,13 @@ const std::vector<std::uint8_t>& PngEncoder::encode(const Image& img) {
     // pass more and larger files (measured); none it is.
     const size_t raw = (row + 1) * size_t(img.height);
     if (rows_.size() != raw) rows_.resize(raw);
-    for (int y = 0; y < img.height; ++y) {
-        std::uint8_t* d = rows_.data() + (row + 1) * size_t(y);
-        const int from = img.bottomUp ? img.height - 1 - y : y; // PNG rows go top-down
-        const std::uint8_t* s = src + size_t(from) * size_t(img.width) * 4;
+    auto makeRow = [&](size_t y, std::uint8_t* d) {
+        const size_t from = img.bottomUp ? size_t(img.height) - 1 - y : y; // PNG rows go top-down
+        const std::uint8_t* s = src + from * size_t(img.width) * 4;
         *d++ = 0;
-        if (channels == 4) {
-            std::memcpy(d, s, row);
-        } else {
-            rgbaToRgb(s, d, size_t(img.width));
-        }
-    }
-
+        if (channels == 4) std::memcpy(d, s, row);
+        else rgbaToRgb(s, d, size_t(img.width));
+    };
     std::uint8_t ihdr[13];
     put32(ihdr, std::uint32_t(img.width));
     put32(ihdr + 4, std::uint32_t(img.height));
@@ -115,7 +110,7 @@ const std::vector<std::uint8_t>& PngEncoder::encode(const Image& img) {
     const size_t at = file_.size();
     file_.resize(at + 8);
     std::memcpy(&file_[at + 4], "IDAT", 4);
-    deflater_.compress(rows_.data(), raw, row + 1, channels, file_);
+    deflater_.compressRows(rows_.data(), size_t(img.height), row + 1, channels, makeRow, file_);
     const size_t n = file_.size() - at - 8;
     if (n > 0x7fffffffu) {
         file_.clear();

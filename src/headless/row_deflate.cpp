@@ -223,6 +223,28 @@ void runLengthCodeLengths(const std::uint8_t* lens, int n, std::vector<CodeLenOp
 
 void RowDeflater::compress(const std::uint8_t* data, size_t size, size_t stride, size_t pixel,
                            std::vector<std::uint8_t>& out) {
+    compress(data, size, stride, pixel, nullptr, nullptr, out);
+}
+
+void RowDeflater::compressRows(std::uint8_t* buffer, size_t rows, size_t stride, size_t pixel,
+                               const std::function<void(size_t, std::uint8_t*)>& makeRow, std::vector<std::uint8_t>& out) {
+    compress(buffer, rows * stride, stride, pixel, buffer, &makeRow, out);
+}
+
+void RowDeflater::compress(const std::uint8_t* data, size_t size, size_t stride, size_t pixel, std::uint8_t* buffer,
+                           const std::function<void(size_t, std::uint8_t*)>* makeRow, std::vector<std::uint8_t>& out) {
+    // Bytes [0, ready) are there; made rows are summed into the Adler-32 as they come.
+    const size_t rowBytes = stride;
+    size_t ready = makeRow ? 0 : size;
+    std::uint32_t adler = 1;
+    auto makeUpTo = [&](size_t end) {
+        for (end = std::min(end, size); ready < end; ready += rowBytes) {
+            (*makeRow)(ready / rowBytes, buffer + ready);
+            adler = std::uint32_t(libdeflate_adler32(adler, buffer + ready, rowBytes));
+        }
+    };
+    // A token reads at most a match and a 16-byte mask ahead of its position.
+    constexpr size_t kLookAhead = kMaxMatch + 16;
     if (stride > kWindow) stride = 0;
     if (pixel > kWindow) pixel = 0;
     const auto& lengthSym = lengthSymbols();
@@ -241,6 +263,7 @@ void RowDeflater::compress(const std::uint8_t* data, size_t size, size_t stride,
         std::uint32_t litFreq[kLitLenSymbols] = {}, distFreq[kDistSymbols] = {};
         size_t count = 0;
         while (pos < size && count + 16 < kBlockTokens) {
+            if (pos + kLookAhead > ready) makeUpTo(pos + kLookAhead);
 #if defined(__SSE2__)
             // Literals 14 at a time: the 16-byte masks of equal bytes (row above, pixel left)
             // show where the next 3-byte copy starts; every byte before it is a literal. Byte by
@@ -361,7 +384,7 @@ void RowDeflater::compress(const std::uint8_t* data, size_t size, size_t stride,
         out.resize(size_t(w.at() - out.data()));
     } while (pos < size);
 
-    const std::uint32_t adler = std::uint32_t(libdeflate_adler32(1, data, size));
+    if (!makeRow) adler = std::uint32_t(libdeflate_adler32(1, data, size));
     const std::uint8_t tail[4] = {std::uint8_t(adler >> 24), std::uint8_t(adler >> 16), std::uint8_t(adler >> 8),
                                   std::uint8_t(adler)};
     out.insert(out.end(), tail, tail + 4);

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace slerpviz {
@@ -21,7 +22,17 @@ public:
     // 0 to leave that copy out; one over 32768 (deflate's window) is left out.
     void compress(const std::uint8_t* data, size_t size, size_t stride, size_t pixel, std::vector<std::uint8_t>& out);
 
+    // The same stream, of rows made as the compressor reaches them: makeRow(r, at) writes row r
+    // (stride bytes) at at = buffer + r * stride, buffer having rows * stride bytes. The rows it
+    // compares are then still in the cache (making all rows first, then compressing, costs a
+    // 1080p frame ~1 ms more: the compressor reads 6 MB back from memory).
+    void compressRows(std::uint8_t* buffer, size_t rows, size_t stride, size_t pixel,
+                      const std::function<void(size_t, std::uint8_t*)>& makeRow, std::vector<std::uint8_t>& out);
+
 private:
+    void compress(const std::uint8_t* data, size_t size, size_t stride, size_t pixel, std::uint8_t* buffer,
+                  const std::function<void(size_t, std::uint8_t*)>* makeRow, std::vector<std::uint8_t>& out);
+
     std::vector<std::uint32_t> tokens_; // one block's literals and matches, kept between calls
 };
 

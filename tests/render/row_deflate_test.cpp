@@ -145,6 +145,27 @@ TEST(RowDeflater, ManyBlocksChainBitExactly) {
     }
 }
 
+// Rows made on demand give the stream of the rows made first, byte for byte, and each row is made
+// once, in order.
+TEST(RowDeflater, RowsMadeOnDemandGiveTheSameStream) {
+    for (auto [w, h] : {std::pair{97, 61}, std::pair{1, 1}, std::pair{400, 3}, std::pair{2000, 40}}) {
+        const Bytes in = frameRows(w, h, unsigned(w));
+        const size_t stride = size_t(w) * 3 + 1;
+        Bytes buffer(in.size(), 0xcd), lazy;
+        std::vector<size_t> made;
+        RowDeflater d;
+        d.compressRows(buffer.data(), size_t(h), stride, 3, [&](size_t r, std::uint8_t* at) {
+            made.push_back(r);
+            std::copy_n(in.begin() + std::ptrdiff_t(r * stride), stride, at);
+        }, lazy);
+        std::vector<size_t> order(static_cast<size_t>(h));
+        for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+        EXPECT_EQ(made, order);
+        EXPECT_TRUE(lazy == compress(in, stride, 3)) << w << "x" << h;
+        expectRoundTrip(in, lazy);
+    }
+}
+
 TEST(RowDeflater, AppendsToWhatIsThere) {
     const Bytes in = frameRows(64, 48, 2);
     Bytes out = {1, 2, 3};
