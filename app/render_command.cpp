@@ -109,12 +109,13 @@ void renderInto(Session& s, SceneState& scene, int width, int height, Image& img
     FrameData f = buildFrame(scene, width, height);
     const double t1 = now();
     s.target->bind();
+    std::optional<std::vector<PixelRect>> changed; // since the previous frame; nullopt: anywhere
     if (s.ui) {
         // Whole frames: the panels blend over the scene, and kept pixels would get them twice.
         s.renderer->draw(f);
         s.ui->draw(scene, width, height); // made only when the scene shows its panels
     } else {
-        if (s.drawn) s.renderer->drawOver(*s.drawn, f);
+        if (s.drawn) changed = s.renderer->drawOver(*s.drawn, f);
         else s.renderer->draw(f);
         s.drawn = std::move(f);
     }
@@ -124,6 +125,7 @@ void renderInto(Session& s, SceneState& scene, int width, int height, Image& img
     glFinish();
     const double t3 = now();
     s.target->readRawInto(img); // GL's rows: the PNG encoder flips them on its own thread
+    img.changedSincePrevious = std::move(changed);
     t.build += t1 - t0;
     t.draw += t2 - t1;
     t.resolve += t3 - t2;

@@ -19,7 +19,7 @@ int defaultEncodeThreads() {
     return std::max(1, cores - 1);
 }
 
-FrameWriter::FrameWriter(int threads) : capacity_(size_t(std::max(1, threads)) + 1) {
+FrameWriter::FrameWriter(int threads) : capacity_(size_t(std::max(1, threads)) + 1), oneEncoder_(threads <= 1) {
     for (int i = 0; i < std::max(1, threads); ++i) threads_.emplace_back([this] { work(); });
 }
 
@@ -74,6 +74,8 @@ void FrameWriter::work() {
         }
         ++busy_;
         lock.unlock();
+        // What changed since the frame before is of use only to the encoder that encoded it.
+        if (!oneEncoder_) job.img.changedSincePrevious.reset();
         std::string err;
         double encodeSec = 0, writeSec = 0;
         try {

@@ -1,6 +1,8 @@
 // The PNG frames of a sequence encoded and written on worker threads while the caller draws the
 // next frame. Memory stays bounded: at most threads + 1 frames wait or are being encoded, and
 // their images are recycled (takeImage) so that a long sequence reuses the same few buffers.
+// With one thread, frames reach its encoder in order, and what an Image says changed since the
+// frame before (changedSincePrevious) lets it redo only that; with more, they encode whole.
 #pragma once
 
 #include "offscreen.hpp"
@@ -46,6 +48,7 @@ private:
     void work();
 
     size_t capacity_;
+    bool oneEncoder_; // frames reach one encoder in order: it may reuse the previous one's work
     std::mutex mutex_;
     std::condition_variable changed_;
     std::deque<Job> queue_;

@@ -79,6 +79,7 @@ void OffscreenTarget::readRawInto(Image& img) {
     img.width = width_;
     img.height = height_;
     img.bottomUp = true;
+    img.changedSincePrevious.reset(); // a recycled image's own is stale
 }
 
 Image OffscreenTarget::readback() {

@@ -2,9 +2,11 @@
 // resolved into a single-sample FBO and read back. Reused across frames of a sequence.
 #pragma once
 
+#include "render/damage.hpp"
 #include "render/gl_util.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace slerpviz {
@@ -16,6 +18,10 @@ struct Image {
     // not to be trusted (blending may leave 254 over an opaque background): an opaque image.
     // The PNG encoder flips and drops alpha as it copies rows, so the drawing thread need not.
     bool bottomUp = false;
+    // A frame of a sequence: where it may differ from the frame before it (pixels, top-down;
+    // Renderer::drawOver's rectangles), so that the PNG encoder that encoded that frame just
+    // before can redo only those parts. nullopt: anywhere. Give it only to that encoder.
+    std::optional<std::vector<PixelRect>> changedSincePrevious;
 };
 
 // A bottomUp image in the ordinary form: rows top to bottom, alpha 255. Nothing for others.

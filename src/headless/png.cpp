@@ -89,13 +89,27 @@ const std::vector<std::uint8_t>& PngEncoder::encode(const Image& img) {
     // would only turn the deflater's row-above and pixel-left copies into runs of zeros, for a
     // pass more and larger files (measured); none it is.
     const size_t raw = (row + 1) * size_t(img.height);
-    if (rows_.size() != raw) rows_.resize(raw);
-    auto makeRow = [&](size_t y, std::uint8_t* d) {
-        const size_t from = img.bottomUp ? size_t(img.height) - 1 - y : y; // PNG rows go top-down
-        const std::uint8_t* s = src + from * size_t(img.width) * 4;
-        *d++ = 0;
-        if (channels == 4) std::memcpy(d, s, row);
-        else rgbaToRgb(s, d, size_t(img.width));
+    if (rows_.size() != raw) rows_.resize(raw); // kept as it is: it holds the previous frame's rows
+    // Bytes [from, to) of PNG row y (from: 0, the filter byte, or a pixel's first byte).
+    auto make = [&](size_t y, size_t from, size_t to, std::uint8_t* d) {
+        const size_t srcRow = img.bottomUp ? size_t(img.height) - 1 - y : y; // PNG rows go top-down
+        if (from == 0) {
+            *d++ = 0;
+            from = 1;
+        }
+        const size_t x0 = (from - 1) / channels, x1 = (to - 1) / channels;
+        const std::uint8_t* s = src + (srcRow * size_t(img.width) + x0) * 4;
+        if (channels == 4) std::memcpy(d, s, (x1 - x0) * 4);
+        else rgbaToRgb(s, d, x1 - x0);
+    };
+    // A frame of a sequence: the deflater redoes only the pieces of rows that changed since the
+    // frame before, which this encoder encoded last (its rows are still in rows_).
+    const std::vector<PixelRect>* since = img.changedSincePrevious ? &*img.changedSincePrevious : nullptr;
+    const RowDeflater::Changed changed = [&](size_t y, size_t from, size_t to) {
+        const int py = int(y), x0 = from == 0 ? 0 : int((from - 1) / channels), x1 = int((to - 1) / channels);
+        for (const PixelRect& r : *since)
+            if (r.y0 <= py && py < r.y1 && r.x0 < x1 && r.x1 > x0) return true;
+        return false;
     };
     std::uint8_t ihdr[13];
     put32(ihdr, std::uint32_t(img.width));
@@ -110,7 +124,7 @@ const std::vector<std::uint8_t>& PngEncoder::encode(const Image& img) {
     const size_t at = file_.size();
     file_.resize(at + 8);
     std::memcpy(&file_[at + 4], "IDAT", 4);
-    deflater_.compressRows(rows_.data(), size_t(img.height), row + 1, channels, makeRow, file_);
+    deflater_.compressRows(rows_.data(), size_t(img.height), row + 1, channels, make, file_, since ? &changed : nullptr);
     const size_t n = file_.size() - at - 8;
     if (n > 0x7fffffffu) {
         file_.clear();

@@ -219,85 +219,163 @@ void runLengthCodeLengths(const std::uint8_t* lens, int n, std::vector<CodeLenOp
     }
 }
 
+// zlib's adler32_combine: the Adler-32 of A then B from those of A and B and B's length.
+std::uint32_t adlerCombine(std::uint32_t a, std::uint32_t b, size_t lengthB) {
+    constexpr std::uint32_t kBase = 65521;
+    const std::uint32_t rem = std::uint32_t(lengthB % kBase);
+    std::uint32_t sum1 = a & 0xffff;
+    std::uint32_t sum2 = std::uint32_t((std::uint64_t(rem) * sum1) % kBase);
+    sum1 += (b & 0xffff) + kBase - 1;
+    sum2 += ((a >> 16) & 0xffff) + ((b >> 16) & 0xffff) + kBase - rem;
+    if (sum1 >= kBase) sum1 -= kBase;
+    if (sum1 >= kBase) sum1 -= kBase;
+    if (sum2 >= (kBase << 1)) sum2 -= (kBase << 1);
+    if (sum2 >= kBase) sum2 -= kBase;
+    return sum1 | (sum2 << 16);
+}
+
 } // namespace
+
+// Tokens of data[begin, end): copies from the row above (stride) or the pixel to the left, at
+// most to `end`, else literals. Reads data[begin - max(stride, pixel), end) only.
+void RowDeflater::tokenize(const std::uint8_t* data, size_t begin, size_t end, size_t stride, size_t pixel) {
+    size_t pos = begin;
+    while (pos < end) {
+#if defined(__SSE2__)
+        // Literals 14 at a time: the 16-byte masks of equal bytes (row above, pixel left) show
+        // where the next 3-byte copy starts; every byte before it is a literal. Byte by byte,
+        // each literal cost two mispredicted branches.
+        if (pos + 16 <= end) {
+            const unsigned up = stride && pos >= stride ? equalMask(data + pos, data + pos - stride) : 0;
+            const unsigned left = pixel && pos >= pixel ? equalMask(data + pos, data + pos - pixel) : 0;
+            const unsigned starts = ((up & up >> 1 & up >> 2) | (left & left >> 1 & left >> 2)) & 0x3fffu;
+            const unsigned literals = starts ? unsigned(__builtin_ctz(starts)) : 14u;
+            for (unsigned k = 0; k < literals; ++k) tokens_.push_back(data[pos++]);
+            if (!starts) continue;
+        }
+#endif
+        const size_t max = std::min(end - pos, kMaxMatch);
+        const size_t up = stride && pos >= stride ? commonPrefix(data + pos, data + pos - stride, max) : 0;
+        const size_t left = pixel && pos >= pixel && up < max ? commonPrefix(data + pos, data + pos - pixel, max) : 0;
+        const size_t len = std::max(up, left);
+        if (len < kMinMatch) {
+            tokens_.push_back(data[pos++]);
+            continue;
+        }
+        tokens_.push_back(kMatchFlag | (left > up ? kPixelCopy : 0) | std::uint32_t(len));
+        pos += len;
+    }
+}
 
 void RowDeflater::compress(const std::uint8_t* data, size_t size, size_t stride, size_t pixel,
                            std::vector<std::uint8_t>& out) {
-    compress(data, size, stride, pixel, nullptr, nullptr, out);
-}
-
-void RowDeflater::compressRows(std::uint8_t* buffer, size_t rows, size_t stride, size_t pixel,
-                               const std::function<void(size_t, std::uint8_t*)>& makeRow, std::vector<std::uint8_t>& out) {
-    compress(buffer, rows * stride, stride, pixel, buffer, &makeRow, out);
-}
-
-void RowDeflater::compress(const std::uint8_t* data, size_t size, size_t stride, size_t pixel, std::uint8_t* buffer,
-                           const std::function<void(size_t, std::uint8_t*)>* makeRow, std::vector<std::uint8_t>& out) {
-    // Bytes [0, ready) are there; made rows are summed into the Adler-32 as they come.
-    const size_t rowBytes = stride;
-    size_t ready = makeRow ? 0 : size;
-    std::uint32_t adler = 1;
-    auto makeUpTo = [&](size_t end) {
-        for (end = std::min(end, size); ready < end; ready += rowBytes) {
-            (*makeRow)(ready / rowBytes, buffer + ready);
-            adler = std::uint32_t(libdeflate_adler32(adler, buffer + ready, rowBytes));
-        }
-    };
-    // A token reads at most a match and a 16-byte mask ahead of its position.
-    constexpr size_t kLookAhead = kMaxMatch + 16;
     if (stride > kWindow) stride = 0;
     if (pixel > kWindow) pixel = 0;
+    tokens_.clear();
+    tokenize(data, 0, size, stride, pixel);
+    rows_ = 0; // nothing to reuse from this call
+    segmentTokens_.clear();
+    encodeTokens(data, size, stride, pixel, std::uint32_t(libdeflate_adler32(1, data, size)), out);
+}
+
+void RowDeflater::compressRows(std::uint8_t* buffer, size_t rows, size_t stride, size_t pixel, const MakeBytes& make,
+                               std::vector<std::uint8_t>& out, const Changed* changed) {
+    const size_t windowStride = stride > kWindow ? 0 : stride, windowPixel = pixel > kWindow ? 0 : pixel;
+    // A row's pieces: the filter byte and the first piece's pixels, then a piece's pixels each,
+    // the last one shorter. Copies never cross a piece's end, so that its tokens
+    // depend only on its bytes, those above it and the pixel before it.
+    // Pieces of whole pixels, as close to a longest copy (258 bytes) as they can be: a run of
+    // background then costs one copy a piece, as it did without pieces.
+    const size_t piece = pixel && pixel <= kMaxMatch ? kMaxMatch / pixel * pixel : kMaxMatch;
+    std::vector<size_t>& cuts = cuts_;
+    cuts.clear();
+    for (size_t b = 0; b < stride; b = b == 0 ? std::min(stride, 1 + piece) : std::min(stride, b + piece)) cuts.push_back(b);
+    cuts.push_back(stride);
+    const size_t perRow = cuts.size() - 1, pieces = rows * perRow;
+    const bool reuse = changed && rows == rows_ && stride == stride_ && pixel == pixel_ && segmentTokens_.size() == pieces + 1;
+
+    // Which pieces' bytes changed (to be made again), and which pieces' tokens (those, and the
+    // ones below them or right of them).
+    std::vector<std::uint8_t>& made = madeFlags_;
+    made.assign(pieces, 1);
+    if (reuse)
+        for (size_t r = 0; r < rows; ++r)
+            for (size_t j = 0; j < perRow; ++j) made[r * perRow + j] = (*changed)(r, cuts[j], cuts[j + 1]) ? 1 : 0;
+    auto retokenize = [&](size_t r, size_t j) {
+        const size_t k = r * perRow + j;
+        if (made[k]) return true;
+        if (r > 0 && made[k - perRow]) return true;
+        return k > 0 && made[k - 1]; // the pixel before: the piece to the left, or the row above's last
+    };
+
+    oldTokens_.swap(tokens_);
+    oldSegmentTokens_.swap(segmentTokens_);
+    tokens_.clear();
+    segmentTokens_.assign(pieces + 1, 0);
+    if (segmentAdler_.size() != pieces) segmentAdler_.assign(pieces, 1);
+    std::uint32_t adler = 1;
+    for (size_t r = 0; r < rows; ++r) {
+        std::uint8_t* row = buffer + r * stride;
+        // Runs of pieces to be made go to `make` as one range (a whole row when nothing is reused).
+        for (size_t j = 0; j < perRow;) {
+            if (!made[r * perRow + j]) {
+                ++j;
+                continue;
+            }
+            size_t e = j;
+            while (e < perRow && made[r * perRow + e]) ++e;
+            make(r, cuts[j], cuts[e], row + cuts[j]);
+            j = e;
+        }
+        for (size_t j = 0; j < perRow; ++j) {
+            const size_t k = r * perRow + j, b = r * stride + cuts[j], e = r * stride + cuts[j + 1];
+            segmentTokens_[k] = std::uint32_t(tokens_.size());
+            if (reuse && !retokenize(r, j)) {
+                tokens_.insert(tokens_.end(), oldTokens_.begin() + oldSegmentTokens_[k], oldTokens_.begin() + oldSegmentTokens_[k + 1]);
+            } else {
+                tokenize(buffer, b, e, windowStride, windowPixel);
+            }
+            if (made[k]) segmentAdler_[k] = std::uint32_t(libdeflate_adler32(1, buffer + b, e - b));
+            adler = adlerCombine(adler, segmentAdler_[k], e - b);
+        }
+    }
+    segmentTokens_[pieces] = std::uint32_t(tokens_.size());
+    rows_ = rows;
+    stride_ = stride;
+    pixel_ = pixel;
+    encodeTokens(buffer, rows * stride, windowStride, windowPixel, adler, out);
+}
+
+void RowDeflater::encodeTokens(const std::uint8_t* data, size_t size, size_t stride, size_t pixel, std::uint32_t adler,
+                               std::vector<std::uint8_t>& out) {
     const auto& lengthSym = lengthSymbols();
     const int strideSym = stride ? distanceSymbol(stride) : 0, pixelSym = pixel ? distanceSymbol(pixel) : 0;
-    tokens_.resize(kBlockTokens);
 
     out.push_back(0x78); // zlib header: deflate, 32 KiB window, "fastest" (RFC 1950)
     out.push_back(0x01);
-    size_t pos = 0;
+    size_t pos = 0, next = 0; // the block's first byte, its first token
     std::vector<CodeLenOp> ops;
     unsigned pendingBits = 0; // bits of the previous block not yet in `out` (held by the writer)
     std::uint64_t pendingValue = 0;
     do {
-        // 1. Tokens for one block, and their symbol counts.
-        const size_t blockStart = pos;
+        // 1. One block's tokens, their symbol counts and the bytes they stand for.
+        const size_t blockStart = pos, first = next, count = std::min(tokens_.size() - first, kBlockTokens);
+        next = first + count;
         std::uint32_t litFreq[kLitLenSymbols] = {}, distFreq[kDistSymbols] = {};
-        size_t count = 0;
-        while (pos < size && count + 16 < kBlockTokens) {
-            if (pos + kLookAhead > ready) makeUpTo(pos + kLookAhead);
-#if defined(__SSE2__)
-            // Literals 14 at a time: the 16-byte masks of equal bytes (row above, pixel left)
-            // show where the next 3-byte copy starts; every byte before it is a literal. Byte by
-            // byte, each literal cost two mispredicted branches.
-            if (pos + 16 <= size) {
-                const unsigned up = stride && pos >= stride ? equalMask(data + pos, data + pos - stride) : 0;
-                const unsigned left = pixel && pos >= pixel ? equalMask(data + pos, data + pos - pixel) : 0;
-                const unsigned starts = ((up & up >> 1 & up >> 2) | (left & left >> 1 & left >> 2)) & 0x3fffu;
-                const unsigned literals = starts ? unsigned(__builtin_ctz(starts)) : 14u;
-                for (unsigned k = 0; k < literals; ++k) {
-                    ++litFreq[data[pos]];
-                    tokens_[count++] = data[pos++];
-                }
-                if (!starts) continue;
-            }
-#endif
-            const size_t max = std::min(size - pos, kMaxMatch);
-            const size_t up = stride && pos >= stride ? commonPrefix(data + pos, data + pos - stride, max) : 0;
-            const size_t left = pixel && pos >= pixel && up < max ? commonPrefix(data + pos, data + pos - pixel, max) : 0;
-            size_t len = std::max(up, left);
-            if (len < kMinMatch) {
-                ++litFreq[data[pos]];
-                tokens_[count++] = data[pos++];
+        for (size_t t = first; t < next; ++t) {
+            const std::uint32_t token = tokens_[t];
+            if (!(token & kMatchFlag)) {
+                ++litFreq[token];
+                ++pos;
                 continue;
             }
-            const bool fromLeft = left > up;
+            const size_t len = token & 0xffff;
             ++litFreq[lengthSym[len].symbol];
-            ++distFreq[fromLeft ? pixelSym : strideSym];
-            tokens_[count++] = kMatchFlag | (fromLeft ? kPixelCopy : 0) | std::uint32_t(len);
+            ++distFreq[token & kPixelCopy ? pixelSym : strideSym];
             pos += len;
         }
-        const bool last = pos >= size;
+        const bool last = next >= tokens_.size();
         ++litFreq[256]; // end of block
-
         // 2. Codes for this block.
         std::uint8_t lens[kLitLenSymbols + kDistSymbols];
         huffmanLengths(litFreq, kLitLenSymbols, 15, lens);
@@ -350,7 +428,7 @@ void RowDeflater::compress(const std::uint8_t* data, size_t size, size_t stride,
             const unsigned strideBits = distLens[strideSym] + kDistExtra[strideSym];
             const std::uint32_t pixelCode = distCodes[pixelSym] | std::uint32_t(pixel - kDistBase[pixelSym]) << distLens[pixelSym];
             const unsigned pixelBits = distLens[pixelSym] + kDistExtra[pixelSym];
-            for (size_t t = 0; t < count; ++t) {
+            for (size_t t = first; t < next; ++t) {
                 const std::uint32_t token = tokens_[t];
                 if (!(token & kMatchFlag)) {
                     w.put(codes[token], lens[token]);
@@ -382,9 +460,9 @@ void RowDeflater::compress(const std::uint8_t* data, size_t size, size_t stride,
         pendingValue = held;
         pendingBits = heldBits;
         out.resize(size_t(w.at() - out.data()));
-    } while (pos < size);
+    } while (next < tokens_.size());
 
-    if (!makeRow) adler = std::uint32_t(libdeflate_adler32(1, data, size));
+    (void)size;
     const std::uint8_t tail[4] = {std::uint8_t(adler >> 24), std::uint8_t(adler >> 16), std::uint8_t(adler >> 8),
                                   std::uint8_t(adler)};
     out.insert(out.end(), tail, tail + 4);

@@ -167,13 +167,16 @@ TEST_F(RenderCli, SequencesOnACpuRasteriserGoWithoutMultisampling) {
     }
 }
 
-// A sequence draws each frame over the one before, only where they differ: its PNGs are the
-// single images of the same h, byte for byte (no multisampling on either side).
+// A sequence draws each frame over the one before, only where they differ, and one encoder
+// thread redoes only that part of the PNG: its PNGs are the single images of the same h, byte
+// for byte (no multisampling on either side); so are those of two encoder threads (whole PNGs).
 TEST_F(RenderCli, SequenceFramesAreTheSingleImagesOfTheirH) {
     requireGl();
     const std::string base = "--no-ui --size 200x120 --msaa 0 ";
-    const CliRun seq = render(base + "--frames 5 --out " + out("s_{02}.png"));
+    const CliRun seq = render(base + "--frames 5 --encode-threads 1 --out " + out("s_{02}.png"));
     ASSERT_EQ(seq.code, 0) << seq.err;
+    const CliRun seq2 = render(base + "--frames 5 --encode-threads 2 --out " + out("t_{02}.png"));
+    ASSERT_EQ(seq2.code, 0) << seq2.err;
     for (int i = 0; i < 5; ++i) {
         const std::string h = std::to_string(double(i) / 4.0); // 0, 0.25, 0.5, 0.75, 1: exact
         const std::string name = "one_" + std::to_string(i) + ".png";
@@ -182,6 +185,8 @@ TEST_F(RenderCli, SequenceFramesAreTheSingleImagesOfTheirH) {
         char frame[16];
         std::snprintf(frame, sizeof frame, "s_%02d.png", i);
         EXPECT_EQ(slurp(dir / frame), slurp(dir / name)) << "frame " << i << " (h " << h << ")";
+        frame[0] = 't';
+        EXPECT_EQ(slurp(dir / frame), slurp(dir / name)) << "two threads, frame " << i;
     }
 }
 

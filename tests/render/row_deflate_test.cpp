@@ -145,25 +145,132 @@ TEST(RowDeflater, ManyBlocksChainBitExactly) {
     }
 }
 
-// Rows made on demand give the stream of the rows made first, byte for byte, and each row is made
-// once, in order.
-TEST(RowDeflater, RowsMadeOnDemandGiveTheSameStream) {
+// Rows made on demand: each row made once, whole and in order, and the stream decodes to them.
+TEST(RowDeflater, RowsMadeOnDemandOnceEachInOrder) {
     for (auto [w, h] : {std::pair{97, 61}, std::pair{1, 1}, std::pair{400, 3}, std::pair{2000, 40}}) {
         const Bytes in = frameRows(w, h, unsigned(w));
         const size_t stride = size_t(w) * 3 + 1;
-        Bytes buffer(in.size(), 0xcd), lazy;
+        Bytes buffer(in.size(), 0xcd), z;
         std::vector<size_t> made;
         RowDeflater d;
-        d.compressRows(buffer.data(), size_t(h), stride, 3, [&](size_t r, std::uint8_t* at) {
+        d.compressRows(buffer.data(), size_t(h), stride, 3, [&](size_t r, size_t from, size_t to, std::uint8_t* at) {
+            EXPECT_EQ(from, 0u);
+            EXPECT_EQ(to, stride);
             made.push_back(r);
             std::copy_n(in.begin() + std::ptrdiff_t(r * stride), stride, at);
-        }, lazy);
+        }, z);
         std::vector<size_t> order(static_cast<size_t>(h));
         for (size_t i = 0; i < order.size(); ++i) order[i] = i;
         EXPECT_EQ(made, order);
-        EXPECT_TRUE(lazy == compress(in, stride, 3)) << w << "x" << h;
-        expectRoundTrip(in, lazy);
+        expectRoundTrip(in, z);
     }
+}
+
+// A sequence's frame with what changed since the one before: the same stream as a fresh
+// encoder's, byte for byte, having made again only a part of the rows; over random frames,
+// random changed rectangles (pixels changed anywhere inside them), RGB and RGBA, odd widths.
+TEST(RowDeflater, WhatChangedGivesTheFreshStream) {
+    std::mt19937 rng(23);
+    for (int trial = 0; trial < 24; ++trial) {
+        const size_t ch = trial % 3 == 0 ? 4 : 3;
+        const int w = 40 + int(rng() % 400), h = 20 + int(rng() % 120);
+        const size_t stride = size_t(w) * ch + 1;
+        auto frame = [&](unsigned seed) {
+            const Bytes rgb = frameRows(w, h, seed); // filter byte + RGB; widen to RGBA when asked
+            Bytes rows(stride * size_t(h));
+            for (int y = 0; y < h; ++y) {
+                rows[stride * size_t(y)] = 0;
+                for (int x = 0; x < w; ++x)
+                    for (size_t c = 0; c < ch; ++c)
+                        rows[stride * size_t(y) + 1 + size_t(x) * ch + c] =
+                            c < 3 ? rgb[(size_t(w) * 3 + 1) * size_t(y) + 1 + size_t(x) * 3 + c] : 255;
+            }
+            return rows;
+        };
+        const Bytes a = frame(unsigned(trial));
+        Bytes b = a;
+        struct Rect {
+            int x0, y0, x1, y1;
+        };
+        std::vector<Rect> rects;
+        for (int k = int(rng() % 4); k >= 0; --k) {
+            const int x0 = int(rng() % unsigned(w)), y0 = int(rng() % unsigned(h));
+            const Rect r{x0, y0, std::min(w, x0 + 1 + int(rng() % 90)), std::min(h, y0 + 1 + int(rng() % 30))};
+            rects.push_back(r);
+            for (int y = r.y0; y < r.y1; ++y)
+                for (int x = r.x0; x < r.x1; ++x)
+                    if (rng() % 3) b[stride * size_t(y) + 1 + size_t(x) * ch + rng() % 3] = std::uint8_t(rng());
+        }
+        auto copyFrom = [&](const Bytes& src, size_t& madeBytes) {
+            return [&src, &madeBytes, stride](size_t r, size_t from, size_t to, std::uint8_t* at) {
+                madeBytes += to - from;
+                std::copy(src.begin() + std::ptrdiff_t(r * stride + from), src.begin() + std::ptrdiff_t(r * stride + to), at);
+            };
+        };
+        const RowDeflater::Changed changed = [&](size_t row, size_t from, size_t to) {
+            const int x0 = from == 0 ? 0 : int((from - 1) / ch), x1 = int((to - 1) / ch);
+            for (const Rect& r : rects)
+                if (r.y0 <= int(row) && int(row) < r.y1 && r.x0 < x1 && r.x1 > x0) return true;
+            return false;
+        };
+        RowDeflater seq, fresh;
+        Bytes buffer(a.size()), freshBuffer(a.size()), first, second, want;
+        size_t madeA = 0, madeB = 0, madeFresh = 0;
+        seq.compressRows(buffer.data(), size_t(h), stride, ch, copyFrom(a, madeA), first);
+        seq.compressRows(buffer.data(), size_t(h), stride, ch, copyFrom(b, madeB), second, &changed);
+        fresh.compressRows(freshBuffer.data(), size_t(h), stride, ch, copyFrom(b, madeFresh), want);
+        SCOPED_TRACE(testing::Message() << "trial " << trial << ": " << w << "x" << h << "x" << ch << ", " << rects.size() << " rects");
+        EXPECT_TRUE(second == want) << second.size() << " vs " << want.size() << " bytes";
+        EXPECT_EQ(madeA, a.size());
+        EXPECT_LT(madeB, a.size());
+        expectRoundTrip(b, second);
+    }
+}
+
+// A piece's first pixel copies the pixel before it, in the piece to its left: when that one
+// changes, the piece must be tokenized again although its own bytes did not change. Rows of
+// different flat colours, so that copies from the left are the only ones.
+TEST(RowDeflater, WhatChangedReachesThePieceToTheRight) {
+    const int w = 200, h = 12;
+    const size_t stride = size_t(w) * 3 + 1;
+    Bytes a(stride * h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 3; ++c) a[stride * size_t(y) + 1 + size_t(x) * 3 + size_t(c)] = std::uint8_t(20 * y + 7 * c);
+    Bytes b = a;
+    b[stride * 5 + 1 + 63 * 3] ^= 0x55; // pixel 63 of row 5: the last of the row's first piece
+    auto copy = [stride](const Bytes& src) {
+        return [&src, stride](size_t r, size_t from, size_t to, std::uint8_t* at) {
+            std::copy(src.begin() + std::ptrdiff_t(r * stride + from), src.begin() + std::ptrdiff_t(r * stride + to), at);
+        };
+    };
+    const RowDeflater::Changed changed = [&](size_t row, size_t from, size_t to) {
+        const int x0 = from == 0 ? 0 : int((from - 1) / 3), x1 = int((to - 1) / 3);
+        return row == 5 && x0 <= 63 && 63 < x1;
+    };
+    RowDeflater seq, fresh;
+    Bytes buffer(a.size()), freshBuffer(a.size()), first, second, want;
+    seq.compressRows(buffer.data(), h, stride, 3, copy(a), first);
+    seq.compressRows(buffer.data(), h, stride, 3, copy(b), second, &changed);
+    fresh.compressRows(freshBuffer.data(), h, stride, 3, copy(b), want);
+    EXPECT_TRUE(second == want);
+    expectRoundTrip(b, second);
+}
+
+// `changed` is ignored when the geometry differs from the previous call's (nothing to reuse).
+TEST(RowDeflater, WhatChangedNeedsTheSameGeometry) {
+    const Bytes a = frameRows(64, 40, 1), b = frameRows(80, 40, 2);
+    RowDeflater d;
+    Bytes buffer(std::max(a.size(), b.size())), z1, z2;
+    auto copy = [](const Bytes& src, size_t stride) {
+        return [&src, stride](size_t r, size_t from, size_t to, std::uint8_t* at) {
+            std::copy(src.begin() + std::ptrdiff_t(r * stride + from), src.begin() + std::ptrdiff_t(r * stride + to), at);
+        };
+    };
+    d.compressRows(buffer.data(), 40, 64 * 3 + 1, 3, copy(a, 64 * 3 + 1), z1);
+    const RowDeflater::Changed nothing = [](size_t, size_t, size_t) { return false; };
+    d.compressRows(buffer.data(), 40, 80 * 3 + 1, 3, copy(b, 80 * 3 + 1), z2, &nothing);
+    expectRoundTrip(b, z2);
 }
 
 TEST(RowDeflater, AppendsToWhatIsThere) {
