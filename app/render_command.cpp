@@ -90,8 +90,8 @@ struct Session {
     std::unique_ptr<Renderer> renderer;
     std::unique_ptr<OffscreenTarget> target;
     std::unique_ptr<HeadlessUi> ui;
-    // What the target holds when only the renderer drew into it (no panels), for the next frame
-    // of a sequence to redraw only where it differs (Renderer::drawOver).
+    // The scene the target holds (under the panels, when there are any), for the next frame of a
+    // sequence to redraw only where it differs (Renderer::drawOver, damagedRects).
     std::optional<FrameData> drawn;
 };
 
@@ -111,14 +111,33 @@ void renderInto(Session& s, SceneState& scene, int width, int height, Image& img
     s.target->bind();
     std::optional<std::vector<PixelRect>> changed; // since the previous frame; nullopt: anywhere
     if (s.ui) {
-        // Whole frames: the panels blend over the scene, and kept pixels would get them twice.
-        s.renderer->draw(f);
-        s.ui->draw(scene, width, height); // made only when the scene shows its panels
+        // The panels (made only when the scene shows them) blend over the scene: where the scene
+        // or they changed, both are drawn again, rectangle by rectangle (scene, then panels), so
+        // that no pixel gets the panels twice.
+        s.ui->build(scene, width, height);
+        if (s.drawn && s.target->samples() <= 1) {
+            const auto inScene = damagedRects(*s.drawn, f, s.renderer->modelHull());
+            const auto inPanels = s.ui->changedSinceRendered();
+            if (inScene && inPanels) {
+                std::vector<PixelRect> both = *inScene;
+                both.insert(both.end(), inPanels->begin(), inPanels->end());
+                changed = mergedDamage(both, width, height);
+            }
+        }
+        if (changed) {
+            for (const PixelRect& r : *changed) {
+                s.renderer->drawWithin(f, r);
+                s.ui->render(&r);
+            }
+        } else {
+            s.renderer->draw(f);
+            s.ui->render();
+        }
     } else {
         if (s.drawn) changed = s.renderer->drawOver(*s.drawn, f);
         else s.renderer->draw(f);
-        s.drawn = std::move(f);
     }
+    s.drawn = std::move(f);
     glFinish(); // so that draw time is not billed to the readback
     const double t2 = now();
     s.target->resolve();

@@ -7,10 +7,13 @@
 #pragma once
 
 #include "context.hpp"
+#include "render/damage.hpp"
 #include "scene/scene.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace slerpviz {
 
@@ -27,6 +30,14 @@ public:
     // Runs the panels for a width x height display and draws them into the bound framebuffer,
     // over what is there. Panels may edit s (they do not when no input is given).
     void draw(SceneState& s, int width, int height);
+
+    // draw() in steps, for a sequence that redraws only what changed. build() runs the panels;
+    // changedSinceRendered() says where their drawing differs from the one render() drew last
+    // (nullopt: anywhere, or nothing drawn yet); render() draws them, whole or only inside the
+    // given rectangles (over what the scene drew there), and remembers them as drawn.
+    void build(SceneState& s, int width, int height);
+    std::optional<std::vector<PixelRect>> changedSinceRendered() const;
+    void render(const PixelRect* within = nullptr);
     bool usesOfficialBackend() const { return official_; }
 
 private:

@@ -232,13 +232,17 @@ std::optional<std::vector<PixelRect>> damagedRects(const FrameData& a, const Fra
     c.compare(a.overlay.texts, b.overlay.texts, text);
     if (!c.known) return std::nullopt;
 
+    return mergedDamage(c.rects, b.width, b.height);
+}
+
+std::optional<std::vector<PixelRect>> mergedDamage(const std::vector<PixelRect>& rects, int width, int height) {
     std::vector<PixelRect> inside;
-    for (const PixelRect& r : c.rects)
-        if (const PixelRect k = clipTo(r, b.width, b.height); !k.empty()) inside.push_back(k);
+    for (const PixelRect& r : rects)
+        if (const PixelRect k = clipTo(r, width, height); !k.empty()) inside.push_back(k);
     std::vector<PixelRect> out = merged(std::move(inside));
     long long area = 0;
     for (const PixelRect& r : out) area += r.area();
-    if (2 * area > (long long)b.width * b.height) return std::nullopt;
+    if (2 * area > (long long)width * height) return std::nullopt;
     return out;
 }
 

@@ -46,6 +46,10 @@ inline constexpr int kMaxDamageRects = 4;
 std::optional<std::vector<PixelRect>> damagedRects(const FrameData& previous, const FrameData& next,
                                                    const ModelHull& model = {});
 
+// Rectangles clipped to a width x height image, merged into at most kMaxDamageRects; nullopt
+// when they would cover over half of it (drawing it whole is then as cheap).
+std::optional<std::vector<PixelRect>> mergedDamage(const std::vector<PixelRect>& rects, int width, int height);
+
 // The pixels an item can touch when drawn into `f` (exposed for the tests); nullopt: not known
 // (a point behind the eye).
 std::optional<PixelRect> footprint(const Polyline& line, bool is3d, const FrameData& f);

@@ -38,6 +38,10 @@ public:
     // the rectangles redrawn (nullopt: drawn whole).
     std::optional<std::vector<PixelRect>> drawOver(const FrameData& previous, const FrameData& next);
 
+    // One scissored pass of drawOver: clears r and draws f's scene there (what cannot touch r
+    // left out). The bound framebuffer's other pixels are kept.
+    void drawWithin(const FrameData& f, const PixelRect& r) { drawPass(f, &r); }
+
     // The model's hull points (what a frame's object can touch: see damage.hpp).
     const ModelHull& modelHull() const { return modelHull_; }
 

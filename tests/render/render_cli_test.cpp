@@ -169,24 +169,31 @@ TEST_F(RenderCli, SequencesOnACpuRasteriserGoWithoutMultisampling) {
 
 // A sequence draws each frame over the one before, only where they differ, and one encoder
 // thread redoes only that part of the PNG: its PNGs are the single images of the same h, byte
-// for byte (no multisampling on either side); so are those of two encoder threads (whole PNGs).
+// for byte (no multisampling on either side); so are those of two encoder threads (whole PNGs),
+// and those with the panels (redrawn where they or the scene changed), through ImGui's OpenGL3
+// backend (EGL) and the project's own ImGui renderer (OSMesa).
 TEST_F(RenderCli, SequenceFramesAreTheSingleImagesOfTheirH) {
     requireGl();
-    const std::string base = "--no-ui --size 200x120 --msaa 0 ";
-    const CliRun seq = render(base + "--frames 5 --encode-threads 1 --out " + out("s_{02}.png"));
-    ASSERT_EQ(seq.code, 0) << seq.err;
-    const CliRun seq2 = render(base + "--frames 5 --encode-threads 2 --out " + out("t_{02}.png"));
-    ASSERT_EQ(seq2.code, 0) << seq2.err;
-    for (int i = 0; i < 5; ++i) {
-        const std::string h = std::to_string(double(i) / 4.0); // 0, 0.25, 0.5, 0.75, 1: exact
-        const std::string name = "one_" + std::to_string(i) + ".png";
-        const CliRun one = render(base + "--h " + h + " --out " + out(name));
-        ASSERT_EQ(one.code, 0) << one.err;
-        char frame[16];
-        std::snprintf(frame, sizeof frame, "s_%02d.png", i);
-        EXPECT_EQ(slurp(dir / frame), slurp(dir / name)) << "frame " << i << " (h " << h << ")";
-        frame[0] = 't';
-        EXPECT_EQ(slurp(dir / frame), slurp(dir / name)) << "two threads, frame " << i;
+    struct Case {
+        std::string name, flags;
+    };
+    const std::vector<Case> cases = {{"a", "--no-ui --encode-threads 1"},
+                                     {"b", "--no-ui --encode-threads 2"},
+                                     {"c", "--backend egl --encode-threads 1"},
+                                     {"d", "--backend osmesa --encode-threads 1"}};
+    for (const Case& c : cases) {
+        const std::string base = "--size 640x400 --msaa 0 " + c.flags + " "; // smaller: most of it changes
+        const CliRun seq = render(base + "--frames 5 --out " + out(c.name + "_{02}.png"));
+        ASSERT_EQ(seq.code, 0) << c.flags << ": " << seq.err;
+        for (int i = 0; i < 5; ++i) {
+            const std::string h = std::to_string(double(i) / 4.0); // 0, 0.25, 0.5, 0.75, 1: exact
+            const std::string one = c.name + "_one_" + std::to_string(i) + ".png";
+            const CliRun single = render(base + "--h " + h + " --out " + out(one));
+            ASSERT_EQ(single.code, 0) << single.err;
+            char frame[32];
+            std::snprintf(frame, sizeof frame, "%s_%02d.png", c.name.c_str(), i);
+            EXPECT_TRUE(slurp(dir / frame) == slurp(dir / one)) << c.flags << ": frame " << i << " (h " << h << ")";
+        }
     }
 }
 

@@ -4,7 +4,8 @@
 # the median run. A benchmark, not a test: it prints figures and judges nothing.
 #
 # Usage: tests/bench/render/frames_bench.sh [SLERPVIZ] [-- EXTRA RENDER FLAGS]
-#   env: SIZE (1920x1080), FRAMES (60), RUNS (5), OUT_DIR (a fresh temporary directory)
+#   env: SIZE (1920x1080), FRAMES (60), RUNS (5), OUT_DIR (a fresh temporary directory),
+#        PANELS (0; 1: with the ImGui panels, i.e. without --no-ui)
 #   e.g. SIZE=1280x720 tests/bench/render/frames_bench.sh build/release/app/slerpviz -- --msaa 0
 # Or: cmake --build BUILD --target bench_frames
 set -euo pipefail
@@ -15,17 +16,19 @@ shift || true
 size=${SIZE:-1920x1080}
 frames=${FRAMES:-60}
 runs=${RUNS:-5}
+ui=(--no-ui)
+[ "${PANELS:-0}" = 1 ] && ui=()
 [ -x "$exe" ] || { echo "frames_bench: no executable at $exe" >&2; exit 66; }
 out=${OUT_DIR:-$(mktemp -d "${TMPDIR:-/tmp}/slerpviz-frames-bench-XXXXXX")}
 mkdir -p "$out"
 if [ -z "${OUT_DIR:-}" ]; then trap 'rm -rf "$out"' EXIT; fi
 
-echo "slerpviz render --no-ui --size $size --frames $frames${*:+ $*} ($runs runs, $(nproc) cores, LP_NUM_THREADS=${LP_NUM_THREADS:-default})"
-"$exe" render --no-ui --size "$size" --frames 2 "$@" --out "$out/warm_{04}.png" # warm-up: caches, page cache
+echo "slerpviz render ${ui[*]:-(panels)} --size $size --frames $frames${*:+ $*} ($runs runs, $(nproc) cores, LP_NUM_THREADS=${LP_NUM_THREADS:-default})"
+"$exe" render "${ui[@]}" --size "$size" --frames 2 "$@" --out "$out/warm_{04}.png" # warm-up: caches, page cache
 results=()
 for ((r = 0; r < runs; r++)); do
     t0=$(date +%s%N)
-    phases=$(SLERPVIZ_TIMING=1 "$exe" render --no-ui --size "$size" --frames "$frames" "$@" --out "$out/f_{04}.png" 2>&1 >/dev/null | grep 'ms per frame' || true)
+    phases=$(SLERPVIZ_TIMING=1 "$exe" render "${ui[@]}" --size "$size" --frames "$frames" "$@" --out "$out/f_{04}.png" 2>&1 >/dev/null | grep 'ms per frame' || true)
     t1=$(date +%s%N)
     ms=$(awk -v a="$t0" -v b="$t1" -v n="$frames" 'BEGIN { printf "%.2f", (b - a) / 1e6 / n }')
     results+=("$ms|$phases")
