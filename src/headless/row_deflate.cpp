@@ -181,7 +181,7 @@ public:
     }
     std::uint8_t* at() const { return at_; } // the end of what is written: after flushWholeBytes()
     void writeBytes(const std::uint8_t* p, size_t n) { // after alignToByte()
-        std::memcpy(at_, p, n);
+        if (n) std::memcpy(at_, p, n);                   // (p may be null when n is 0)
         at_ += n;
     }
 

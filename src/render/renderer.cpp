@@ -73,6 +73,12 @@ void floatAttrib(GLuint index, int count, size_t stride, size_t offset) {
     glVertexAttribPointer(index, count, GL_FLOAT, GL_FALSE, GLsizei(stride), reinterpret_cast<const void*>(offset));
 }
 
+// Where an instance puts the model: what damage.cpp's footprint() assumes too.
+glm::mat4 modelMatrix(const ModelInstance& m) {
+    return glm::translate(glm::mat4(1.0f), m.position) * glm::scale(glm::mat4(1.0f), glm::vec3(m.scale)) *
+           glm::mat4_cast(m.orientation);
+}
+
 GLint uniform(const GlObject& prog, const char* name) { return glGetUniformLocation(prog.id(), name); }
 
 // Key light from above, behind the camera's left shoulder (world space, unit).
@@ -326,7 +332,7 @@ void Renderer::drawPass(const FrameData& f, const PixelRect* within) {
     const glm::mat4 vp = f.camera.proj * f.camera.view;
     // 1. Opaque: the object and its axis triad.
     if (f.showObject) {
-        if (touches(footprint(f.object, f, modelHull_))) drawMesh(model_, glm::mat4_cast(f.object.orientation), f, 1.0f);
+        if (touches(footprint(f.object, f, modelHull_))) drawMesh(model_, modelMatrix(f.object), f, 1.0f);
         drawLines(f.axes, vp, f);
     }
 
@@ -342,8 +348,7 @@ void Renderer::drawPass(const FrameData& f, const PixelRect* within) {
     // 3. Ghosts: a depth-only pass first so that only each ghost's nearest surface is blended.
     for (const ModelInstance& g : f.ghosts) {
         if (!touches(footprint(g, f, modelHull_))) continue;
-        const glm::mat4 m = glm::translate(glm::mat4(1.0f), g.position) *
-                            glm::scale(glm::mat4(1.0f), glm::vec3(g.scale)) * glm::mat4_cast(g.orientation);
+        const glm::mat4 m = modelMatrix(g);
         glDepthMask(GL_TRUE);
         glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         drawMesh(model_, m, f, g.alpha);

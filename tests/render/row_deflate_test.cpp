@@ -167,8 +167,9 @@ TEST(RowDeflater, RowsMadeOnDemandOnceEachInOrder) {
 }
 
 // A sequence's frame with what changed since the one before: the same stream as a fresh
-// encoder's, byte for byte, having made again only a part of the rows; over random frames,
-// random changed rectangles (pixels changed anywhere inside them), RGB and RGBA, odd widths.
+// encoder's, byte for byte, having made again only a part of the rows; over random frames, some
+// of noise (stored blocks), random changed rectangles (pixels changed anywhere inside them), RGB
+// and RGBA, odd widths.
 TEST(RowDeflater, WhatChangedGivesTheFreshStream) {
     std::mt19937 rng(23);
     for (int trial = 0; trial < 24; ++trial) {
@@ -187,7 +188,9 @@ TEST(RowDeflater, WhatChangedGivesTheFreshStream) {
             }
             return rows;
         };
-        const Bytes a = frame(unsigned(trial));
+        Bytes a = frame(unsigned(trial));
+        if (trial % 4 == 3) // noise: it goes out in stored blocks
+            for (size_t i = 0; i < a.size(); ++i) a[i] = i % stride == 0 ? 0 : std::uint8_t(rng());
         Bytes b = a;
         struct Rect {
             int x0, y0, x1, y1;
