@@ -36,8 +36,9 @@ struct ModelHull {
 inline constexpr size_t kMaxHullPoints = 512;
 ModelHull hullOf(const std::vector<glm::vec3>& vertices);
 
-// At most this many rectangles come back (each costs the renderer one pass over the scene).
-inline constexpr int kMaxDamageRects = 4;
+// At most this many rectangles come back (each costs one pass over the scene and the panels;
+// with the panels 8 did better than 4 by ~8 %, 2 was 1.7x as slow).
+inline constexpr int kMaxDamageRects = 8;
 
 // The pixels where drawing `next` can differ from drawing `previous`, as at most kMaxDamageRects
 // disjoint-or-not rectangles inside the image; empty when nothing differs. nullopt when a change
