@@ -93,6 +93,9 @@ struct Session {
     // The scene the target holds (under the panels, when there are any), for the next frame of a
     // sequence to redraw only where it differs (Renderer::drawOver, damagedRects).
     std::optional<FrameData> drawn;
+    // Where each frame drawn so far differed from the one before (nullopt: anywhere), so that an
+    // image that holds an earlier frame is brought up to date by reading back only those parts.
+    std::vector<std::optional<std::vector<PixelRect>>> changes;
 };
 
 // Seconds spent in each phase, printed with SLERPVIZ_TIMING=1 (for the benchmark figures).
@@ -143,7 +146,23 @@ void renderInto(Session& s, SceneState& scene, int width, int height, Image& img
     s.target->resolve();
     glFinish();
     const double t3 = now();
-    s.target->readRawInto(img); // GL's rows: the PNG encoder flips them on its own thread
+    // GL's rows (the PNG encoder flips them on its own thread); of a recycled image that holds
+    // an earlier frame, only what changed since.
+    const long long index = (long long)s.changes.size();
+    s.changes.push_back(changed);
+    std::optional<std::vector<PixelRect>> since;
+    if (img.sequenceFrame >= 0 && img.sequenceFrame < index) {
+        std::vector<PixelRect> all;
+        bool known = true;
+        for (long long k = img.sequenceFrame + 1; k <= index && known; ++k) {
+            const auto& c = s.changes[size_t(k)];
+            if (c) all.insert(all.end(), c->begin(), c->end());
+            else known = false;
+        }
+        if (known) since = mergedDamage(all, width, height);
+    }
+    s.target->readRawInto(img, since ? &*since : nullptr);
+    img.sequenceFrame = index;
     img.changedSincePrevious = std::move(changed);
     t.build += t1 - t0;
     t.draw += t2 - t1;

@@ -68,12 +68,26 @@ void OffscreenTarget::resolve() {
     SLERPVIZ_GL_CHECK();
 }
 
-void OffscreenTarget::readRawInto(Image& img) {
+void OffscreenTarget::readRawInto(Image& img, const std::vector<PixelRect>* only) {
     const size_t bytes = size_t(width_) * size_t(height_) * 4;
+    const bool partial = only && img.rgba.size() == bytes && img.width == width_ && img.height == height_ && img.bottomUp;
     if (img.rgba.size() != bytes) img.rgba.resize(bytes);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+    if (partial) {
+        glPixelStorei(GL_PACK_ROW_LENGTH, width_);
+        for (const PixelRect& r : *only) {
+            const int x0 = std::max(r.x0, 0), x1 = std::min(r.x1, width_);
+            const int y0 = std::max(r.y0, 0), y1 = std::min(r.y1, height_);
+            if (x1 <= x0 || y1 <= y0) continue;
+            const int glY = height_ - y1; // GL's rows count from the bottom, as the image's do
+            glReadPixels(x0, glY, x1 - x0, y1 - y0, GL_RGBA, GL_UNSIGNED_BYTE,
+                         img.rgba.data() + (size_t(glY) * size_t(width_) + size_t(x0)) * 4);
+        }
+        glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    } else {
+        glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msFbo_.id() : fbo_.id());
     SLERPVIZ_GL_CHECK();
     img.width = width_;

@@ -22,6 +22,8 @@ struct Image {
     // Renderer::drawOver's rectangles), so that the PNG encoder that encoded that frame just
     // before can redo only those parts. nullopt: anywhere. Give it only to that encoder.
     std::optional<std::vector<PixelRect>> changedSincePrevious;
+    // A frame of a sequence: its number (set by whoever reads it back; -1: none).
+    long long sequenceFrame = -1;
 };
 
 // A bottomUp image in the ordinary form: rows top to bottom, alpha 255. Nothing for others.
@@ -38,7 +40,10 @@ public:
     // set: no pass over the pixels on the drawing thread. llvmpipe's glReadPixels of RGBA bytes
     // is one copy, ~0.3 ms at 1920x1080; a flip there took several times that, so sequences
     // leave it to the PNG encoder, which flips as it copies rows.
-    void readRawInto(Image& img);
+    void readRawInto(Image& img, const std::vector<PixelRect>* only = nullptr);
+    // With `only`: img holds an earlier frame of this target (same size, bottomUp) that differs
+    // from what the target holds now only inside those rectangles (pixels, top-down): only they
+    // are read (a sequence's recycled images, brought up to date).
     int samples() const { return samples_; }
     int width() const { return width_; }
     int height() const { return height_; }

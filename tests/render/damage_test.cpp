@@ -179,5 +179,32 @@ TEST(DrawOver, GivesTheWholeDrawsBytes) {
     EXPECT_GT(partial, frames / 2) << "most steps should redraw only a part";
 }
 
+// An image that holds the frame before, read back only inside the rectangles that changed, is
+// the new frame read back whole.
+TEST(DrawOver, ReadingBackWhatChangedBringsAnImageUpToDate) {
+    SLERPVIZ_REQUIRE_GL();
+    Renderer& r = *sharedRenderer();
+    SceneState s = noPanels(SceneState{});
+    OffscreenTarget target(640, 360, 0);
+    s.h = 0.2;
+    FrameData previous = buildFrame(s, 640, 360);
+    target.bind();
+    r.draw(previous);
+    Image kept;
+    target.readRawInto(kept);
+    for (double h : {0.25, 0.3, 0.9}) {
+        s.h = h;
+        const FrameData next = buildFrame(s, 640, 360);
+        target.bind();
+        const auto changed = r.drawOver(previous, next);
+        ASSERT_TRUE(changed.has_value());
+        target.readRawInto(kept, &*changed);
+        Image whole;
+        target.readRawInto(whole);
+        EXPECT_TRUE(kept.rgba == whole.rgba) << "h " << h;
+        previous = next;
+    }
+}
+
 } // namespace
 } // namespace slerpviz::test
