@@ -219,20 +219,6 @@ void runLengthCodeLengths(const std::uint8_t* lens, int n, std::vector<CodeLenOp
     }
 }
 
-// zlib's adler32_combine: the Adler-32 of A then B from those of A and B and B's length.
-std::uint32_t adlerCombine(std::uint32_t a, std::uint32_t b, size_t lengthB) {
-    constexpr std::uint32_t kBase = 65521;
-    const std::uint32_t rem = std::uint32_t(lengthB % kBase);
-    std::uint32_t sum1 = a & 0xffff;
-    std::uint32_t sum2 = std::uint32_t((std::uint64_t(rem) * sum1) % kBase);
-    sum1 += (b & 0xffff) + kBase - 1;
-    sum2 += ((a >> 16) & 0xffff) + ((b >> 16) & 0xffff) + kBase - rem;
-    if (sum1 >= kBase) sum1 -= kBase;
-    if (sum1 >= kBase) sum1 -= kBase;
-    if (sum2 >= (kBase << 1)) sum2 -= (kBase << 1);
-    if (sum2 >= kBase) sum2 -= kBase;
-    return sum1 | (sum2 << 16);
-}
 
 } // namespace
 
@@ -312,8 +298,6 @@ void RowDeflater::compressRows(std::uint8_t* buffer, size_t rows, size_t stride,
     oldSegmentTokens_.swap(segmentTokens_);
     tokens_.clear();
     segmentTokens_.assign(pieces + 1, 0);
-    if (segmentAdler_.size() != pieces) segmentAdler_.assign(pieces, 1);
-    std::uint32_t adler = 1;
     for (size_t r = 0; r < rows; ++r) {
         std::uint8_t* row = buffer + r * stride;
         // Runs of pieces to be made go to `make` as one range (a whole row when nothing is reused).
@@ -335,15 +319,15 @@ void RowDeflater::compressRows(std::uint8_t* buffer, size_t rows, size_t stride,
             } else {
                 tokenize(buffer, b, e, windowStride, windowPixel);
             }
-            if (made[k]) segmentAdler_[k] = std::uint32_t(libdeflate_adler32(1, buffer + b, e - b));
-            adler = adlerCombine(adler, segmentAdler_[k], e - b);
         }
     }
     segmentTokens_[pieces] = std::uint32_t(tokens_.size());
     rows_ = rows;
     stride_ = stride;
     pixel_ = pixel;
-    encodeTokens(buffer, rows * stride, windowStride, windowPixel, adler, out);
+    // One pass over the whole buffer (SIMD, ~0.3 ms a 1080p frame): cheaper than an Adler-32 a
+    // piece combined, for a whole frame, and about the same for a sequence's.
+    encodeTokens(buffer, rows * stride, windowStride, windowPixel, std::uint32_t(libdeflate_adler32(1, buffer, rows * stride)), out);
 }
 
 void RowDeflater::encodeTokens(const std::uint8_t* data, size_t size, size_t stride, size_t pixel, std::uint32_t adler,

@@ -50,9 +50,9 @@ private:
 
     // Literals (< 256) and copies (flagged) of the whole stream, kept to the next call.
     std::vector<std::uint32_t> tokens_, oldTokens_;
-    // compressRows: where each piece's tokens start (and the end), each piece's Adler-32, the
-    // geometry they were made for, and scratch.
-    std::vector<std::uint32_t> segmentTokens_, oldSegmentTokens_, segmentAdler_;
+    // compressRows: where each piece's tokens start (and the end), the geometry they were made
+    // for, and scratch.
+    std::vector<std::uint32_t> segmentTokens_, oldSegmentTokens_;
     size_t rows_ = 0, stride_ = 0, pixel_ = 0;
     std::vector<size_t> cuts_;
     std::vector<std::uint8_t> madeFlags_;
