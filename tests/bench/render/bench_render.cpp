@@ -1,6 +1,8 @@
 // What one frame of the renderer costs, and what each of its layers adds: draw the default
 // lesson at 1920x1080 into an offscreen target, wait for it (glFinish) and read it back, with
-// no PNG encoding; and, apart, what encoding that frame as PNG costs (encodePng, deflate*).
+// no PNG encoding; a frame of a sequence drawn over the one before (sequenceFrame: counters
+// "damaged", the share of the frame redrawn, and "rects"); and, apart, what encoding a whole
+// frame as PNG costs (encodePng, deflate*).
 // A benchmark, not a test: it prints figures and judges nothing.
 //
 //   build/release/tests/bench/render/bench_render --benchmark_repetitions=5
