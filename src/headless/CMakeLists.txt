@@ -11,6 +11,7 @@ add_library(slerpviz_headless STATIC
   row_deflate.cpp
   frame_writer.cpp
   imgui_overlay.cpp
+  imgui_diff.cpp
   imgui_draw_gl.cpp)
 target_include_directories(slerpviz_headless PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(slerpviz_headless
