@@ -8,7 +8,10 @@
 #include "exit_codes.hpp"
 #include "window_settings.hpp"
 
+#include "headless/imgui_diff.hpp"
+#include "headless/offscreen.hpp"
 #include "headless/png.hpp"
+#include "render/damage.hpp"
 #include "render/frame.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_io.hpp"
@@ -72,7 +75,49 @@ struct App {
     WindowSettings geometry;   // windowed position and size (kept while fullscreen)
     bool fullscreen = false;
     ViewInput view;
+    // On a CPU rasteriser the frame is kept in an offscreen canvas, and each frame redraws only
+    // what changed since the one before (the scene's items and the panels' triangles, as
+    // `render --frames` does), then is copied to the window: playing h at 1080p costs a part of
+    // a frame instead of all of it.
+    bool redrawChangesOnly = false;
+    std::unique_ptr<OffscreenTarget> canvas;
+    std::optional<FrameData> drawn; // what the canvas holds
+    ImGuiDrawDiff panelsDrawn;
 };
+
+// Draws f and the panels into the canvas, only where they changed, and copies it to the window.
+void drawChanges(App& app, FrameData&& f, int width, int height) {
+    if (!app.canvas || app.canvas->width() != width || app.canvas->height() != height) {
+        app.canvas = std::make_unique<OffscreenTarget>(width, height, 0);
+        app.drawn.reset();
+    }
+    app.canvas->bind();
+    ImDrawData* panels = ImGui::GetDrawData();
+    std::optional<std::vector<PixelRect>> changed;
+    // SLERPVIZ_WHOLE_FRAMES=1: every frame drawn whole into the canvas (to compare, and to measure).
+    static const bool wholeFrames = std::getenv("SLERPVIZ_WHOLE_FRAMES") != nullptr;
+    if (app.drawn && !wholeFrames) {
+        const auto inScene = damagedRects(*app.drawn, f, app.renderer->modelHull());
+        const auto inPanels = app.panelsDrawn.changedSince(panels);
+        if (inScene && inPanels) {
+            std::vector<PixelRect> both = *inScene;
+            both.insert(both.end(), inPanels->begin(), inPanels->end());
+            changed = mergedDamage(both, width, height);
+        }
+    }
+    if (changed) {
+        for (const PixelRect& r : *changed) { // scene then panels, rectangle by rectangle
+            app.renderer->drawWithin(f, r);
+            renderImGuiWithin(panels, r, ImGui_ImplOpenGL3_RenderDrawData);
+        }
+    } else {
+        app.renderer->draw(f);
+        ImGui_ImplOpenGL3_RenderDrawData(panels);
+    }
+    app.panelsDrawn.remember(panels);
+    app.drawn = std::move(f);
+    app.canvas->blitTo(0);
+}
 
 // Reads the back buffer (the finished frame, ImGui included) as GL has it: bottom-up rows,
 // which the PNG encoder flips (and writes as opaque RGB).
@@ -288,6 +333,7 @@ int runWindowCommand(int argc, char** argv) {
     if (app.window && glVersion && isSoftwareRasterizer()) {
         glfwDestroyWindow(app.window);
         glVersion = openWindow(0);
+        app.redrawChangesOnly = glVersion != 0;
     }
     if (!app.window) {
         glfwTerminate();
@@ -334,9 +380,14 @@ int runWindowCommand(int argc, char** argv) {
             lastTime = glfwGetTime();
             continue;
         }
-        if (ui.fontRebuild || ui.loadedFontScale != float(scene.uiScale)) rebuildFonts(scene, ui);
+        if (ui.fontRebuild || ui.loadedFontScale != float(scene.uiScale)) {
+            rebuildFonts(scene, ui);
+            app.drawn.reset(); // new glyphs may sit at the old ones' places: draw the next frame whole
+        }
         const double now = glfwGetTime();
-        advancePlayback(scene, ui, now - lastTime);
+        // --frames: time goes 1/60 s a frame, whatever the machine's speed, so that a run (and
+        // its screenshot) is the same every time.
+        advancePlayback(scene, ui, o.frames > 0 ? 1.0 / 60.0 : now - lastTime);
         lastTime = now;
 
         ImGui_ImplOpenGL3_NewFrame();
@@ -350,13 +401,18 @@ int runWindowCommand(int argc, char** argv) {
         ImGui::Render();
 
         try {
-            app.renderer->draw(buildFrame(scene, std::max(fbW, 1), std::max(fbH, 1)));
+            FrameData f = buildFrame(scene, std::max(fbW, 1), std::max(fbH, 1));
+            if (app.redrawChangesOnly) {
+                drawChanges(app, std::move(f), std::max(fbW, 1), std::max(fbH, 1));
+            } else {
+                app.renderer->draw(f);
+                ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            }
         } catch (const std::exception& e) {
             std::fprintf(stderr, "slerpviz window: drawing failed: %s\n", e.what());
             exitCode = kExitSoftware;
             break;
         }
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
         const bool lastFrame = o.frames > 0 && frame >= o.frames;
         if (ui.requestScreenshot || (lastFrame && !o.screenshotPath.empty())) {
@@ -393,6 +449,7 @@ int runWindowCommand(int argc, char** argv) {
         if (std::string err = saveWindowSettings(app.configDir, app.geometry); !err.empty())
             std::fprintf(stderr, "slerpviz: note: window settings not saved: %s\n", err.c_str());
     }
+    app.canvas.reset(); // GL objects: before the context goes
     app.renderer.reset();
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();

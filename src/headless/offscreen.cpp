@@ -59,6 +59,15 @@ void OffscreenTarget::bind() {
     glViewport(0, 0, width_, height_);
 }
 
+void OffscreenTarget::blitTo(GLuint framebuffer) {
+    resolve();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    SLERPVIZ_GL_CHECK();
+}
+
 void OffscreenTarget::resolve() {
     if (samples_ > 1) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, msFbo_.id());

@@ -44,6 +44,8 @@ public:
     // With `only`: img holds an earlier frame of this target (same size, bottomUp) that differs
     // from what the target holds now only inside those rectangles (pixels, top-down): only they
     // are read (a sequence's recycled images, brought up to date).
+    // Copies the resolved pixels to `framebuffer` (0: the window's), same size, and leaves it bound.
+    void blitTo(GLuint framebuffer);
     int samples() const { return samples_; }
     int width() const { return width_; }
     int height() const { return height_; }

@@ -224,5 +224,29 @@ TEST_F(WindowTest, ScreenshotMatchesHeadlessRenderOfTheSavedScene) {
     EXPECT_LE(double(over) / double(n), 0.005);
 }
 
+// On a CPU rasteriser the window redraws only what changed from frame to frame (a canvas copied
+// to the window): while h plays, its last frame is the one drawn whole every frame, byte for
+// byte (SLERPVIZ_WHOLE_FRAMES=1 turns the partial redraw off; --frames makes playback steady).
+TEST_F(WindowTest, PartialRedrawsWhilePlayingGiveTheWholeFrames) {
+    REQUIRE_XVFB();
+    SceneState s = presetScene(1);
+    s.playing = true;
+    ASSERT_EQ(saveSceneFile((dir / "play.json").string(), s), "");
+    const RunResult partial = window("--scene play.json --frames 24 --size 1280x720 --screenshot partial.png");
+    ASSERT_EQ(partial.rc, 0) << partial.out;
+    const RunResult whole = window("--scene play.json --frames 24 --size 1280x720 --screenshot whole.png", "SLERPVIZ_WHOLE_FRAMES=1 ");
+    ASSERT_EQ(whole.rc, 0) << whole.out;
+    const Png a = readPng(dir / "partial.png"), b = readPng(dir / "whole.png");
+    ASSERT_EQ(a.w, b.w);
+    ASSERT_EQ(a.h, b.h);
+    EXPECT_TRUE(a.px == b.px);
+    SceneState paused = s;
+    paused.playing = false;
+    ASSERT_EQ(saveSceneFile((dir / "still.json").string(), paused), "");
+    const RunResult still = window("--scene still.json --frames 24 --size 1280x720 --screenshot still.png");
+    ASSERT_EQ(still.rc, 0) << still.out;
+    EXPECT_FALSE(readPng(dir / "still.png").px == a.px) << "h did not move while playing";
+}
+
 } // namespace
 } // namespace slerpviz
