@@ -112,34 +112,12 @@ void renderInto(Session& s, SceneState& scene, int width, int height, Image& img
     FrameData f = buildFrame(scene, width, height);
     const double t1 = now();
     s.target->bind();
-    std::optional<std::vector<PixelRect>> changed; // since the previous frame; nullopt: anywhere
-    if (s.ui) {
-        // The panels (made only when the scene shows them) blend over the scene: where the scene
-        // or they changed, both are drawn again, rectangle by rectangle (scene, then panels), so
-        // that no pixel gets the panels twice.
-        s.ui->build(scene, width, height);
-        if (s.drawn && s.target->samples() <= 1) {
-            const auto inScene = damagedRects(*s.drawn, f, s.renderer->modelHull());
-            const auto inPanels = s.ui->changedSinceRendered();
-            if (inScene && inPanels) {
-                std::vector<PixelRect> both = *inScene;
-                both.insert(both.end(), inPanels->begin(), inPanels->end());
-                changed = mergedDamage(both, width, height);
-            }
-        }
-        if (changed) {
-            for (const PixelRect& r : *changed) {
-                s.renderer->drawWithin(f, r);
-                s.ui->render(&r);
-            }
-        } else {
-            s.renderer->draw(f);
-            s.ui->render();
-        }
-    } else {
-        if (s.drawn) changed = s.renderer->drawOver(*s.drawn, f);
-        else s.renderer->draw(f);
-    }
+    // The panels (made only when the scene shows them) are redrawn with the scene where either
+    // changed since the previous frame.
+    if (s.ui) s.ui->build(scene, width, height);
+    const SceneOverlay panels{[&] { return s.ui->changedSinceRendered(); }, [&](const PixelRect* r) { s.ui->render(r); }};
+    std::optional<std::vector<PixelRect>> changed = // since the previous frame; nullopt: anywhere
+        s.renderer->drawOver(s.drawn ? &*s.drawn : nullptr, f, s.ui ? &panels : nullptr);
     s.drawn = std::move(f);
     glFinish(); // so that draw time is not billed to the readback
     const double t2 = now();

@@ -11,7 +11,6 @@
 #include "headless/imgui_diff.hpp"
 #include "headless/offscreen.hpp"
 #include "headless/png.hpp"
-#include "render/damage.hpp"
 #include "render/frame.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_io.hpp"
@@ -93,27 +92,14 @@ void drawChanges(App& app, FrameData&& f, int width, int height) {
     }
     app.canvas->bind();
     ImDrawData* panels = ImGui::GetDrawData();
-    std::optional<std::vector<PixelRect>> changed;
+    const SceneOverlay imgui{[&] { return app.panelsDrawn.changedSince(panels); },
+                             [&](const PixelRect* r) {
+                                 if (r) renderImGuiWithin(panels, *r, ImGui_ImplOpenGL3_RenderDrawData);
+                                 else ImGui_ImplOpenGL3_RenderDrawData(panels);
+                             }};
     // SLERPVIZ_WHOLE_FRAMES=1: every frame drawn whole into the canvas (to compare, and to measure).
     static const bool wholeFrames = std::getenv("SLERPVIZ_WHOLE_FRAMES") != nullptr;
-    if (app.drawn && !wholeFrames) {
-        const auto inScene = damagedRects(*app.drawn, f, app.renderer->modelHull());
-        const auto inPanels = app.panelsDrawn.changedSince(panels);
-        if (inScene && inPanels) {
-            std::vector<PixelRect> both = *inScene;
-            both.insert(both.end(), inPanels->begin(), inPanels->end());
-            changed = mergedDamage(both, width, height);
-        }
-    }
-    if (changed) {
-        for (const PixelRect& r : *changed) { // scene then panels, rectangle by rectangle
-            app.renderer->drawWithin(f, r);
-            renderImGuiWithin(panels, r, ImGui_ImplOpenGL3_RenderDrawData);
-        }
-    } else {
-        app.renderer->draw(f);
-        ImGui_ImplOpenGL3_RenderDrawData(panels);
-    }
+    app.renderer->drawOver(app.drawn && !wholeFrames ? &*app.drawn : nullptr, f, &imgui);
     app.panelsDrawn.remember(panels);
     app.drawn = std::move(f);
     app.canvas->blitTo(0);

@@ -290,20 +290,34 @@ void Renderer::drawOverlay(const FrameData& f) {
 
 void Renderer::draw(const FrameData& f) { drawPass(f, nullptr); }
 
-std::optional<std::vector<PixelRect>> Renderer::drawOver(const FrameData& previous, const FrameData& next) {
-    std::optional<std::vector<PixelRect>> rects = damagedRects(previous, next, modelHull_);
+std::optional<std::vector<PixelRect>> Renderer::drawOver(const FrameData* previous, const FrameData& next,
+                                                         const SceneOverlay* over) {
     // Multisampled framebuffers are drawn whole: llvmpipe's scissored clear leaves some samples
     // of the pixels on a rectangle's edge that its scissored draws then reach (measured: seams
     // of up to 46 levels along the edges), and on GPUs the whole frame is cheap anyway.
     GLint samples = 0;
     glGetIntegerv(GL_SAMPLES, &samples);
-    if (samples > 1) rects.reset();
+    std::optional<std::vector<PixelRect>> rects;
+    if (previous && samples <= 1) rects = damagedRects(*previous, next, modelHull_);
+    if (rects && over) {
+        if (const auto inOverlay = over->changed()) {
+            rects->insert(rects->end(), inOverlay->begin(), inOverlay->end());
+            rects = mergedDamage(*rects, next.width, next.height);
+        } else {
+            rects.reset();
+        }
+    }
     if (!rects) {
         draw(next);
+        if (over) over->draw(nullptr);
         return rects;
     }
-    // Overlapping rectangles are fine: each pass clears its rectangle and draws all of it.
-    for (const PixelRect& r : *rects) drawPass(next, &r);
+    // Rectangle by rectangle, the scene then what goes over it: each pass clears its rectangle
+    // and draws all of it, so overlapping rectangles are fine and no pixel gets `over` twice.
+    for (const PixelRect& r : *rects) {
+        drawPass(next, &r);
+        if (over) over->draw(&r);
+    }
     return rects;
 }
 

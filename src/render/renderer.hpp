@@ -10,6 +10,7 @@
 #include "model.hpp"
 #include "text.hpp"
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -22,6 +23,14 @@ struct RendererConfig {
     std::string fontPath;  // empty: defaultFontPath()
 };
 
+// What a caller draws over the scene (the panels; the renderer knows nothing of them), for
+// drawOver to redraw with it: where it changed since it was last drawn (nullopt: anywhere), and
+// drawing it, whole (null) or only inside a rectangle.
+struct SceneOverlay {
+    std::function<std::optional<std::vector<PixelRect>>()> changed;
+    std::function<void(const PixelRect* within)> draw;
+};
+
 class Renderer {
 public:
     // Builds the programs and the static geometry (sphere, model). Throws RenderError.
@@ -31,16 +40,15 @@ public:
     // Leaves blending and depth test in the state ImGui's backend expects to set itself.
     void draw(const FrameData& f);
 
-    // Precondition: the bound framebuffer holds `previous` exactly as draw() left it (nothing
-    // drawn over it since). Makes it hold `next`, as draw(next) would, by clearing and drawing
-    // the whole scene again only inside damagedRects(previous, next), each rectangle a scissored
-    // pass; draws it whole when those are nullopt, or the framebuffer is multisampled. Returns
-    // the rectangles redrawn (nullopt: drawn whole).
-    std::optional<std::vector<PixelRect>> drawOver(const FrameData& previous, const FrameData& next);
-
-    // One scissored pass of drawOver: clears r and draws f's scene there (what cannot touch r
-    // left out). The bound framebuffer's other pixels are kept.
-    void drawWithin(const FrameData& f, const PixelRect& r) { drawPass(f, &r); }
+    // Precondition: the bound framebuffer holds `previous` exactly as draw() left it, with
+    // `over` drawn over it as it was last drawn (nothing else drawn since). Makes it hold `next`
+    // (and `over` as it is now), as draw(next) and over->draw(nullptr) would, by clearing and
+    // drawing again only inside damagedRects(previous, next) and the rectangles where `over`
+    // changed: a scissored pass each, the scene then `over`. Draws whole when previous is null,
+    // the rectangles are nullopt, or the framebuffer is multisampled. Returns the rectangles
+    // redrawn (nullopt: drawn whole).
+    std::optional<std::vector<PixelRect>> drawOver(const FrameData* previous, const FrameData& next,
+                                                   const SceneOverlay* over = nullptr);
 
     // The model's hull points (what a frame's object can touch: see damage.hpp).
     const ModelHull& modelHull() const { return modelHull_; }

@@ -160,7 +160,7 @@ TEST(DrawOver, GivesTheWholeDrawsBytes) {
                 s.h = hAt(s, step);
                 FrameData next = buildFrame(s, w, h);
                 over.bind();
-                const auto redrawn = r.drawOver(previous, next);
+                const auto redrawn = r.drawOver(&previous, next);
                 partial += redrawn.has_value();
                 if (msaa > 1) {
                     EXPECT_FALSE(redrawn.has_value()) << "multisampled frames are drawn whole";
@@ -196,7 +196,7 @@ TEST(DrawOver, ReadingBackWhatChangedBringsAnImageUpToDate) {
         s.h = h;
         const FrameData next = buildFrame(s, 640, 360);
         target.bind();
-        const auto changed = r.drawOver(previous, next);
+        const auto changed = r.drawOver(&previous, next);
         ASSERT_TRUE(changed.has_value());
         target.readRawInto(kept, &*changed);
         Image whole;

@@ -98,7 +98,7 @@ void sequenceFrame(benchmark::State& state) {
         s.scene.h = double(++i % 60) / 59.0;
         FrameData f = buildFrame(s.scene, s.width, s.height);
         s.target->bind();
-        const auto damaged = s.renderer->drawOver(previous, f);
+        const auto damaged = s.renderer->drawOver(&previous, f);
         s.target->resolve();
         s.target->readRawInto(s.image);
         benchmark::DoNotOptimize(s.image.rgba.data());
