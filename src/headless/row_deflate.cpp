@@ -260,25 +260,24 @@ void RowDeflater::compress(const std::uint8_t* data, size_t size, size_t stride,
     tokens_.clear();
     tokenize(data, 0, size, stride, pixel);
     rows_ = 0; // nothing to reuse from this call
-    segmentTokens_.clear();
-    encodeTokens(data, size, stride, pixel, std::uint32_t(libdeflate_adler32(1, data, size)), out);
+    pieceTokens_.clear();
+    encodeTokens(data, stride, pixel, std::uint32_t(libdeflate_adler32(1, data, size)), out);
 }
 
 void RowDeflater::compressRows(std::uint8_t* buffer, size_t rows, size_t stride, size_t pixel, const MakeBytes& make,
                                std::vector<std::uint8_t>& out, const Changed* changed) {
     const size_t windowStride = stride > kWindow ? 0 : stride, windowPixel = pixel > kWindow ? 0 : pixel;
     // A row's pieces: the filter byte and the first piece's pixels, then a piece's pixels each,
-    // the last one shorter. Copies never cross a piece's end, so that its tokens
-    // depend only on its bytes, those above it and the pixel before it.
-    // Pieces of whole pixels, as close to a longest copy (258 bytes) as they can be: a run of
-    // background then costs one copy a piece, as it did without pieces.
+    // the last one shorter; whole pixels, as close to a longest copy (258 bytes) as they can be,
+    // so that a run of background costs one copy a piece. Copies never cross a piece's end: its
+    // tokens depend only on its bytes, those above it and the pixel before it.
     const size_t piece = pixel && pixel <= kMaxMatch ? kMaxMatch / pixel * pixel : kMaxMatch;
     std::vector<size_t>& cuts = cuts_;
     cuts.clear();
     for (size_t b = 0; b < stride; b = b == 0 ? std::min(stride, 1 + piece) : std::min(stride, b + piece)) cuts.push_back(b);
     cuts.push_back(stride);
     const size_t perRow = cuts.size() - 1, pieces = rows * perRow;
-    const bool reuse = changed && rows == rows_ && stride == stride_ && pixel == pixel_ && segmentTokens_.size() == pieces + 1;
+    const bool reuse = changed && rows == rows_ && stride == stride_ && pixel == pixel_ && pieceTokens_.size() == pieces + 1;
 
     // Which pieces' bytes changed (to be made again), and which pieces' tokens (those, and the
     // ones below them or right of them).
@@ -295,9 +294,9 @@ void RowDeflater::compressRows(std::uint8_t* buffer, size_t rows, size_t stride,
     };
 
     oldTokens_.swap(tokens_);
-    oldSegmentTokens_.swap(segmentTokens_);
+    oldPieceTokens_.swap(pieceTokens_);
     tokens_.clear();
-    segmentTokens_.assign(pieces + 1, 0);
+    pieceTokens_.assign(pieces + 1, 0);
     for (size_t r = 0; r < rows; ++r) {
         std::uint8_t* row = buffer + r * stride;
         // Runs of pieces to be made go to `make` as one range (a whole row when nothing is reused).
@@ -313,24 +312,24 @@ void RowDeflater::compressRows(std::uint8_t* buffer, size_t rows, size_t stride,
         }
         for (size_t j = 0; j < perRow; ++j) {
             const size_t k = r * perRow + j, b = r * stride + cuts[j], e = r * stride + cuts[j + 1];
-            segmentTokens_[k] = std::uint32_t(tokens_.size());
+            pieceTokens_[k] = std::uint32_t(tokens_.size());
             if (reuse && !retokenize(r, j)) {
-                tokens_.insert(tokens_.end(), oldTokens_.begin() + oldSegmentTokens_[k], oldTokens_.begin() + oldSegmentTokens_[k + 1]);
+                tokens_.insert(tokens_.end(), oldTokens_.begin() + oldPieceTokens_[k], oldTokens_.begin() + oldPieceTokens_[k + 1]);
             } else {
                 tokenize(buffer, b, e, windowStride, windowPixel);
             }
         }
     }
-    segmentTokens_[pieces] = std::uint32_t(tokens_.size());
+    pieceTokens_[pieces] = std::uint32_t(tokens_.size());
     rows_ = rows;
     stride_ = stride;
     pixel_ = pixel;
     // One pass over the whole buffer (SIMD, ~0.3 ms a 1080p frame): cheaper than an Adler-32 a
     // piece combined, for a whole frame, and about the same for a sequence's.
-    encodeTokens(buffer, rows * stride, windowStride, windowPixel, std::uint32_t(libdeflate_adler32(1, buffer, rows * stride)), out);
+    encodeTokens(buffer, windowStride, windowPixel, std::uint32_t(libdeflate_adler32(1, buffer, rows * stride)), out);
 }
 
-void RowDeflater::encodeTokens(const std::uint8_t* data, size_t size, size_t stride, size_t pixel, std::uint32_t adler,
+void RowDeflater::encodeTokens(const std::uint8_t* data, size_t stride, size_t pixel, std::uint32_t adler,
                                std::vector<std::uint8_t>& out) {
     const auto& lengthSym = lengthSymbols();
     const int strideSym = stride ? distanceSymbol(stride) : 0, pixelSym = pixel ? distanceSymbol(pixel) : 0;
@@ -446,7 +445,6 @@ void RowDeflater::encodeTokens(const std::uint8_t* data, size_t size, size_t str
         out.resize(size_t(w.at() - out.data()));
     } while (next < tokens_.size());
 
-    (void)size;
     const std::uint8_t tail[4] = {std::uint8_t(adler >> 24), std::uint8_t(adler >> 16), std::uint8_t(adler >> 8),
                                   std::uint8_t(adler)};
     out.insert(out.end(), tail, tail + 4);

@@ -44,15 +44,16 @@ public:
 
 private:
     void tokenize(const std::uint8_t* data, size_t begin, size_t end, size_t stride, size_t pixel);
-    // The blocks of tokens_ (each with its own Huffman codes, or stored when smaller) of data[0, size).
-    void encodeTokens(const std::uint8_t* data, size_t size, size_t stride, size_t pixel, std::uint32_t adler,
+    // The zlib stream of tokens_, which stand for data from its start: blocks of them, each with
+    // its own Huffman codes or stored when smaller, then the Adler-32.
+    void encodeTokens(const std::uint8_t* data, size_t stride, size_t pixel, std::uint32_t adler,
                       std::vector<std::uint8_t>& out);
 
     // Literals (< 256) and copies (flagged) of the whole stream, kept to the next call.
     std::vector<std::uint32_t> tokens_, oldTokens_;
     // compressRows: where each piece's tokens start (and the end), the geometry they were made
     // for, and scratch.
-    std::vector<std::uint32_t> segmentTokens_, oldSegmentTokens_;
+    std::vector<std::uint32_t> pieceTokens_, oldPieceTokens_;
     size_t rows_ = 0, stride_ = 0, pixel_ = 0;
     std::vector<size_t> cuts_;
     std::vector<std::uint8_t> madeFlags_;
