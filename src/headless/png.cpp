@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -107,9 +108,8 @@ const std::vector<std::uint8_t>& PngEncoder::encode(const Image& img) {
     const std::vector<PixelRect>* since = img.changedSincePrevious ? &*img.changedSincePrevious : nullptr;
     const RowDeflater::Changed changed = [&](size_t y, size_t from, size_t to) {
         const int py = int(y), x0 = from == 0 ? 0 : int((from - 1) / channels), x1 = int((to - 1) / channels);
-        for (const PixelRect& r : *since)
-            if (r.y0 <= py && py < r.y1 && r.x0 < x1 && r.x1 > x0) return true;
-        return false;
+        const PixelRect piece{x0, py, x1, py + 1};
+        return std::any_of(since->begin(), since->end(), [&](const PixelRect& r) { return r.overlaps(piece); });
     };
     std::uint8_t ihdr[13];
     put32(ihdr, std::uint32_t(img.width));
