@@ -118,6 +118,7 @@ void renderInto(Session& s, SceneState& scene, int width, int height, Image& img
     const SceneOverlay panels{[&] { return s.ui->changedSinceRendered(); }, [&](const PixelRect* r) { s.ui->render(r); }};
     std::optional<std::vector<PixelRect>> changed = // since the previous frame; nullopt: anywhere
         s.renderer->drawOver(s.drawn ? &*s.drawn : nullptr, f, s.ui ? &panels : nullptr);
+    if (s.ui) s.ui->rendered();
     s.drawn = std::move(f);
     glFinish(); // so that draw time is not billed to the readback
     const double t2 = now();

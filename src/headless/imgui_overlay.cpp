@@ -49,6 +49,7 @@ HeadlessUi::~HeadlessUi() {
 void HeadlessUi::draw(SceneState& s, int width, int height) {
     build(s, width, height);
     render();
+    rendered();
 }
 
 void HeadlessUi::build(SceneState& s, int width, int height) {
@@ -85,9 +86,11 @@ void HeadlessUi::render(const PixelRect* within) {
     if (within) renderImGuiWithin(d, *within, renderData);
     else renderData(d);
     SLERPVIZ_GL_CHECK();
-    // What the target now holds of the panels (after the last rectangle of a partial redraw,
-    // the same as after a whole one).
-    state_->drawn.remember(d);
+}
+
+void HeadlessUi::rendered() {
+    ImGui::SetCurrentContext(state_->context);
+    state_->drawn.remember(ImGui::GetDrawData());
 }
 
 } // namespace slerpviz

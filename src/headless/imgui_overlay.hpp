@@ -32,12 +32,14 @@ public:
     void draw(SceneState& s, int width, int height);
 
     // draw() in steps, for a sequence that redraws only what changed. build() runs the panels;
-    // changedSinceRendered() says where their drawing differs from the one render() drew last
-    // (nullopt: anywhere, or nothing drawn yet); render() draws them, whole or only inside the
-    // given rectangles (over what the scene drew there), and remembers them as drawn.
+    // changedSinceRendered() says where their drawing differs from the one last marked
+    // rendered (nullopt: anywhere, or none yet); render() draws them, whole or only inside a
+    // rectangle (over what the scene drew there), and rendered() marks them as what the target
+    // now holds (once, after the last rectangle).
     void build(SceneState& s, int width, int height);
     std::optional<std::vector<PixelRect>> changedSinceRendered() const;
     void render(const PixelRect* within = nullptr);
+    void rendered();
     bool usesOfficialBackend() const { return official_; }
 
 private:
