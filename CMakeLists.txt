@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(slerpviz VERSION 0.1.0 LANGUAGES C CXX)
 
-# Layers, arrows pointing one way: core (math) <- scene (state + files) <- render (GL) <- ui (ImGui)
+# Layers, arrows pointing one way: io (files, messages) and core (math) <- scene (state + files) <- render (GL) <- ui (ImGui)
 # <- app (window, CLI). headless (EGL/OSMesa contexts) sits beside the window code.
 option(SLERPVIZ_WITH_GL "Build renderer, headless renderer and app (off: core and its tests only)" ON)
 option(SLERPVIZ_BUILD_TESTS "Build the tests" ON)
@@ -32,6 +32,7 @@ endif()
 
 find_package(glm REQUIRED)
 
+add_subdirectory(src/io)
 add_subdirectory(src/core)
 add_subdirectory(src/scene)
 

@@ -1,6 +1,9 @@
 // Shared CLI plumbing for the subcommands.
 #include "cli_common.hpp"
 
+#include "io/quote.hpp"
+
+#include <algorithm>
 #include <cstdio>
 
 namespace slerpviz {
@@ -21,6 +24,13 @@ int parseCli(CLI::App& app, int argc, char** argv) {
     return -1;
 }
 
+namespace {
+const char* activity = "starting";
+} // namespace
+
+void setActivity(const char* what) { activity = what; }
+const char* currentActivity() { return activity; }
+
 int fail(const char* command, int code, const std::string& message) {
     std::fprintf(stderr, "slerpviz %s: %s\n", command, message.c_str());
     return code;
@@ -30,7 +40,7 @@ bool parseRotationFlag(const char* command, const char* flag, const std::string&
                        std::string& error) {
     const ParsedRotation r = parseRotation(text);
     if (!r.ok) {
-        error = std::string(flag) + " '" + text + "': " + r.error;
+        error = std::string(flag) + " " + quotedValue(text) + ": " + r.error;
         return false;
     }
     if (r.normalised) std::fprintf(stderr, "slerpviz %s: note: %s %s\n", command, flag, r.note.c_str());
@@ -44,10 +54,11 @@ bool parseMethodFlags(const std::vector<std::string>& names, std::vector<Method>
     for (const std::string& n : names) {
         const auto m = parseMethod(n);
         if (!m) {
-            error = "--method: unknown method '" + n + "' (see --help)";
+            error = "--method: unknown method " + quotedValue(n) + " (see --help)";
             return false;
         }
-        out.push_back(*m);
+        // Named twice is shown once (5,000 --method slerp: one curve, not 5,000).
+        if (std::find(out.begin(), out.end(), *m) == out.end()) out.push_back(*m);
     }
     return true;
 }

@@ -17,6 +17,12 @@ namespace slerpviz {
 // Parses; returns -1 to go on, or the exit code to return now (0 after --help, 64 on bad flags).
 int parseCli(CLI::App& app, int argc, char** argv);
 
+// What the command is doing now ("drawing frame 3 of 60"), for the message main prints when
+// memory runs out: "slerpviz render: out of memory while drawing ...". A string literal or a
+// buffer that lives as long as the activity.
+void setActivity(const char* what);
+const char* currentActivity();
+
 // Prints "slerpviz <command>: <message>" on stderr and returns code.
 int fail(const char* command, int code, const std::string& message);
 

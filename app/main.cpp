@@ -2,10 +2,16 @@
 // `slerpviz` alone opens the window; `slerpviz render ...` and `slerpviz sample ...` never need a
 // display.
 #include "commands.hpp"
+#include "cli_common.hpp"
 #include "exit_codes.hpp"
+
+#include "io/files.hpp"
+#include "io/quote.hpp"
 
 #include <cstdio>
 #include <cstring>
+#include <exception>
+#include <new>
 
 namespace {
 
@@ -17,9 +23,7 @@ void printUsage(std::FILE* out) {
                out);
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
     if (argc >= 2) {
         const char* cmd = argv[1];
         if (std::strcmp(cmd, "sample") == 0) return slerpviz::runSampleCommand(argc - 1, argv + 1);
@@ -31,13 +35,32 @@ int main(int argc, char** argv) {
         }
         if (cmd[0] != '-') {
             std::fprintf(stderr,
-                         "slerpviz: unknown command '%s' (commands: render, sample, window; "
+                         "slerpviz: unknown command %s (commands: render, sample, window; "
                          "see 'slerpviz help')\n",
-                         cmd);
+                         slerpviz::quotedValue(cmd).c_str());
             return slerpviz::kExitUsage;
         }
     }
     // No command (or only flags): the window, which takes the flags.
     argv[0] = const_cast<char*>("slerpviz");
     return slerpviz::runWindowCommand(argc, argv);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    // Before any thread exists: the umask is read once, and SIGINT/SIGTERM remove temporaries.
+    slerpviz::installInterruptCleanup();
+    const char* command = argc >= 2 && argv[1][0] != '-' ? argv[1] : "window";
+    try {
+        return run(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "slerpviz %s: out of memory while %s\n", slerpviz::clipped(command).c_str(),
+                     slerpviz::currentActivity());
+        return slerpviz::kExitSoftware;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "slerpviz %s: internal error while %s: %s\n", slerpviz::clipped(command).c_str(),
+                     slerpviz::currentActivity(), slerpviz::clipped(e.what()).c_str());
+        return slerpviz::kExitSoftware;
+    }
 }

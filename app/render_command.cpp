@@ -22,6 +22,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "io/files.hpp"
+#include "io/quote.hpp"
+#include "scene/scene_rules.hpp"
+
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -35,6 +40,7 @@
 #include <functional>
 #include <optional>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -58,12 +64,23 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }
 
 // "frame_{04}.png" -> "frame_0007.png" for i = 7; "{}" is the plain index. nullopt: no placeholder.
-std::optional<std::string> numbered(const std::string& pattern, int i) {
+// The width is at most kMaxNumberWidth digits (checked by numberWidthOk; larger is clamped here).
+constexpr int kMaxNumberWidth = 9;
+const std::regex& placeholder() {
     static const std::regex re(R"(\{(0?\d*)\})");
+    return re;
+}
+bool numberWidthOk(const std::string& pattern) {
     std::smatch m;
-    if (!std::regex_search(pattern, m, re)) return std::nullopt;
+    if (!std::regex_search(pattern, m, placeholder())) return true;
     const std::string spec = m[1];
-    const int width = spec.empty() ? 0 : std::stoi(spec);
+    return spec.size() <= 2 && (spec.empty() || std::stoi(spec) <= kMaxNumberWidth);
+}
+std::optional<std::string> numbered(const std::string& pattern, int i) {
+    std::smatch m;
+    if (!std::regex_search(pattern, m, placeholder())) return std::nullopt;
+    const std::string spec = m[1];
+    const int width = spec.empty() || spec.size() > 2 ? 0 : std::min(kMaxNumberWidth, std::stoi(spec));
     std::string num = std::to_string(i);
     if (int(num.size()) < width) num.insert(0, size_t(width) - num.size(), '0');
     return std::string(m.prefix()) + num + std::string(m.suffix());
@@ -164,56 +181,91 @@ void printTiming(const Timing& t, double wallSec) {
                      t.encode * k, t.write * k, t.wait * k, wallSec * k);
 }
 
+// The first line of a child's standard error that reports a problem, clipped; empty if none.
+std::string firstErrorLine(const std::string& err) {
+    std::istringstream lines(err);
+    for (std::string line; std::getline(lines, line);) {
+        std::string lower = line;
+        for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (lower.find("error") != std::string::npos || lower.find("no space") != std::string::npos ||
+            lower.find("invalid") != std::string::npos || lower.find("failed") != std::string::npos)
+            return clipped(line, 160);
+    }
+    return {};
+}
+
+// ffprobe's count of the video packets (= frames) in a file; -1 when it cannot tell.
+long long probeFrameCount(const std::string& absPath) {
+    const ProgramRun r = runProgram({"ffprobe", "-v", "error", "-count_packets", "-select_streams", "v:0",
+                                     "-show_entries", "stream=nb_read_packets", "-of", "csv=p=0",
+                                     "file:" + absPath});
+    if (r.exitCode != 0) return -1;
+    char* end = nullptr;
+    const long long n = std::strtoll(r.out.c_str(), &end, 10);
+    return end == r.out.c_str() ? -1 : n;
+}
+
 // .gif/.mp4: the frames go to ffmpeg raw, through a pipe (GL's bottom-up rows: ffmpeg flips
-// them; rgb0: the fourth byte ignored), and ffmpeg writes a temporary file beside `out` that is
-// renamed to it only when ffmpeg succeeded. Returns the exit code (messages printed).
+// them; rgb0: the fourth byte ignored). ffmpeg writes the OutputFile's temporary (by an absolute
+// "file:" name, so that neither a leading '-' nor a "proto:" prefix in the user's name is read as
+// an option or a protocol); only when ffmpeg exited 0, reported no error and ffprobe counts every
+// frame in the result does it replace the target. A device or FIFO target gets the checked video
+// copied into it from a scratch file. Returns the exit code (messages printed).
 int renderVideo(Session& s, SceneState& scene, int width, int height, int frames,
                 const std::function<double(int)>& hAt, const std::string& out, Timing& timing) {
-    if (!onPath("ffmpeg")) return fail(kCmd, kExitUnavailable, "writing " + out + " needs ffmpeg on the PATH (or render PNG frames with --out frame_{04}.png)");
+    for (const char* tool : {"ffmpeg", "ffprobe"})
+        if (!onPath(tool))
+            return fail(kCmd, kExitUnavailable, "writing " + quotedValue(out) + " needs " + tool +
+                                                    " on the PATH (Debian: ffmpeg), or render PNG frames with --out frame_{04}.png");
     const bool gif = endsWith(out, ".gif");
-    std::string tmp = out + ".tmp-XXXXXX";
-    const int fd = mkstemp(tmp.data());
-    if (fd < 0) return fail(kCmd, kExitCantCreate, "cannot write " + out + ": " + std::strerror(errno));
-    const mode_t mask = ::umask(0); // mkstemp makes 0600; a video is an ordinary user file
-    ::umask(mask);
-    ::fchmod(fd, 0666 & ~mask);
-    ::close(fd);
+    OutputFile file(out);
+    if (!file.ok()) return fail(kCmd, kExitCantCreate, file.error());
+    std::optional<OutputFile> scratch; // for a device or FIFO target: ffmpeg needs a seekable file
+    if (file.direct()) {
+        const char* tmp = std::getenv("TMPDIR");
+        scratch.emplace(std::string(tmp && *tmp ? tmp : "/tmp") + "/slerpviz-video-" + std::to_string(::getpid()));
+        if (!scratch->ok()) return fail(kCmd, kExitCantCreate, scratch->error());
+    }
+    const std::string encoded = std::filesystem::absolute(scratch ? scratch->tempPath() : file.tempPath()).string();
     std::vector<std::string> args{"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb0",
                                   "-s", std::to_string(width) + "x" + std::to_string(height), "-framerate", "30", "-i", "pipe:0"};
     if (gif) args.insert(args.end(), {"-vf", "vflip,split[a][b];[a]palettegen[p];[b][p]paletteuse", "-f", "gif"});
     else args.insert(args.end(), {"-vf", "vflip,pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", "-f", "mp4"});
-    args.push_back(tmp);
+    args.push_back("file:" + encoded);
     ProgramPipe ffmpeg;
-    if (std::string e = ffmpeg.start(args); !e.empty()) {
-        std::remove(tmp.c_str());
-        return fail(kCmd, kExitUnavailable, e);
-    }
+    if (std::string e = ffmpeg.start(args); !e.empty()) return fail(kCmd, kExitUnavailable, e);
     timing.toFfmpeg = true;
     Image img;
     bool fed = true;
-    try {
-        for (int i = 0; i < frames && fed; ++i) {
-            scene.h = hAt(i);
-            renderInto(s, scene, width, height, img, timing);
-            const double w0 = now();
-            fed = ffmpeg.write(img.rgba.data(), img.rgba.size());
-            timing.write += now() - w0;
-        }
-    } catch (...) { // a renderer error: no half-made video left beside the target
-        ffmpeg.finish();
-        std::remove(tmp.c_str());
-        throw;
+    for (int i = 0; i < frames && fed; ++i) {
+        scene.h = hAt(i);
+        renderInto(s, scene, width, height, img, timing); // a RenderError: the OutputFiles clean up
+        const double w0 = now();
+        fed = ffmpeg.write(img.rgba.data(), img.rgba.size());
+        timing.write += now() - w0;
     }
     const int rc = ffmpeg.finish();
-    if (!fed || rc != 0) {
-        std::remove(tmp.c_str());
-        return fail(kCmd, kExitCantCreate, "ffmpeg failed to encode " + out + " (exit " + std::to_string(rc) + ")");
+    const std::string said = firstErrorLine(ffmpeg.errorOutput());
+    const std::string what = "ffmpeg failed to encode " + quotedValue(out);
+    if (ffmpeg.stalled())
+        return fail(kCmd, kExitCantCreate, what + ": it stopped reading frames for " +
+                                               std::to_string(int(ProgramPipe::stallSeconds())) + " s and was stopped");
+    if (!fed || rc != 0 || !said.empty())
+        return fail(kCmd, kExitCantCreate, what + " (exit " + std::to_string(rc) + ")" + (said.empty() ? "" : ": " + said));
+    const long long got = probeFrameCount(encoded);
+    if (got != frames)
+        return fail(kCmd, kExitCantCreate, what + ": the result holds " + (got < 0 ? std::string("no readable video") : std::to_string(got) + " of " + std::to_string(frames) + " frames"));
+    if (scratch) { // copy into the device or FIFO, a piece at a time
+        const int fd = ::open(encoded.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0) return fail(kCmd, kExitCantCreate, encoded + ": cannot read back (" + std::strerror(errno) + ")");
+        std::vector<char> buf(1 << 20);
+        for (ssize_t n; (n = ::read(fd, buf.data(), buf.size())) != 0;) {
+            if (n < 0 && errno == EINTR) continue;
+            if (n < 0 || !file.write(std::string_view(buf.data(), size_t(n)))) break;
+        }
+        ::close(fd);
     }
-    if (std::rename(tmp.c_str(), out.c_str()) != 0) {
-        const std::string why = std::strerror(errno);
-        std::remove(tmp.c_str());
-        return fail(kCmd, kExitCantCreate, "cannot write " + out + ": " + why);
-    }
+    if (std::string e = file.commit(); !e.empty()) return fail(kCmd, kExitCantCreate, e);
     return kExitOk;
 }
 
@@ -268,6 +320,10 @@ int runRenderCommand(int argc, char** argv) {
     const auto backend = parseHeadlessBackend(backendName);
     if (!backend) return fail(kCmd, kExitUsage, "--backend '" + backendName + "': expected auto, egl or osmesa");
     const bool video = endsWith(out, ".gif") || endsWith(out, ".mp4");
+    if (!numberWidthOk(out))
+        return fail(kCmd, kExitUsage, "--out " + quotedValue(out) + ": the number's width must be at most 9 digits ({09})");
+    if (out == "-" && app.count("--frames"))
+        return fail(kCmd, kExitUsage, "--out - (standard output) takes one PNG; --frames needs a numbered --out or .gif/.mp4");
     if (app.count("--frames") && (frames < 1 || frames > 100000)) return fail(kCmd, kExitUsage, "--frames must be in 1..100000");
     if (app.count("--frames") && !video && !numbered(out, 0))
         return fail(kCmd, kExitUsage, "--frames needs a numbered --out such as frame_{04}.png (or .gif/.mp4)");
@@ -278,6 +334,7 @@ int runRenderCommand(int argc, char** argv) {
     if (app.count("--ticks") && (ticks < 1 || ticks > 1000)) return fail(kCmd, kExitUsage, "--ticks must be in 1..1000");
 
     SceneState scene;
+    setActivity("reading the scene");
     if (!scenePath.empty()) {
         SceneLoad load = loadSceneFile(scenePath);
         if (!load.ok) return fail(kCmd, load.exitCode, load.error);
@@ -295,22 +352,34 @@ int runRenderCommand(int argc, char** argv) {
     if (asGiven) scene.path = Path::AsGiven;
     if (shortest) scene.path = Path::Shortest;
     if (app.count("--ticks")) scene.ticks = ticks;
-    if (app.count("--duration")) {
-        if (!std::isfinite(duration) || duration < 0) return fail(kCmd, kExitDataErr, "--duration must be >= 0");
-        scene.durationSec = duration;
-    }
+    // The scene file's rules (scene_rules.hpp), under the flags' names.
+    const std::pair<const char*, std::string> checks[] = {
+        {"--duration", app.count("--duration") ? checkDuration(duration) : ""},
+        {"--yaw", app.count("--yaw") ? checkYaw(yaw) : ""},
+        {"--pitch", app.count("--pitch") ? checkPitch(pitch) : ""},
+        {"--distance", app.count("--distance") ? checkDistance(distance) : ""}};
+    for (const auto& [flag, problem] : checks)
+        if (!problem.empty()) return fail(kCmd, kExitDataErr, std::string(flag) + " " + problem);
+    if (app.count("--duration")) scene.durationSec = duration;
     if (app.count("--yaw")) scene.camera.yawDeg = yaw;
     if (app.count("--pitch")) scene.camera.pitchDeg = pitch;
-    if (app.count("--distance")) {
-        if (!(distance > 0) || !std::isfinite(distance)) return fail(kCmd, kExitDataErr, "--distance must be > 0");
-        scene.camera.distance = distance;
-    }
+    if (app.count("--distance")) scene.camera.distance = distance;
     if (noUi) scene.showUi = false;
     if (!modelPath.empty()) scene.modelPath = modelPath;
 
+    // No output may be an input: checked for every frame's name before anything is drawn.
+    const std::vector<std::string> inputs{scenePath, scene.modelPath};
+    for (int i = 0; i < std::max(frames, 1); ++i) {
+        const std::string name = frames > 0 && !video ? *numbered(out, i) : out;
+        if (std::string e = outputClobbersInput(name, inputs); !e.empty()) return fail(kCmd, kExitUsage, e);
+        if (frames == 0 || video) break;
+    }
+
+    setActivity("reading the model");
     const ModelLoad model = loadObjModel(scene.modelPath.empty() ? defaultModelPath() : scene.modelPath);
     if (!model.ok) return fail(kCmd, model.failure == ModelFailure::Missing ? kExitNoInput : kExitDataErr, model.error);
 
+    setActivity("setting up the renderer");
     Session s;
     ContextResult ctx = createHeadlessContext(*backend);
     if (!ctx.context) return fail(kCmd, kExitUnavailable, "no headless GL 3.3 context: " + ctx.error);
@@ -328,6 +397,7 @@ int runRenderCommand(int argc, char** argv) {
 
         Timing timing;
         const double wall0 = now();
+        setActivity("drawing and encoding the frames");
         if (frames == 0) {
             Image img;
             renderInto(s, scene, width, height, img, timing);
@@ -364,7 +434,7 @@ int runRenderCommand(int argc, char** argv) {
             timing.encode = writer.encodeSeconds();
             timing.write = writer.writeSeconds();
             timing.wait = writer.waitSeconds();
-            if (!e.empty()) return fail(kCmd, kExitCantCreate, e);
+            if (!e.empty()) return fail(kCmd, writer.outOfMemory() ? kExitSoftware : kExitCantCreate, e);
         }
         printTiming(timing, now() - wall0);
         return kExitOk;

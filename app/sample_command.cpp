@@ -4,13 +4,13 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
+#include "io/files.hpp"
 #include "scene/csv_export.hpp"
 #include "scene/scene_io.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
-#include <iostream>
 
 namespace slerpviz {
 
@@ -37,6 +37,7 @@ int runSampleCommand(int argc, char** argv) {
     if (int rc = parseCli(app, argc, argv); rc >= 0) return rc;
     if (steps < 1 || steps > 1000000) return fail("sample", kExitUsage, "--steps must be in 1..1000000");
 
+    setActivity("reading the scene");
     SceneState scene;
     bool haveScene = false;
     if (!scenePath.empty()) {
@@ -52,10 +53,16 @@ int runSampleCommand(int argc, char** argv) {
     if (asGiven) opt.path = Path::AsGiven;
     if (shortest) opt.path = Path::Shortest;
 
-    // The CSV writer is shared with the window's export button (scene/csv_export.hpp).
-    std::string csv;
+    if (std::string e = outputClobbersInput(out, {scenePath}); !e.empty()) return fail("sample", kExitUsage, e);
+
+    // The CSV writer is shared with the window's export button (scene/csv_export.hpp); rows go
+    // to the file as they are made, and it replaces the target only once all were written.
+    setActivity("writing the CSV");
+    OutputFile file(out);
+    if (!file.ok()) return fail("sample", kExitCantCreate, file.error());
+    const CsvSink sink = [&](std::string_view piece) { return file.write(piece); };
     if (haveScene && !scene.isTwoKey()) {
-        csv = sequenceCsv(scene, methods, steps, opt);
+        writeSequenceCsv(sink, scene, methods, steps, opt);
     } else {
         Quatd p, q;
         if (haveScene) {
@@ -66,17 +73,9 @@ int runSampleCommand(int argc, char** argv) {
             if (!parseRotationFlag("sample", "--p", pText, p, err)) return fail("sample", kExitDataErr, err);
             if (!parseRotationFlag("sample", "--q", qText, q, err)) return fail("sample", kExitDataErr, err);
         }
-        csv = pairCsv(p, q, methods, steps, opt);
+        writePairCsv(sink, p, q, methods, steps, opt);
     }
-
-    if (out == "-") {
-        std::cout << csv;
-        std::cout.flush();
-        if (!std::cout) return fail("sample", kExitCantCreate, "cannot write to standard output");
-        return kExitOk;
-    }
-    if (std::string err = writeFileAtomic(out, csv); !err.empty())
-        return fail("sample", kExitCantCreate, err);
+    if (std::string err = file.commit(); !err.empty()) return fail("sample", kExitCantCreate, err);
     return kExitOk;
 }
 

@@ -8,6 +8,8 @@
 #include "exit_codes.hpp"
 #include "window_settings.hpp"
 
+#include "io/files.hpp"
+
 #include "headless/imgui_diff.hpp"
 #include "headless/offscreen.hpp"
 #include "headless/png.hpp"
@@ -25,6 +27,8 @@
 #include <imgui.h>
 
 #include <CLI/CLI.hpp>
+
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -124,7 +128,7 @@ bool parseSize(const std::string& text, int& w, int& h) {
     char x = 0, extra = 0;
     if (std::sscanf(text.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X'))
         return false;
-    if (a < 200 || b < 150 || a > 16384 || b > 16384) return false;
+    if (a < kMinWindowWidth || b < kMinWindowHeight || a > kMaxWindowSide || b > kMaxWindowSide) return false;
     w = a;
     h = b;
     return true;
@@ -266,6 +270,11 @@ int runWindowCommand(int argc, char** argv) {
     if (int rc = parseCli(cli, argc, argv); rc >= 0) return rc;
     if (!o.screenshotPath.empty() && o.frames <= 0)
         return fail(kCmd, kExitUsage, "--screenshot needs --frames N (N >= 1)");
+    if (std::string e = outputClobbersInput(o.screenshotPath, {o.scenePath}); !e.empty())
+        return fail(kCmd, kExitUsage, "--screenshot: " + e);
+    // A scripted run (--frames N: tests, screenshots) reads the saved settings but never writes
+    // them, so that its --size is not every later window's size.
+    const bool scripted = o.frames > 0;
 
     SceneState scene;
     UiState ui;
@@ -281,7 +290,7 @@ int runWindowCommand(int argc, char** argv) {
     if (!o.tab.empty()) ui.selectTab = o.tab == "live" ? 0 : (o.tab == "equivalence" ? 1 : 2);
     if (!o.size.empty()) {
         if (!parseSize(o.size, app.geometry.width, app.geometry.height))
-            return fail(kCmd, kExitUsage, "--size '" + o.size + "': expected WxH, e.g. 1600x900 (at least 200x150)");
+            return fail(kCmd, kExitUsage, "--size '" + o.size + "': expected WxH, e.g. 1600x900 (200x150 to 8192x8192)");
         app.geometry.x = app.geometry.y = -1;
     }
 
@@ -309,6 +318,12 @@ int runWindowCommand(int argc, char** argv) {
         glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
         glfwWindowHint(GLFW_SAMPLES, samples);
         glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+        // No larger than the monitor (a saved size from a bigger screen, or a typo in --size).
+        if (GLFWmonitor* mon = glfwGetPrimaryMonitor())
+            if (const GLFWvidmode* mode = glfwGetVideoMode(mon)) {
+                app.geometry.width = std::min(app.geometry.width, std::max(mode->width, kMinWindowWidth));
+                app.geometry.height = std::min(app.geometry.height, std::max(mode->height, kMinWindowHeight));
+            }
         app.window = glfwCreateWindow(app.geometry.width, app.geometry.height, "slerpviz: SLERP vs LERP", nullptr, nullptr);
         if (!app.window) return 0;
         glfwMakeContextCurrent(app.window);
@@ -340,8 +355,16 @@ int runWindowCommand(int argc, char** argv) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
+    // imgui.ini read and written by us, not by ImGui's fopen: a FIFO or device there must not
+    // hang the start, and the file is replaced atomically like every other.
     app.iniPath = app.configDir.empty() ? std::string() : app.configDir + "/imgui.ini";
-    io.IniFilename = app.iniPath.empty() ? nullptr : app.iniPath.c_str();
+    io.IniFilename = nullptr;
+    if (!app.iniPath.empty()) {
+        const InputFile ini = readInputFile(app.iniPath, kMaxSettingsBytes);
+        if (ini.ok) ImGui::LoadIniSettingsFromMemory(ini.bytes.data(), ini.bytes.size());
+        else if (ini.exitCode != 66 || ::access(app.iniPath.c_str(), F_OK) == 0)
+            std::fprintf(stderr, "slerpviz: note: %s (ignored)\n", ini.error.c_str());
+    }
     ImGui_ImplGlfw_InitForOpenGL(app.window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     rebuildFonts(scene, ui);
@@ -431,9 +454,13 @@ int runWindowCommand(int argc, char** argv) {
     app.geometry.uiScale = scene.uiScale;
     app.geometry.highContrast = scene.highContrast;
     app.geometry.editMode = int(ui.editMode);
-    if (!app.configDir.empty()) {
+    if (!app.configDir.empty() && !scripted) {
         if (std::string err = saveWindowSettings(app.configDir, app.geometry); !err.empty())
             std::fprintf(stderr, "slerpviz: note: window settings not saved: %s\n", err.c_str());
+        size_t iniSize = 0;
+        const char* ini = ImGui::SaveIniSettingsToMemory(&iniSize);
+        if (std::string err = writeFileAtomic(app.iniPath, std::string_view(ini, iniSize)); !err.empty())
+            std::fprintf(stderr, "slerpviz: note: panel layout not saved: %s\n", err.c_str());
     }
     app.canvas.reset(); // GL objects: before the context goes
     app.renderer.reset();

@@ -1,6 +1,7 @@
 // window.json and the config directory (see window_settings.hpp).
 #include "window_settings.hpp"
 
+#include "io/files.hpp"
 #include "scene/scene_io.hpp"
 
 #include <nlohmann/json.hpp>
@@ -29,11 +30,9 @@ std::string configDir() {
 
 std::optional<WindowSettings> loadWindowSettings(const std::string& dir) {
     if (dir.empty()) return std::nullopt;
-    std::ifstream in(std::filesystem::path(dir) / "window.json");
-    if (!in) return std::nullopt;
-    std::stringstream text;
-    text << in.rdbuf();
-    const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
+    const InputFile in = readInputFile((std::filesystem::path(dir) / "window.json").string(), kMaxSettingsBytes);
+    if (!in.ok) return std::nullopt;
+    const nlohmann::json j = nlohmann::json::parse(in.bytes, nullptr, false);
     if (!j.is_object()) return std::nullopt;
     WindowSettings w;
     auto getInt = [&](const char* key, int& v, int lo, int hi) {
@@ -44,8 +43,8 @@ std::optional<WindowSettings> loadWindowSettings(const std::string& dir) {
     };
     getInt("x", w.x, -100000, 100000);
     getInt("y", w.y, -100000, 100000);
-    getInt("width", w.width, 200, 16384);
-    getInt("height", w.height, 150, 16384);
+    getInt("width", w.width, kMinWindowWidth, kMaxWindowSide);
+    getInt("height", w.height, kMinWindowHeight, kMaxWindowSide);
     getInt("edit_mode", w.editMode, 0, 2);
     if (j.contains("ui_scale") && j["ui_scale"].is_number()) {
         const double s = j["ui_scale"].get<double>();

@@ -3,10 +3,17 @@
 // (window position and size, UI scale, high contrast, key editor mode). GLFW-free.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
 namespace slerpviz {
+
+// Window sizes, from --size or window.json: at least 200x150, at most 8192 a side (and no larger
+// than the monitor: a saved 16384x16384 would ask the driver for gigabytes).
+inline constexpr int kMinWindowWidth = 200, kMinWindowHeight = 150, kMaxWindowSide = 8192;
+// window.json and imgui.ini are small: larger ones are ignored, unread.
+inline constexpr size_t kMaxSettingsBytes = size_t(1) << 20;
 
 struct WindowSettings {
     int x = -1, y = -1;          // -1: let the window manager place it
@@ -20,7 +27,8 @@ struct WindowSettings {
 // be created, in which case nothing is saved.
 std::string configDir();
 
-// Missing or unreadable file: nullopt (defaults are used). Bad fields are ignored one by one.
+// Missing, unreadable or not a regular file: nullopt (defaults are used). Bad fields are
+// ignored one by one.
 std::optional<WindowSettings> loadWindowSettings(const std::string& dir);
 // Returns an error message, empty on success (written atomically).
 std::string saveWindowSettings(const std::string& dir, const WindowSettings& w);

@@ -3,7 +3,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(test_dirs support core cli)
+set(test_dirs support io core cli)
 if(SLERPVIZ_WITH_GL)
   list(APPEND test_dirs hardening)
 endif()

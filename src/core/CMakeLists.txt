@@ -6,4 +6,4 @@ add_library(slerpviz_core STATIC
   sequence.cpp)
 target_include_directories(slerpviz_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(slerpviz_core PUBLIC GLM_ENABLE_EXPERIMENTAL GLM_FORCE_CTOR_INIT)
-target_link_libraries(slerpviz_core PUBLIC glm::glm PRIVATE slerpviz_warnings)
+target_link_libraries(slerpviz_core PUBLIC glm::glm PRIVATE slerpviz_io slerpviz_warnings)

@@ -1,6 +1,8 @@
 // Conversions and the rotation text parser.
 #include "rotation.hpp"
 
+#include "io/quote.hpp"
+
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/euler_angles.hpp>
 
@@ -137,15 +139,15 @@ std::string parseNumbers(std::string_view text, std::vector<double>& out) {
         const size_t comma = text.find(',', start);
         std::string_view item =
             trim(text.substr(start, comma == std::string_view::npos ? text.npos : comma - start));
-        if (item.empty()) return "empty number in \"" + std::string(text) + "\"";
+        if (item.empty()) return "empty number in " + quotedValue(text);
         if (item.front() == '+') item.remove_prefix(1);
         double v = 0.0;
         const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
         if (ec == std::errc::result_out_of_range)
-            return "number out of range: \"" + std::string(item) + "\"";
+            return "number out of range: " + quotedValue(item);
         if (ec != std::errc() || ptr != item.data() + item.size())
-            return "not a number: \"" + std::string(item) + "\"";
-        if (!std::isfinite(v)) return "not a finite number: \"" + std::string(item) + "\"";
+            return "not a number: " + quotedValue(item);
+        if (!std::isfinite(v)) return "not a finite number: " + quotedValue(item);
         out.push_back(v);
         if (comma == std::string_view::npos) break;
         start = comma + 1;

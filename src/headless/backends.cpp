@@ -5,7 +5,13 @@
 #include <glad/gl.h>
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -260,7 +266,70 @@ std::unique_ptr<HeadlessContext> createEglContext(std::string& error) {
     return nullptr;
 }
 
+namespace {
+
+std::unique_ptr<OsMesaContext> makeOsMesaContext(std::string& error);
+
+// Mesa's OSMesa crashes inside itself (SIGSEGV) when GALLIUM_DRIVER names a driver it lacks
+// (zink, iris, a typo) or MESA_GLSL_VERSION_OVERRIDE is too low, where EGL fails cleanly. So the
+// context is made first in a child process: if the child dies, this process reports why instead
+// of dying too. ~30 ms, only when OSMesa is used.
+bool osMesaSurvivesInAChild(std::string& error) {
+    int fds[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0) return true; // cannot probe: try it here
+    std::fflush(nullptr);
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        return true;
+    }
+    if (pid == 0) {
+        ::close(fds[0]);
+        // Quiet: the parent makes the context again and Mesa says its warnings there; a crash
+        // report (a sanitizer's) from here would only garble the one-line message.
+        if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) ::dup2(null, STDERR_FILENO);
+        std::signal(SIGSEGV, SIG_DFL);
+        std::string why;
+        const bool ok = makeOsMesaContext(why) != nullptr;
+        if (!ok) (void)!::write(fds[1], why.data(), why.size());
+        ::_exit(ok ? 0 : 1); // no destructors, no atexit handlers of the parent's
+    }
+    ::close(fds[1]);
+    std::string why;
+    char buf[512];
+    for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) != 0;) {
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) break;
+        why.append(buf, size_t(n));
+    }
+    ::close(fds[0]);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
+    if (WIFSIGNALED(status)) {
+        std::string env;
+        for (const char* v : {"GALLIUM_DRIVER", "MESA_LOADER_DRIVER_OVERRIDE", "MESA_GLSL_VERSION_OVERRIDE",
+                              "MESA_GL_VERSION_OVERRIDE", "LIBGL_ALWAYS_SOFTWARE"})
+            if (const char* val = std::getenv(v)) env += std::string(env.empty() ? "" : ", ") + v + "=" + val;
+        error = "Mesa's OSMesa crashed while making a context (signal " + std::to_string(WTERMSIG(status)) + ")" +
+                (env.empty() ? std::string() : "; check the environment: " + env);
+    } else {
+        error = why.empty() ? "OSMesa could not make a GL 3.3 core context" : why;
+    }
+    return false;
+}
+
+} // namespace
+
 std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& error) {
+    if (!osMesaSurvivesInAChild(error)) return nullptr;
+    return makeOsMesaContext(error);
+}
+
+namespace {
+
+std::unique_ptr<OsMesaContext> makeOsMesaContext(std::string& error) {
     auto c = std::make_unique<OsMesaContext>();
     const char* path = libraryPath("SLERPVIZ_OSMESA_LIBRARY", "libOSMesa.so.8");
     c->handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
@@ -294,5 +363,7 @@ std::unique_ptr<HeadlessContext> createOsMesaContext(std::string& error) {
     c->gl = glDescription();
     return c;
 }
+
+} // namespace
 
 } // namespace slerpviz::headless_detail

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <new>
 
 namespace slerpviz {
 namespace {
@@ -77,6 +78,7 @@ void FrameWriter::work() {
         // What changed since the frame before is of use only to the encoder that encoded it.
         if (!oneEncoder_) job.img.changedSincePrevious.reset();
         std::string err;
+        bool oom = false;
         double encodeSec = 0, writeSec = 0;
         try {
             const double t0 = now();
@@ -85,6 +87,9 @@ void FrameWriter::work() {
             encodeSec = t1 - t0;
             err = bytes.empty() ? "cannot encode " + job.path + " as PNG" : writeFileAtomic(job.path, bytes);
             writeSec = now() - t1;
+        } catch (const std::bad_alloc&) {
+            err = "out of memory while encoding " + job.path;
+            oom = true;
         } catch (const std::exception& e) {
             err = "cannot write " + job.path + ": " + e.what();
         }
@@ -95,6 +100,7 @@ void FrameWriter::work() {
         if (!err.empty() && (errorIndex_ < 0 || job.index < errorIndex_)) {
             errorIndex_ = job.index;
             error_ = err;
+            outOfMemory_ = oom;
         }
         spare_.push_back(std::move(job.img));
         changed_.notify_all();

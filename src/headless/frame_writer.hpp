@@ -34,6 +34,9 @@ public:
     // Returns the error of the lowest-numbered frame that failed; empty when all were written.
     std::string finish();
 
+    // True when the failure reported by finish() was running out of memory (exit 70, not 73).
+    bool outOfMemory() const { return outOfMemory_; }
+
     // Seconds summed over the threads: encoding, writing files; and the caller's wait in submit().
     double encodeSeconds() const { return encodeSec_; }
     double writeSeconds() const { return writeSec_; }
@@ -56,6 +59,7 @@ private:
     size_t busy_ = 0;
     bool stop_ = false;
     int errorIndex_ = -1;
+    bool outOfMemory_ = false;
     std::string error_;
     double encodeSec_ = 0, writeSec_ = 0, waitSec_ = 0;
     std::vector<std::thread> threads_;

@@ -31,6 +31,9 @@ Vec3d unitTraceAxis(const SceneState& s) {
     return s.traceAxis / n;
 }
 
+// The x axis never gets more labels than this (a sequence's nice step gives at most ~6).
+constexpr int kMaxAxisLabels = 64;
+
 // 1, 2, 2.5, 5 times a power of ten, at least v.
 double niceCeil(double v) {
     if (!(v > 0.0) || !std::isfinite(v)) return 1.0;
@@ -282,8 +285,12 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     // that the labels stay short.
     const double xStep = s.isTwoKey() ? (g.xMax - g.xMin) / 4.0 : niceCeil((g.xMax - g.xMin) / 5.0);
     // Integer steps: no "-0.0" from ceil(-tiny), no drift from adding up.
-    const long firstStep = std::lround(std::ceil(g.xMin / xStep - 1e-9));
-    for (long k = firstStep; double(k) * xStep <= g.xMax + 1e-9 * xStep; ++k) {
+    // At most kMaxAxisLabels whatever the numbers (a degenerate range must not loop forever).
+    const double firstK = std::ceil(g.xMin / xStep - 1e-9);
+    const bool xLabelsOk = std::isfinite(firstK) && std::isfinite(g.xMax / xStep) && xStep > 0.0 &&
+                           g.xMax / xStep - firstK < double(kMaxAxisLabels);
+    const long firstStep = xLabelsOk ? std::lround(firstK) : 0;
+    for (long k = firstStep; xLabelsOk && double(k) * xStep <= g.xMax + 1e-9 * xStep; ++k) {
         const double x = double(k) * xStep;
         o.lines.push_back({{toPx(x, 0.0), toPx(x, g.yMax)}, gridColor, 1.0f * f.pxScale});
         o.texts.push_back({formatNumber(x, xStep), {toPx(x, 0).x, p.y1 + 0.75f * font}, dimText, small, TextAlign::Center});
@@ -384,10 +391,12 @@ Quatd displayedOrientation(const SceneState& s) {
 std::vector<Polyline> dashed(const Polyline& line, float dashPx, float gapPx) {
     const size_t n = line.points.size();
     if (n < 2 || !(dashPx > 0.0f) || !(gapPx >= 0.0f) || dashPx + gapPx < 0.5f) return {line};
+    constexpr float kMaxDashes = 4096.0f; // a line far off screen is drawn solid, not in 10^9 dashes
     // Arc length at each vertex; dash k covers [k period, k period + dashPx].
     std::vector<float> cum(n, 0.0f);
     for (size_t i = 1; i < n; ++i) cum[i] = cum[i - 1] + glm::length(line.points[i] - line.points[i - 1]);
     const float total = cum.back(), period = dashPx + gapPx;
+    if (!std::isfinite(total) || total / period > kMaxDashes) return {line};
     size_t seg = 0; // segment [seg, seg + 1] holds the arc length asked for last (never goes back)
     auto pointAt = [&](float a) {
         while (seg + 2 < n && cum[seg + 1] < a) ++seg;

@@ -3,6 +3,8 @@
 
 #include "frame.hpp"
 
+#include "io/files.hpp"
+
 #include <tiny_obj_loader.h>
 
 #include <glm/geometric.hpp>
@@ -10,13 +12,44 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
+#include <map>
+#include <sstream>
 
 #ifndef SLERPVIZ_ASSET_DIR
 #error "SLERPVIZ_ASSET_DIR must be defined by the build (path of assets/)"
 #endif
 
 namespace slerpviz {
+
+namespace {
+
+// tinyobjloader's MaterialFileReader, with files read through readInputFile. A missing .mtl is
+// what it always was (a warning; default colours); one that is not a regular file, or too
+// large, makes the model invalid.
+class BoundedMaterialReader : public tinyobj::MaterialReader {
+public:
+    explicit BoundedMaterialReader(std::filesystem::path dir) : dir_(std::move(dir)) {}
+    bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                    std::map<std::string, int>* matMap, std::string* warn, std::string* err) override {
+        const std::filesystem::path file = dir_ / name;
+        const InputFile in = readInputFile(file.string());
+        if (!in.ok) {
+            std::error_code ec;
+            if (std::filesystem::exists(file, ec)) refused = in.error;
+            if (warn) *warn += "material file " + name + " not loaded\n";
+            return false;
+        }
+        std::istringstream text(in.bytes);
+        tinyobj::LoadMtl(matMap, materials, &text, warn, err);
+        return true;
+    }
+    std::string refused; // why an existing material file was refused
+
+private:
+    std::filesystem::path dir_;
+};
+
+} // namespace
 
 std::string defaultModelPath() {
     if (const char* env = std::getenv("SLERPVIZ_ASSET_DIR"); env && *env) return std::string(env) + "/airplane.obj";
@@ -32,17 +65,19 @@ ModelLoad loadObjModel(const std::string& path) {
         r.mesh = {};
         return r;
     };
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) return fail(ModelFailure::Missing, "model " + path + ": no such file");
-    if (!std::ifstream(path)) return fail(ModelFailure::Missing, "model " + path + ": cannot be read");
+    // The OBJ and its material files are read by us (regular files of bounded size only: a FIFO
+    // would hang tinyobjloader's ifstream, /dev/zero exhaust memory), then parsed from memory.
+    const InputFile obj = readInputFile(path);
+    if (!obj.ok) return fail(obj.exitCode == 66 ? ModelFailure::Missing : ModelFailure::Invalid, "model " + obj.error);
 
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
     std::string warn, err;
-    const std::string dir = std::filesystem::path(path).parent_path().string();
-    const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, path.c_str(),
-                                     dir.empty() ? nullptr : dir.c_str(), true);
+    BoundedMaterialReader mtl(std::filesystem::path(path).parent_path());
+    std::istringstream objText(obj.bytes);
+    const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &objText, &mtl, true);
+    if (!mtl.refused.empty()) return fail(ModelFailure::Invalid, "model " + path + ": material file " + mtl.refused);
     if (!ok) {
         while (!err.empty() && err.back() == '\n') err.pop_back();
         return fail(ModelFailure::Invalid, "model " + path + ": not a valid OBJ file" + (err.empty() ? "" : " (" + err + ")"));

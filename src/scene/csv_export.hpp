@@ -8,10 +8,24 @@
 
 #include "scene.hpp"
 
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace slerpviz {
+
+// Takes the CSV piece by piece as rows are made (a million-row file is never one string);
+// returns false to stop (a write failed), and the writer then returns false too.
+using CsvSink = std::function<bool(std::string_view)>;
+
+bool writePairCsv(const CsvSink& sink, const Quatd& p, const Quatd& q,
+                  const std::vector<Method>& methods, int steps, const InterpOptions& opt);
+bool writeSequenceCsv(const CsvSink& sink, const SceneState& scene,
+                      const std::vector<Method>& methods, int steps, const InterpOptions& opt);
+bool writeSceneCsv(const CsvSink& sink, const SceneState& scene, int steps);
+
+// The same CSV as one string (tests, small exports).
 
 // Two keys p, q: every method over h in [0, 1], steps >= 1 intervals.
 std::string pairCsv(const Quatd& p, const Quatd& q, const std::vector<Method>& methods,

@@ -1,6 +1,11 @@
 // JSON reading and writing of SceneState with nlohmann::json.
 #include "scene_io.hpp"
 
+#include "scene_rules.hpp"
+
+#include "io/files.hpp"
+#include "io/quote.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -27,6 +32,26 @@ struct FieldError {
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
     throw FieldError{where + ": " + what};
+}
+
+void check(const std::string& where, const std::string& problem) {
+    if (!problem.empty()) fail(where, problem);
+}
+
+// A string as JSON writes it, clipped to ~80 characters ("abc").
+std::string jsonString(const std::string& v) {
+    std::string out(1, '"');
+    out += clipped(v);
+    out += '"';
+    return out;
+}
+
+// A value as a message shows it: numbers and short strings as JSON, anything else by its type
+// (never a dump of a nested or huge value: that could be megabytes, or recurse 10^5 deep).
+std::string shown(const json& j) {
+    if (j.is_string()) return jsonString(j.get_ref<const std::string&>());
+    if (j.is_primitive()) return clipped(j.dump());
+    return std::string("an ") + (j.is_array() ? "array" : "object");
 }
 
 const char* typeName(const json& j) { return j.type_name(); }
@@ -64,7 +89,7 @@ std::vector<double> numbers(const json& j, size_t n, const std::string& where) {
 void rejectUnknown(const json& obj, const std::set<std::string>& known, const std::string& where) {
     for (auto it = obj.begin(); it != obj.end(); ++it)
         if (!known.count(it.key()))
-            fail(where.empty() ? it.key() : where + "." + it.key(), "unknown field");
+            fail(where.empty() ? clipped(it.key()) : where + "." + clipped(it.key()), "unknown field");
 }
 
 // Unit vector of a non-zero finite axis. Scaled by its largest component first: |a|^2 of an axis
@@ -108,10 +133,10 @@ SceneState readScene(const json& root) {
                   "");
     if (!root.contains("format")) fail("format", "missing (expected \"slerpviz-scene\")");
     if (string(root["format"], "format") != kSceneFormat)
-        fail("format", "expected \"slerpviz-scene\", got \"" + root["format"].get<std::string>() + "\"");
+        fail("format", "expected \"slerpviz-scene\", got " + shown(root["format"]));
     if (!root.contains("version")) fail("version", "missing (expected 1)");
     if (!root["version"].is_number_integer() || root["version"].get<long long>() != kSceneVersion)
-        fail("version", "unsupported version " + root["version"].dump() + " (this build reads 1)");
+        fail("version", "unsupported version " + shown(root["version"]) + " (this build reads 1)");
 
     SceneState s;
     if (!root.contains("keys")) fail("keys", "missing (expected an array of at least 2 keys)");
@@ -126,11 +151,9 @@ SceneState readScene(const json& root) {
         Keyframe kf;
         if (!k.contains("time")) fail(where + ".time", "missing");
         kf.time = number(k["time"], where + ".time");
+        check(where + ".time", checkKeyTime(kf.time));
+        if (i > 0) check(where + ".time", checkKeyGap(s.sequence.keys.back().time, kf.time));
         kf.q = readKeyRotation(k, where);
-        if (i > 0 && !(kf.time > s.sequence.keys.back().time))
-            fail(where + ".time", "times out of order: " + k["time"].dump() +
-                                      " is not after the previous key's " +
-                                      keys[i - 1]["time"].dump());
         s.sequence.keys.push_back(kf);
     }
     s.h = s.tMin() + 0.35 * (s.tMax() - s.tMin());
@@ -144,28 +167,28 @@ SceneState readScene(const json& root) {
             const std::string name = string(ms[i], where);
             const auto m = parseMethod(name);
             if (!m)
-                fail(where, "unknown method \"" + name +
-                                "\" (lerp, nlerp, slerp, euler, form1..form5)");
-            s.methods.push_back(*m);
+                fail(where, "unknown method " + jsonString(name) + " (lerp, nlerp, slerp, euler, form1..form5)");
+            // A method named twice is shown once.
+            if (std::find(s.methods.begin(), s.methods.end(), *m) == s.methods.end()) s.methods.push_back(*m);
         }
     }
     if (root.contains("sequence")) {
         const std::string v = string(root["sequence"], "sequence");
         if (v == "piecewise") s.sequenceKind = SequenceMethod::Piecewise;
         else if (v == "squad") s.sequenceKind = SequenceMethod::Squad;
-        else fail("sequence", "expected \"piecewise\" or \"squad\", got \"" + v + "\"");
+        else fail("sequence", "expected \"piecewise\" or \"squad\", got " + jsonString(v));
     }
     if (root.contains("sign_align")) s.signAlign = boolean(root["sign_align"], "sign_align");
     if (root.contains("path")) {
         const std::string v = string(root["path"], "path");
         if (v == "shortest") s.path = Path::Shortest;
         else if (v == "as-given") s.path = Path::AsGiven;
-        else fail("path", "expected \"shortest\" or \"as-given\", got \"" + v + "\"");
+        else fail("path", "expected \"shortest\" or \"as-given\", got " + jsonString(v));
     }
     if (root.contains("euler_order")) {
         const std::string v = string(root["euler_order"], "euler_order");
         const auto o = parseEulerOrder(v);
-        if (!o) fail("euler_order", "expected one of XYZ XZY YXZ YZX ZXY ZYX, got \"" + v + "\"");
+        if (!o) fail("euler_order", "expected one of XYZ XZY YXZ YZX ZXY ZYX, got " + jsonString(v));
         s.eulerOrder = *o;
     }
     if (root.contains("extrapolate")) s.extrapolate = boolean(root["extrapolate"], "extrapolate");
@@ -178,8 +201,8 @@ SceneState readScene(const json& root) {
     }
     if (root.contains("ticks")) {
         const json& t = root["ticks"];
-        if (!t.is_number_integer() || t.get<long long>() < 0 || t.get<long long>() > 1000)
-            fail("ticks", "expected an integer from 0 to 1000");
+        if (!t.is_number_integer()) fail("ticks", "expected an integer from 0 to 1000");
+        check("ticks", checkTicks(t.get<long long>()));
         s.ticks = t.get<int>();
     }
     if (root.contains("trace_axis")) {
@@ -189,7 +212,7 @@ SceneState readScene(const json& root) {
     }
     if (root.contains("duration_s")) {
         s.durationSec = number(root["duration_s"], "duration_s");
-        if (s.durationSec < 0) fail("duration_s", "must be >= 0 (0: no duration)");
+        check("duration_s", checkDuration(s.durationSec));
     }
     if (root.contains("play")) {
         const json& p = object(root["play"], "play");
@@ -200,11 +223,11 @@ SceneState readScene(const json& root) {
             if (v == "once") s.playMode = PlayMode::Once;
             else if (v == "loop") s.playMode = PlayMode::Loop;
             else if (v == "pingpong") s.playMode = PlayMode::PingPong;
-            else fail("play.mode", "expected \"once\", \"loop\" or \"pingpong\", got \"" + v + "\"");
+            else fail("play.mode", "expected \"once\", \"loop\" or \"pingpong\", got " + jsonString(v));
         }
         if (p.contains("speed")) {
             s.playSpeed = number(p["speed"], "play.speed");
-            if (!(s.playSpeed > 0 && s.playSpeed <= 100)) fail("play.speed", "must be in (0, 100]");
+            check("play.speed", checkPlaySpeed(s.playSpeed));
         }
     }
     if (root.contains("view")) {
@@ -214,29 +237,91 @@ SceneState readScene(const json& root) {
         if (v.contains("high_contrast")) s.highContrast = boolean(v["high_contrast"], "view.high_contrast");
         if (v.contains("ui_scale")) {
             s.uiScale = number(v["ui_scale"], "view.ui_scale");
-            if (!(s.uiScale >= 0.5 && s.uiScale <= 4.0)) fail("view.ui_scale", "must be in [0.5, 4]");
+            check("view.ui_scale", checkUiScale(s.uiScale));
         }
     }
     if (root.contains("camera")) {
         const json& c = object(root["camera"], "camera");
         rejectUnknown(c, {"yaw_deg", "pitch_deg", "distance", "fov_y_deg"}, "camera");
-        if (c.contains("yaw_deg")) s.camera.yawDeg = number(c["yaw_deg"], "camera.yaw_deg");
+        if (c.contains("yaw_deg")) {
+            s.camera.yawDeg = number(c["yaw_deg"], "camera.yaw_deg");
+            check("camera.yaw_deg", checkYaw(s.camera.yawDeg));
+        }
         if (c.contains("pitch_deg")) {
             s.camera.pitchDeg = number(c["pitch_deg"], "camera.pitch_deg");
-            if (std::abs(s.camera.pitchDeg) > 89.0) fail("camera.pitch_deg", "must be in [-89, 89]");
+            check("camera.pitch_deg", checkPitch(s.camera.pitchDeg));
         }
         if (c.contains("distance")) {
             s.camera.distance = number(c["distance"], "camera.distance");
-            if (!(s.camera.distance >= 1.5 && s.camera.distance <= 100)) fail("camera.distance", "must be in [1.5, 100]");
+            check("camera.distance", checkDistance(s.camera.distance));
         }
         if (c.contains("fov_y_deg")) {
             s.camera.fovYDeg = number(c["fov_y_deg"], "camera.fov_y_deg");
-            if (!(s.camera.fovYDeg >= 5 && s.camera.fovYDeg <= 120)) fail("camera.fov_y_deg", "must be in [5, 120]");
+            check("camera.fov_y_deg", checkFov(s.camera.fovYDeg));
         }
     }
     if (root.contains("model")) s.modelPath = string(root["model"], "model");
     return s;
 }
+
+// The JSON parser keeps the last of two equal keys; a strict loader refuses them. Tracks where
+// the parser is (objects' keys, arrays' indices) to name the duplicate's path.
+class DuplicateKeyCheck {
+public:
+    struct Found {
+        std::string message;
+    };
+    bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+        using E = json::parse_event_t;
+        switch (event) {
+        case E::object_start: frames_.push_back({true, {}, {}, 0}); break;
+        case E::array_start: frames_.push_back({false, {}, {}, 0}); break;
+        case E::object_end:
+        case E::array_end:
+            frames_.pop_back();
+            elementDone();
+            break;
+        case E::key: {
+            Frame& f = frames_.back();
+            const std::string& k = parsed.get_ref<const std::string&>();
+            if (!f.keys.insert(k).second) {
+                f.key = k;
+                throw Found{path() + ": duplicate key (given twice)"};
+            }
+            f.key = k;
+            break;
+        }
+        case E::value: elementDone(); break;
+        }
+        return true;
+    }
+
+private:
+    struct Frame {
+        bool object;
+        std::set<std::string> keys;
+        std::string key; // the current key (objects)
+        size_t index;    // the current element (arrays)
+    };
+    void elementDone() {
+        if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+    }
+    std::string path() const {
+        std::string p;
+        for (const Frame& f : frames_) {
+            if (f.object) {
+                if (!p.empty()) p += '.';
+                p += clipped(f.key);
+            } else {
+                p += '[';
+                p += std::to_string(f.index);
+                p += ']';
+            }
+        }
+        return p.empty() ? "(document)" : p;
+    }
+    std::vector<Frame> frames_;
+};
 
 // 1-based line and column of a byte offset.
 std::string lineColumn(const std::string& text, size_t byte) {
@@ -259,7 +344,10 @@ SceneLoad parseScene(const std::string& text) {
     out.exitCode = 65;
     json root;
     try {
-        root = json::parse(text);
+        root = json::parse(text, DuplicateKeyCheck{});
+    } catch (const DuplicateKeyCheck::Found& d) {
+        out.error = d.message;
+        return out;
     } catch (const json::parse_error& e) {
         // e.what() is "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
         std::string what = e.what();
@@ -290,26 +378,13 @@ SceneLoad parseScene(const std::string& text) {
 
 SceneLoad loadSceneFile(const std::string& path) {
     SceneLoad out;
-    struct stat st {};
-    if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-        out.error = path + ": is a directory, not a scene file";
-        out.exitCode = 66;
+    const InputFile in = readInputFile(path);
+    if (!in.ok) {
+        out.error = in.error;
+        out.exitCode = in.exitCode;
         return out;
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        out.error = path + ": cannot open (" + std::strerror(errno) + ")";
-        out.exitCode = 66;
-        return out;
-    }
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) {
-        out.error = path + ": read error";
-        out.exitCode = 66;
-        return out;
-    }
-    out = parseScene(ss.str());
+    out = parseScene(in.bytes);
     if (!out.ok) out.error = path + ": " + out.error;
     return out;
 }
@@ -342,46 +417,6 @@ std::string sceneToJson(const SceneState& s) {
                       {"fov_y_deg", s.camera.fovYDeg}};
     root["model"] = s.modelPath;
     return root.dump(2) + "\n";
-}
-
-std::string writeFileAtomic(const std::string& path, std::string_view bytes, bool sync) {
-    std::string tmpl = path + ".tmp-XXXXXX";
-    const int fd = mkstemp(tmpl.data());
-    if (fd < 0) return path + ": cannot create a temporary file beside it (" + std::strerror(errno) + ")";
-    auto failWith = [&](const std::string& what) {
-        const std::string err = std::strerror(errno);
-        ::close(fd);
-        ::unlink(tmpl.c_str());
-        return path + ": " + what + " (" + err + ")";
-    };
-    const char* p = bytes.data();
-    size_t left = bytes.size();
-    while (left > 0) {
-        const ssize_t n = ::write(fd, p, left);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            if (n == 0) errno = ENOSPC;
-            return failWith("write failed");
-        }
-        p += n;
-        left -= size_t(n);
-    }
-    // mkstemp creates 0600; a scene, CSV or image is an ordinary user file.
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    ::fchmod(fd, 0666 & ~mask);
-    if (sync && ::fsync(fd) != 0) return failWith("write failed");
-    if (::close(fd) != 0) {
-        const std::string err = std::strerror(errno);
-        ::unlink(tmpl.c_str());
-        return path + ": write failed (" + err + ")";
-    }
-    if (std::rename(tmpl.c_str(), path.c_str()) != 0) {
-        const std::string err = std::strerror(errno);
-        ::unlink(tmpl.c_str());
-        return path + ": cannot replace (" + err + ")";
-    }
-    return {};
 }
 
 std::string saveSceneFile(const std::string& path, const SceneState& s) {

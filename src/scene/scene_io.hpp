@@ -5,6 +5,8 @@
 
 #include "scene.hpp"
 
+#include "io/output_file.hpp"
+
 #include <string>
 #include <string_view>
 
@@ -25,12 +27,7 @@ SceneLoad loadSceneFile(const std::string& path);
 
 std::string sceneToJson(const SceneState& s);
 
-// Writes bytes to path atomically (path + ".tmp-XXXXXX" beside it, then rename), with the mode a
-// plain fopen would give (0666 less the umask). Returns an error message, empty on success; on
-// failure the previous file, if any, is untouched and no temporary is left. sync: fsync before
-// the rename (durable across a power cut; image sequences skip it, the rename alone already keeps
-// other processes from ever seeing a half-written file).
-std::string writeFileAtomic(const std::string& path, std::string_view bytes, bool sync = true);
+// Written through OutputFile (io/output_file.hpp): atomically, nothing lost on failure.
 std::string saveSceneFile(const std::string& path, const SceneState& s);
 
 } // namespace slerpviz

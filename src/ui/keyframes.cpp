@@ -248,7 +248,9 @@ void csvExportRow(SceneState& s, UiState& ui) {
         ImGui::SetTooltip("The same CSV as: slerpviz sample --scene <this scene> --steps %d",
                           ui.csvSteps);
     if (!pressed) return;
-    const std::string err = writeFileAtomic(ui.csvPath, sceneCsv(s, ui.csvSteps));
+    OutputFile file(ui.csvPath);
+    writeSceneCsv([&](std::string_view piece) { return file.write(piece); }, s, ui.csvSteps);
+    const std::string err = file.commit();
     if (err.empty())
         setStatus(ui, "exported CSV to " + ui.csvPath, false);
     else

@@ -37,6 +37,13 @@ RunResult runShell(const std::string& cmd, const fs::path& dir) {
     return {p.exitCode, p.out + p.err};
 }
 
+std::string readText(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
 bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
 
 // On CI a missing Xvfb is a failure (the set-up script installs it), elsewhere a skip.
@@ -167,19 +174,22 @@ TEST_F(WindowTest, BrokenShaderExits70WithFileStageAndLog) {
     EXPECT_FALSE(fs::exists(dir / "never.png"));
 }
 
-TEST_F(WindowTest, WindowSizeAndUiScalePersist) {
+// Saved settings (what an interactive run writes when it closes) open the next window at
+// their size and UI scale; a scripted run (--frames) reads them but never writes them.
+TEST_F(WindowTest, SavedSettingsApplyAndScriptedRunsLeaveThemAlone) {
     REQUIRE_XVFB();
-    ASSERT_EQ(window("--frames 2 --size 1440x810 --ui-scale 1.5").rc, 0);
-    EXPECT_TRUE(fs::exists(dir / "config" / "slerpviz" / "window.json"));
+    const fs::path conf = dir / "config" / "slerpviz";
+    fs::create_directories(conf);
+    std::ofstream(conf / "window.json") << R"({"x": -1, "y": -1, "width": 1440, "height": 810, "ui_scale": 1.5})";
+    const std::string before = readText(conf / "window.json");
     const RunResult r = window("--frames 2 --screenshot again.png");
     ASSERT_EQ(r.rc, 0) << r.out;
     const Png img = readPng(dir / "again.png");
     EXPECT_EQ(img.w, 1440);
     EXPECT_EQ(img.h, 810);
-    std::ifstream in(dir / "config" / "slerpviz" / "window.json");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    EXPECT_NE(ss.str().find("\"ui_scale\": 1.5"), std::string::npos) << ss.str();
+    ASSERT_EQ(window("--frames 2 --size 640x400 --ui-scale 2").rc, 0);
+    EXPECT_EQ(readText(conf / "window.json"), before) << "a scripted run rewrote the settings";
+    EXPECT_FALSE(fs::exists(conf / "imgui.ini"));
 }
 
 TEST_F(WindowTest, FlagsSetTheScene) {

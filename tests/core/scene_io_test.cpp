@@ -142,10 +142,10 @@ TEST(SceneFile, EachBadDocumentGetsItsOwnMessage) {
         {"euler order", [](json& d) { d["euler_order"] = "XYX"; }, {"euler_order: expected one of XYZ", "\"XYX\""}},
         {"h out of range", [](json& d) { d["h"] = 5; }, {"h: out of range [-0.5, 1.5]"}},
         {"ticks", [](json& d) { d["ticks"] = 1.5; }, {"ticks: expected an integer from 0 to 1000"}},
-        {"negative ticks", [](json& d) { d["ticks"] = -1; }, {"ticks: expected an integer from 0 to 1000"}},
+        {"negative ticks", [](json& d) { d["ticks"] = -1; }, {"ticks: must be an integer from 0 to 1000"}},
         {"trace axis zero", [](json& d) { d["trace_axis"] = {0, 0, 0}; }, {"trace_axis: zero-length axis"}},
         {"trace axis size", [](json& d) { d["trace_axis"] = {1, 0}; }, {"trace_axis: expected an array of 3 numbers"}},
-        {"duration", [](json& d) { d["duration_s"] = -1; }, {"duration_s: must be >= 0"}},
+        {"duration", [](json& d) { d["duration_s"] = -1; }, {"duration_s: must be in [0.001, 1e6] s"}},
         {"play type", [](json& d) { d["play"] = json::array(); }, {"play: expected an object, got array"}},
         {"play mode", [](json& d) { d["play"] = {{"mode", "bounce"}}; }, {"play.mode: expected \"once\", \"loop\" or \"pingpong\", got \"bounce\""}},
         {"play speed", [](json& d) { d["play"] = {{"speed", 0}}; }, {"play.speed: must be in (0, 100]"}},
@@ -157,6 +157,12 @@ TEST(SceneFile, EachBadDocumentGetsItsOwnMessage) {
         {"fov", [](json& d) { d["camera"] = {{"fov_y_deg", 200}}; }, {"camera.fov_y_deg: must be in [5, 120]"}},
         {"camera unknown", [](json& d) { d["camera"] = {{"roll_deg", 0}}; }, {"camera.roll_deg: unknown field"}},
         {"model type", [](json& d) { d["model"] = 3; }, {"model: expected a string, got number"}},
+        // Numbers that made the graph's label loop run forever or omega NaN: refused.
+        {"key time huge", [](json& d) { d["keys"][1]["time"] = 1e308; }, {"keys[1].time: must be in [-1e6, 1e6] s"}},
+        {"key times denormal", [](json& d) { d["keys"][1]["time"] = 5e-324; }, {"keys[1].time: too close to the previous key"}},
+        {"key times far out", [](json& d) { d["keys"][0]["time"] = 1e15; d["keys"][1]["time"] = 1e15 + 0.25; }, {"keys[0].time: must be in [-1e6, 1e6] s"}},
+        {"duration denormal", [](json& d) { d["duration_s"] = 5e-324; }, {"duration_s: must be in [0.001, 1e6] s"}},
+        {"yaw huge", [](json& d) { d["camera"] = {{"yaw_deg", 1e300}}; }, {"camera.yaw_deg: must be in [-1e6, 1e6]"}},
     };
     std::set<std::string> seen;
     for (const BadDoc& b : bad) {
@@ -264,7 +270,7 @@ TEST(WriteFileAtomic, FailsCleanlyWithoutClobbering) {
     ASSERT_EQ(mkdir(target.c_str(), 0755), 0);
     ASSERT_EQ(writeFileAtomic(target + "/keep.txt", "kept"), "");
     const std::string err = writeFileAtomic(target, "text");
-    EXPECT_NE(err.find("cannot replace"), std::string::npos) << err;
+    EXPECT_NE(err.find("is a directory"), std::string::npos) << err;
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"taken"});
     EXPECT_EQ(readAll(target + "/keep.txt"), "kept");
 }
@@ -280,6 +286,54 @@ TEST(SceneFile, LoadErrorsHaveExitCodes) {
     l = loadSceneFile(bad);
     EXPECT_EQ(l.exitCode, 65);
     EXPECT_NE(l.error.find("bad.json: format: expected a string"), std::string::npos) << l.error;
+}
+
+// The parser keeps the last of two equal keys; a strict loader refuses the document and names
+// where the key was given twice, at any depth and inside arrays.
+TEST(SceneFile, DuplicateKeysAreRefusedWithTheirPath) {
+    const std::pair<const char*, const char*> docs[] = {
+        {R"({"format": "slerpviz-scene", "version": 1, "h": 0.2, "h": 0.3,
+             "keys": [{"time": 0, "quat": [1,0,0,0]}, {"time": 1, "quat": [0,0,0,1]}]})", "h: duplicate key"},
+        {R"({"format": "slerpviz-scene", "version": 1, "camera": {"pitch_deg": 10, "pitch_deg": 20},
+             "keys": [{"time": 0, "quat": [1,0,0,0]}, {"time": 1, "quat": [0,0,0,1]}]})", "camera.pitch_deg: duplicate key"},
+        {R"({"format": "slerpviz-scene", "version": 1,
+             "keys": [{"time": 0, "quat": [1,0,0,0]}, {"time": 1, "time": 2, "quat": [0,0,0,1]}]})", "keys[1].time: duplicate key"},
+    };
+    for (const auto& [text, message] : docs) {
+        const SceneLoad l = parseScene(text);
+        EXPECT_FALSE(l.ok);
+        EXPECT_EQ(l.exitCode, 65);
+        EXPECT_NE(l.error.find(message), std::string::npos) << l.error;
+    }
+    // Equal keys in different objects are fine.
+    EXPECT_TRUE(parseScene(validDoc().dump()).ok);
+}
+
+// A value nested 100,000 deep where a number belongs is an error, not a stack overflow while
+// the message is made; a 5 MB string is quoted by its first ~80 characters.
+TEST(SceneFile, HugeOrDeepValuesGiveShortMessages) {
+    std::string deep = R"({"format": "slerpviz-scene", "version": )";
+    deep += std::string(100000, '[') + "1" + std::string(100000, ']') + "}";
+    const SceneLoad d = parseScene(deep);
+    EXPECT_FALSE(d.ok);
+    EXPECT_EQ(d.exitCode, 65);
+    EXPECT_NE(d.error.find("version: unsupported version an array"), std::string::npos) << d.error.substr(0, 200);
+    EXPECT_LT(d.error.size(), 200u);
+
+    json big = validDoc();
+    big["format"] = std::string(5 << 20, 'x');
+    const SceneLoad b = parseScene(big.dump());
+    EXPECT_FALSE(b.ok);
+    EXPECT_NE(b.error.find("format: expected"), std::string::npos);
+    EXPECT_NE(b.error.find("(5242880 bytes)"), std::string::npos) << b.error.substr(0, 200);
+    EXPECT_LT(b.error.size(), 200u);
+
+    json key = validDoc();
+    key[std::string(1 << 20, 'k')] = 1;
+    const SceneLoad k = parseScene(key.dump());
+    EXPECT_FALSE(k.ok);
+    EXPECT_NE(k.error.find("unknown field"), std::string::npos);
+    EXPECT_LT(k.error.size(), 200u);
 }
 
 } // namespace

@@ -1,0 +1,186 @@
+// readInputFile, sameFile, the umask and the interrupt clean-up table.
+#include "files.hpp"
+
+#include "quote.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <climits>
+#include <csignal>
+#include <cstring>
+
+namespace slerpviz {
+
+namespace {
+
+const char* kindOf(mode_t m) {
+    if (S_ISDIR(m)) return "a directory";
+    if (S_ISFIFO(m)) return "a FIFO";
+    if (S_ISCHR(m)) return "a character device";
+    if (S_ISBLK(m)) return "a block device";
+    if (S_ISSOCK(m)) return "a socket";
+    return "not a regular file";
+}
+
+} // namespace
+
+InputFile readInputFile(const std::string& path, size_t maxBytes) {
+    InputFile r;
+    r.exitCode = 66;
+    // O_NONBLOCK: opening a FIFO with no writer would otherwise wait forever. It is refused below.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) {
+        r.error = path + ": cannot open (" + std::strerror(errno) + ")";
+        return r;
+    }
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) {
+        r.error = path + ": cannot read (" + std::strerror(errno) + ")";
+        ::close(fd);
+        return r;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        r.error = path + ": is " + std::string(kindOf(st.st_mode)) + ", not a regular file";
+        ::close(fd);
+        return r;
+    }
+    if (size_t(st.st_size) > maxBytes) {
+        r.error = path + ": too large (" + std::to_string(st.st_size) + " bytes; at most " +
+                  std::to_string(maxBytes) + ")";
+        r.exitCode = 65;
+        ::close(fd);
+        return r;
+    }
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+    // Read to the end even if the size changed since fstat, but never past the cap.
+    std::string bytes(size_t(st.st_size), '\0');
+    size_t got = 0;
+    for (;;) {
+        if (got == bytes.size()) {
+            if (bytes.size() > maxBytes) break;
+            bytes.resize(std::min(maxBytes + 1, bytes.size() + 65536));
+        }
+        const ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            r.error = path + ": read error (" + std::strerror(errno) + ")";
+            ::close(fd);
+            return r;
+        }
+        if (n == 0) break;
+        got += size_t(n);
+    }
+    ::close(fd);
+    if (got > maxBytes) {
+        r.error = path + ": too large (more than " + std::to_string(maxBytes) + " bytes)";
+        r.exitCode = 65;
+        return r;
+    }
+    bytes.resize(got);
+    r.ok = true;
+    r.exitCode = 0;
+    r.bytes = std::move(bytes);
+    return r;
+}
+
+bool sameFile(const std::string& a, const std::string& b) {
+    struct stat sa {}, sb {};
+    if (::stat(a.c_str(), &sa) != 0 || ::stat(b.c_str(), &sb) != 0) return false;
+    return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+std::string outputClobbersInput(const std::string& output, const std::vector<std::string>& inputs) {
+    if (output == "-") return {};
+    for (const std::string& in : inputs)
+        if (!in.empty() && sameFile(output, in))
+            return "the output " + quotedValue(output) + " is the input file " + quotedValue(in) +
+                   ": writing it would destroy the input (choose another --out)";
+    return {};
+}
+
+mode_t processUmask() {
+    static const mode_t mask = [] {
+        const mode_t m = ::umask(0);
+        ::umask(m);
+        return m;
+    }();
+    return mask;
+}
+
+// ---- interrupt clean-up ----------------------------------------------------------------------
+
+namespace {
+
+constexpr int kSlots = 128;
+struct TempSlot {
+    std::atomic<int> state{0}; // 0 free, 1 being written, 2 holds a path
+    char path[PATH_MAX];
+};
+TempSlot tempSlots[kSlots];
+std::atomic<pid_t> childSlots[16];
+
+void onInterrupt(int sig) {
+    // Only async-signal-safe calls: kill, waitpid, unlink, signal, raise.
+    for (auto& c : childSlots) {
+        const pid_t pid = c.load();
+        if (pid > 0) {
+            ::kill(pid, SIGKILL);
+            ::waitpid(pid, nullptr, 0);
+        }
+    }
+    for (auto& s : tempSlots)
+        if (s.state.load() == 2) ::unlink(s.path);
+    std::signal(sig, SIG_DFL);
+    ::raise(sig);
+}
+
+} // namespace
+
+void installInterruptCleanup() {
+    processUmask();
+    struct sigaction sa {};
+    sa.sa_handler = onInterrupt;
+    sigemptyset(&sa.sa_mask);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+        struct sigaction old {};
+        // A signal ignored by the parent (nohup, `cmd &` in some shells) stays ignored.
+        if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+        ::sigaction(sig, &sa, nullptr);
+    }
+}
+
+int registerTemporary(const std::string& path) {
+    if (path.size() >= PATH_MAX) return -1;
+    for (int i = 0; i < kSlots; ++i) {
+        int expected = 0;
+        if (tempSlots[i].state.compare_exchange_strong(expected, 1)) {
+            std::memcpy(tempSlots[i].path, path.c_str(), path.size() + 1);
+            tempSlots[i].state.store(2);
+            return i;
+        }
+    }
+    return -1;
+}
+
+void unregisterTemporary(int slot) {
+    if (slot >= 0 && slot < kSlots) tempSlots[slot].state.store(0);
+}
+
+int registerChild(pid_t pid) {
+    for (int i = 0; i < int(std::size(childSlots)); ++i) {
+        pid_t expected = 0;
+        if (childSlots[i].compare_exchange_strong(expected, pid)) return i;
+    }
+    return -1;
+}
+
+void unregisterChild(int slot) {
+    if (slot >= 0 && slot < int(std::size(childSlots))) childSlots[slot].store(0);
+}
+
+} // namespace slerpviz

@@ -1,0 +1,76 @@
+#include "scene_rules.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace slerpviz {
+
+namespace {
+
+std::string num(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+std::string inRange(double v, double lo, double hi, const char* range) {
+    if (!std::isfinite(v)) return "must be a finite number";
+    if (!(v >= lo && v <= hi)) return std::string("must be in ") + range + " (got " + num(v) + ")";
+    return {};
+}
+
+} // namespace
+
+std::string checkKeyTime(double t) { return inRange(t, -kMaxKeyTime, kMaxKeyTime, "[-1e6, 1e6] s"); }
+
+std::string checkKeyGap(double previous, double t) {
+    if (!(t > previous)) return "times out of order: " + num(t) + " is not after the previous key's " + num(previous);
+    if (!(t - previous >= kMinKeyGap))
+        return "too close to the previous key's " + num(previous) + " (keys must be at least 0.001 s apart)";
+    return {};
+}
+
+std::string checkDuration(double seconds) {
+    if (!std::isfinite(seconds)) return "must be a finite number";
+    if (seconds == 0.0) return {};
+    return inRange(seconds, kMinDuration, kMaxDuration, "[0.001, 1e6] s, or 0 for none");
+}
+
+std::string checkYaw(double deg) { return inRange(deg, -kMaxYawDeg, kMaxYawDeg, "[-1e6, 1e6]"); }
+std::string checkPitch(double deg) { return inRange(deg, -89.0, 89.0, "[-89, 89]"); }
+std::string checkDistance(double d) { return inRange(d, 1.5, 100.0, "[1.5, 100]"); }
+std::string checkFov(double deg) { return inRange(deg, 5.0, 120.0, "[5, 120]"); }
+std::string checkUiScale(double s) { return inRange(s, 0.5, 4.0, "[0.5, 4]"); }
+
+std::string checkPlaySpeed(double s) {
+    if (!std::isfinite(s)) return "must be a finite number";
+    if (!(s > 0.0 && s <= 100.0)) return "must be in (0, 100] (got " + num(s) + ")";
+    return {};
+}
+
+std::string checkTicks(long long n) {
+    if (n < 0 || n > 1000) return "must be an integer from 0 to 1000 (got " + std::to_string(n) + ")";
+    return {};
+}
+
+std::string checkScene(const SceneState& s) {
+    const auto& keys = s.sequence.keys;
+    if (keys.size() < 2) return "keys: needs at least 2 keys";
+    for (size_t i = 0; i < keys.size(); ++i) {
+        const std::string where = "keys[" + std::to_string(i) + "].time: ";
+        if (std::string e = checkKeyTime(keys[i].time); !e.empty()) return where + e;
+        if (i > 0)
+            if (std::string e = checkKeyGap(keys[i - 1].time, keys[i].time); !e.empty()) return where + e;
+    }
+    const std::pair<const char*, std::string> rules[] = {
+        {"duration_s", checkDuration(s.durationSec)},  {"camera.yaw_deg", checkYaw(s.camera.yawDeg)},
+        {"camera.pitch_deg", checkPitch(s.camera.pitchDeg)}, {"camera.distance", checkDistance(s.camera.distance)},
+        {"camera.fov_y_deg", checkFov(s.camera.fovYDeg)}, {"view.ui_scale", checkUiScale(s.uiScale)},
+        {"play.speed", checkPlaySpeed(s.playSpeed)},   {"ticks", checkTicks(s.ticks)},
+    };
+    for (const auto& [field, e] : rules)
+        if (!e.empty()) return std::string(field) + ": " + e;
+    return {};
+}
+
+} // namespace slerpviz
