@@ -46,19 +46,35 @@ Quatd squadControl(const Quatd& prev, const Quatd& cur, const Quatd& next) {
 
 SegmentAt segmentAt(const std::vector<Keyframe>& keys, double t) {
     SegmentAt seg;
-    const int last = int(keys.size()) - 2;
-    // Extrapolation beyond the ends uses the end segments.
-    int i = 0;
-    while (i < last && t >= keys[size_t(i) + 1].time) ++i;
-    seg.index = i;
-    const double t0 = keys[size_t(i)].time, t1 = keys[size_t(i) + 1].time;
+    // Segment i starts at key i, so i counts the keys 1 .. n-2 at or before t; extrapolation
+    // beyond the ends uses the end segments. The comparison is !(t >= time), not t < time, so
+    // that a NaN t gives segment 0 (as the linear scan this replaced did) and not the last.
+    const auto first = keys.begin() + 1, last = keys.end() - 1;
+    const auto after = std::upper_bound(first, last, t, [](double v, const Keyframe& k) {
+        return !(v >= k.time);
+    });
+    const size_t i = size_t(after - first);
+    seg.index = int(i);
+    const double t0 = keys[i].time, t1 = keys[i + 1].time;
     seg.h = (t - t0) / (t1 - t0);
     return seg;
 }
 
 namespace {
 
-Quatd evaluateAligned(const std::vector<Keyframe>& keys, double t, const SequenceOptions& opt) {
+// Key i's control point, an end key standing in for its missing outer neighbour: the arguments
+// the per-evaluation code always passed, so computing it once gives the same bits.
+Quatd controlAt(const std::vector<Keyframe>& keys, size_t i) {
+    const Quatd& cur = keys[i].q;
+    const Quatd& prev = i > 0 ? keys[i - 1].q : cur;
+    const Quatd& next = i + 1 < keys.size() ? keys[i + 1].q : cur;
+    return squadControl(prev, cur, next);
+}
+
+// keys sign-aligned already (when enabled); control: one per key, or empty for a one-off
+// evaluation, which computes only the two it needs rather than all n.
+Quatd evaluateAligned(const std::vector<Keyframe>& keys, const std::vector<Quatd>& control,
+                      double t, const SequenceOptions& opt) {
     const SegmentAt seg = segmentAt(keys, t);
     const size_t i = size_t(seg.index);
     const Quatd& a = keys[i].q;
@@ -66,50 +82,70 @@ Quatd evaluateAligned(const std::vector<Keyframe>& keys, double t, const Sequenc
     if (opt.kind == SequenceMethod::Piecewise) return interpolate(opt.method, a, b, seg.h, opt.interp);
     // SQUAD: slerp(slerp(a, b, h), slerp(sa, sb, h), 2h(1-h)), inner slerps as given: the keys
     // were sign-aligned already (when enabled) and the control points sit beside their keys.
-    const Quatd& prev = i > 0 ? keys[i - 1].q : a;
-    const Quatd& next = i + 2 < keys.size() ? keys[i + 2].q : b;
-    const Quatd sa = squadControl(prev, a, b);
-    const Quatd sb = squadControl(a, b, next);
+    const Quatd sa = control.empty() ? controlAt(keys, i) : control[i];
+    const Quatd sb = control.empty() ? controlAt(keys, i + 1) : control[i + 1];
     const double h = seg.h;
     return slerpSin(slerpSin(a, b, h), slerpSin(sa, sb, h), 2.0 * h * (1.0 - h));
+}
+
+double speedAligned(const std::vector<Keyframe>& keys, const std::vector<Quatd>& control,
+                    const SequenceOptions& opt, double t, int side) {
+    // One-sided difference inside the segment on that side: keys are where piecewise methods
+    // change their derivative, so a central difference across a key would average the jump away.
+    constexpr double d = 1e-6;
+    auto unit = [](const Quatd& q) { return safeNormalize(q).value_or(q); };
+    const double t2 = t + (side >= 0 ? d : -d);
+    // Keep both points in one segment: evaluate at t from the chosen side.
+    const double tin = t + (side >= 0 ? 1e-12 : -1e-12);
+    const Quatd a = unit(evaluateAligned(keys, control, tin, opt));
+    const Quatd b = unit(evaluateAligned(keys, control, t2, opt));
+    // Divide by the separation actually sampled (d - 1e-12), not d: that was a 1e-6 relative bias.
+    return rotationAngleBetween(a, b) / std::abs(t2 - tin);
 }
 
 } // namespace
 
 Quatd evaluateSequence(const Sequence& s, double t, const SequenceOptions& opt) {
-    return evaluateAligned(alignedKeys(s, opt.signAlign), t, opt);
+    return evaluateAligned(alignedKeys(s, opt.signAlign), {}, t, opt);
 }
 
 double sequenceSpeed(const Sequence& s, const SequenceOptions& opt, double t, int side) {
-    // One-sided difference inside the segment on that side: keys are where piecewise methods
-    // change their derivative, so a central difference across a key would average the jump away.
-    constexpr double d = 1e-6;
-    const std::vector<Keyframe> keys = alignedKeys(s, opt.signAlign);
-    auto unit = [](const Quatd& q) { return safeNormalize(q).value_or(q); };
-    const double t2 = t + (side >= 0 ? d : -d);
-    // Keep both points in one segment: evaluate at t from the chosen side.
-    const double tin = t + (side >= 0 ? 1e-12 : -1e-12);
-    const Quatd a = unit(evaluateAligned(keys, tin, opt));
-    const Quatd b = unit(evaluateAligned(keys, t2, opt));
-    // Divide by the separation actually sampled (d - 1e-12), not d: that was a 1e-6 relative bias.
-    return rotationAngleBetween(a, b) / std::abs(t2 - tin);
+    return speedAligned(alignedKeys(s, opt.signAlign), {}, opt, t, side);
 }
 
 std::vector<SequenceSample> sampleSequence(const Sequence& s, const SequenceOptions& opt,
                                            int steps) {
+    return PreparedSequence(s, opt).sample(steps);
+}
+
+PreparedSequence::PreparedSequence(const Sequence& s, const SequenceOptions& opt)
+    : opt_(opt), keys_(alignedKeys(s, opt.signAlign)) {
+    if (opt_.kind != SequenceMethod::Squad) return;
+    control_.reserve(keys_.size());
+    for (size_t i = 0; i < keys_.size(); ++i) control_.push_back(controlAt(keys_, i));
+}
+
+Quatd PreparedSequence::evaluate(double t) const {
+    return evaluateAligned(keys_, control_, t, opt_);
+}
+
+double PreparedSequence::speed(double t, int side) const {
+    return speedAligned(keys_, control_, opt_, t, side);
+}
+
+std::vector<SequenceSample> PreparedSequence::sample(int steps) const {
     steps = std::max(1, steps);
-    const std::vector<Keyframe> keys = alignedKeys(s, opt.signAlign);
-    const double t0 = keys.front().time, t1 = keys.back().time;
+    const double t0 = keys_.front().time, t1 = keys_.back().time;
     std::vector<SequenceSample> out;
     out.reserve(size_t(steps) + 1);
     for (int i = 0; i <= steps; ++i) {
         SequenceSample ss;
         ss.time = t0 + (t1 - t0) * double(i) / steps;
-        ss.q = evaluateAligned(keys, ss.time, opt);
+        ss.q = evaluate(ss.time);
         ss.angleFromFirst =
-            rotationAngleBetween(keys.front().q, safeNormalize(ss.q).value_or(ss.q));
+            rotationAngleBetween(keys_.front().q, safeNormalize(ss.q).value_or(ss.q));
         // At the last sample look back, elsewhere forward.
-        ss.omega = sequenceSpeed(s, opt, ss.time, i == steps ? -1 : +1);
+        ss.omega = speed(ss.time, i == steps ? -1 : +1);
         out.push_back(ss);
     }
     return out;

@@ -40,7 +40,8 @@ std::vector<Keyframe> alignedKeys(const Sequence& s, bool signAlign);
 Quatd squadControl(const Quatd& prev, const Quatd& cur, const Quatd& next);
 
 // Segment index i (keys i, i+1) and local h for time t. Before the first key or after the last,
-// the end segment is used and h extrapolates (h < 0 or h > 1).
+// the end segment is used and h extrapolates (h < 0 or h > 1); a key starts its segment. Found by
+// binary search: O(log n). Precondition: at least 2 keys, times increasing (validateSequence).
 struct SegmentAt {
     int index = 0;
     double h = 0.0;
@@ -63,5 +64,27 @@ std::vector<SequenceSample> sampleSequence(const Sequence& s, const SequenceOpti
                                            int steps);
 // Angular speed at time t from the left (side = -1) or right (+1) of t.
 double sequenceSpeed(const Sequence& s, const SequenceOptions& opt, double t, int side);
+
+// A sequence made ready for many evaluations: the sign-aligned keys and, for SQUAD, each key's
+// control point, computed once (O(n)); then each evaluation costs a binary search, O(log n).
+// The free functions above each redo that O(n) work, so a loop over them over a sequence of n
+// keys is quadratic. Results equal the free functions' bit for bit. It copies what it needs:
+// changing the Sequence afterwards does not change it. Precondition: validateSequence(s) is empty.
+class PreparedSequence {
+public:
+    PreparedSequence(const Sequence& s, const SequenceOptions& opt);
+
+    Quatd evaluate(double t) const;
+    double speed(double t, int side) const; // as sequenceSpeed
+    std::vector<SequenceSample> sample(int steps) const; // as sampleSequence
+
+    const std::vector<Keyframe>& keys() const { return keys_; } // sign-aligned when enabled
+    const SequenceOptions& options() const { return opt_; }
+
+private:
+    SequenceOptions opt_;
+    std::vector<Keyframe> keys_;
+    std::vector<Quatd> control_; // SQUAD's s_i for key i; empty for piecewise
+};
 
 } // namespace slerpviz

@@ -98,8 +98,8 @@ std::string curveLabel(const SceneState& s, Method m) {
 // q that is the rotated axis on the unit sphere; raw LERP's q is not unit, and q v q* has length
 // |q|^2, so its trace is the chord that cuts inside the sphere (radius cos^2(Omega/2) at h = 1/2)
 // while pointing where NLERP's does: the lesson's "LERP leaves the sphere", in three dimensions.
-glm::vec3 axisTip(const SceneState& s, Method m, double h, const Vec3d& axis) {
-    const Quatd q = orientationAt(s, m, h);
+glm::vec3 axisTip(const PreparedOrientation& at, Method m, double h, const Vec3d& axis) {
+    const Quatd q = at.at(h);
     const double scale = m == Method::Lerp ? dot4(q, q) : 1.0;
     return toVec3f(rotateVector(q, axis) * scale);
 }
@@ -109,18 +109,19 @@ MethodTrace buildTrace(const SceneState& s, Method m, const Vec3d& axis) {
     t.method = m;
     t.color = curveColor(s, m);
     const int ticks = std::clamp(s.ticks, 1, 1000);
+    const PreparedOrientation at(s, m); // once: a trace has kTraceSteps points per segment
     double h0 = 0, h1 = 1;
     hRange(s, h0, h1);
     // Two keys: kTraceSteps intervals over the h range; sequences: as many per segment.
     const int steps = kTraceSteps * int(s.sequence.keys.size() - 1);
-    for (double h : hValues(h0, h1, steps)) t.path.push_back(axisTip(s, m, h, axis));
+    for (double h : hValues(h0, h1, steps)) t.path.push_back(axisTip(at, m, h, axis));
     // Equal-h ticks over [0, 1] for two keys (also when extrapolating), the key times otherwise.
     const double t0 = s.isTwoKey() ? 0.0 : h0, t1 = s.isTwoKey() ? 1.0 : h1;
     for (double h : hValues(t0, t1, ticks)) {
         t.tickH.push_back(h);
-        t.ticks.push_back(axisTip(s, m, h, axis));
+        t.ticks.push_back(axisTip(at, m, h, axis));
     }
-    t.current = axisTip(s, m, s.h, axis);
+    t.current = axisTip(at, m, s.h, axis);
     return t;
 }
 
@@ -138,7 +139,7 @@ Curve buildCurve(const SceneState& s, Method m, double h0, double h1) {
         // Segment by segment, each end taken from its own side (sequenceSpeed one-sided), so that
         // two points share a key's time: a jump of omega there is drawn as a vertical step, not
         // as a slope over one sample. About kGraphSteps samples in all, at least 8 a segment.
-        const SequenceOptions opt = sequenceOptions(s, m);
+        const PreparedSequence seq(s.sequence, sequenceOptions(s, m)); // once for all samples
         const auto& keys = s.sequence.keys;
         const double span = s.tMax() - s.tMin();
         for (size_t i = 0; i + 1 < keys.size(); ++i) {
@@ -147,7 +148,7 @@ Curve buildCurve(const SceneState& s, Method m, double h0, double h1) {
             for (int j = 0; j <= n; ++j) {
                 const double t = j == n ? b : a + (b - a) * double(j) / double(n);
                 c.x.push_back(t);
-                c.omega.push_back(sequenceSpeed(s.sequence, opt, t, j == n ? -1 : +1));
+                c.omega.push_back(seq.speed(t, j == n ? -1 : +1));
             }
         }
     }

@@ -13,19 +13,40 @@ void hRange(const SceneState& s, double& hMin, double& hMax) {
     }
 }
 
-Quatd orientationAt(const SceneState& s, Method m, double h) {
+namespace {
+
+SequenceOptions sequenceOptions(const SceneState& s, Method m) {
     SequenceOptions opt;
     opt.method = m;
     opt.kind = s.isTwoKey() ? SequenceMethod::Piecewise : s.sequenceKind;
     opt.signAlign = s.signAlign;
     opt.interp = s.interpOptions();
-    if (s.isTwoKey()) {
-        // h is the lesson's parameter directly (times of p, q are 0 and 1 by construction);
-        // no sign alignment here: the path option alone decides the arc.
-        const double t0 = s.tMin(), t1 = s.tMax();
-        return interpolate(m, s.p(), s.q(), (h - t0) / (t1 - t0), opt.interp);
-    }
+    return opt;
+}
+
+// h is the lesson's parameter directly (times of p, q are 0 and 1 by construction); no sign
+// alignment here: the path option alone decides the arc.
+Quatd twoKeyAt(Method m, const Quatd& p, const Quatd& q, double t0, double t1, double h,
+               const InterpOptions& interp) {
+    return interpolate(m, p, q, (h - t0) / (t1 - t0), interp);
+}
+
+} // namespace
+
+Quatd orientationAt(const SceneState& s, Method m, double h) {
+    const SequenceOptions opt = sequenceOptions(s, m);
+    if (s.isTwoKey()) return twoKeyAt(m, s.p(), s.q(), s.tMin(), s.tMax(), h, opt.interp);
     return evaluateSequence(s.sequence, h, opt);
+}
+
+PreparedOrientation::PreparedOrientation(const SceneState& s, Method m)
+    : method_(m), interp_(s.interpOptions()), p_(s.p()), q_(s.q()), t0_(s.tMin()), t1_(s.tMax()) {
+    if (!s.isTwoKey()) sequence_.emplace(s.sequence, sequenceOptions(s, m));
+}
+
+Quatd PreparedOrientation::at(double h) const {
+    if (sequence_) return sequence_->evaluate(h);
+    return twoKeyAt(method_, p_, q_, t0_, t1_, h, interp_);
 }
 
 } // namespace slerpviz

@@ -6,6 +6,7 @@
 #include "core/interpolate.hpp"
 #include "core/sequence.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,24 @@ struct SceneState {
 // of a sequence otherwise. The slider, playback and the drawn traces and graph all use it.
 void hRange(const SceneState& s, double& hMin, double& hMax);
 
-// Orientation of the object for method m at parameter h (time for sequences).
+// Orientation of the object for method m at parameter h (time for sequences). Each call on a
+// sequence of n keys costs O(n) (sign alignment); loops use PreparedOrientation.
 Quatd orientationAt(const SceneState& s, Method m, double h);
+
+// orientationAt(s, m, h) for many h, bit for bit: a sequence is prepared once (sign alignment,
+// SQUAD's control points), so N points over n keys cost O(n + N log n), not O(n N). It copies
+// what it needs: later changes to s are not seen.
+class PreparedOrientation {
+public:
+    PreparedOrientation(const SceneState& s, Method m);
+    Quatd at(double h) const;
+
+private:
+    Method method_;
+    InterpOptions interp_;
+    Quatd p_, q_;                              // two keys
+    double t0_ = 0.0, t1_ = 1.0;               // their times
+    std::optional<PreparedSequence> sequence_; // more than two keys
+};
 
 } // namespace slerpviz

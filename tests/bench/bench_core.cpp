@@ -1,7 +1,9 @@
 // ns per interpolation: the core's slerpSin and nlerp against glm::slerp, float and double, over
 // 2^16 pre-generated random unit pairs and random h (fixed seed), so that the loop measures the
-// function and not the generator, and branch prediction sees real data.
+// function and not the generator, and branch prediction sees real data. Then sampling a long
+// keyframe sequence, which must cost O(keys + samples log keys), not O(keys samples).
 #include "core/interpolate.hpp"
+#include "core/sequence.hpp"
 
 #include <benchmark/benchmark.h>
 #include <glm/gtc/quaternion.hpp>
@@ -69,6 +71,44 @@ template <class T> void BM_CoreInterpolateSlerp(benchmark::State& s) {
     });
 }
 
+// 10^5 random keys at random increasing times, sampled in 100000 steps as `slerpviz sample` does:
+// each sample is one evaluation and two more for its speed. Before sequences were prepared once,
+// each of those copied and sign-aligned all 10^5 keys (~3 10^10 key copies a run).
+constexpr int kSequenceKeys = 100000;
+constexpr int kSequenceSteps = 100000;
+
+const Sequence& longSequence() {
+    static const Sequence s = [] {
+        std::mt19937_64 rng(0x51e77u);
+        std::normal_distribution<double> n;
+        std::uniform_real_distribution<double> gap(0.01, 0.06);
+        Sequence r;
+        double t = 0.0;
+        for (int i = 0; i < kSequenceKeys; ++i) {
+            const Quatd v(n(rng), n(rng), n(rng), n(rng));
+            r.keys.push_back({t, v * (1.0 / norm4(v))});
+            t += gap(rng);
+        }
+        return r;
+    }();
+    return s;
+}
+
+void sampleLongSequence(benchmark::State& state, SequenceMethod kind) {
+    const Sequence& s = longSequence();
+    SequenceOptions opt;
+    opt.kind = kind; // piecewise: SLERP, the default method
+    for (auto _ : state) {
+        std::vector<SequenceSample> samples = sampleSequence(s, opt, kSequenceSteps);
+        benchmark::DoNotOptimize(samples.data());
+    }
+    state.SetItemsProcessed(int64_t(state.iterations()) * (kSequenceSteps + 1)); // samples
+}
+void BM_SampleSequencePiecewiseSlerp(benchmark::State& s) {
+    sampleLongSequence(s, SequenceMethod::Piecewise);
+}
+void BM_SampleSequenceSquad(benchmark::State& s) { sampleLongSequence(s, SequenceMethod::Squad); }
+
 BENCHMARK(BM_CoreSlerp<float>);
 BENCHMARK(BM_GlmSlerp<float>);
 BENCHMARK(BM_CoreNlerp<float>);
@@ -77,6 +117,8 @@ BENCHMARK(BM_CoreSlerp<double>);
 BENCHMARK(BM_GlmSlerp<double>);
 BENCHMARK(BM_CoreNlerp<double>);
 BENCHMARK(BM_CoreInterpolateSlerp<double>);
+BENCHMARK(BM_SampleSequencePiecewiseSlerp)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SampleSequenceSquad)->Unit(benchmark::kMillisecond);
 
 } // namespace
 
