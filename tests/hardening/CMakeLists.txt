@@ -11,3 +11,21 @@ target_link_libraries(soak_test PRIVATE slerpviz_headless slerpviz_render slerpv
                       GTest::gtest_main slerpviz_warnings)
 add_test(NAME soak_2000_frames COMMAND soak_test)
 set_tests_properties(soak_2000_frames PROPERTIES LABELS "gl;hardening" TIMEOUT 900)
+
+# Nothing lost: devices, FIFOs, full disks (private mount namespaces), odd names, signals, a stuck
+# ffmpeg, and I/O failures injected by an LD_PRELOAD shim into the real executable.
+add_library(fault_inject MODULE fault_inject.c)
+target_link_libraries(fault_inject PRIVATE ${CMAKE_DL_LIBS})
+# The shim must not itself be instrumented: it runs before any sanitizer runtime is ready.
+target_compile_options(fault_inject PRIVATE -fno-sanitize=all)
+target_link_options(fault_inject PRIVATE -fno-sanitize=all)
+add_executable(fault_writer fault_writer.cpp ${PROJECT_SOURCE_DIR}/app/window_settings.cpp)
+target_include_directories(fault_writer PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(fault_writer PRIVATE slerpviz_scene slerpviz_warnings)
+add_executable(nothing_lost_test nothing_lost_test.cpp)
+target_compile_definitions(nothing_lost_test PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
+  FAULT_INJECT_LIB="$<TARGET_FILE:fault_inject>" FAULT_WRITER="$<TARGET_FILE:fault_writer>")
+target_link_libraries(nothing_lost_test PRIVATE slerpviz_test_support GTest::gtest_main slerpviz_warnings)
+add_dependencies(nothing_lost_test slerpviz fault_inject fault_writer)
+gtest_discover_tests(nothing_lost_test PROPERTIES LABELS "cli;hardening" TIMEOUT 600 RUN_SERIAL TRUE
+                     DISCOVERY_TIMEOUT 30)

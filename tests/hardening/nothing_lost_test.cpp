@@ -1,0 +1,315 @@
+// Nothing lost: the real executable against devices, FIFOs, a full disk, odd names, signals, a
+// stuck ffmpeg and injected I/O failures. Every case checks that the user's old file is byte for
+// byte what it was and that no temporary is left beside it. Devices and full disks are made in a
+// private mount namespace (unshare -m + tmpfs + mknod), so the machine's own /dev is never touched.
+#include "run_process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+using slerpviz::test::ProcessResult;
+using slerpviz::test::runProcess;
+using slerpviz::test::runShell;
+using slerpviz::test::shellQuote;
+
+namespace {
+
+const std::string kExe = SLERPVIZ_EXE;
+
+std::string readFile(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+bool onCi() {
+    const char* ci = std::getenv("CI");
+    return ci && std::string(ci) == "true";
+}
+
+class NothingLost : public ::testing::Test {
+protected:
+    void SetUp() override {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir = fs::temp_directory_path() / ("slerpviz_lost_" + std::to_string(::getpid()) + "_" + info->name());
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+
+    int temporaries() const {
+        int n = 0;
+        for (const auto& e : fs::recursive_directory_iterator(dir))
+            if (e.path().filename().string().find(".tmp-") != std::string::npos) ++n;
+        return n;
+    }
+    // Runs a shell script in a private mount namespace with a tmpfs of `size` at $T.
+    ProcessResult inNamespace(const std::string& size, const std::string& script) {
+        const std::string t = (dir / "mnt").string();
+        fs::create_directories(t);
+        return runShell("unshare -m sh -c " +
+                        shellQuote("mount -t tmpfs -o size=" + size + " tmpfs " + shellQuote(t) + " || exit 99; T=" +
+                                   shellQuote(t) + "; E=" + shellQuote(kExe) + "; " + script));
+    }
+    bool canUnshare() {
+        const ProcessResult r = runShell("unshare -m true");
+        return r.exitCode == 0;
+    }
+    fs::path dir;
+};
+
+#define REQUIRE_UNSHARE()                                                                          \
+    do {                                                                                           \
+        if (!canUnshare()) {                                                                       \
+            if (onCi()) FAIL() << "unshare -m is not permitted on CI (runs as root)";              \
+            GTEST_SKIP() << "unshare -m needs root (CAP_SYS_ADMIN)";                               \
+        }                                                                                          \
+    } while (0)
+
+// Character devices are written into and stay devices; a full device is 73 "no space left".
+TEST_F(NothingLost, DevicesAreWrittenIntoNeverReplaced) {
+    REQUIRE_UNSHARE();
+    const ProcessResult r = inNamespace("1m",
+        "mknod $T/null c 1 3 && mknod $T/full c 1 7 && mknod $T/zero c 1 5 && mknod $T/v.gif c 1 3 || exit 98;"
+        "$E sample --out $T/null; echo \"null=$?\";"
+        "$E sample --out $T/full 2>&1; echo \"full=$?\";"
+        "$E render --size 64x48 --no-ui --out $T/zero; echo \"zero=$?\";"
+        "$E render --size 64x48 --no-ui --out $T/full 2>&1; echo \"renderfull=$?\";"
+        "$E render --frames 3 --size 64x48 --no-ui --out $T/v.gif; echo \"gif=$?\";"
+        "for f in null full zero v.gif; do [ -c $T/$f ] && echo \"$f:dev\"; done; ls -a $T | grep -c tmp-");
+    ASSERT_NE(r.exitCode, 99) << "tmpfs mount failed: " << r.err;
+    for (const char* want : {"null=0", "full=73", "zero=0", "renderfull=73", "gif=0", "null:dev", "full:dev",
+                             "zero:dev", "v.gif:dev", "no space left on device"})
+        EXPECT_NE(r.out.find(want), std::string::npos) << want << "\n" << r.out << r.err;
+    EXPECT_EQ(r.out.substr(r.out.rfind('\n', r.out.size() - 2) + 1), "0\n") << "temporaries left: " << r.out;
+}
+
+// "-" is standard output for every writer, and gives the same bytes as a file.
+TEST_F(NothingLost, DashIsStandardOutput) {
+    const ProcessResult csv = runProcess({kExe, "sample", "--steps", "7", "--out", "-"});
+    ASSERT_EQ(csv.exitCode, 0) << csv.err;
+    ASSERT_EQ(runProcess({kExe, "sample", "--steps", "7", "--out", (dir / "s.csv").string()}).exitCode, 0);
+    EXPECT_EQ(csv.out, readFile(dir / "s.csv"));
+    const ProcessResult png = runProcess({kExe, "render", "--size", "64x48", "--no-ui", "--out", "-"});
+    ASSERT_EQ(png.exitCode, 0) << png.err;
+    ASSERT_EQ(runProcess({kExe, "render", "--size", "64x48", "--no-ui", "--out", (dir / "r.png").string()}).exitCode, 0);
+    EXPECT_EQ(png.out.substr(0, 8), "\x89PNG\r\n\x1a\n");
+    EXPECT_EQ(png.out, readFile(dir / "r.png"));
+    EXPECT_FALSE(fs::exists(fs::current_path() / "-"));
+}
+
+// A FIFO with no reader is an error at once (not a hang), and stays a FIFO.
+TEST_F(NothingLost, AFifoWithNoReaderIsAnError) {
+    ASSERT_EQ(::mkfifo((dir / "out.csv").c_str(), 0600), 0);
+    const auto t0 = std::chrono::steady_clock::now();
+    const ProcessResult r = runProcess({kExe, "sample", "--out", (dir / "out.csv").string()});
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(20));
+    EXPECT_EQ(r.exitCode, 73) << r.err;
+    EXPECT_NE(r.err.find("a FIFO with no reader"), std::string::npos) << r.err;
+    struct stat st {};
+    ASSERT_EQ(::lstat((dir / "out.csv").c_str(), &st), 0);
+    EXPECT_TRUE(S_ISFIFO(st.st_mode));
+}
+
+// A full disk: ffmpeg prints "Error writing trailer ... No space left" and exits 0; the old
+// video must survive byte for byte, for MP4 and GIF alike, with no temporary left.
+TEST_F(NothingLost, AFullDiskKeepsTheOldVideo) {
+    REQUIRE_UNSHARE();
+    for (const char* ext : {"mp4", "gif"}) {
+        const std::string old = (dir / (std::string("old.") + ext)).string();
+        ASSERT_EQ(runProcess({kExe, "render", "--frames", "4", "--size", "96x64", "--no-ui", "--out", old}).exitCode, 0);
+        const std::string name = std::string("v.") + ext;
+        const ProcessResult r = inNamespace("48k",
+            "cp " + shellQuote(old) + " $T/" + name + " || exit 98;"
+            "$E render --frames 40 --size 640x400 --no-ui --out $T/" + name + "; echo \"rc=$?\";"
+            "cmp -s " + shellQuote(old) + " $T/" + name + " && echo intact; ls -a $T | grep -c tmp-");
+        ASSERT_NE(r.exitCode, 99) << r.err;
+        EXPECT_NE(r.out.find("rc=73"), std::string::npos) << ext << ": " << r.out << r.err;
+        EXPECT_NE(r.out.find("intact"), std::string::npos) << ext << ": the old video was replaced\n" << r.out;
+        EXPECT_EQ(r.out.substr(r.out.rfind('\n', r.out.size() - 2) + 1), "0\n") << "temporaries left: " << r.out;
+        EXPECT_NE(r.err.find("ffmpeg failed to encode"), std::string::npos) << r.err;
+    }
+}
+
+// ffmpeg must not read the user's name as a protocol ("file:") or an option ("-y..."): the
+// files get exactly those names, hold every frame, and nothing else is left.
+TEST_F(NothingLost, OutputNamesAreNotFfmpegSyntax) {
+    for (const char* name : {"file:x.mp4", "-y.mp4", "pipe:1.gif"}) {
+        const ProcessResult r = runShell("cd " + shellQuote(dir.string()) + " && " + shellQuote(kExe) +
+                                         " render --frames 3 --size 64x48 --no-ui --out=" + shellQuote(name));
+        ASSERT_EQ(r.exitCode, 0) << name << ": " << r.err;
+        ASSERT_TRUE(fs::is_regular_file(dir / name)) << name;
+        const ProcessResult probe = runShell("ffprobe -v error -count_packets -show_entries stream=nb_read_packets "
+                                             "-of csv=p=0 " + shellQuote("file:" + (dir / name).string()));
+        EXPECT_EQ(probe.out, "3\n") << name << ": " << probe.err;
+    }
+    int entries = 0;
+    for (const auto& e : fs::directory_iterator(dir)) entries += e.is_regular_file() ? 1 : 100;
+    EXPECT_EQ(entries, 3) << "something beside the three videos was left";
+}
+
+// A child that stops reading (here a fake ffmpeg that sleeps) is stopped: 73, the old file
+// intact, no temporary, in bounded time.
+TEST_F(NothingLost, AStuckFfmpegIsStopped) {
+    fs::create_directories(dir / "bin");
+    for (const char* tool : {"ffmpeg", "ffprobe"}) {
+        std::ofstream(dir / "bin" / tool) << "#!/bin/sh\nexec sleep 600\n";
+        fs::permissions(dir / "bin" / tool, fs::perms::owner_all);
+    }
+    std::ofstream(dir / "v.mp4") << "old video";
+    const auto t0 = std::chrono::steady_clock::now();
+    const ProcessResult r = runProcess({kExe, "render", "--frames", "30", "--size", "640x400", "--no-ui", "--out",
+                                        (dir / "v.mp4").string()},
+                                       {"PATH=" + (dir / "bin").string() + ":/usr/bin:/bin", "SLERPVIZ_CHILD_STALL_S=1"});
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(60));
+    EXPECT_EQ(r.exitCode, 73) << r.err;
+    EXPECT_NE(r.err.find("stopped reading frames"), std::string::npos) << r.err;
+    EXPECT_EQ(readFile(dir / "v.mp4"), "old video");
+    EXPECT_EQ(temporaries(), 0);
+    EXPECT_NE(runShell("pgrep -f '^sleep 600'").exitCode, 0) << "the stuck child was left running";
+}
+
+// SIGINT and SIGTERM mid-sequence: the process dies of the signal, and leaves no temporary and
+// the old file as it was (the video is replaced only when whole).
+TEST_F(NothingLost, InterruptedRendersLeaveNothingBehind) {
+    for (int sig : {SIGTERM, SIGINT}) {
+        for (const std::string out : {"v.mp4", "v.gif", "f_{04}.png"}) {
+            const fs::path sub = dir / (std::to_string(sig) + "_" + out.substr(0, 1) + out.substr(out.size() - 3));
+            fs::create_directories(sub);
+            const fs::path target = sub / out;
+            if (out.find('{') == std::string::npos) std::ofstream(target) << "old";
+            std::vector<std::string> argv{kExe, "render", "--frames", "100000", "--size", "320x200", "--no-ui",
+                                          "--out", target.string()};
+            std::vector<char*> args;
+            for (std::string& a : argv) args.push_back(a.data());
+            args.push_back(nullptr);
+            posix_spawnattr_t attr;
+            posix_spawnattr_init(&attr);
+            sigset_t def;
+            sigemptyset(&def);
+            sigaddset(&def, SIGINT);
+            sigaddset(&def, SIGTERM);
+            posix_spawnattr_setsigdefault(&attr, &def); // as from a terminal: not ignored
+            posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
+            pid_t pid = 0;
+            ASSERT_EQ(posix_spawn(&pid, kExe.c_str(), nullptr, &attr, args.data(), environ), 0);
+            posix_spawnattr_destroy(&attr);
+            // Wait until it is writing (a temporary exists, or for PNGs some frames are out).
+            bool writing = false;
+            for (int i = 0; i < 400 && !writing; ++i) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(25));
+                int pngs = 0;
+                for (const auto& e : fs::directory_iterator(sub)) {
+                    const std::string n = e.path().filename().string();
+                    writing |= n.find(".tmp-") != std::string::npos && out.find('{') == std::string::npos;
+                    pngs += n.rfind("f_", 0) == 0 && n.find(".tmp-") == std::string::npos;
+                }
+                writing |= pngs >= 5;
+            }
+            EXPECT_TRUE(writing) << out;
+            ::kill(pid, sig);
+            int status = 0;
+            ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+            EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << out << " status " << status;
+            for (const auto& e : fs::directory_iterator(sub))
+                EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos)
+                    << "left behind after signal " << sig << ": " << e.path();
+            if (out.find('{') == std::string::npos) {
+                EXPECT_EQ(readFile(target), "old") << out;
+            }
+        }
+    }
+    EXPECT_NE(runShell("pgrep -x ffmpeg").exitCode, 0) << "ffmpeg was left running";
+}
+
+// ---- injected failures -------------------------------------------------------------------------
+
+// One writer run with the k-th write, fsync, close or rename failing (fault_inject.c). The run
+// either fails (non-zero) with the old file byte for byte, or succeeds with exactly the bytes a
+// run without faults writes; never a temporary left, never exit 0 with anything else.
+struct Writer {
+    const char* name;
+    std::vector<std::string> args; // "@OUT" is the target
+    const char* target;            // file name in the scratch directory
+    bool sequence = false;         // frames before a failure are written whole: old or new is fine
+};
+
+TEST_F(NothingLost, InjectedFailuresNeverLoseTheOldFile) {
+    const std::vector<Writer> writers = {
+        {"png", {kExe, "render", "--size", "64x48", "--no-ui", "--out", "@OUT"}, "a.png"},
+        {"csv", {kExe, "sample", "--steps", "20000", "--method", "slerp", "--method", "lerp", "--out", "@OUT"}, "a.csv"},
+        {"sequence", {kExe, "render", "--frames", "3", "--size", "64x48", "--no-ui", "--encode-threads", "1", "--out", "@SEQ"}, "f_0001.png", true},
+        {"mp4", {kExe, "render", "--frames", "3", "--size", "64x48", "--no-ui", "--out", "@OUT"}, "a.mp4"},
+        {"gif", {kExe, "render", "--frames", "3", "--size", "64x48", "--no-ui", "--out", "@OUT"}, "a.gif"},
+        {"scene", {FAULT_WRITER, "scene", "@OUT"}, "a.json"},
+        {"settings", {FAULT_WRITER, "settings", "@DIR"}, "window.json"},
+    };
+    int faultsFired = 0;
+    for (const Writer& w : writers) {
+        const fs::path sub = dir / w.name;
+        fs::create_directories(sub);
+        const fs::path target = sub / w.target;
+        auto argsFor = [&](const fs::path& where) {
+            std::vector<std::string> a = w.args;
+            for (std::string& s : a) {
+                if (s == "@OUT") s = (where / w.target).string();
+                if (s == "@SEQ") s = (where / "f_{04}.png").string();
+                if (s == "@DIR") s = where.string();
+            }
+            return a;
+        };
+        // What a run without faults writes.
+        const fs::path ref = dir / (std::string(w.name) + "_ref");
+        fs::create_directories(ref);
+        const ProcessResult clean = runProcess(argsFor(ref));
+        ASSERT_EQ(clean.exitCode, 0) << w.name << ": " << clean.err;
+        const std::string expected = readFile(ref / w.target);
+        ASSERT_FALSE(expected.empty()) << w.name;
+        for (const char* op : {"write", "fsync", "close", "rename"}) {
+            for (int k = 1; k <= 40; ++k) {
+                const std::string old = std::string("old ") + w.name + " " + op + " " + std::to_string(k);
+                std::ofstream(target, std::ios::binary | std::ios::trunc) << old;
+                const fs::path fired = dir / "fired";
+                fs::remove(fired);
+                const ProcessResult r = runProcess(argsFor(sub),
+                    {"LD_PRELOAD=" FAULT_INJECT_LIB, "SLERPVIZ_FAULT=" + std::string(op) + ":" + std::to_string(k) + ":ENOSPC",
+                     "SLERPVIZ_FAULT_EXE=slerpviz,fault_writer", "SLERPVIZ_FAULT_FIRED=" + fired.string(),
+                     "ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0"});
+                const std::string now = readFile(target);
+                const std::string where = std::string(w.name) + " " + op + " #" + std::to_string(k);
+                EXPECT_EQ(r.signal, 0) << where << ": crashed\n" << r.err;
+                if (r.exitCode == 0) {
+                    EXPECT_EQ(now, expected) << where << ": exit 0 with other bytes";
+                } else {
+                    if (!(w.sequence && now == expected)) {
+                        EXPECT_EQ(now, old) << where << ": failed (" << r.exitCode << ") and lost the old file\n" << r.err;
+                    }
+                    EXPECT_TRUE(r.exitCode == 73 || r.exitCode == 70) << where << ": " << r.exitCode << r.err;
+                }
+                int temps = 0;
+                for (const auto& e : fs::directory_iterator(sub)) temps += e.path().filename().string().find(".tmp-") != std::string::npos;
+                EXPECT_EQ(temps, 0) << where << ": temporary left";
+                if (!fs::exists(fired)) break; // k is past the last such call: the run was clean
+                ++faultsFired;
+            }
+        }
+    }
+    EXPECT_GT(faultsFired, 20) << "the shim did not inject failures (LD_PRELOAD not honoured?)";
+}
+
+} // namespace
