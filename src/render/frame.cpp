@@ -34,6 +34,15 @@ Vec3d unitTraceAxis(const SceneState& s) {
 // The x axis never gets more labels than this (a sequence's nice step gives at most ~6).
 constexpr int kMaxAxisLabels = 64;
 
+// The keys that get a ghost, a label and a graph line: all, or the ends of a long sequence.
+std::vector<size_t> decoratedKeys(const SceneState& s) {
+    const size_t n = s.sequence.keys.size();
+    if (n > kMaxDecoratedKeys) return {0, n - 1};
+    std::vector<size_t> all(n);
+    for (size_t i = 0; i < n; ++i) all[i] = i;
+    return all;
+}
+
 // 1, 2, 2.5, 5 times a power of ten, at least v.
 double niceCeil(double v) {
     if (!(v > 0.0) || !std::isfinite(v)) return 1.0;
@@ -112,8 +121,9 @@ MethodTrace buildTrace(const SceneState& s, Method m, const Vec3d& axis) {
     const PreparedOrientation at(s, m); // once: a trace has kTraceSteps points per segment
     double h0 = 0, h1 = 1;
     hRange(s, h0, h1);
-    // Two keys: kTraceSteps intervals over the h range; sequences: as many per segment.
-    const int steps = kTraceSteps * int(s.sequence.keys.size() - 1);
+    // Two keys: kTraceSteps intervals over the h range; sequences: as many per segment, up to
+    // kMaxTraceSteps.
+    const int steps = int(std::min<size_t>(size_t(kTraceSteps) * (s.sequence.keys.size() - 1), kMaxTraceSteps));
     for (double h : hValues(h0, h1, steps)) t.path.push_back(axisTip(at, m, h, axis));
     // Equal-h ticks over [0, 1] for two keys (also when extrapolating), the key times otherwise.
     const double t0 = s.isTwoKey() ? 0.0 : h0, t1 = s.isTwoKey() ? 1.0 : h1;
@@ -144,7 +154,9 @@ Curve buildCurve(const SceneState& s, Method m, double h0, double h1) {
         const double span = s.tMax() - s.tMin();
         for (size_t i = 0; i + 1 < keys.size(); ++i) {
             const double a = keys[i].time, b = keys[i + 1].time;
-            const int n = std::max(8, int(std::lround(kGraphSteps * (b - a) / span)));
+            // At least 8 a segment, but 1 when there are thousands (the graph stays ~linear).
+            const int least = keys.size() > 1024 ? 1 : 8;
+            const int n = std::max(least, int(std::lround(kGraphSteps * (b - a) / span)));
             for (int j = 0; j <= n; ++j) {
                 const double t = j == n ? b : a + (b - a) * double(j) / double(n);
                 c.x.push_back(t);
@@ -300,7 +312,7 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     // Key markers: a dashed vertical line at each key's time, its number above the plot.
     if (!s.isTwoKey()) {
         const glm::vec4 keyLine{0.95f, 0.95f, 0.97f, 0.50f};
-        for (size_t i = 0; i < s.sequence.keys.size(); ++i) {
+        for (size_t i : decoratedKeys(s)) {
             const double kt = s.sequence.keys[i].time;
             g.keyMarkers.push_back(kt);
             const Polyline l{{toPx(kt, 0.0), toPx(kt, g.yMax)}, keyLine, 1.2f * f.pxScale};
@@ -455,7 +467,7 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
     std::vector<glm::vec3> tips;
     std::vector<size_t> labelOf; // index into f.overlay.texts of the label at tips[j]
     std::vector<int> stacked;    // ghosts already at tips[j]
-    for (size_t i = 0; i < s.sequence.keys.size(); ++i) {
+    for (size_t i : decoratedKeys(s)) {
         const Quatd g = normalisedOrIdentity(s.sequence.keys[i].q);
         const glm::vec3 tip = toVec3f(rotateVector(g, axis));
         const std::string name = s.isTwoKey() ? (i == 0 ? "p" : "q") : std::to_string(i + 1);

@@ -27,6 +27,14 @@ inline constexpr float kTickSizePx = 7.5f;
 inline constexpr float kTickLift = 1.004f;
 // Samples of each graph curve.
 inline constexpr int kGraphSteps = 200;
+// A sequence's trace has kTraceSteps intervals a segment, but at most kMaxTraceSteps in all
+// (64 segments' worth: past that a segment is a few pixels long and the cost would be the
+// rasteriser's, ~30 KB a key and method).
+inline constexpr int kMaxTraceSteps = 64 * kTraceSteps;
+// Per-key decorations (ghost objects, key labels, the graph's key lines and numbers) are drawn
+// for sequences of up to this many keys; longer ones show only the first and last key's: at that
+// density they would be a smear, and every ghost is a draw of the whole model.
+inline constexpr size_t kMaxDecoratedKeys = 64;
 
 struct RectPx {
     float x0 = 0, y0 = 0, x1 = 0, y1 = 0; // pixels, origin top-left, y down

@@ -264,54 +264,66 @@ SceneState readScene(const json& root) {
     return s;
 }
 
-// The JSON parser keeps the last of two equal keys; a strict loader refuses them. Tracks where
-// the parser is (objects' keys, arrays' indices) to name the duplicate's path.
-class DuplicateKeyCheck {
+// The JSON parser keeps the last of two equal keys; a strict loader refuses them. A SAX pass
+// before the real parse tracks where it is (objects' keys, arrays' indices) to name the
+// duplicate's path. As a SAX handler rather than a parse callback: the callback parser made
+// reading a 100,000-key scene 8x slower (2.05 s vs 0.26 s); this pass adds ~0.1 s.
+class DuplicateKeyCheck : public nlohmann::json_sax<json> {
 public:
-    struct Found {
-        std::string message;
-    };
-    bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
-        using E = json::parse_event_t;
-        switch (event) {
-        case E::object_start: frames_.push_back({true, {}, {}, 0}); break;
-        case E::array_start: frames_.push_back({false, {}, {}, 0}); break;
-        case E::object_end:
-        case E::array_end:
-            frames_.pop_back();
-            elementDone();
-            break;
-        case E::key: {
-            Frame& f = frames_.back();
-            const std::string& k = parsed.get_ref<const std::string&>();
-            if (!f.keys.insert(k).second) {
-                f.key = k;
-                throw Found{path() + ": duplicate key (given twice)"};
-            }
-            f.key = k;
-            break;
-        }
-        case E::value: elementDone(); break;
-        }
+    std::string found; // "keys[1].time: duplicate key (given twice)"; empty: none
+
+    bool null() override { return value(); }
+    bool boolean(bool) override { return value(); }
+    bool number_integer(number_integer_t) override { return value(); }
+    bool number_unsigned(number_unsigned_t) override { return value(); }
+    bool number_float(number_float_t, const string_t&) override { return value(); }
+    bool string(string_t&) override { return value(); }
+    bool binary(binary_t&) override { return value(); }
+    bool start_object(std::size_t) override {
+        frames_.push_back({true, {}, 0});
         return true;
+    }
+    bool key(string_t& k) override {
+        Frame& f = frames_.back();
+        // Objects in a scene have a handful of keys: a linear search beats a set.
+        if (std::find(f.keys.begin(), f.keys.end(), k) != f.keys.end()) {
+            f.keys.push_back(k);
+            found = path() + ": duplicate key (given twice)";
+            return false; // stops the parse
+        }
+        f.keys.push_back(k);
+        return true;
+    }
+    bool end_object() override { return end(); }
+    bool start_array(std::size_t) override {
+        frames_.push_back({false, {}, 0});
+        return true;
+    }
+    bool end_array() override { return end(); }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+        return false; // the real parse reports it, with its position
     }
 
 private:
     struct Frame {
         bool object;
-        std::set<std::string> keys;
-        std::string key; // the current key (objects)
-        size_t index;    // the current element (arrays)
+        std::vector<std::string> keys; // objects: keys so far, the current one last
+        size_t index;                   // arrays: the current element
     };
-    void elementDone() {
+    bool value() {
         if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+        return true;
+    }
+    bool end() {
+        frames_.pop_back();
+        return value();
     }
     std::string path() const {
         std::string p;
         for (const Frame& f : frames_) {
             if (f.object) {
                 if (!p.empty()) p += '.';
-                p += clipped(f.key);
+                p += clipped(f.keys.back());
             } else {
                 p += '[';
                 p += std::to_string(f.index);
@@ -344,10 +356,14 @@ SceneLoad parseScene(const std::string& text) {
     out.exitCode = 65;
     json root;
     try {
-        root = json::parse(text, DuplicateKeyCheck{});
-    } catch (const DuplicateKeyCheck::Found& d) {
-        out.error = d.message;
-        return out;
+        DuplicateKeyCheck dup;
+        json::sax_parse(text, &dup, nlohmann::detail::input_format_t::json, /*strict=*/true,
+                        /*ignore_comments=*/false);
+        if (!dup.found.empty()) {
+            out.error = dup.found;
+            return out;
+        }
+        root = json::parse(text);
     } catch (const json::parse_error& e) {
         // e.what() is "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
         std::string what = e.what();

@@ -95,6 +95,43 @@ TEST(SampleCommand, RowsMatchAnIndependentComputation) {
     }
 }
 
+// A method named many times is one curve: 5,000 --method slerp give 11 rows, not 55,000, and the
+// order of first mention is kept.
+TEST(SampleCommand, RepeatedMethodsAreOneCurve) {
+    std::string args = "--steps 10 --out -";
+    for (int i = 0; i < 5000; ++i) args += " --method slerp";
+    args += " --method lerp --method slerp";
+    const Result r = sample(args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto rows = lines(r.out);
+    ASSERT_EQ(rows.size(), 1u + 2u * 11u);
+    EXPECT_NE(rows[1].find(",slerp,"), std::string::npos);
+    EXPECT_NE(rows[12].find(",lerp,"), std::string::npos);
+}
+
+// A million rows of nine methods stream to the file under a 400 MB address-space limit (the old
+// writer held the whole 690 MB file as one string and stopped mid-number): every row is there.
+TEST(SampleCommand, AMillionRowsStreamUnderAMemoryLimit) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "ASan reserves terabytes of address space: ulimit -v cannot apply";
+#else
+    char tmpl[] = "/tmp/slerpviz_big_XXXXXX";
+    ASSERT_NE(mkdtemp(tmpl), nullptr);
+    const std::string out = std::string(tmpl) + "/big.csv";
+    std::string methods;
+    for (const char* m : {"lerp", "nlerp", "slerp", "euler", "form1", "form2", "form3", "form4", "form5"})
+        methods += std::string(" --method ") + m;
+    const slerpviz::test::ProcessResult p = slerpviz::test::runShell(
+        "ulimit -v 400000 && " + slerpviz::test::shellQuote(SLERPVIZ_EXE) + " sample --steps 1000000" + methods +
+        " --out " + out + " && wc -l < " + out + " && tail -c 1 " + out + " | od -An -c");
+    std::remove(out.c_str());
+    ::rmdir(tmpl);
+    ASSERT_EQ(p.exitCode, 0) << p.err;
+    EXPECT_NE(p.out.find("9000010\n"), std::string::npos) << p.out; // header + 9 x 1,000,001 rows
+    EXPECT_NE(p.out.find("\\n"), std::string::npos) << "the file does not end with a whole row: " << p.out;
+#endif
+}
+
 TEST(SampleCommand, OutFileHasTheSameContentAsStdout) {
     const std::string path = ::testing::TempDir() + "slerpviz-cli-" + std::to_string(getpid()) + ".csv";
     const Result f = sample("--method form5 --steps 7 --out '" + path + "'");

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,7 +21,13 @@ struct BadInput {
     int exitCode;
     const char* message;           // substring the stderr line must contain
     std::vector<std::string> env{};
+    size_t maxErrBytes = 400;      // messages quote at most ~80 characters of any value
 };
+
+std::string sceneWith(const std::string& keys, const std::string& extra = "") {
+    return R"({"format": "slerpviz-scene", "version": 1, "keys": )" + keys + extra + "}";
+}
+const std::string kTwoKeys = R"([{"time": 0, "quat": [1,0,0,0]}, {"time": 1, "quat": [0,0,0,1]}])";
 
 std::string readFile(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -40,6 +48,23 @@ protected:
         std::ofstream(dir / "zero.json")
             << R"({"format":"slerpviz-scene","version":1,"keys":[{"time":0,"quat":[0,0,0,0]},{"time":1,"quat":[1,0,0,0]}]})";
         std::ofstream(dir / "bad.obj") << "v 1 2\nf 1 2 99\n";
+        std::ofstream(dir / "l.json") << sceneWith(kTwoKeys);
+        std::ofstream(dir / "1.json") << sceneWith(kTwoKeys);
+        ::mkfifo((dir / "fifo.json").c_str(), 0600);
+        // 64 MiB + 1 byte, sparse: refused by its size before it is read.
+        std::ofstream(dir / "huge.json").close();
+        fs::resize_file(dir / "huge.json", (64u << 20) + 1);
+        std::ofstream(dir / "dup.json") << sceneWith(kTwoKeys, R"(, "h": 0.2, "h": 0.4)");
+        std::ofstream(dir / "deep.json") << R"({"format": "slerpviz-scene", "version": )" << std::string(100000, '[')
+                                         << std::string(100000, ']') << "}";
+        std::ofstream(dir / "longformat.json") << R"({"format": ")" << std::string(5 << 20, 'x') << R"(", "version": 1})";
+        std::ofstream(dir / "times_huge.json") << sceneWith(R"([{"time": -1e308, "quat": [1,0,0,0]}, {"time": 0, "quat": [1,0,0,0]}, {"time": 1e308, "quat": [0,0,0,1]}])");
+        std::ofstream(dir / "times_tiny.json") << sceneWith(R"([{"time": 0, "quat": [1,0,0,0]}, {"time": 5e-324, "quat": [1,0,0,0]}, {"time": 1e-323, "quat": [0,0,0,1]}])");
+        std::ofstream(dir / "times_far.json") << sceneWith(R"([{"time": 1e15, "quat": [1,0,0,0]}, {"time": 1000000000000000.2, "quat": [1,0,0,0]}, {"time": 1000000000000000.4, "quat": [0,0,0,1]}])");
+        std::ofstream(dir / "duration.json") << sceneWith(kTwoKeys, R"(, "duration_s": 5e-324)");
+        std::ofstream(dir / "fifo_mtl.obj") << "mtllib fifo.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+        ::mkfifo((dir / "fifo.mtl").c_str(), 0600);
+        std::ofstream(dir / "zero_mtl.obj") << "mtllib ../../../../../../../../dev/zero\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
     }
     void TearDown() override { fs::remove_all(dir); }
     fs::path dir;
@@ -59,7 +84,9 @@ TEST_P(CliBadInput, ExitCodeMessageAndNoHalfWrittenFile) {
     EXPECT_NE(r.err.find(c.message), std::string::npos)
         << "stderr should name the problem (\"" << c.message << "\"), got: " << r.err;
     // One line: the message, and no stack trace or sanitizer report.
-    EXPECT_LE(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err;
+    EXPECT_LE(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err.substr(0, 2000);
+    EXPECT_LE(r.err.size(), c.maxErrBytes) << "a value was echoed whole: " << r.err.substr(0, 300);
+    EXPECT_EQ(readFile(dir / "l.json"), sceneWith(kTwoKeys)) << "an input was overwritten";
     EXPECT_EQ(readFile(dir / "precious.csv"), "precious\n");
     EXPECT_EQ(readFile(dir / "precious.png"), "precious\n");
     for (const auto& e : fs::recursive_directory_iterator(dir))
@@ -99,6 +126,23 @@ const BadInput kSampleCases[] = {
     {"window_h_nan", {"--h", "nan"}, 65, "--h must be a finite number"},
     {"window_unknown_method", {"--method", "warp"}, 64, "unknown method 'warp'"},
     {"window_zero_quaternion", {"--q", "0,0,0,0"}, 65, "zero-length quaternion"},
+    // Reading: only regular files of at most 64 MiB; never a hang on a FIFO or a read of /dev/zero.
+    {"scene_fifo", {"sample", "--scene", "@DIR/fifo.json", "--out", "@DIR/precious.csv"}, 66, "is a FIFO, not a regular file"},
+    {"scene_dev_zero", {"sample", "--scene", "/dev/zero", "--out", "@DIR/precious.csv"}, 66, "is a character device"},
+    {"scene_dev_urandom", {"sample", "--scene", "/dev/urandom", "--out", "-"}, 66, "is a character device"},
+    {"scene_too_large", {"sample", "--scene", "@DIR/huge.json", "--out", "-"}, 65, "too large"},
+    {"scene_duplicate_key", {"sample", "--scene", "@DIR/dup.json", "--out", "-"}, 65, "h: duplicate key"},
+    {"scene_deep_version", {"sample", "--scene", "@DIR/deep.json", "--out", "-"}, 65, "unsupported version an array"},
+    {"scene_5mb_format", {"sample", "--scene", "@DIR/longformat.json", "--out", "-"}, 65, "(5242880 bytes)"},
+    {"key_times_huge", {"sample", "--scene", "@DIR/times_huge.json", "--out", "@DIR/precious.csv"}, 65, "keys[0].time: must be in [-1e6, 1e6] s"},
+    {"key_times_denormal", {"sample", "--scene", "@DIR/times_tiny.json", "--out", "-"}, 65, "keys[1].time: too close"},
+    {"key_times_far", {"sample", "--scene", "@DIR/times_far.json", "--out", "-"}, 65, "keys[0].time: must be in"},
+    {"long_rotation_flag", {"sample", "--p", std::string(100 * 1024, '7'), "--out", "-"}, 65, "(102400 bytes)"},
+    {"long_method_flag", {"sample", "--method", std::string(100 * 1024, 'm'), "--out", "-"}, 64, "(102400 bytes)"},
+    // Output equal to an input (also through a symbolic link): refused, the input kept.
+    {"sample_out_is_scene", {"sample", "--scene", "@DIR/l.json", "--out", "@DIR/l.json"}, 64, "is the input file"},
+    {"sample_out_is_scene_via_dot", {"sample", "--scene", "@DIR/l.json", "--out", "@DIR/./l.json"}, 64, "is the input file"},
+    {"window_screenshot_is_scene", {"--scene", "@DIR/l.json", "--frames", "1", "--screenshot", "@DIR/l.json"}, 64, "is the input file"},
 };
 
 const BadInput kRenderCases[] = {
@@ -118,6 +162,24 @@ const BadInput kRenderCases[] = {
     {"render_no_gl_at_all", {"render", "--out", "@DIR/precious.png"}, 69, "osmesa", kNoGl},
     {"render_out_under_file", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "/dev/null/x.png"}, 73, "/dev/null/x.png"},
     {"render_out_is_directory", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "@DIR/adir"}, 73, "adir"},
+    {"render_out_is_scene", {"render", "--scene", "@DIR/l.json", "--out", "@DIR/l.json"}, 64, "is the input file"},
+    {"render_frame_is_scene", {"render", "--scene", "@DIR/1.json", "--frames", "2", "--out", "@DIR/{}.json"}, 64, "is the input file"},
+    {"render_width_overflow", {"render", "--frames", "2", "--out", "@DIR/f_{99999999999}.png"}, 64, "at most 9 digits"},
+    {"render_dash_with_frames", {"render", "--frames", "2", "--out", "-"}, 64, "standard output"},
+    {"render_duration_denormal", {"render", "--duration", "5e-324", "--out", "@DIR/a.png"}, 65, "--duration must be in"},
+    {"render_duration_file_denormal", {"render", "--scene", "@DIR/duration.json", "--out", "@DIR/a.png"}, 65, "duration_s: must be in"},
+    {"render_yaw_nan", {"render", "--yaw", "nan", "--out", "@DIR/a.png"}, 65, "--yaw must be a finite number"},
+    {"render_yaw_inf", {"render", "--yaw", "inf", "--out", "@DIR/a.png"}, 65, "--yaw must be a finite number"},
+    {"render_pitch_nan", {"render", "--pitch", "nan", "--out", "@DIR/a.png"}, 65, "--pitch must be a finite number"},
+    {"render_pitch_90", {"render", "--pitch", "90", "--out", "@DIR/a.png"}, 65, "--pitch must be in [-89, 89]"},
+    {"render_distance_tiny", {"render", "--distance", "0.5", "--out", "@DIR/a.png"}, 65, "--distance must be in [1.5, 100]"},
+    {"render_mtllib_fifo", {"render", "--model", "@DIR/fifo_mtl.obj", "--out", "@DIR/precious.png"}, 65, "is a FIFO"},
+    {"render_model_fifo", {"render", "--model", "@DIR/fifo.mtl", "--out", "@DIR/precious.png"}, 66, "is a FIFO"},
+    {"render_mtllib_dev_zero", {"render", "--model", "@DIR/zero_mtl.obj", "--out", "@DIR/precious.png"}, 65, "is a character device"},
+    // Mesa's OSMesa crashes inside itself here; the probe in a child turns that into 69.
+    {"osmesa_missing_gallium_driver", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "@DIR/precious.png"}, 69, "GALLIUM_DRIVER=zink", {"GALLIUM_DRIVER=zink"}},
+    {"osmesa_unknown_gallium_driver", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "@DIR/a.png"}, 69, "crashed", {"GALLIUM_DRIVER=nonexistent"}},
+    {"osmesa_glsl_110", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "@DIR/a.png"}, 69, "MESA_GLSL_VERSION_OVERRIDE=110", {"MESA_GLSL_VERSION_OVERRIDE=110"}},
 };
 
 std::string caseName(const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; }
