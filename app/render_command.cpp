@@ -12,6 +12,7 @@
 #include "program_pipe.hpp"
 
 #include "headless/context.hpp"
+#include "headless/frame_sequence.hpp"
 #include "headless/frame_writer.hpp"
 #include "headless/imgui_overlay.hpp"
 #include "headless/offscreen.hpp"
@@ -107,71 +108,24 @@ struct Session {
     std::unique_ptr<Renderer> renderer;
     std::unique_ptr<OffscreenTarget> target;
     std::unique_ptr<HeadlessUi> ui;
-    // The scene the target holds (under the panels, when there are any), for the next frame of a
-    // sequence to redraw only where it differs (Renderer::drawOver, damagedRects).
-    std::optional<FrameData> drawn;
-    // Where each frame drawn so far differed from the one before (nullopt: anywhere), so that an
-    // image that holds an earlier frame is brought up to date by reading back only those parts.
-    std::vector<std::optional<std::vector<PixelRect>>> changes;
+    std::optional<FrameSequence> frames; // each frame redrawn and read back where it changed
 };
 
 // Seconds spent in each phase, printed with SLERPVIZ_TIMING=1 (for the benchmark figures).
 struct Timing {
-    double build = 0, draw = 0, resolve = 0, read = 0, encode = 0, write = 0, wait = 0;
-    int frames = 0;
+    FrameSequence::Phases drawing;
+    double encode = 0, write = 0, wait = 0;
     bool toFfmpeg = false; // write: time spent writing frames into ffmpeg's pipe
 };
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-// Draws the scene at its current h and reads it into img (whose storage is reused).
-void renderInto(Session& s, SceneState& scene, int width, int height, Image& img, Timing& t) {
-    const double t0 = now();
-    FrameData f = buildFrame(scene, width, height);
-    const double t1 = now();
-    s.target->bind();
-    // The panels (made only when the scene shows them) are redrawn with the scene where either
-    // changed since the previous frame.
-    if (s.ui) s.ui->build(scene, width, height);
-    const SceneOverlay panels{[&] { return s.ui->changedSinceRendered(); }, [&](const PixelRect* r) { s.ui->render(r); }};
-    std::optional<std::vector<PixelRect>> changed = // since the previous frame; nullopt: anywhere
-        s.renderer->drawOver(s.drawn ? &*s.drawn : nullptr, f, s.ui ? &panels : nullptr);
-    if (s.ui) s.ui->rendered();
-    s.drawn = std::move(f);
-    glFinish(); // so that draw time is not billed to the readback
-    const double t2 = now();
-    s.target->resolve();
-    glFinish();
-    const double t3 = now();
-    // GL's rows (the PNG encoder flips them on its own thread); of a recycled image that holds
-    // an earlier frame, only what changed since.
-    const long long index = (long long)s.changes.size();
-    s.changes.push_back(changed);
-    std::optional<std::vector<PixelRect>> since;
-    if (img.sequenceFrame >= 0 && img.sequenceFrame < index) {
-        std::vector<PixelRect> all;
-        bool known = true;
-        for (long long k = img.sequenceFrame + 1; k <= index && known; ++k) {
-            const auto& c = s.changes[size_t(k)];
-            if (c) all.insert(all.end(), c->begin(), c->end());
-            else known = false;
-        }
-        if (known) since = mergedDamage(all, width, height);
-    }
-    s.target->readRawInto(img, since ? &*since : nullptr);
-    img.sequenceFrame = index;
-    img.changedSincePrevious = std::move(changed);
-    t.build += t1 - t0;
-    t.draw += t2 - t1;
-    t.resolve += t3 - t2;
-    t.read += now() - t3;
-    ++t.frames;
-}
-
-void printTiming(const Timing& t, double wallSec) {
-    if (!std::getenv("SLERPVIZ_TIMING") || t.frames == 0) return;
-    const double k = 1000.0 / t.frames;
+void printTiming(const Session& s, Timing& t, double wallSec) {
+    t.drawing = s.frames->phases();
+    const FrameSequence::Phases& d = t.drawing;
+    if (!std::getenv("SLERPVIZ_TIMING") || d.frames == 0) return;
+    const double k = 1000.0 / d.frames;
     std::fprintf(stderr, "slerpviz render: %d frames, ms per frame: build %.2f, draw %.2f, resolve %.2f, read %.2f, ",
-                 t.frames, t.build * k, t.draw * k, t.resolve * k, t.read * k);
+                 d.frames, d.build * k, d.draw * k, d.resolve * k, d.read * k);
     if (t.toFfmpeg)
         std::fprintf(stderr, "handed to ffmpeg %.2f; wall %.2f\n", t.write * k, wallSec * k);
     else
@@ -239,7 +193,7 @@ int renderVideo(Session& s, SceneState& scene, int width, int height, int frames
     bool fed = true;
     for (int i = 0; i < frames && fed; ++i) {
         scene.h = hAt(i);
-        renderInto(s, scene, width, height, img, timing); // a RenderError: the OutputFiles clean up
+        s.frames->renderInto(scene, img); // a RenderError: the OutputFiles clean up
         const double w0 = now();
         fed = ffmpeg.write(img.rgba.data(), img.rgba.size());
         timing.write += now() - w0;
@@ -394,13 +348,14 @@ int runRenderCommand(int argc, char** argv) {
         s.target = std::make_unique<OffscreenTarget>(width, height, msaa);
         if (std::getenv("SLERPVIZ_VERBOSE")) std::fprintf(stderr, "slerpviz render: %dx%d, %d samples\n", width, height, s.target->samples());
         if (scene.showUi) s.ui = std::make_unique<HeadlessUi>(*s.context, scene, defaultShaderDir());
+        s.frames.emplace(*s.renderer, *s.target, s.ui.get());
 
         Timing timing;
         const double wall0 = now();
         setActivity("drawing and encoding the frames");
         if (frames == 0) {
             Image img;
-            renderInto(s, scene, width, height, img, timing);
+            s.frames->renderInto(scene, img);
             const double t0 = now();
             PngEncoder encoder;
             const std::vector<std::uint8_t>& bytes = encoder.encode(img);
@@ -409,7 +364,7 @@ int runRenderCommand(int argc, char** argv) {
             if (std::string e = writeFileAtomic(out, bytes); !e.empty()) return fail(kCmd, kExitCantCreate, e);
             timing.encode = t1 - t0;
             timing.write = now() - t1;
-            printTiming(timing, now() - wall0);
+            printTiming(s, timing, now() - wall0);
             return kExitOk;
         }
 
@@ -417,7 +372,7 @@ int runRenderCommand(int argc, char** argv) {
         auto hAt = [&](int i) { return frames == 1 ? scene.h : t0 + (t1 - t0) * double(i) / double(frames - 1); };
         if (video) {
             const int rc = renderVideo(s, scene, width, height, frames, hAt, out, timing);
-            if (rc == kExitOk) printTiming(timing, now() - wall0);
+            if (rc == kExitOk) printTiming(s, timing, now() - wall0);
             return rc;
         }
         {
@@ -427,7 +382,7 @@ int runRenderCommand(int argc, char** argv) {
             for (int i = 0; i < frames; ++i) {
                 scene.h = hAt(i);
                 Image img = writer.takeImage();
-                renderInto(s, scene, width, height, img, timing);
+                s.frames->renderInto(scene, img);
                 if (!writer.submit(i, *numbered(out, i), std::move(img))) break;
             }
             const std::string e = writer.finish();
@@ -436,7 +391,7 @@ int runRenderCommand(int argc, char** argv) {
             timing.wait = writer.waitSeconds();
             if (!e.empty()) return fail(kCmd, writer.outOfMemory() ? kExitSoftware : kExitCantCreate, e);
         }
-        printTiming(timing, now() - wall0);
+        printTiming(s, timing, now() - wall0);
         return kExitOk;
     } catch (const RenderError& e) {
         return fail(kCmd, kExitSoftware, e.what());

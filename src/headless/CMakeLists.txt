@@ -10,6 +10,7 @@ add_library(slerpviz_headless STATIC
   png.cpp
   row_deflate.cpp
   frame_writer.cpp
+  frame_sequence.cpp
   imgui_overlay.cpp
   imgui_diff.cpp
   imgui_draw_gl.cpp)

@@ -2,6 +2,9 @@
 // methods change every frame. Resident memory must not grow past a small bound after warm-up, and
 // GL must raise no error. What a teacher's hour-long session in front of a class does, compressed.
 #include "headless/context.hpp"
+#include "headless/frame_sequence.hpp"
+#include "headless/frame_writer.hpp"
+#include "headless/png.hpp"
 #include "headless/imgui_overlay.hpp"
 #include "headless/offscreen.hpp"
 #include "render/frame.hpp"
@@ -16,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <unistd.h>
@@ -84,6 +88,64 @@ TEST(Soak, TwoThousandFramesWithoutGrowthOrGlError) {
     // 2 MiB: measured growth after warm-up is ~0.4 MiB (allocator and driver noise); a leak of
     // 1.2 KiB a frame (one small vector) would add 2.1 MiB over the 1,800 frames, one image a
     // frame (300 KiB) 500 MiB.
+    EXPECT_LE(peak - afterWarmup, 2 * 1024) << "resident memory grew after warm-up";
+#endif
+}
+
+// The path `render --frames` takes, for as long: FrameSequence (drawOver: only what changed is
+// redrawn, the panels' changes too; partial readback into recycled images) and the FrameWriter
+// (PNG encoding on a worker, atomic writes). Memory stays flat, GL raises no error, and the last
+// frame written equals a whole draw of the same scene.
+TEST(Soak, TwoThousandSequenceFramesThroughTheFrameWriter) {
+    ContextResult ctx = createHeadlessContext(HeadlessBackend::Auto);
+    if (!ctx.context) {
+        if (onCi()) FAIL() << "no headless GL context on CI: " << ctx.error;
+        GTEST_SKIP() << "no headless GL context: " << ctx.error;
+    }
+    constexpr int kW = 320, kH = 240, kFrames = 2000, kWarmup = 200;
+    const ModelLoad model = loadObjModel(defaultModelPath());
+    ASSERT_TRUE(model.ok) << model.error;
+    Renderer renderer(RendererConfig{}, model.mesh);
+    OffscreenTarget target(kW, kH, 0);
+    SceneState scene = presetScene(1);
+    HeadlessUi ui(*ctx.context, scene, "");
+    FrameSequence frames(renderer, target, &ui);
+    char tmpl[] = "/tmp/slerpviz_soak_XXXXXX";
+    ASSERT_NE(mkdtemp(tmpl), nullptr);
+    const std::string dir = tmpl;
+
+    long afterWarmup = 0, peak = 0;
+    {
+        FrameWriter writer(1);
+        for (int i = 0; i < kFrames; ++i) {
+            // Mostly small steps of h (partial redraws), a jump every 50 frames and a new preset
+            // every 20 (whole redraws; all of them seen in the warm-up).
+            if (i % 20 == 0) scene = presetScene((i / 20) % kPresetCount);
+            scene.h = i % 50 == 0 ? 0.9 * std::fmod(i * 0.37, 1.0) : std::clamp(scene.h + 0.002, 0.0, 1.0);
+            Image img = writer.takeImage();
+            frames.renderInto(scene, img);
+            const GLenum err = glGetError();
+            ASSERT_EQ(err, GLenum(GL_NO_ERROR)) << "GL error 0x" << std::hex << err << " at frame " << std::dec << i;
+            ASSERT_TRUE(writer.submit(i, dir + "/f" + std::to_string(i % 4) + ".png", std::move(img)));
+            const long rss = residentKiB();
+            if (i == kWarmup) afterWarmup = rss;
+            if (i > kWarmup) peak = std::max(peak, rss);
+        }
+        EXPECT_EQ(writer.finish(), "");
+    }
+    // Frame 1999 (f3.png) against the same scene drawn whole by a fresh sequence.
+    Image whole;
+    FrameSequence fresh(renderer, target, &ui);
+    fresh.renderInto(scene, whole);
+    PngEncoder encoder;
+    const std::vector<std::uint8_t>& bytes = encoder.encode(whole);
+    std::ifstream in(dir + "/f3.png", std::ios::binary);
+    const std::vector<std::uint8_t> written((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_TRUE(written == bytes) << "the last frame of the sequence differs from a whole draw";
+    std::filesystem::remove_all(dir);
+    std::printf("soak (sequence): RSS after %d warm-up frames %ld KiB, peak over the next %d frames %ld KiB (+%ld KiB)\n",
+                kWarmup, afterWarmup, kFrames - kWarmup, peak, peak - afterWarmup);
+#if !defined(__SANITIZE_ADDRESS__)
     EXPECT_LE(peak - afterWarmup, 2 * 1024) << "resident memory grew after warm-up";
 #endif
 }
