@@ -40,16 +40,27 @@ bool onCi() {
     return ci && std::string(ci) == "true";
 }
 
-TEST(Soak, TwoThousandFramesWithoutGrowthOrGlError) {
-    ContextResult ctx = createHeadlessContext(HeadlessBackend::Auto);
-    if (!ctx.context) {
-        if (onCi()) FAIL() << "no headless GL context on CI: " << ctx.error;
-        GTEST_SKIP() << "no headless GL context: " << ctx.error;
+constexpr int kW = 320, kH = 240, kFrames = 2000, kWarmup = 200;
+
+// A context and a renderer of the default model; skipped (failed on CI) without a context.
+class Soak : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ctx = createHeadlessContext(HeadlessBackend::Auto);
+        if (!ctx.context) {
+            if (onCi()) FAIL() << "no headless GL context on CI: " << ctx.error;
+            GTEST_SKIP() << "no headless GL context: " << ctx.error;
+        }
+        const ModelLoad model = loadObjModel(defaultModelPath());
+        ASSERT_TRUE(model.ok) << model.error;
+        renderer = std::make_unique<Renderer>(RendererConfig{}, model.mesh);
     }
-    constexpr int kW = 320, kH = 240, kFrames = 2000, kWarmup = 200;
-    const ModelLoad model = loadObjModel(defaultModelPath());
-    ASSERT_TRUE(model.ok) << model.error;
-    Renderer renderer(RendererConfig{}, model.mesh);
+    void TearDown() override { renderer.reset(); }
+    ContextResult ctx;
+    std::unique_ptr<Renderer> renderer;
+};
+
+TEST_F(Soak, TwoThousandFramesWithoutGrowthOrGlError) {
     OffscreenTarget target(kW, kH, 4);
     SceneState scene = presetScene(1);
     HeadlessUi ui(*ctx.context, scene, "");
@@ -66,7 +77,7 @@ TEST(Soak, TwoThousandFramesWithoutGrowthOrGlError) {
         scene.showUi = (i % 3) != 0;
 
         target.bind();
-        renderer.draw(buildFrame(scene, kW, kH));
+        renderer->draw(buildFrame(scene, kW, kH));
         if (scene.showUi) ui.draw(scene, kW, kH);
         const Image img = target.readback();
         ASSERT_EQ(img.rgba.size(), size_t(kW) * kH * 4);
@@ -96,20 +107,11 @@ TEST(Soak, TwoThousandFramesWithoutGrowthOrGlError) {
 // redrawn, the panels' changes too; partial readback into recycled images) and the FrameWriter
 // (PNG encoding on a worker, atomic writes). Memory stays flat, GL raises no error, and the last
 // frame written equals a whole draw of the same scene.
-TEST(Soak, TwoThousandSequenceFramesThroughTheFrameWriter) {
-    ContextResult ctx = createHeadlessContext(HeadlessBackend::Auto);
-    if (!ctx.context) {
-        if (onCi()) FAIL() << "no headless GL context on CI: " << ctx.error;
-        GTEST_SKIP() << "no headless GL context: " << ctx.error;
-    }
-    constexpr int kW = 320, kH = 240, kFrames = 2000, kWarmup = 200;
-    const ModelLoad model = loadObjModel(defaultModelPath());
-    ASSERT_TRUE(model.ok) << model.error;
-    Renderer renderer(RendererConfig{}, model.mesh);
+TEST_F(Soak, TwoThousandSequenceFramesThroughTheFrameWriter) {
     OffscreenTarget target(kW, kH, 0);
     SceneState scene = presetScene(1);
     HeadlessUi ui(*ctx.context, scene, "");
-    FrameSequence frames(renderer, target, &ui);
+    FrameSequence frames(*renderer, target, &ui);
     char tmpl[] = "/tmp/slerpviz_soak_XXXXXX";
     ASSERT_NE(mkdtemp(tmpl), nullptr);
     const std::string dir = tmpl;
@@ -135,7 +137,7 @@ TEST(Soak, TwoThousandSequenceFramesThroughTheFrameWriter) {
     }
     // Frame 1999 (f3.png) against the same scene drawn whole by a fresh sequence.
     Image whole;
-    FrameSequence fresh(renderer, target, &ui);
+    FrameSequence fresh(*renderer, target, &ui);
     fresh.renderInto(scene, whole);
     PngEncoder encoder;
     const std::vector<std::uint8_t>& bytes = encoder.encode(whole);
