@@ -9,9 +9,13 @@
 namespace slerpviz {
 namespace {
 
-void checkComplete(const char* what) {
+void checkComplete(const char* what, int width, int height) {
     const GLenum s = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (s != GL_FRAMEBUFFER_COMPLETE) throw RenderError(std::string(what) + " framebuffer incomplete (status " + std::to_string(s) + ")");
+    if (s == GL_FRAMEBUFFER_COMPLETE) return;
+    // 36054 (incomplete attachment) is what Mesa reports when it could not allocate the storage.
+    throw RenderError("cannot make the " + std::to_string(width) + "x" + std::to_string(height) + " " + what +
+                      " framebuffer (status " + std::to_string(s) +
+                      (s == GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT ? ": out of memory? try a smaller --size or --msaa 0)" : ")"));
 }
 
 // Depth only: nothing draws with a stencil, and clearing the depth of a packed depth-stencil
@@ -40,7 +44,7 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
         glBindFramebuffer(GL_FRAMEBUFFER, msFbo_.id());
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor_.id());
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msDepth_.id());
-        checkComplete("multisampled");
+        checkComplete("multisampled", width_, height_);
     }
     fbo_ = GlObject::create(GlKind::Framebuffer);
     color_ = renderbuffer(GL_RGBA8, width, height, 0);
@@ -50,7 +54,7 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
         depth_ = renderbuffer(kDepthFormat, width, height, 0);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
     }
-    checkComplete("resolve");
+    checkComplete("resolve", width_, height_);
     SLERPVIZ_GL_CHECK();
 }
 

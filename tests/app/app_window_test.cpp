@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 
 #include <cstdio>
 #include <cstdlib>
@@ -190,6 +192,23 @@ TEST_F(WindowTest, SavedSettingsApplyAndScriptedRunsLeaveThemAlone) {
     ASSERT_EQ(window("--frames 2 --size 640x400 --ui-scale 2").rc, 0);
     EXPECT_EQ(readText(conf / "window.json"), before) << "a scripted run rewrote the settings";
     EXPECT_FALSE(fs::exists(conf / "imgui.ini"));
+}
+
+// Settings files that are FIFOs (or devices) are not waited on: the window starts with its
+// defaults, says so, and they stay what they were.
+TEST_F(WindowTest, SettingsThatAreFifosDoNotHangTheStart) {
+    REQUIRE_XVFB();
+    const fs::path conf = dir / "config" / "slerpviz";
+    fs::create_directories(conf);
+    ASSERT_EQ(::mkfifo((conf / "window.json").c_str(), 0600), 0);
+    ASSERT_EQ(::mkfifo((conf / "imgui.ini").c_str(), 0600), 0);
+    const RunResult r = window("--frames 2 --size 640x400 --screenshot fifo.png", "timeout 60");
+    ASSERT_EQ(r.rc, 0) << r.out;
+    EXPECT_NE(r.out.find("imgui.ini: is a FIFO"), std::string::npos) << r.out;
+    EXPECT_EQ(readPng(dir / "fifo.png").w, 640);
+    struct stat st {};
+    ASSERT_EQ(::lstat((conf / "window.json").c_str(), &st), 0);
+    EXPECT_TRUE(S_ISFIFO(st.st_mode));
 }
 
 TEST_F(WindowTest, FlagsSetTheScene) {

@@ -188,3 +188,15 @@ std::string caseName(const ::testing::TestParamInfo<BadInput>& i) { return i.par
 
 INSTANTIATE_TEST_SUITE_P(Sample, CliBadInput, ::testing::ValuesIn(kSampleCases), caseName);
 INSTANTIATE_TEST_SUITE_P(Render, CliBadInput, ::testing::ValuesIn(kRenderCases), caseName);
+
+#if defined(__SANITIZE_ADDRESS__)
+// In the ASan + UBSan build (test.sh's second step) the table above runs against an instrumented
+// executable: every case there is then also a check for memory errors and undefined behaviour
+// (a sanitizer report fails its one-line check).
+TEST(CliBadInputBuild, TheTableRunsUnderAsanAndUbsan) {
+    std::ifstream in(SLERPVIZ_EXE, std::ios::binary);
+    const std::string exe((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(exe.find("__asan_init"), std::string::npos) << "slerpviz is not built with ASan";
+    EXPECT_NE(exe.find("__ubsan_handle"), std::string::npos) << "slerpviz is not built with UBSan";
+}
+#endif

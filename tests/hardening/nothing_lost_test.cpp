@@ -237,6 +237,26 @@ TEST_F(NothingLost, InterruptedRendersLeaveNothingBehind) {
     EXPECT_NE(runShell("pgrep -x ffmpeg").exitCode, 0) << "ffmpeg was left running";
 }
 
+// Memory running out is exit 70 with a message that says so, never an abort: an 8192x8192
+// render under address-space limits at which Mesa starts (under ~0.5 GB its shader compiler
+// itself crashes on a failed malloc, which no caller can catch) but the frame does not fit.
+TEST_F(NothingLost, RunningOutOfMemoryIsExit70) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "ASan reserves terabytes of address space: ulimit -v cannot apply";
+#else
+    for (const char* limit : {"1000000", "1300000"}) {
+        std::ofstream(dir / "big.png") << "old";
+        const ProcessResult r = runShell("ulimit -v " + std::string(limit) + " && " + shellQuote(kExe) +
+                                         " render --size 8192x8192 --msaa 0 --out " + shellQuote((dir / "big.png").string()));
+        EXPECT_EQ(r.signal, 0) << limit << ": " << r.err;
+        EXPECT_EQ(r.exitCode, 70) << limit << ": " << r.err;
+        EXPECT_NE(r.err.find("out of memory"), std::string::npos) << limit << ": " << r.err;
+        EXPECT_EQ(readFile(dir / "big.png"), "old");
+        EXPECT_EQ(temporaries(), 0);
+    }
+#endif
+}
+
 // ---- injected failures -------------------------------------------------------------------------
 
 // One writer run with the k-th write, fsync, close or rename failing (fault_inject.c). The run
