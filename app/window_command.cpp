@@ -430,7 +430,8 @@ int runWindowCommand(int argc, char** argv) {
             const std::string where = std::filesystem::absolute(path).string();
             ui.status = err.empty() ? "screenshot saved: " + where : "screenshot failed: " + err;
             ui.statusIsError = !err.empty();
-            std::fprintf(err.empty() ? stdout : stderr, "slerpviz: %s\n", ui.status.c_str());
+            // A screenshot to standard output ("-") keeps stdout for the PNG alone.
+            std::fprintf(err.empty() && path != "-" ? stdout : stderr, "slerpviz: %s\n", ui.status.c_str());
             if (!err.empty() && lastFrame) exitCode = kExitCantCreate;
             ui.requestScreenshot = false;
         }

@@ -109,6 +109,7 @@ KeyEdit setKeyTime(SceneState& s, int index, double time) {
     if (!validIndex(s, index)) return refused("no key selected");
     if (s.isTwoKey()) return refused("p and q have times 0 and 1: add a key to make a sequence");
     if (!std::isfinite(time)) return refused("time must be a finite number");
+    if (const std::string e = checkKeyTime(time); !e.empty()) return refused("time " + e);
     const auto& keys = s.sequence.keys;
     const size_t i = size_t(index);
     const bool hasPrev = i > 0, hasNext = i + 1 < keys.size();

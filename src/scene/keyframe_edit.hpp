@@ -13,7 +13,7 @@
 //   keeps its place relative to them.
 // - move up / down: key i's orientation swaps with its neighbour's; the times stay in their slots
 //   (the list of times never changes), so the sequence stays sorted.
-// - set time: accepted only if finite and at least kMinKeyGap after the previous key's time and
+// - set time: accepted only if finite, within ±kMaxKeyTime and at least kMinKeyGap after the previous key's time and
 //   before the next key's; otherwise refused with a message, the sequence untouched. Two keys
 //   have fixed times 0 and 1.
 // After every edit s.selectedKey points at the key edited (the new one for add and duplicate) and
@@ -21,14 +21,11 @@
 #pragma once
 
 #include "scene.hpp"
+#include "scene_rules.hpp" // kMinKeyGap, kMaxKeyTime: the scene file's rules, so every edit loads again
 
 #include <string>
 
 namespace slerpviz {
-
-// The smallest time between two keys, seconds: 1 ms, well above the 1e-6 s step of
-// sequenceSpeed()'s finite differences, so that each segment is sampled inside itself.
-inline constexpr double kMinKeyGap = 1e-3;
 
 struct KeyEdit {
     bool ok = false;

@@ -10,8 +10,9 @@
 namespace slerpviz {
 
 // Key times in seconds: finite, |t| <= kMaxKeyTime, each at least kMinKeyGap after the one
-// before. The gap keeps every segment wider than the 1e-6 s differences that measure omega
-// (and than rounding: [0, 5e-324, 1e-323] or [1e15, 1e15 + 0.2] are refused, not drawn as NaN).
+// before. The gap keeps every segment wider than the 1e-6 s differences that measure omega, so
+// that each segment is sampled inside itself (and wider than rounding: [0, 5e-324, 1e-323] or
+// [1e15, 1e15 + 0.2] are refused, not drawn as NaN). The key editor keeps the same rules.
 inline constexpr double kMaxKeyTime = 1e6;
 inline constexpr double kMinKeyGap = 1e-3;
 // duration_s / --duration: 0 (none), or in [kMinDuration, kMaxDuration] seconds.

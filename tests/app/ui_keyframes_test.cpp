@@ -182,8 +182,13 @@ TEST_F(KeyframesTest, TimeFieldAppliesValidTimesAndRefusesUnsortedOnes) {
     typeTime(4, "4");
     EXPECT_EQ(times(), (std::vector<double>{-1, 1.5, 2, 4}));
     expectValid();
-    // The rule by itself: a non-finite time is refused.
+    // The rule by itself: a non-finite time is refused, and so is one the scene file would
+    // refuse (beyond 1e6 s): whatever the editor accepts saves and loads again.
     EXPECT_FALSE(setKeyTime(scene, 1, std::nan("")).ok);
+    const KeyEdit far = setKeyTime(scene, 3, 2e6);
+    EXPECT_FALSE(far.ok);
+    EXPECT_NE(far.message.find("must be in [-1e6, 1e6]"), std::string::npos) << far.message;
+    EXPECT_TRUE(parseScene(sceneToJson(scene)).ok) << parseScene(sceneToJson(scene)).error;
 }
 
 TEST_F(KeyframesTest, SelectedKeyIsEditedWithTheKeyEditors) {
