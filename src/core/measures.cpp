@@ -97,6 +97,43 @@ double curvatureS3(Method m, const Quatd& p, const Quatd& q, double h, const Int
     return std::sqrt(std::max(0.0, vv * aa - va * va)) / std::pow(vv, 1.5);
 }
 
+Form5Condition form5Condition(const Quatd& p, const Quatd& q, Path path) {
+    Form5Condition c;
+    const Quatd qa = alignForPath(p, q, path);
+    const Quatd lp = quatLog(p), lq = quatLog(qa);
+    c.logP = {lp.x, lp.y, lp.z};
+    c.logQ = {lq.x, lq.y, lq.z};
+    c.logDistance = glm::length(c.logP - c.logQ);
+    c.logCross = glm::length(glm::cross(c.logP, c.logQ));
+    // Tolerances: logs are at most pi long; 1e-9 as for the residuals. The branch test has
+    // room either side (with the short arc the distance is <= pi/2 or >= 3 pi/2).
+    const bool parallel = c.logCross < 1e-9;
+    const bool within = c.logDistance <= M_PI + 1e-9;
+    auto minusOne = [](const Quatd& r) { return r.w < 0 && std::abs(r.w + 1.0) < 1e-12; };
+    if (parallel && within) c.verdict = Form5Verdict::Agrees;
+    else if (minusOne(p) || minusOne(qa)) c.verdict = Form5Verdict::LogOfMinusOne;
+    else if (!parallel) c.verdict = Form5Verdict::AxesDiffer;
+    else c.verdict = Form5Verdict::PrincipalBranch;
+    return c;
+}
+
+const char* form5VerdictText(Form5Verdict v) {
+    switch (v) {
+    case Form5Verdict::Agrees:
+        return "log p and log q' are parallel and |log p - log q'| <= pi: form 5 is SLERP";
+    case Form5Verdict::AxesDiffer:
+        return "p and q' do not commute (their logs are not parallel): p^(1-h) q'^h leaves the "
+               "great circle";
+    case Form5Verdict::PrincipalBranch:
+        return "p and q' share an axis, but their logs point opposite ways and their angles add past "
+               "pi: p^(1-h) q'^h turns the other way round (the principal log's branch)";
+    case Form5Verdict::LogOfMinusOne:
+        return "p or q' is -1, whose log has no axis (taken as pi about x): form 5 leaves the "
+               "other key's axis";
+    }
+    return "";
+}
+
 EquivalenceReport equivalenceReport(const Quatd& p, const Quatd& q, int steps, Path path) {
     EquivalenceReport rep;
     rep.steps = std::max(1, steps);
@@ -114,9 +151,12 @@ EquivalenceReport equivalenceReport(const Quatd& p, const Quatd& q, int steps, P
         }
         const Quatd s = slerpSin(p, qa, h);
         rep.sinFormulaResidual = std::max(rep.sinFormulaResidual, quatAngle(ref, s));
+        rep.sinFormulaNormError = std::max(rep.sinFormulaNormError, std::abs(norm4(s) - 1.0));
         const Quatd back = slerpSin(qa, p, 1.0 - h);
         rep.symmetryResidual = std::max(rep.symmetryResidual, quatAngle(s, back));
     }
+    rep.form5 = form5Condition(p, q, path);
+    rep.form5CurvatureMid = curvatureS3(Method::Form5, p, q, 0.5, opt);
     return rep;
 }
 

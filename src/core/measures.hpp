@@ -47,6 +47,34 @@ Vec3d rotateVector(const Quatd& q, const Vec3d& v); // q normalised first
 double curvatureS3(Method m, const Quatd& p, const Quatd& q, double h,
                    const InterpOptions& opt = {});
 
+// When form 5 is SLERP. Let q' be q after the path choice (-q for the short arc when p.q < 0)
+// and log the principal logarithm (log r = a u with a in [0, pi]; log(-1) has no axis, and
+// quatLog takes pi x). Then p^(1-h) q'^h = SLERP(p, q', h) for every h in [0, 1] if and only if
+//     log p and log q' are parallel (p and q' commute)  and  |log p - log q'| <= pi.
+// Why: parallel logs a n and b n give p^(1-h) q'^h = exp(((1-h) a + h b) n) = p exp(h (b - a) n),
+// and SLERP = p (p^-1 q')^h = p exp(h w n) with w = b - a brought into [-pi, pi] by the principal
+// log of p^-1 q' = exp((b - a) n): the two agree exactly when |b - a| <= pi (else they differ by
+// exp(2 pi h n), -1 at h = 1/2: another rotation everywhere but there). Non-parallel logs make
+// the two exponentials not multiply into one exponential: form 5 leaves the great circle.
+// With the short arc p.q' >= 0, so |b - a| <= pi/2 or >= 3 pi/2: the angles add past pi only
+// when the axes point opposite ways (e.g. 288 and 72 deg about z: q' = -q is 144 deg about -z).
+enum class Form5Verdict {
+    Agrees,          // the condition holds: form 5 is SLERP
+    AxesDiffer,      // p and q' do not commute: p^(1-h) q'^h is not a great circle
+    PrincipalBranch, // one axis, but |log p - log q'| > pi: the logs' angles add past pi
+    LogOfMinusOne,   // p or q' is -1, whose log has no axis (taken as pi x): form 5 leaves the axis
+};
+struct Form5Condition {
+    Form5Verdict verdict = Form5Verdict::Agrees;
+    Vec3d logP{0, 0, 0}, logQ{0, 0, 0}; // principal logs of p and q' (vector parts)
+    double logDistance = 0.0;           // |log p - log q'|, compared with pi
+    double logCross = 0.0;              // |log p x log q'|: 0 when p and q' commute
+    bool agrees() const { return verdict == Form5Verdict::Agrees; }
+};
+Form5Condition form5Condition(const Quatd& p, const Quatd& q, Path path = Path::Shortest);
+// One sentence for the verdict, for the panels and the README ("the logs' angles add past pi").
+const char* form5VerdictText(Form5Verdict v);
+
 // Max over h of the S^3 distance (quatAngle) between each method and the reference
 // (slerpReference, long double great circle), and the symmetry residual
 // max_h |Slerp(p,q,h) - Slerp(q',p,1-h)| where q' is q after the path choice.
@@ -59,6 +87,11 @@ struct EquivalenceReport {
     // 170 deg about -u, short arc) commute while p^(1-h) q^h runs the other way round.
     bool pqCommute = false;
     double commutatorNorm = 0.0;          // |p q - q p|
+    Form5Condition form5;                 // the exact condition and why form 5 departs
+    // max_h | |Slerp(h)| - 1 | of the sin formula: for unit keys it is already unit (rounding
+    // only); only non-unit input would need the normalising the lecture asks for.
+    double sinFormulaNormError = 0.0;
+    double form5CurvatureMid = 0.0;       // curvature on S^3 at h = 1/2 (SLERP's is 1)
     int steps = 0;
 };
 EquivalenceReport equivalenceReport(const Quatd& p, const Quatd& q, int steps = 100,

@@ -27,7 +27,7 @@ constexpr std::array<PresetInfo, kPresetCount> kPresets{{
     {"axes differ: form 5",
      "p^(1-h) q^h is not SLERP when p and q do not commute (pq != qp)."},
     {"same axis: form 5",
-     "Rotations about one axis commute, so all five forms give SLERP."},
+     "30 and 150 deg about z: one axis, logs the same way, angles within 180 deg, so all five forms give SLERP here (one axis alone is not enough: see Equivalence)."},
     {"homework: r^h",
      "SLERP = p (p^-1 q)^h: r = p^-1 q, and r^h by the closed form (cos(h theta/2), u sin(h theta/2))."},
     {"Euler LERP",

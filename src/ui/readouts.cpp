@@ -112,6 +112,17 @@ void sequenceReadouts(const SceneState& s) {
                 s.signAlign ? ", keys sign-aligned" : "");
 }
 
+// Why form 5 departs, in a few words for the Live tab's summary line.
+const char* form5CauseShort(Form5Verdict v) {
+    switch (v) {
+    case Form5Verdict::AxesDiffer: return "; form 5 departs: pq \xE2\x89\xA0 qp";
+    case Form5Verdict::PrincipalBranch: return "; form 5 departs: the logs' angles add past \xCF\x80";
+    case Form5Verdict::LogOfMinusOne: return "; form 5 departs: log(-1) has no axis";
+    case Form5Verdict::Agrees: break;
+    }
+    return "";
+}
+
 // One line of the Equivalence tab for the Live tab: do the five forms agree with SLERP here?
 void equivalenceSummary(const SceneState& s) {
     const EquivalenceReport r = equivalenceReport(s.p(), s.q(), 50, s.path);
@@ -123,7 +134,7 @@ void equivalenceSummary(const SceneState& s) {
         ImGui::TextColored(kOkColor, "all five lecture forms agree with SLERP here");
     else
         ImGui::TextColored(kWarnColor, "%d of the five forms agree with SLERP%s (see Equivalence)", agree,
-                           r.formResidual[4] >= kEquivalenceTolerance ? "; form 5 departs: pq \xE2\x89\xA0 qp" : "");
+                           r.form5.agrees() ? "" : form5CauseShort(r.form5.verdict));
     ImGui::PopTextWrapPos();
 }
 
@@ -141,10 +152,10 @@ void equivalenceTab(const SceneState& s) {
         ImGui::TableSetupColumn("max residual", ImGuiTableColumnFlags_WidthStretch, 1.2f);
         ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthStretch, 1.0f);
         ImGui::TableHeadersRow();
-        auto row = [](Method m, double residual) {
+        auto row = [](Method m, double residual, const char* label) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
-            ImGui::TextColored(methodImColor(m), "%s", methodLabel(m));
+            ImGui::TextColored(methodImColor(m), "%s", label);
             ImGui::TableNextColumn();
             ImGui::Text("%.2e rad", residual);
             ImGui::TableNextColumn();
@@ -154,22 +165,28 @@ void equivalenceTab(const SceneState& s) {
                 ImGui::TextColored(kErrorColor, "departs");
         };
         const Method forms[5] = {Method::Form1, Method::Form2, Method::Form3, Method::Form4, Method::Form5};
-        for (int i = 0; i < 5; ++i) row(forms[i], r.formResidual[size_t(i)]);
-        row(Method::Slerp, r.sinFormulaResidual);
+        for (int i = 0; i < 5; ++i) row(forms[i], r.formResidual[size_t(i)], methodLabel(forms[i]));
+        row(Method::Slerp, r.sinFormulaResidual, "sin formula");
         ImGui::EndTable();
     }
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::Text("sin formula: max ||Slerp(h)| - 1| = %.1e: for unit keys it is unit already "
+                "(rounding only); only non-unit keys would need normalising.",
+                r.sinFormulaNormError);
     ImGui::Text("symmetry: max |Slerp(p,q,h) - Slerp(q,p,1-h)| = %.2e", r.symmetryResidual);
-    ImGui::Text("|pq - qp| = %.3e  (%s)", r.commutatorNorm,
-                r.pqCommute ? "p and q commute" : "p and q do not commute");
-    if (r.formResidual[4] >= kEquivalenceTolerance) {
-        ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextColored(kWarnColor,
-                           "Form 5, p^(1-h) q^h, departs because p and q do not commute "
-                           "(|pq - qp| = %.3f): it equals SLERP only when p and q share an axis "
-                           "(or one of them is the identity).",
-                           r.commutatorNorm);
-        ImGui::PopTextWrapPos();
-    }
+    if (dot4(s.p(), s.q()) < 0.0 && s.path == Path::Shortest)
+        ImGui::TextDisabled("(p.q < 0: each side flips its second key, so the two sides differ by -1: "
+                            "the same rotation)");
+    // Form 5's exact condition (core/measures.hpp), with q' = q after the path choice.
+    ImGui::Text("form 5 is SLERP iff log p || log q' and |log p - log q'| <= \xCF\x80:");
+    ImGui::Text("  |log p x log q'| = %.2e, |log p - log q'| = %.4f (\xCF\x80 = 3.1416), |pq - qp| = %.2e",
+                r.form5.logCross, r.form5.logDistance, r.commutatorNorm);
+    ImGui::TextColored(r.form5.agrees() ? kOkColor : kWarnColor, "%s.", form5VerdictText(r.form5.verdict));
+    if (!r.form5.agrees())
+        ImGui::Text("What shows it (its speed may be constant): its path is up to %.3f rad from SLERP's, "
+                    "curvature on S^3 at h = 1/2: %.3f (SLERP: 1).",
+                    r.formResidual[4], r.form5CurvatureMid);
+    ImGui::PopTextWrapPos();
     ImGui::TextDisabled("agrees: residual < %.0e (double rounding through exp/log ~1e-15)",
                         kEquivalenceTolerance);
 }

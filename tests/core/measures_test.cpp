@@ -181,5 +181,105 @@ TEST(Form5, DepartsForCommutingKeysAcrossTheLogBranchCut) {
     for (int f = 0; f < 4; ++f) EXPECT_LT(r.formResidual[size_t(f)], kEquivalenceTolerance) << f;
 }
 
+// form5Condition is the exact condition: over random families of each case its verdict says
+// "agrees" exactly when the measured residual (against the long-double great circle) is below
+// the tolerance, and names the right cause when it is not.
+void expectVerdictMatchesResidual(const Quatd& p, const Quatd& q, Path path, const std::string& what) {
+    const EquivalenceReport r = equivalenceReport(p, q, 40, path);
+    const bool agrees = r.formResidual[4] < kEquivalenceTolerance;
+    EXPECT_EQ(r.form5.agrees(), agrees) << what << ": residual " << r.formResidual[4] << ", verdict "
+                                        << form5VerdictText(r.form5.verdict) << ", |log p - log q'| "
+                                        << r.form5.logDistance;
+    if (!agrees) {
+        EXPECT_GT(r.formResidual[4], 1e-3) << what << ": departures are never marginal";
+    }
+}
+
+TEST(Form5Condition, RandomAxesDiffer) {
+    std::mt19937_64 rng = makeRng(501);
+    for (int i = 0; i < 300; ++i) {
+        const Quatd p = randomUnitQuat<double>(rng), q = randomUnitQuat<double>(rng);
+        for (Path path : {Path::Shortest, Path::AsGiven}) {
+            const Form5Condition c = form5Condition(p, q, path);
+            EXPECT_EQ(c.verdict, Form5Verdict::AxesDiffer) << i;
+            expectVerdictMatchesResidual(p, q, path, "random " + std::to_string(i));
+        }
+    }
+}
+
+TEST(Form5Condition, OneAxisAgreesUnlessTheAnglesAddPastPi) {
+    std::mt19937_64 rng = makeRng(502);
+    std::uniform_real_distribution<double> angle(0.0, 360.0);
+    int branch = 0, agree = 0;
+    for (int i = 0; i < 400; ++i) {
+        const Vec3d u = randomUnitVec<double>(rng);
+        const double a = angle(rng), b = angle(rng);
+        // q about u or about -u: both commute with p.
+        const Quatd p = fromAxisAngleDeg(u, a), q = fromAxisAngleDeg(i % 2 ? u : -u, b);
+        for (Path path : {Path::Shortest, Path::AsGiven}) {
+            const Form5Condition c = form5Condition(p, q, path);
+            EXPECT_TRUE(c.verdict == Form5Verdict::Agrees || c.verdict == Form5Verdict::PrincipalBranch)
+                << form5VerdictText(c.verdict);
+            // The rule by hand: signed half-angles along u after the path choice.
+            const Quatd qa = alignForPath(p, q, path);
+            auto signedHalf = [&](const Quatd& r) {
+                const double s = glm::dot(Vec3d(r.x, r.y, r.z), u);
+                return std::atan2(std::abs(s), r.w) * (s < 0 ? -1.0 : 1.0);
+            };
+            const bool byHand = std::abs(signedHalf(p) - signedHalf(qa)) <= M_PI;
+            EXPECT_EQ(c.agrees(), byHand) << a << " " << b;
+            (c.agrees() ? agree : branch) += 1;
+            expectVerdictMatchesResidual(p, q, path, "axis " + std::to_string(i));
+        }
+    }
+    EXPECT_GT(branch, 50);
+    EXPECT_GT(agree, 50);
+}
+
+TEST(Form5Condition, MinusOneHasNoAxis) {
+    std::mt19937_64 rng = makeRng(503);
+    std::uniform_real_distribution<double> angle(190.0, 350.0); // p.1 < 0: the short arc flips q
+    for (int i = 0; i < 200; ++i) {
+        const Vec3d u = randomUnitVec<double>(rng);
+        const Quatd p = fromAxisAngleDeg(u, angle(rng)), id(1, 0, 0, 0);
+        const Form5Condition c = form5Condition(p, id, Path::Shortest);
+        EXPECT_EQ(c.verdict, Form5Verdict::LogOfMinusOne) << i;
+        expectVerdictMatchesResidual(p, id, Path::Shortest, "identity " + std::to_string(i));
+        // As given, q = 1 has log 0: form 5 is SLERP.
+        EXPECT_TRUE(form5Condition(p, id, Path::AsGiven).agrees());
+        expectVerdictMatchesResidual(p, id, Path::AsGiven, "identity as given " + std::to_string(i));
+    }
+}
+
+// The two cases, by the numbers.
+TEST(Form5Condition, TheLecturesCommutingCounterexamples) {
+    const Quatd p288 = fromAxisAngleDeg({0, 0, 1}, 288), q72 = fromAxisAngleDeg({0, 0, 1}, 72);
+    const EquivalenceReport a = equivalenceReport(p288, q72);
+    EXPECT_TRUE(a.pqCommute);
+    EXPECT_EQ(a.form5.verdict, Form5Verdict::PrincipalBranch);
+    EXPECT_NEAR(a.formResidual[4], M_PI, 1e-6);
+    EXPECT_NEAR(a.form5.logDistance, 288.0 * M_PI / 180.0, 1e-12); // 144 deg + 144 deg
+
+    const Quatd p270 = fromAxisAngleDeg({0, 0, 1}, 270), id(1, 0, 0, 0);
+    const EquivalenceReport b = equivalenceReport(p270, id);
+    EXPECT_EQ(b.form5.verdict, Form5Verdict::LogOfMinusOne);
+    const Quatd mid = interpolate(Method::Form5, p270, id, 0.5);
+    EXPECT_NEAR(mid.w, 0.0, 1e-12);
+    EXPECT_NEAR(mid.x, 0.383, 1e-3);
+    EXPECT_NEAR(mid.y, 0.924, 1e-3);
+    EXPECT_NEAR(mid.z, 0.0, 1e-12);
+}
+
+// What flags form 5 when its speed is constant: its distance from SLERP's path and its
+// curvature (x90 / y90: sqrt 2 at h = 1/2, SLERP's 1). And the sin formula is unit already.
+TEST(Form5Condition, CurvatureAndSinFormulaNorm) {
+    const EquivalenceReport r = equivalenceReport(fromAxisAngleDeg({1, 0, 0}, 90), fromAxisAngleDeg({0, 1, 0}, 90));
+    EXPECT_NEAR(r.form5CurvatureMid, std::sqrt(2.0), 1e-4);
+    EXPECT_GT(r.formResidual[4], 0.1);
+    EXPECT_LT(r.sinFormulaNormError, 1e-15);
+    for (const auto& pr : spreadPairs(200, 1e-3, 504))
+        EXPECT_LT(equivalenceReport(pr.p, pr.q, 20).sinFormulaNormError, 1e-14);
+}
+
 } // namespace
 } // namespace slerpviz::test
