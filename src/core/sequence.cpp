@@ -44,6 +44,30 @@ Quatd squadControl(const Quatd& prev, const Quatd& cur, const Quatd& next) {
     return cur * quatExp((a + b) * -0.25);
 }
 
+// Why this s_i. With X = log(q_i^-1 s_i), SQUAD's derivative in its local h, as q^-1 dq/dh, is
+// a + 2X leaving key i (segment i at h = 0) and -b - 2X arriving (segment i-1 at h = 1): there
+// the outer weight 2h(1-h) is 0 with slope +-2, so only the key-to-key slerp, whose log is a or
+// -b, and the pull towards s_i contribute. t = t_0 + d h, so d/dt = (1/d) d/dh: C^1 in time needs
+// (a + 2X) / dNext = (-b - 2X) / dPrev, i.e. X = -(dPrev a + dNext b) / (2 (dPrev + dNext)):
+// Kochanek-Bartels' scaling of the uniform tangent (a - b) / 2 by 2 d / (dPrev + dNext) on each
+// side. As the two h-tangents always sum to a - b, no other single s_i is C^1. Written as the
+// uniform exponent plus a term in r = (dPrev - dNext) / (dPrev + dNext), so that keys whose
+// even spacing was lost to rounding (times in 0.1 s steps) stay within rounding of it.
+Quatd squadControl(const Quatd& prev, const Quatd& cur, const Quatd& next, double dPrev,
+                   double dNext) {
+    // Even spacing keeps Shoemake's bits (r = 0 could still flip the sign of a zero component);
+    // durations outside the precondition get a defined result, not NaN.
+    if (dPrev == dNext || !(dPrev > 0.0) || !(dNext > 0.0)) return squadControl(prev, cur, next);
+    const Quatd inv = glm::conjugate(cur);
+    const Quatd a = quatLog(inv * next);
+    const Quatd b = quatLog(inv * prev);
+    // r from the shorter over the longer, k in [0, 1], so that neither the sum nor a ratio of
+    // durations can overflow (1e308 s, or 1e-300 s beside 1e10 s); |r| <= 1.
+    const double k = std::min(dPrev, dNext) / std::max(dPrev, dNext);
+    const double r = std::copysign((1.0 - k) / (1.0 + k), dPrev - dNext);
+    return cur * quatExp((a + b + (a - b) * r) * -0.25);
+}
+
 SegmentAt segmentAt(const std::vector<Keyframe>& keys, double t) {
     SegmentAt seg;
     // Segment i starts at key i, so i counts the keys 1 .. n-2 at or before t; extrapolation
@@ -62,13 +86,18 @@ SegmentAt segmentAt(const std::vector<Keyframe>& keys, double t) {
 
 namespace {
 
-// Key i's control point, an end key standing in for its missing outer neighbour: the arguments
-// the per-evaluation code always passed, so computing it once gives the same bits.
+// Key i's control point, scaled to the two segments' durations. An end key stands in for its
+// missing outer neighbour and keeps Shoemake's uniform control: with no segment beyond it there
+// is no speed to match, so the end tangents are as they always were.
 Quatd controlAt(const std::vector<Keyframe>& keys, size_t i) {
     const Quatd& cur = keys[i].q;
-    const Quatd& prev = i > 0 ? keys[i - 1].q : cur;
-    const Quatd& next = i + 1 < keys.size() ? keys[i + 1].q : cur;
-    return squadControl(prev, cur, next);
+    if (i == 0 || i + 1 == keys.size()) {
+        const Quatd& prev = i > 0 ? keys[i - 1].q : cur;
+        const Quatd& next = i + 1 < keys.size() ? keys[i + 1].q : cur;
+        return squadControl(prev, cur, next);
+    }
+    return squadControl(keys[i - 1].q, cur, keys[i + 1].q, keys[i].time - keys[i - 1].time,
+                        keys[i + 1].time - keys[i].time);
 }
 
 // keys sign-aligned already (when enabled); control: one per key, or empty for a one-off

@@ -1,5 +1,6 @@
 // Keyframe sequences: keys with times, piecewise interpolation with any method, and SQUAD
-// (Shoemake 1987) for a C^1 curve through the keys. p and q are the two-key case.
+// (Shoemake 1987, tangents scaled to the key times) for a curve through the keys whose angular
+// velocity is continuous at every key, however unevenly spaced. p and q are the two-key case.
 #pragma once
 
 #include "interpolate.hpp"
@@ -35,9 +36,17 @@ std::string validateSequence(const Sequence& s);
 // Keys after sign alignment (when enabled): key i is negated when dot(key i-1, key i) < 0.
 std::vector<Keyframe> alignedKeys(const Sequence& s, bool signAlign);
 
-// Shoemake's inner control point for key i: s_i = q_i exp(-(log(q_i^-1 q_{i+1}) +
-// log(q_i^-1 q_{i-1})) / 4); end keys use themselves as their outer neighbour.
+// Shoemake's inner control point for key i of evenly spaced keys: s_i = q_i exp(-(log(q_i^-1
+// q_{i+1}) + log(q_i^-1 q_{i-1})) / 4); end keys use themselves as their outer neighbour.
 Quatd squadControl(const Quatd& prev, const Quatd& cur, const Quatd& next);
+// The same for keys at any times, dPrev = t_i - t_{i-1} and dNext = t_{i+1} - t_i (> 0): with
+// a = log(q_i^-1 q_{i+1}), b = log(q_i^-1 q_{i-1}), s_i = q_i exp(-(dPrev a + dNext b) /
+// (2 (dPrev + dNext))), so that the curve's angular velocity leaving the key equals the one
+// arriving, in rad/s: 2 (a - b) / (dPrev + dNext) in the body frame, the two segments' turns
+// over their total time (derived in sequence.cpp). dPrev == dNext returns the uniform control
+// above, bit for bit; durations that are not positive numbers give the uniform control too.
+Quatd squadControl(const Quatd& prev, const Quatd& cur, const Quatd& next, double dPrev,
+                   double dNext);
 
 // Segment index i (keys i, i+1) and local h for time t. Before the first key or after the last,
 // the end segment is used and h extrapolates (h < 0 or h > 1); a key starts its segment. Found by
@@ -84,7 +93,7 @@ public:
 private:
     SequenceOptions opt_;
     std::vector<Keyframe> keys_;
-    std::vector<Quatd> control_; // SQUAD's s_i for key i; empty for piecewise
+    std::vector<Quatd> control_; // SQUAD's time-aware s_i for key i; empty for piecewise
 };
 
 } // namespace slerpviz

@@ -1,5 +1,5 @@
 // Keyframe sequences: validation messages, segment lookup, sign alignment, and SQUAD's C^1 speed
-// against piecewise SLERP's jumps at the keys.
+// against piecewise SLERP's jumps at the keys, at even and uneven key times.
 #include "test_support.hpp"
 
 #include "core/sequence.hpp"
@@ -153,6 +153,9 @@ TEST(Sequence, SignAlignmentKeepsSquadOnTheShortArc) {
 // The definitions before PreparedSequence, kept here as the independent reference: every
 // evaluation copies and sign-aligns all keys, scans for its segment from the first key and
 // computes SQUAD's two control points afresh. O(n) each; what the prepared form must reproduce.
+// Since issue 13 an interior key's control point takes its two segments' durations (the sweep
+// below has uneven times, so it would fail on time-blind controls); uniformSquad keeps the
+// time-blind formula written out, for the evenly spaced keys where both must agree.
 namespace reference {
 
 std::vector<Keyframe> aligned(const Sequence& s, bool signAlign) {
@@ -182,10 +185,37 @@ Quatd evaluate(const Sequence& s, double t, const SequenceOptions& opt) {
     const Quatd& b = keys[i + 1].q;
     if (opt.kind == SequenceMethod::Piecewise)
         return interpolate(opt.method, a, b, seg.h, opt.interp);
+    // End keys keep the uniform control, standing in for their missing outer neighbour.
+    auto control = [&](size_t k) {
+        const Quatd& cur = keys[k].q;
+        if (k == 0) return squadControl(cur, cur, keys[k + 1].q);
+        if (k + 1 == keys.size()) return squadControl(keys[k - 1].q, cur, cur);
+        return squadControl(keys[k - 1].q, cur, keys[k + 1].q, keys[k].time - keys[k - 1].time,
+                            keys[k + 1].time - keys[k].time);
+    };
+    const Quatd sa = control(i);
+    const Quatd sb = control(i + 1);
+    const double h = seg.h;
+    return slerpSin(slerpSin(a, b, h), slerpSin(sa, sb, h), 2.0 * h * (1.0 - h));
+}
+
+// Shoemake's SQUAD as it was before issue 13, blind to the key times: s_i = q_i exp(-(log(q_i^-1
+// q_{i+1}) + log(q_i^-1 q_{i-1})) / 4), written out here rather than through squadControl.
+Quatd uniformControl(const Quatd& prev, const Quatd& cur, const Quatd& next) {
+    const Quatd inv = glm::conjugate(cur);
+    return cur * quatExp((quatLog(inv * next) + quatLog(inv * prev)) * -0.25);
+}
+
+Quatd uniformSquad(const Sequence& s, double t, bool signAlign) {
+    const std::vector<Keyframe> keys = aligned(s, signAlign);
+    const SegmentAt seg = segmentLinear(keys, t);
+    const size_t i = size_t(seg.index);
+    const Quatd& a = keys[i].q;
+    const Quatd& b = keys[i + 1].q;
     const Quatd& prev = i > 0 ? keys[i - 1].q : a;
     const Quatd& next = i + 2 < keys.size() ? keys[i + 2].q : b;
-    const Quatd sa = squadControl(prev, a, b);
-    const Quatd sb = squadControl(a, b, next);
+    const Quatd sa = uniformControl(prev, a, b);
+    const Quatd sb = uniformControl(a, b, next);
     const double h = seg.h;
     return slerpSin(slerpSin(a, b, h), slerpSin(sa, sb, h), 2.0 * h * (1.0 - h));
 }
@@ -335,6 +365,174 @@ TEST(Sequence, PreparedEvaluationEqualsTheOldDefinitionBitForBit) {
     }
     EXPECT_GT(flipped, 10) << "sign alignment must flip keys for the sweep to test it";
     EXPECT_GT(checked, 60 * 40);
+}
+
+// 3..8 random unit keys (sign alignment makes each dot with the previous one >= 0) with
+// durations uniform in [0.2, 5] s: neighbouring durations differ by up to a factor of 25.
+Sequence unevenSequence(std::mt19937_64& rng) {
+    std::uniform_int_distribution<int> count(3, 8);
+    std::uniform_real_distribution<double> start(-5.0, 5.0), gap(0.2, 5.0);
+    Sequence s;
+    double t = start(rng);
+    for (int i = count(rng); i > 0; --i) {
+        s.keys.push_back({t, randomUnitQuat<double>(rng)});
+        t += gap(rng);
+    }
+    return s;
+}
+
+Vec3d vec(const Quatd& q) {
+    return Vec3d(q.x, q.y, q.z);
+}
+
+// Body-frame angular velocity (rad/s) from one side of t: the rotation vector of
+// q(t)^-1 q(t + side d) over side d, d = 1e-6 s. It errs by |w'| d / 2 (truncation) and by
+// ~1e-16 / 1e-6 = 1e-10 rad/s (rounding).
+Vec3d angularVelocity(const PreparedSequence& p, double t, int side) {
+    constexpr double d = 1e-6;
+    const double dt = side * d;
+    const Quatd q0 = *safeNormalize(p.evaluate(t)), q1 = *safeNormalize(p.evaluate(t + dt));
+    Quatd r = glm::conjugate(q0) * q1;
+    if (r.w < 0) r = -r;                 // the same rotation; log's short branch
+    return vec(quatLog(r)) * (2.0 / dt); // a quaternion angle is half the rotation
+}
+
+TEST(Sequence, SquadAngularVelocityIsContinuousAtKeysWhateverTheTimes) {
+    // At an interior key both one-sided velocities must equal 2 (a - b) / (dPrev + dNext) with
+    // a = log(q_i^-1 q_{i+1}), b = log(q_i^-1 q_{i-1}) (sequence.hpp). Each side errs by
+    // |w'| d / 2, measured at most 2.8e-4 of the speed over this sweep: 1 % is 35 times that.
+    // Time-blind SQUAD scales the two sides by dPrev / dNext, in [1/25, 25] here (worst 95 %).
+    std::mt19937_64 rng = makeRng(103);
+    SequenceOptions opt;
+    opt.kind = SequenceMethod::Squad;
+    int keysChecked = 0, uneven = 0;
+    double worstSpeed = 0, worstVector = 0, worstPredicted = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        const Sequence s = unevenSequence(rng);
+        const PreparedSequence p(s, opt);
+        const std::vector<Keyframe>& k = p.keys();
+        for (size_t i = 1; i + 1 < k.size(); ++i) {
+            const double t = k[i].time, dPrev = t - k[i - 1].time, dNext = k[i + 1].time - t;
+            uneven += std::abs(dPrev / dNext - 1) > 0.05;
+            const std::string what = "trial " + std::to_string(trial) + " key " + std::to_string(i);
+            const double l = p.speed(t, -1), r = p.speed(t, +1);
+            EXPECT_EQ(sequenceSpeed(s, opt, t, -1), l) << what;
+            EXPECT_EQ(sequenceSpeed(s, opt, t, +1), r) << what;
+            const double speedGap = std::abs(l - r) / std::max(l, r);
+            EXPECT_LT(speedGap, 0.01) << what << ": omega " << l << " | " << r;
+            const Vec3d wl = angularVelocity(p, t, -1), wr = angularVelocity(p, t, +1);
+            const double vectorGap =
+                glm::length(wl - wr) / std::max(glm::length(wl), glm::length(wr));
+            EXPECT_LT(vectorGap, 0.01) << what << ": direction or size differs";
+            const Quatd inv = glm::conjugate(k[i].q);
+            const Vec3d want = (vec(quatLog(inv * k[i + 1].q)) - vec(quatLog(inv * k[i - 1].q))) *
+                               (2.0 / (dPrev + dNext));
+            const double predictedGap =
+                std::max(glm::length(wl - want), glm::length(wr - want)) / glm::length(want);
+            EXPECT_LT(predictedGap, 0.01) << what << ": not the chord velocity";
+            worstSpeed = std::max(worstSpeed, speedGap);
+            worstVector = std::max(worstVector, vectorGap);
+            worstPredicted = std::max(worstPredicted, predictedGap);
+            ++keysChecked;
+        }
+    }
+    std::printf("SQUAD at %d uneven keys: worst relative gap, speed %.2e, velocity %.2e, vs the "
+                "chord velocity %.2e\n",
+                keysChecked, worstSpeed, worstVector, worstPredicted);
+    EXPECT_GT(keysChecked, 600);
+    EXPECT_GT(uneven, keysChecked * 9 / 10) << "the sweep must have uneven neighbouring segments";
+}
+
+TEST(Sequence, SquadPassesThroughEveryKeyAtUnevenTimes) {
+    // At a key its segment starts (h = 0), where SQUAD is the key up to the rounding of its
+    // slerps, ~1e-16. One ulp before it the previous segment ends, h = 1 less ~1e-16 / 0.2 s,
+    // which adds ulp(t) (< 1e-14 s for |t| < 40) times omega. Measured 8.7e-15 rad at worst.
+    std::mt19937_64 rng = makeRng(104);
+    SequenceOptions opt;
+    opt.kind = SequenceMethod::Squad;
+    double worst = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        const Sequence s = unevenSequence(rng);
+        const PreparedSequence p(s, opt);
+        for (size_t i = 0; i < p.keys().size(); ++i) {
+            const Keyframe& k = p.keys()[i];
+            const double at = rotationAngleBetween(p.evaluate(k.time), k.q);
+            const double before =
+                rotationAngleBetween(p.evaluate(std::nextafter(k.time, -INFINITY)), k.q);
+            EXPECT_LT(at, 1e-12) << "trial " << trial << " key " << i;
+            EXPECT_LT(before, 1e-12) << "trial " << trial << " key " << i << " from the left";
+            EXPECT_TRUE(sameBits(evaluateSequence(s, k.time, opt), p.evaluate(k.time)));
+            worst = std::max({worst, at, before});
+        }
+    }
+    std::printf("SQUAD through uneven keys: %.2e rad at worst\n", worst);
+}
+
+TEST(Sequence, SquadOmegaRatiosAtTheIssueTimesAreOne) {
+    // Issue 13: keys at 0, 1, 3, 3.5, 6 s. Time-blind SQUAD has the same tangent in h on both
+    // sides, so omega right / left = dPrev / dNext = 0.5, 4 and 0.2; time-aware, 1. One-sided
+    // differences err by |omega'| d / 2 per side, d = 1e-6 s (measured 2.2e-5 relative): 1e-3.
+    const Sequence s = seq({{0, fromAxisAngleDeg({0, 0, 1}, 0)},
+                            {1, fromAxisAngleDeg({0, 0, 1}, 90)},
+                            {3, fromAxisAngleDeg({1, 0, 0}, 90)},
+                            {3.5, fromAxisAngleDeg({0, 1, 1}, 120)},
+                            {6, fromAxisAngleDeg({0, 1, 0}, 60)}});
+    SequenceOptions opt;
+    opt.kind = SequenceMethod::Squad;
+    const PreparedSequence p(s, opt);
+    for (size_t i = 1; i + 1 < s.keys.size(); ++i) {
+        const double t = s.keys[i].time;
+        EXPECT_NEAR(p.speed(t, +1) / p.speed(t, -1), 1.0, 1e-3) << "key at t = " << t;
+    }
+}
+
+// Time-aware SQUAD must not change the curve of evenly spaced keys: bit for bit where the
+// durations are exactly equal, within rounding where typed times make them differ by ulps.
+TEST(Sequence, SquadOnEvenlySpacedKeysIsShoemakesUniformCurve) {
+    std::mt19937_64 rng = makeRng(105);
+    std::uniform_int_distribution<int> eighths(1, 40), start(-5, 5), count(2, 12);
+    int checked = 0, roundedUneven = 0;
+    double worstRounded = 0;
+    for (int trial = 0; trial < 100; ++trial) {
+        // Integer start, steps in eighths of a second: every time and duration is exact, so
+        // the two durations at each key are equal and the bits must be Shoemake's.
+        Sequence exact, tenths;
+        const double step = eighths(rng) / 8.0, t0 = start(rng);
+        for (int i = count(rng) + 1; i > 0; --i) {
+            const Quatd q = randomUnitQuat<double>(rng);
+            exact.keys.push_back({t0 + step * double(exact.keys.size()), q});
+            // 0.1 s steps: sums of 0.1 round, so neighbouring durations differ by an ulp or so.
+            tenths.keys.push_back({t0 + 0.1 * double(tenths.keys.size()), q});
+        }
+        for (size_t i = 1; i + 1 < tenths.keys.size(); ++i)
+            roundedUneven += tenths.keys[i].time - tenths.keys[i - 1].time !=
+                             tenths.keys[i + 1].time - tenths.keys[i].time;
+        for (bool align : {true, false}) {
+            SequenceOptions opt;
+            opt.kind = SequenceMethod::Squad;
+            opt.signAlign = align;
+            const PreparedSequence p(exact, opt), pt(tenths, opt);
+            for (double t : probeTimes(exact, rng)) {
+                const Quatd want = reference::uniformSquad(exact, t, align);
+                ASSERT_TRUE(sameBits(p.evaluate(t), want)) << "trial " << trial << " t " << t;
+                ASSERT_TRUE(sameBits(evaluateSequence(exact, t, opt), want)) << "t " << t;
+                ++checked;
+            }
+            for (double t : probeTimes(tenths, rng)) {
+                // Within the keys; beyond them extrapolated h reaches -n and n + 1, where the
+                // outer weight 2h(1-h) (up to ~300) magnifies the same ulps to ~5e-11 rad.
+                if (t < tenths.keys.front().time || t > tenths.keys.back().time) continue;
+                const Quatd want = reference::uniformSquad(tenths, t, align);
+                worstRounded = std::max(worstRounded, rotationAngleBetween(pt.evaluate(t), want));
+            }
+        }
+    }
+    EXPECT_GT(checked, 100 * 2 * 30);
+    EXPECT_GT(roundedUneven, 100) << "0.1 s steps must round to unequal durations somewhere";
+    // The durations' ulps move a control point by ~1e-15 rad; the curve follows within ~1e-15
+    // with sign alignment and ~1e-13 without (long-arc inner slerps near antipodal magnify it).
+    std::printf("SQUAD, keys in 0.1 s steps vs time-blind: %.2e rad at worst\n", worstRounded);
+    EXPECT_LT(worstRounded, 1e-12);
 }
 
 } // namespace
