@@ -1,7 +1,7 @@
 # The slerpviz executable: subcommands sample (core only), render (headless) and the window.
 find_package(CLI11 REQUIRED)
 
-add_library(slerpviz_cli STATIC cli_common.cpp sample_command.cpp)
+add_library(slerpviz_cli STATIC cli_common.cpp sample_command.cpp report_command.cpp)
 target_include_directories(slerpviz_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slerpviz_cli PUBLIC slerpviz_core slerpviz_scene CLI11::CLI11
                       PRIVATE slerpviz_warnings)

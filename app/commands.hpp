@@ -5,6 +5,7 @@
 namespace slerpviz {
 
 int runSampleCommand(int argc, char** argv);
+int runReportCommand(int argc, char** argv); // the Readouts panel's numbers, as text or JSON
 int runRenderCommand(int argc, char** argv);
 int runWindowCommand(int argc, char** argv); // the interactive visualizer (default)
 

@@ -19,6 +19,7 @@ void printUsage(std::FILE* out) {
     std::fputs("usage: slerpviz [window options]        open the interactive visualizer\n"
                "       slerpviz render [options] --out FILE.png   render a frame with no display\n"
                "       slerpviz sample [options] --out FILE.csv   write sampled curves as CSV\n"
+               "       slerpviz report [options] [--json]   every number the Readouts panel shows\n"
                "Run 'slerpviz <command> --help' for the options of each command.\n",
                out);
 }
@@ -27,6 +28,7 @@ int run(int argc, char** argv) {
     if (argc >= 2) {
         const char* cmd = argv[1];
         if (std::strcmp(cmd, "sample") == 0) return slerpviz::runSampleCommand(argc - 1, argv + 1);
+        if (std::strcmp(cmd, "report") == 0) return slerpviz::runReportCommand(argc - 1, argv + 1);
         if (std::strcmp(cmd, "render") == 0) return slerpviz::runRenderCommand(argc - 1, argv + 1);
         if (std::strcmp(cmd, "window") == 0) return slerpviz::runWindowCommand(argc - 1, argv + 1);
         if (std::strcmp(cmd, "help") == 0) {
@@ -35,7 +37,7 @@ int run(int argc, char** argv) {
         }
         if (cmd[0] != '-') {
             std::fprintf(stderr,
-                         "slerpviz: unknown command %s (commands: render, sample, window; "
+                         "slerpviz: unknown command %s (commands: render, sample, report, window; "
                          "see 'slerpviz help')\n",
                          slerpviz::quotedValue(cmd).c_str());
             return slerpviz::kExitUsage;

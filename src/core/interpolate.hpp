@@ -25,7 +25,7 @@ enum class Method {
     Form2,     // (p q^-1)^(1-h) q
     Form3,     // (q p^-1)^h p
     Form4,     // q (q^-1 p)^(1-h)
-    Form5,     // p^(1-h) q^h: equals SLERP only when p and q commute (share an axis)
+    Form5,     // p^(1-h) q^h: SLERP only under form5Condition (measures.hpp)
 };
 inline constexpr std::array<Method, 9> kMethods{Method::Lerp,  Method::Nlerp, Method::Slerp,
                                                 Method::EulerLerp, Method::Form1, Method::Form2,

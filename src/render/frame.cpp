@@ -75,15 +75,6 @@ std::vector<double> hValues(double h0, double h1, int steps) {
     return v;
 }
 
-SequenceOptions sequenceOptions(const SceneState& s, Method m) {
-    SequenceOptions o;
-    o.method = m;
-    o.kind = s.sequenceKind;
-    o.signAlign = s.signAlign;
-    o.interp = s.interpOptions();
-    return o;
-}
-
 bool isSquad(const SceneState& s) { return !s.isTwoKey() && s.sequenceKind == SequenceMethod::Squad; }
 
 // The methods drawn: SQUAD ignores the method, so a SQUAD sequence shows one curve.

@@ -13,8 +13,6 @@ void hRange(const SceneState& s, double& hMin, double& hMax) {
     }
 }
 
-namespace {
-
 SequenceOptions sequenceOptions(const SceneState& s, Method m) {
     SequenceOptions opt;
     opt.method = m;
@@ -23,6 +21,8 @@ SequenceOptions sequenceOptions(const SceneState& s, Method m) {
     opt.interp = s.interpOptions();
     return opt;
 }
+
+namespace {
 
 // h is the lesson's parameter directly (times of p, q are 0 and 1 by construction); no sign
 // alignment here: the path option alone decides the arc.

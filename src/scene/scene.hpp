@@ -61,6 +61,10 @@ struct SceneState {
 // of a sequence otherwise. The slider, playback and the drawn traces and graph all use it.
 void hRange(const SceneState& s, double& hMin, double& hMax);
 
+// How the scene's keys are interpolated by method m: its sequence kind (piecewise for two keys),
+// sign alignment and path option. The one place that says it (frame, readouts, CSV).
+SequenceOptions sequenceOptions(const SceneState& s, Method m);
+
 // Orientation of the object for method m at parameter h (time for sequences). Each call on a
 // sequence of n keys costs O(n) (sign alignment); loops use PreparedOrientation.
 Quatd orientationAt(const SceneState& s, Method m, double h);

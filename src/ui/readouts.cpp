@@ -5,6 +5,7 @@
 #include "ui_common.hpp"
 
 #include "core/measures.hpp"
+#include "scene/readout_numbers.hpp"
 
 #include <imgui.h>
 
@@ -30,37 +31,29 @@ double speedInUnit(const SceneState& s, double omegaRadPerH) {
 }
 const char* speedUnit(const SceneState& s) { return s.durationSec > 0.0 ? "deg/s" : "rad/h"; }
 
-void twoKeyReadouts(const SceneState& s) {
-    const Quatd& p = s.p();
-    const Quatd q = alignForPath(p, s.q(), s.path);
-    const double c = dot4(p, q);
-    const double omega = quatAngle(p, q);
-    const double sinOmega = std::sin(omega);
-    ImGui::Text("cos " OMEGA_UC " = p" CDOT "q = %+.4f%s", c,
-                s.path == Path::Shortest && dot4(p, s.q()) < 0.0 ? "  (with -q)" : "");
-    ImGui::SameLine(ImGui::GetFontSize() * 12.5f);
+void twoKeyReadouts(const ReadoutNumbers& n, const SceneState& s) {
+    const TwoKeyNumbers& t = *n.twoKey;
+    ImGui::Text("cos " OMEGA_UC " = p" CDOT "q = %+.4f%s", t.cosOmega, t.flipped ? "  (with -q: the short arc)" : "");
     ImGui::Text(OMEGA_UC " = %.2f" DEG "   rotation " THETA " = 2" OMEGA_UC " = %.2f" DEG,
-                omega * kRadToDeg, 2.0 * omega * kRadToDeg);
-    // sin(Omega) below ~1e-12: the weights' limits (1-h, h) are what slerpSin uses.
-    if (sinOmega > 1e-12) {
+                t.omega * kRadToDeg, 2.0 * t.omega * kRadToDeg);
+    if (!t.sinOmegaZero) {
         ImGui::Text("weights at h = %.3f:  sin((1-h)" OMEGA_UC ")/sin " OMEGA_UC " = %.4f,  sin(h" OMEGA_UC
                     ")/sin " OMEGA_UC " = %.4f",
-                    s.h, std::sin((1.0 - s.h) * omega) / sinOmega, std::sin(s.h * omega) / sinOmega);
+                    s.h, t.weightP, t.weightQ);
     } else {
         ImGui::Text("sin weights at h = %.3f: sin " OMEGA_UC " = 0, limits (1-h, h) = (%.4f, %.4f)",
-                    s.h, 1.0 - s.h, s.h);
+                    s.h, t.weightP, t.weightQ);
     }
-    const Quatd l = lerpRaw(p, q, s.h);
-    const double ln = norm4(l);
-    ImGui::TextColored(methodImColor(Method::Lerp), "|raw LERP(h)| = %.4f%s", ln,
-                       ln < 0.999 ? "  (not unit: it cuts through S^3)" : "");
+    ImGui::TextColored(methodImColor(Method::Lerp), "|raw LERP(h)| = %.4f%s", t.rawLerpNorm,
+                       t.rawLerpNorm < 0.999 ? "  (not unit: it cuts through S^3)" : "");
 }
 
-void methodsTable(const SceneState& s) {
+void methodsTable(const ReadoutNumbers& n, const SceneState& s) {
     const bool two = s.isTwoKey();
+    const bool squad = !two && s.sequenceKind == SequenceMethod::Squad;
     const ImGuiTableFlags flags = ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg |
                                   ImGuiTableFlags_SizingFixedFit;
-    if (!ImGui::BeginTable("methods", two ? 5 : 3, flags)) return;
+    if (!ImGui::BeginTable("methods", two ? 6 : 3, flags)) return;
     ImGui::TableSetupColumn("method");
     ImGui::TableSetupColumn("q(h) = (w, x, y, z)");
     ImGui::TableSetupColumn("|q|");
@@ -69,39 +62,46 @@ void methodsTable(const SceneState& s) {
         std::snprintf(hdr, sizeof hdr, OMEGA_LC "(h) %s", speedUnit(s));
         ImGui::TableSetupColumn(hdr);
         ImGui::TableSetupColumn(OMEGA_LC " max/min");
+        ImGui::TableSetupColumn("\xCE\xBA on S^3");
     }
     ImGui::TableHeadersRow();
-    const InterpOptions opt = s.interpOptions();
-    for (Method m : s.methods) {
-        const Quatd qh = orientationAt(s, m, s.h);
+    for (const MethodNumbers& m : n.methods) {
+        const Quatd& qh = m.q;
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
-        ImGui::TextColored(methodImColor(m), "%s", shortMethodLabel(m));
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", methodLabel(m));
+        // A SQUAD sequence draws one curve whatever the methods: name it so.
+        ImGui::TextColored(methodImColor(m.method), "%s", squad ? "SQUAD" : shortMethodLabel(m.method));
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", squad ? "SQUAD through the keys" : methodLabel(m.method));
         ImGui::TableNextColumn();
         ImGui::Text("%+.3f %+.3f %+.3f %+.3f", qh.w, qh.x, qh.y, qh.z);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", formatQuat(qh).c_str());
         ImGui::TableNextColumn();
-        ImGui::Text("%.4f", norm4(qh));
+        ImGui::Text("%.4f", m.norm);
+        if (squad) break;
         if (!two) continue;
         ImGui::TableNextColumn();
-        ImGui::Text("%.3f", speedInUnit(s, angularSpeed(m, s.p(), s.q(), s.h, opt)));
+        ImGui::Text("%.3f", speedInUnit(s, m.omega));
         ImGui::TableNextColumn();
-        // 64 intervals: the ratio of a smooth speed curve is resolved to well under 1 %.
-        double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
-        for (const Sample& smp : sampleMethod(m, s.p(), s.q(), 64, opt, 0.0, 1.0)) {
-            lo = std::min(lo, smp.omega);
-            hi = std::max(hi, smp.omega);
-        }
-        // Below 1e-9 rad/h the keys coincide (or the speed vanishes): no meaningful ratio.
-        if (hi < 1e-9)
+        if (!m.omegaMaxOverMin)
             ImGui::TextDisabled("(at rest)");
-        else if (lo < 1e-9 * hi)
+        else if (std::isinf(*m.omegaMaxOverMin))
             ImGui::Text("\xE2\x88\x9E");
         else
-            ImGui::Text("%.3f", hi / lo);
+            ImGui::Text("%.3f", *m.omegaMaxOverMin);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.3f", m.curvature);
     }
     ImGui::EndTable();
+    if (two) {
+        const auto has = [&](Method m) {
+            return std::any_of(n.methods.begin(), n.methods.end(), [m](const MethodNumbers& x) { return x.method == m; });
+        };
+        ImGui::PushTextWrapPos(0.0f);
+        if (has(Method::Slerp) && has(Method::Nlerp))
+            ImGui::TextDisabled("SLERP and NLERP run on the same great circle (\xCE\xBA = 1), NLERP at a "
+                                "speed that changes with h; raw LERP's chord is straight (\xCE\xBA = 0).");
+        ImGui::PopTextWrapPos();
+    }
 }
 
 void sequenceReadouts(const SceneState& s) {
@@ -124,8 +124,8 @@ const char* form5CauseShort(Form5Verdict v) {
 }
 
 // One line of the Equivalence tab for the Live tab: do the five forms agree with SLERP here?
-void equivalenceSummary(const SceneState& s) {
-    const EquivalenceReport r = equivalenceReport(s.p(), s.q(), 50, s.path);
+void equivalenceSummary(const ReadoutNumbers& n) {
+    const EquivalenceReport& r = *n.equivalence;
     int agree = 0;
     for (double res : r.formResidual) agree += res < kEquivalenceTolerance;
     ImGui::Spacing();
@@ -138,13 +138,13 @@ void equivalenceSummary(const SceneState& s) {
     ImGui::PopTextWrapPos();
 }
 
-void equivalenceTab(const SceneState& s) {
+void equivalenceTab(const ReadoutNumbers& n, const SceneState& s) {
     if (!s.isTwoKey()) {
         ImGui::TextWrapped("The equivalence of the five forms is about two keys p and q: load a "
                            "two-key preset (1-9).");
         return;
     }
-    const EquivalenceReport r = equivalenceReport(s.p(), s.q(), 100, s.path);
+    const EquivalenceReport& r = *n.equivalence;
     ImGui::TextWrapped("Max over h of the S^3 angle to a long-double great-circle SLERP (%d steps):",
                        r.steps);
     if (ImGui::BeginTable("equiv", 3, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg)) {
@@ -191,7 +191,7 @@ void equivalenceTab(const SceneState& s) {
                         kEquivalenceTolerance);
 }
 
-void homeworkTab(SceneState& s, UiState& ui) {
+void homeworkTab(const ReadoutNumbers& n, SceneState& s, UiState& ui) {
     ImGui::TextWrapped("r = (cos(" THETA "/2), u sin(" THETA "/2)):  r^h = (cos(h" THETA
                        "/2), u sin(h" THETA "/2)).  Compare with exp(h log r).");
     const float w = ImGui::GetFontSize() * 14.0f;
@@ -215,23 +215,20 @@ void homeworkTab(SceneState& s, UiState& ui) {
         ImGui::TextColored(kErrorColor, "the axis must be a non-zero vector");
         return;
     }
-    const Quatd r = fromAxisAngleDeg(axis, ui.hwAngleDeg);
-    const Quatd closed = powClosedForm(r, ui.hwH);
-    const Quatd viaExp = quatPow(r, ui.hwH);
+    const HomeworkNumbers hw = homeworkNumbers(fromAxisAngleDeg(axis, ui.hwAngleDeg), ui.hwH);
+    const Quatd& r = hw.r;
     ImGui::Text("r            = (%+.6f, %+.6f, %+.6f, %+.6f)", r.w, r.x, r.y, r.z);
-    ImGui::Text("closed form  = (%+.6f, %+.6f, %+.6f, %+.6f)", closed.w, closed.x, closed.y, closed.z);
-    ImGui::Text("exp(h log r) = (%+.6f, %+.6f, %+.6f, %+.6f)", viaExp.w, viaExp.x, viaExp.y, viaExp.z);
-    const double diff = diffNorm(closed, viaExp);
-    ImGui::TextColored(diff < 1e-12 ? kOkColor : kWarnColor, "|difference| = %.2e", diff);
+    ImGui::Text("closed form  = (%+.6f, %+.6f, %+.6f, %+.6f)", hw.closedForm.w, hw.closedForm.x, hw.closedForm.y,
+                hw.closedForm.z);
+    ImGui::Text("exp(h log r) = (%+.6f, %+.6f, %+.6f, %+.6f)", hw.viaExp.w, hw.viaExp.x, hw.viaExp.y, hw.viaExp.z);
+    ImGui::TextColored(hw.difference < 1e-12 ? kOkColor : kWarnColor, "|difference| = %.2e", hw.difference);
     if (s.isTwoKey()) {
         // The homework's answer: Slerp(p, q, h) = p r^h with r = p^-1 q.
-        const Quatd p = s.p(), q = alignForPath(p, s.q(), s.path);
-        const Quatd answer = p * powClosedForm(inverseUnit(p) * q, s.h);
-        const Quatd ref = slerpSin(p, q, s.h);
+        const Quatd& answer = n.homeworkAnswer;
         ImGui::Separator();
         ImGui::Text("p (p^-1 q)^h at the scene's h = %.3f: (%+.4f, %+.4f, %+.4f, %+.4f)", s.h,
                     answer.w, answer.x, answer.y, answer.z);
-        ImGui::Text("vs the sin formula: |difference| = %.2e", diffNorm(answer, ref));
+        ImGui::Text("vs the sin formula: |difference| = %.2e", n.homeworkAnswerDifference);
     }
 }
 
@@ -246,21 +243,23 @@ void drawReadoutsWindow(SceneState& s, UiState& ui, const PanelsRect& r) {
     if (ImGui::Begin("Readouts###readouts", nullptr, fixed)) {
         if (ImGui::BeginTabBar("tabs")) {
             auto flag = [&](int tab) { return ui.selectTab == tab ? ImGuiTabItemFlags_SetSelected : 0; };
+            // The numbers `slerpviz report` prints, computed once a frame.
+            const ReadoutNumbers n = readoutNumbers(s);
             if (ImGui::BeginTabItem("Live", nullptr, flag(0))) {
                 if (s.isTwoKey())
-                    twoKeyReadouts(s);
+                    twoKeyReadouts(n, s);
                 else
                     sequenceReadouts(s);
-                methodsTable(s);
-                if (s.isTwoKey()) equivalenceSummary(s);
+                methodsTable(n, s);
+                if (s.isTwoKey()) equivalenceSummary(n);
                 ImGui::EndTabItem();
             }
             if (ImGui::BeginTabItem("Equivalence", nullptr, flag(1))) {
-                equivalenceTab(s);
+                equivalenceTab(n, s);
                 ImGui::EndTabItem();
             }
             if (ImGui::BeginTabItem("Homework", nullptr, flag(2))) {
-                homeworkTab(s, ui);
+                homeworkTab(n, s, ui);
                 ImGui::EndTabItem();
             }
             ImGui::EndTabBar();

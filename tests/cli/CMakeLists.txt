@@ -1,6 +1,6 @@
-# Tests of `slerpviz sample` as a user runs it: the built executable, its CSV, exit codes, stderr.
-add_executable(slerpviz_cli_tests sample_command_test.cpp)
-target_link_libraries(slerpviz_cli_tests PRIVATE slerpviz_test_support GTest::gtest_main slerpviz_warnings)
+# Tests of `slerpviz sample` and `slerpviz report` as a user runs them: the built executable, its CSV, exit codes, stderr.
+add_executable(slerpviz_cli_tests sample_command_test.cpp report_command_test.cpp)
+target_link_libraries(slerpviz_cli_tests PRIVATE slerpviz_test_support slerpviz_scene GTest::gtest_main slerpviz_warnings)
 target_compile_definitions(slerpviz_cli_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>")
 add_dependencies(slerpviz_cli_tests slerpviz)
 gtest_discover_tests(slerpviz_cli_tests PROPERTIES LABELS cli TIMEOUT 60)

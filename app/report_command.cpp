@@ -1,0 +1,224 @@
+// `slerpviz report`: every number the Readouts panel shows, as aligned text or as JSON (schema
+// "slerpviz-report", version 1, in README), from the same readoutNumbers() the panel draws, so
+// that course staff can check students' answers in their own test suites.
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+
+#include "io/files.hpp"
+#include "io/output_file.hpp"
+#include "scene/readout_numbers.hpp"
+#include "scene/scene_io.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace slerpviz {
+
+namespace {
+
+constexpr const char* kCmd = "report";
+constexpr double kDeg = 180.0 / M_PI;
+
+using nlohmann::json;
+
+json quatJson(const Quatd& q) { return json::array({q.w, q.x, q.y, q.z}); }
+json vecJson(const Vec3d& v) { return json::array({v.x, v.y, v.z}); }
+
+const char* causeName(Form5Verdict v) {
+    switch (v) {
+    case Form5Verdict::Agrees: return "agrees";
+    case Form5Verdict::AxesDiffer: return "axes-differ";
+    case Form5Verdict::PrincipalBranch: return "principal-branch";
+    case Form5Verdict::LogOfMinusOne: return "log-of-minus-one";
+    }
+    return "";
+}
+
+json reportJson(const SceneState& s, const ReadoutNumbers& n) {
+    json j;
+    j["format"] = "slerpviz-report";
+    j["version"] = 1;
+    j["h"] = n.h;
+    j["keys"] = json::array();
+    for (const Keyframe& k : s.sequence.keys) j["keys"].push_back({{"time", k.time}, {"quat", quatJson(k.q)}});
+    j["path"] = s.path == Path::Shortest ? "shortest" : "as-given";
+    if (n.twoKey) {
+        const TwoKeyNumbers& t = *n.twoKey;
+        j["q_used"] = quatJson(t.q);
+        j["flipped"] = t.flipped;
+        j["cos_omega"] = t.cosOmega;
+        j["omega_rad"] = t.omega;
+        j["omega_deg"] = t.omega * kDeg;
+        j["theta_deg"] = 2.0 * t.omega * kDeg;
+        j["sin_omega_zero"] = t.sinOmegaZero;
+        j["sin_weights"] = json::array({t.weightP, t.weightQ});
+        j["raw_lerp_norm"] = t.rawLerpNorm;
+    }
+    j["methods"] = json::array();
+    for (const MethodNumbers& m : n.methods) {
+        json row{{"method", methodName(m.method)}, {"q", quatJson(m.q)}, {"norm", m.norm},
+                 {n.twoKey ? "omega_rad_per_h" : "omega_rad_per_s", m.omega}};
+        if (n.twoKey) {
+            // null: at rest (no ratio) or stopping somewhere (unbounded); "omega_at_rest" tells.
+            row["omega_max_over_min"] =
+                m.omegaMaxOverMin && std::isfinite(*m.omegaMaxOverMin) ? json(*m.omegaMaxOverMin) : json(nullptr);
+            row["omega_at_rest"] = !m.omegaMaxOverMin.has_value();
+            row["curvature_s3"] = m.curvature;
+        }
+        j["methods"].push_back(row);
+    }
+    if (n.equivalence) {
+        const EquivalenceReport& e = *n.equivalence;
+        const Form5Condition& f = e.form5;
+        j["equivalence"] = {
+            {"steps", e.steps},
+            {"form_residuals_rad", json::array({e.formResidual[0], e.formResidual[1], e.formResidual[2],
+                                                e.formResidual[3], e.formResidual[4]})},
+            {"tolerance", kEquivalenceTolerance},
+            {"sin_formula_residual_rad", e.sinFormulaResidual},
+            {"sin_formula_norm_error", e.sinFormulaNormError},
+            {"symmetry_residual_rad", e.symmetryResidual},
+            {"commutator_norm", e.commutatorNorm},
+            {"p_q_commute", e.pqCommute},
+            {"form5", {{"agrees", f.agrees()}, {"cause", causeName(f.verdict)}, {"explanation", form5VerdictText(f.verdict)},
+                       {"log_p", vecJson(f.logP)}, {"log_q", vecJson(f.logQ)}, {"log_distance", f.logDistance},
+                       {"log_cross", f.logCross}, {"curvature_s3_mid", e.form5CurvatureMid}}}};
+    }
+    if (n.homework) {
+        const HomeworkNumbers& hw = *n.homework;
+        j["homework"] = {{"r", quatJson(hw.r)},
+                         {"h", hw.h},
+                         {"closed_form", quatJson(hw.closedForm)},
+                         {"via_exp", quatJson(hw.viaExp)},
+                         {"difference", hw.difference},
+                         {"answer", quatJson(n.homeworkAnswer)},
+                         {"answer_vs_sin_formula", n.homeworkAnswerDifference}};
+    }
+    return j;
+}
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, f, a, b, c, d);
+    return buf;
+}
+std::string q4(const Quatd& q) { return fmt("(%+.6f, %+.6f, %+.6f, %+.6f)", q.w, q.x, q.y, q.z); }
+
+std::string reportText(const ReadoutNumbers& n) {
+    std::string t;
+    auto line = [&](const std::string& label, const std::string& value) {
+        std::string l = label;
+        if (l.size() < 26) l.resize(26, ' ');
+        t += l + value + "\n";
+    };
+    line("h", fmt("%.6g", n.h));
+    if (n.twoKey) {
+        const TwoKeyNumbers& k = *n.twoKey;
+        line("p", q4(k.p));
+        line(k.flipped ? "q used (-q, short arc)" : "q used", q4(k.q));
+        line("cos Omega = p.q", fmt("%+.6f", k.cosOmega));
+        line("Omega, theta = 2 Omega", fmt("%.6f deg, %.6f deg", k.omega * kDeg, 2 * k.omega * kDeg));
+        line(k.sinOmegaZero ? "weights (limits 1-h, h)" : "sin weights", fmt("%.6f, %.6f", k.weightP, k.weightQ));
+        line("|raw LERP(h)|", fmt("%.6f", k.rawLerpNorm));
+    }
+    t += "\n";
+    for (const MethodNumbers& m : n.methods) {
+        std::string v = q4(m.q) + fmt("  |q| %.6f  omega %.6f", m.norm, m.omega);
+        if (n.twoKey) {
+            if (!m.omegaMaxOverMin) v += "  max/min (at rest)";
+            else if (std::isinf(*m.omegaMaxOverMin)) v += "  max/min inf";
+            else v += fmt("  max/min %.4f", *m.omegaMaxOverMin);
+            v += fmt("  curvature %.4f", m.curvature);
+        }
+        line(methodName(m.method), v);
+    }
+    if (n.equivalence) {
+        const EquivalenceReport& e = *n.equivalence;
+        t += "\n";
+        for (int i = 0; i < 5; ++i)
+            line("form " + std::to_string(i + 1) + " residual", fmt("%.3e rad  ", e.formResidual[size_t(i)]) +
+                 (e.formResidual[size_t(i)] < kEquivalenceTolerance ? "agrees" : "departs"));
+        line("sin formula residual", fmt("%.3e rad", e.sinFormulaResidual));
+        line("sin formula ||q| - 1|", fmt("%.3e", e.sinFormulaNormError));
+        line("symmetry residual", fmt("%.3e", e.symmetryResidual));
+        line("|pq - qp|", fmt("%.3e", e.commutatorNorm));
+        line("form 5 condition", fmt("|log p x log q'| = %.3e, |log p - log q'| = %.6f (pi = 3.141593)", e.form5.logCross,
+                                     e.form5.logDistance));
+        line("form 5 verdict", std::string(causeName(e.form5.verdict)) + ": " + form5VerdictText(e.form5.verdict));
+        line("form 5 curvature, h = 1/2", fmt("%.6f", e.form5CurvatureMid));
+    }
+    if (n.homework) {
+        const HomeworkNumbers& hw = *n.homework;
+        t += "\n";
+        line("r = p^-1 q", q4(hw.r));
+        line("r^h closed form", q4(hw.closedForm));
+        line("r^h = exp(h log r)", q4(hw.viaExp));
+        line("|difference|", fmt("%.3e", hw.difference));
+        line("p r^h", q4(n.homeworkAnswer));
+        line("|p r^h - sin formula|", fmt("%.3e", n.homeworkAnswerDifference));
+    }
+    return t;
+}
+
+} // namespace
+
+int runReportCommand(int argc, char** argv) {
+    CLI::App app{"Print every number the Readouts panel shows (Live, Equivalence, Homework) for two keys p, q "
+                 "at h, as aligned text or JSON (--json).\nRotations: \"w,x,y,z\" (normalised if not unit) or "
+                 "\"ax,ay,az@deg\", e.g. 0,0,1@90.",
+                 "slerpviz report"};
+    std::string pText = "1,0,0,0", qText = "0,0,1@90", scenePath, out = "-";
+    std::vector<std::string> methodNames;
+    double h = 0.5;
+    bool shortest = false, asGiven = false, asJson = false;
+    app.add_option("--p", pText, "start rotation p (default 1,0,0,0)");
+    app.add_option("--q", qText, "end rotation q (default 0,0,1@90)");
+    app.add_option("--h", h, "interpolation parameter (default 0.5; time for a sequence scene)");
+    app.add_option("--method", methodNames, "method, repeatable (default: all nine)");
+    auto* sh = app.add_flag("--shortest", shortest, "short arc: flip q when p.q < 0 (default)");
+    app.add_flag("--as-given", asGiven, "use q as given (long way round when p.q < 0)")->excludes(sh);
+    app.add_option("--scene", scenePath, "take keys, methods, path and h from a scene file (flags override)");
+    app.add_flag("--json", asJson, "JSON (format slerpviz-report, version 1) instead of text");
+    app.add_option("--out", out, "output file, or - for standard output (default)");
+    if (int rc = parseCli(app, argc, argv); rc >= 0) return rc;
+
+    setActivity("reading the scene");
+    SceneState scene;
+    scene.methods.assign(kMethods.begin(), kMethods.end());
+    if (!scenePath.empty()) {
+        SceneLoad load = loadSceneFile(scenePath);
+        if (!load.ok) return fail(kCmd, load.exitCode, load.error);
+        scene = load.state;
+    }
+    std::string err;
+    if (scenePath.empty() || app.count("--p") || app.count("--q")) {
+        Quatd p = scene.p(), q = scene.q();
+        if (scenePath.empty() || app.count("--p"))
+            if (!parseRotationFlag(kCmd, "--p", pText, p, err)) return fail(kCmd, kExitDataErr, err);
+        if (scenePath.empty() || app.count("--q"))
+            if (!parseRotationFlag(kCmd, "--q", qText, q, err)) return fail(kCmd, kExitDataErr, err);
+        scene.sequence.keys = {{0.0, p}, {1.0, q}};
+    }
+    if (!methodNames.empty() && !parseMethodFlags(methodNames, scene.methods, err)) return fail(kCmd, kExitUsage, err);
+    if (asGiven) scene.path = Path::AsGiven;
+    if (shortest) scene.path = Path::Shortest;
+    if (scenePath.empty() || app.count("--h")) {
+        if (!std::isfinite(h)) return fail(kCmd, kExitDataErr, "--h must be a finite number");
+        scene.h = h;
+    }
+    if (std::string e = outputClobbersInput(out, {scenePath}); !e.empty()) return fail(kCmd, kExitUsage, e);
+
+    setActivity("computing the report");
+    const ReadoutNumbers n = readoutNumbers(scene);
+    const std::string text = asJson ? reportJson(scene, n).dump(2) + "\n" : reportText(n);
+    if (std::string e = writeFileAtomic(out, text); !e.empty()) return fail(kCmd, kExitCantCreate, e);
+    return kExitOk;
+}
+
+} // namespace slerpviz

@@ -1,0 +1,111 @@
+// `slerpviz report` as course staff call it: the JSON's numbers against closed forms worked out
+// here, the form-5 verdicts of the lecture's three kinds of keys, and the very numbers the
+// Readouts panel computes (readoutNumbers, the same function), bit for bit.
+#include "run_process.hpp"
+
+#include "core/rotation.hpp"
+#include "scene/readout_numbers.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <string>
+
+namespace {
+
+using nlohmann::json;
+using slerpviz::test::runProcess;
+
+json report(const std::vector<std::string>& args) {
+    std::vector<std::string> argv{SLERPVIZ_EXE, "report", "--json"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const auto r = runProcess(argv);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return json::parse(r.out);
+}
+
+const json& method(const json& j, const std::string& name) {
+    for (const json& m : j["methods"])
+        if (m["method"] == name) return m;
+    static const json none;
+    ADD_FAILURE() << "no method " << name;
+    return none;
+}
+
+// 90 deg about x vs 90 deg about y: cos Omega = 1/2, Omega = 60 deg; SLERP's omega 2 Omega,
+// form 5's constant pi / sqrt 2 with curvature sqrt 2; NLERP on the circle, raw LERP's chord flat.
+TEST(ReportCommand, NumbersOfX90Y90AgainstClosedForms) {
+    const json j = report({"--p", "1,0,0@90", "--q", "0,1,0@90", "--h", "0.5"});
+    EXPECT_EQ(j["format"], "slerpviz-report");
+    EXPECT_EQ(j["version"], 1);
+    EXPECT_NEAR(j["cos_omega"].get<double>(), 0.5, 1e-15);
+    EXPECT_NEAR(j["omega_deg"].get<double>(), 60.0, 1e-12);
+    EXPECT_NEAR(j["theta_deg"].get<double>(), 120.0, 1e-12);
+    EXPECT_NEAR(j["sin_weights"][0].get<double>(), std::sin(M_PI / 6) / std::sin(M_PI / 3), 1e-15);
+    EXPECT_NEAR(j["raw_lerp_norm"].get<double>(), std::cos(M_PI / 6), 1e-15); // cos(Omega / 2)
+    EXPECT_NEAR(method(j, "slerp")["omega_rad_per_h"].get<double>(), 2 * M_PI / 3, 1e-8);
+    EXPECT_NEAR(method(j, "form5")["omega_rad_per_h"].get<double>(), M_PI / std::sqrt(2.0), 1e-8);
+    EXPECT_NEAR(method(j, "form5")["curvature_s3"].get<double>(), std::sqrt(2.0), 1e-4);
+    EXPECT_NEAR(method(j, "nlerp")["curvature_s3"].get<double>(), 1.0, 1e-4);
+    EXPECT_NEAR(method(j, "lerp")["curvature_s3"].get<double>(), 0.0, 1e-4);
+    EXPECT_NEAR(method(j, "slerp")["omega_max_over_min"].get<double>(), 1.0, 1e-6);
+    // NLERP's speed 2 sin Omega / (1 - 2h(1-h)(1 - cos Omega)): fastest at h = 1/2, slowest at the ends.
+    EXPECT_NEAR(method(j, "nlerp")["omega_max_over_min"].get<double>(), 1.0 / (1.0 - 0.5 * 0.5), 1e-3);
+    const json& e = j["equivalence"];
+    EXPECT_EQ(e["form5"]["cause"], "axes-differ");
+    EXPECT_FALSE(e["form5"]["agrees"].get<bool>());
+    const double a = M_PI / 8; // the midpoint distance worked out by hand (measures_test)
+    EXPECT_GE(e["form_residuals_rad"][4].get<double>(),
+              std::acos(std::cos(a) * std::cos(a) * std::sqrt(2.0 / 3.0) + std::sin(2 * a) / std::sqrt(6.0)) - 1e-12);
+    for (int i = 0; i < 4; ++i) EXPECT_LT(e["form_residuals_rad"][i].get<double>(), 1e-9);
+    EXPECT_LT(j["homework"]["difference"].get<double>(), 1e-15);
+    EXPECT_LT(j["homework"]["answer_vs_sin_formula"].get<double>(), 1e-15);
+}
+
+TEST(ReportCommand, FormFiveVerdictsOfTheThreeCauses) {
+    EXPECT_EQ(report({"--p", "0,0,1@30", "--q", "0,0,1@150"})["equivalence"]["form5"]["cause"], "agrees");
+    const json b = report({"--p", "0,0,1@288", "--q", "0,0,1@72"});
+    EXPECT_EQ(b["equivalence"]["form5"]["cause"], "principal-branch");
+    EXPECT_TRUE(b["flipped"].get<bool>());
+    EXPECT_TRUE(b["equivalence"]["p_q_commute"].get<bool>());
+    EXPECT_NEAR(b["equivalence"]["form_residuals_rad"][4].get<double>(), M_PI, 1e-6);
+    EXPECT_EQ(report({"--p", "0,0,1@270", "--q", "1,0,0,0"})["equivalence"]["form5"]["cause"], "log-of-minus-one");
+    EXPECT_EQ(report({"--p", "0,0,1@270", "--q", "1,0,0,0", "--as-given"})["equivalence"]["form5"]["cause"], "agrees");
+}
+
+// The report prints what the panel computes: the same numbers, to the last bit (JSON's doubles
+// round-trip).
+TEST(ReportCommand, TheSameNumbersAsThePanel) {
+    slerpviz::SceneState s;
+    // The keys as the command parses them (the same parser), so that both start from the same bits.
+    s.sequence.keys = {{0.0, slerpviz::parseRotation("1,2,3@40").q}, {1.0, slerpviz::parseRotation("-1,0,2@200").q}};
+    s.methods = {slerpviz::Method::Nlerp, slerpviz::Method::Form5};
+    s.h = 0.3;
+    const slerpviz::ReadoutNumbers n = slerpviz::readoutNumbers(s);
+    const json j = report({"--p", "1,2,3@40", "--q", "-1,0,2@200", "--h", "0.3", "--method", "nlerp", "--method", "form5"});
+    EXPECT_EQ(j["cos_omega"].get<double>(), n.twoKey->cosOmega);
+    EXPECT_EQ(j["sin_weights"][1].get<double>(), n.twoKey->weightQ);
+    ASSERT_EQ(j["methods"].size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {
+        EXPECT_EQ(j["methods"][i]["omega_rad_per_h"].get<double>(), n.methods[i].omega);
+        EXPECT_EQ(j["methods"][i]["curvature_s3"].get<double>(), n.methods[i].curvature);
+        EXPECT_EQ(j["methods"][i]["q"][3].get<double>(), n.methods[i].q.z);
+    }
+    EXPECT_EQ(j["equivalence"]["form_residuals_rad"][4].get<double>(), n.equivalence->formResidual[4]);
+    EXPECT_EQ(j["homework"]["closed_form"][0].get<double>(), n.homework->closedForm.w);
+}
+
+TEST(ReportCommand, TextAndBadInput) {
+    const auto t = runProcess({SLERPVIZ_EXE, "report", "--p", "1,0,0@90", "--q", "0,1,0@90"});
+    ASSERT_EQ(t.exitCode, 0) << t.err;
+    EXPECT_NE(t.out.find("cos Omega = p.q           +0.500000"), std::string::npos) << t.out;
+    EXPECT_NE(t.out.find("form 5 verdict            axes-differ"), std::string::npos) << t.out;
+    const auto z = runProcess({SLERPVIZ_EXE, "report", "--p", "0,0,0,0"});
+    EXPECT_EQ(z.exitCode, 65);
+    EXPECT_NE(z.err.find("zero-length quaternion"), std::string::npos) << z.err;
+    const auto h = runProcess({SLERPVIZ_EXE, "report", "--h", "nan"});
+    EXPECT_EQ(h.exitCode, 65) << h.err;
+}
+
+} // namespace
