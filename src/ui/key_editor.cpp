@@ -12,17 +12,21 @@ namespace slerpviz::uidetail {
 
 namespace {
 
+// Rounding noise (|v| < 1e-12, e.g. -1e-17 from a conversion) shown as 0, not "-0.000"; larger
+// values are kept exactly, since editing one field applies the others as they stand.
+double clean(double v) { return std::abs(v) < 1e-12 ? 0.0 : v; }
+
 void fillBuffer(KeyEditBuffer& b, int key, const Quatd& q, EulerOrder order) {
     const AxisAngle aa = toAxisAngle(q);
     b.key = key;
-    for (int i = 0; i < 3; ++i) b.axis[i] = aa.axis[i];
-    b.angleDeg = aa.angleRad * kRadToDeg;
+    for (int i = 0; i < 3; ++i) b.axis[i] = clean(aa.axis[i]);
+    b.angleDeg = clean(aa.angleRad * kRadToDeg);
     const Vec3d e = toEuler(q, order);
-    for (int i = 0; i < 3; ++i) b.eulerDeg[i] = e[i] * kRadToDeg;
-    b.raw[0] = q.w;
-    b.raw[1] = q.x;
-    b.raw[2] = q.y;
-    b.raw[3] = q.z;
+    for (int i = 0; i < 3; ++i) b.eulerDeg[i] = clean(e[i] * kRadToDeg);
+    b.raw[0] = clean(q.w);
+    b.raw[1] = clean(q.x);
+    b.raw[2] = clean(q.y);
+    b.raw[3] = clean(q.z);
     b.error.clear();
     b.synced = q;
     b.syncedOrder = order;

@@ -11,6 +11,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <string_view>
 #include <cmath>
 #include <cstdio>
 
@@ -94,6 +95,20 @@ void keysSection(SceneState& s, UiState& ui) {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("-q is the same rotation as q, on the other side of S^3:\n"
                           "with 'shortest arc' off the path goes the long way round.");
+    if (s.isTwoKey()) {
+        // Symmetry: Slerp(q, p, 1 - h) = Slerp(p, q, h). With h mirrored the object stays put and
+        // the path is the same one, run backwards.
+        ImGui::SameLine();
+        if (ImGui::Button("swap p, q")) {
+            std::swap(s.sequence.keys.front().q, s.sequence.keys.back().q);
+            s.h = 1.0 - s.h;
+        }
+        noteRect(ui, "swap p q");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("Symmetry: Slerp(q, p, 1-h) = Slerp(p, q, h). h becomes 1-h, so the object\n"
+                              "stays where it is. When p.q < 0 each side flips its own second key:\n"
+                              "the two differ by -1, the same rotation.");
+    }
     ImGui::SameLine();
     bool shortest = s.path == Path::Shortest;
     if (ImGui::Checkbox("shortest arc", &shortest)) s.path = shortest ? Path::Shortest : Path::AsGiven;
@@ -227,6 +242,8 @@ void classroomSection(SceneState& s, UiState& ui) {
     if (ImGui::Button("hide panels (H)")) s.showUi = false;
     ImGui::SameLine();
     if (ImGui::Button("screenshot (S)")) ui.requestScreenshot = true;
+    ImGui::Checkbox("teacher: show answers", &ui.teacherMode);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The Homework tab's answer shown without 'show answer'.");
     if (ImGui::Button("reset view (R)")) ui.requestResetView = true;
     ImGui::SameLine();
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5.0f);
@@ -339,6 +356,14 @@ void applyPreset(SceneState& s, UiState& ui, int index) {
     next.playing = s.playing;
     s = next;
     ui.lastPreset = index;
+    if (std::string_view(presetName(index)).rfind("homework", 0) == 0) {
+        // The homework preset is about r = p^-1 q: the Homework tab opens with it filled in.
+        const AxisAngle aa = toAxisAngle(inverseUnit(s.p()) * alignForPath(s.p(), s.q(), s.path));
+        for (int i = 0; i < 3; ++i) ui.hwAxis[i] = aa.axis[i];
+        ui.hwAngleDeg = aa.angleRad * kRadToDeg;
+        ui.hwH = s.h;
+        ui.selectTab = 2;
+    }
     ui.status = std::string("preset ") + std::to_string(index + 1) + ": " + presetName(index);
     ui.statusIsError = false;
 }

@@ -94,6 +94,10 @@ struct UiState {
     double hwAxis[3] = {0, 0, 1};
     double hwAngleDeg = 120.0;
     double hwH = 0.5;
+    // The homework's answer (the closed form's numbers, p r^h against SLERP) stays hidden until
+    // the student asks ("show answer"), or always shown in teacher mode (Classroom section).
+    bool homeworkAnswerShown = false;
+    bool teacherMode = false;
 
     // One status line (saved screenshot, loaded file, errors).
     std::string status;

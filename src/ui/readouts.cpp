@@ -25,6 +25,9 @@ namespace {
 #define CDOT "\xC2\xB7"
 #define DEG "\xC2\xB0"
 
+// A value printed with 3 decimals that would read "-0.000" reads "+0.000".
+double shownZero(double v) { return std::abs(v) < 5e-4 ? 0.0 : v; }
+
 // Angular speed in the graph's unit: rad per unit h, or deg/s when a duration is set.
 double speedInUnit(const SceneState& s, double omegaRadPerH) {
     return s.durationSec > 0.0 ? omegaRadPerH * kRadToDeg / s.durationSec : omegaRadPerH;
@@ -73,7 +76,7 @@ void methodsTable(const ReadoutNumbers& n, const SceneState& s) {
         ImGui::TextColored(methodImColor(m.method), "%s", squad ? "SQUAD" : shortMethodLabel(m.method));
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", squad ? "SQUAD through the keys" : methodLabel(m.method));
         ImGui::TableNextColumn();
-        ImGui::Text("%+.3f %+.3f %+.3f %+.3f", qh.w, qh.x, qh.y, qh.z);
+        ImGui::Text("%+.3f %+.3f %+.3f %+.3f", shownZero(qh.w), shownZero(qh.x), shownZero(qh.y), shownZero(qh.z));
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", formatQuat(qh).c_str());
         ImGui::TableNextColumn();
         ImGui::Text("%.4f", m.norm);
@@ -192,8 +195,8 @@ void equivalenceTab(const ReadoutNumbers& n, const SceneState& s) {
 }
 
 void homeworkTab(const ReadoutNumbers& n, SceneState& s, UiState& ui) {
-    ImGui::TextWrapped("r = (cos(" THETA "/2), u sin(" THETA "/2)):  r^h = (cos(h" THETA
-                       "/2), u sin(h" THETA "/2)).  Compare with exp(h log r).");
+    ImGui::TextWrapped("Homework: for r = (cos(" THETA "/2), u sin(" THETA "/2)), show that r^h = (cos(h" THETA
+                       "/2), u sin(h" THETA "/2)), and that SLERP = p (p^-1 q)^h. Compare with exp(h log r).");
     const float w = ImGui::GetFontSize() * 14.0f;
     ImGui::SetNextItemWidth(w);
     ImGui::InputScalarN("axis u", ImGuiDataType_Double, ui.hwAxis, 3, nullptr, nullptr, "%.3f");
@@ -218,9 +221,15 @@ void homeworkTab(const ReadoutNumbers& n, SceneState& s, UiState& ui) {
     const HomeworkNumbers hw = homeworkNumbers(fromAxisAngleDeg(axis, ui.hwAngleDeg), ui.hwH);
     const Quatd& r = hw.r;
     ImGui::Text("r            = (%+.6f, %+.6f, %+.6f, %+.6f)", r.w, r.x, r.y, r.z);
+    ImGui::Text("exp(h log r) = (%+.6f, %+.6f, %+.6f, %+.6f)", hw.viaExp.w, hw.viaExp.x, hw.viaExp.y, hw.viaExp.z);
+    const bool shown = ui.homeworkAnswerShown || ui.teacherMode;
+    if (!ui.teacherMode) {
+        if (ImGui::Button(shown ? "hide answer" : "show answer")) ui.homeworkAnswerShown = !shown;
+        noteRect(ui, "show answer");
+    }
+    if (!shown) return;
     ImGui::Text("closed form  = (%+.6f, %+.6f, %+.6f, %+.6f)", hw.closedForm.w, hw.closedForm.x, hw.closedForm.y,
                 hw.closedForm.z);
-    ImGui::Text("exp(h log r) = (%+.6f, %+.6f, %+.6f, %+.6f)", hw.viaExp.w, hw.viaExp.x, hw.viaExp.y, hw.viaExp.z);
     ImGui::TextColored(hw.difference < 1e-12 ? kOkColor : kWarnColor, "|difference| = %.2e", hw.difference);
     if (s.isTwoKey()) {
         // The homework's answer: Slerp(p, q, h) = p r^h with r = p^-1 q.

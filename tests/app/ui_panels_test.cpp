@@ -106,6 +106,51 @@ TEST_F(PanelsTest, NegateQButtonFlipsTheSignOfPDotQ) {
     EXPECT_DOUBLE_EQ(scene.q().w, -q0.w);
 }
 
+// Symmetry: swapping p and q with h mirrored shows the same orientation (the same path run
+// backwards), for keys on either side of p.q = 0.
+TEST_F(PanelsTest, SwapPAndQKeepsTheObjectWhereItIs) {
+    for (const Quatd& q : {fromAxisAngleDeg({0.3, 0.2, 1.0}, 170.0), fromAxisAngleDeg({1, 0, 0}, 300.0)}) {
+        scene.sequence.keys.back().q = q;
+        scene.h = 0.3;
+        const Quatd p0 = scene.p(), q0 = scene.q();
+        const Quatd before = orientationAt(scene, Method::Slerp, scene.h);
+        clickWidget("swap p q");
+        EXPECT_EQ(scene.p(), q0);
+        EXPECT_EQ(scene.q(), p0);
+        EXPECT_DOUBLE_EQ(scene.h, 0.7);
+        EXPECT_LT(rotationAngleBetween(orientationAt(scene, Method::Slerp, scene.h), before), 1e-12);
+    }
+}
+
+// The homework's answer is hidden until asked for; the teacher switch shows it throughout.
+TEST_F(PanelsTest, HomeworkAnswerIsHiddenUntilAskedFor) {
+    ui.selectTab = 2;
+    frame(2);
+    EXPECT_FALSE(ui.homeworkAnswerShown);
+    clickWidget("show answer");
+    EXPECT_TRUE(ui.homeworkAnswerShown);
+    clickWidget("show answer"); // now "hide answer", in the same place
+    EXPECT_FALSE(ui.homeworkAnswerShown);
+    ui.teacherMode = true;
+    frame(2);
+    clickWidget("show answer"); // where the button was: in teacher mode there is none to press
+    EXPECT_FALSE(ui.homeworkAnswerShown) << "teacher mode still drew the button";
+}
+
+// The homework preset opens the Homework tab with r = p^-1 q and the scene's h filled in.
+TEST_F(PanelsTest, HomeworkPresetFillsRWithPInverseQ) {
+    int index = -1;
+    for (int i = 0; i < kPresetCount; ++i)
+        if (std::string(presetName(i)).rfind("homework", 0) == 0) index = i;
+    ASSERT_GE(index, 0);
+    pressKey(kKeyDigit1 + index);
+    EXPECT_EQ(ui.selectTab, -1) << "the tab request was applied";
+    const Quatd r = inverseUnit(scene.p()) * alignForPath(scene.p(), scene.q(), scene.path);
+    const Quatd typed = fromAxisAngleDeg({ui.hwAxis[0], ui.hwAxis[1], ui.hwAxis[2]}, ui.hwAngleDeg);
+    EXPECT_LT(rotationAngleBetween(typed, r), 1e-12);
+    EXPECT_DOUBLE_EQ(ui.hwH, scene.h);
+}
+
 TEST_F(PanelsTest, MethodCheckboxTogglesTheMethod) {
     ASSERT_EQ(std::count(scene.methods.begin(), scene.methods.end(), Method::Lerp), 0);
     clickWidget("method lerp");
