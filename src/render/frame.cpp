@@ -77,6 +77,25 @@ std::vector<double> hValues(double h0, double h1, int steps) {
 
 bool isSquad(const SceneState& s) { return !s.isTwoKey() && s.sequenceKind == SequenceMethod::Squad; }
 
+// What is drawn thin and dashed beside the scene's own curves, as a scene for SLERP: under SQUAD
+// piecewise SLERP through the same keys (the steps SQUAD smooths); for two keys with p.q < 0 SLERP
+// along the other arc (q vs -q: both arcs and both speeds at once). nullopt: none.
+std::optional<SceneState> referenceScene(const SceneState& s, const char** name) {
+    if (isSquad(s)) {
+        SceneState pw = s;
+        pw.sequenceKind = SequenceMethod::Piecewise;
+        if (name) *name = "piecewise SLERP";
+        return pw;
+    }
+    if (s.isTwoKey() && dot4(s.p(), s.q()) < 0.0) {
+        SceneState other = s;
+        other.path = s.path == Path::Shortest ? Path::AsGiven : Path::Shortest;
+        if (name) *name = other.path == Path::AsGiven ? "SLERP, long way (q)" : "SLERP, short way (-q)";
+        return other;
+    }
+    return std::nullopt;
+}
+
 // The methods drawn: SQUAD ignores the method, so a SQUAD sequence shows one curve.
 std::vector<Method> shownMethods(const SceneState& s) {
     if (!isSquad(s)) return s.methods;
@@ -249,12 +268,12 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
         curves.push_back(buildCurve(s, m, h0, h1));
         grow(curves.back());
     }
-    // SQUAD is drawn over piecewise SLERP through the same keys (dashed): the steps it smooths.
+    // The reference drawn dashed beside the curves (referenceScene): piecewise SLERP under SQUAD,
+    // or SLERP the other way round for q vs -q.
     std::optional<Curve> reference;
-    if (isSquad(s)) {
-        SceneState pw = s;
-        pw.sequenceKind = SequenceMethod::Piecewise;
-        reference = buildCurve(pw, Method::Slerp, h0, h1);
+    const char* referenceName = nullptr;
+    if (const std::optional<SceneState> ref = referenceScene(s, &referenceName)) {
+        reference = buildCurve(*ref, Method::Slerp, h0, h1);
         grow(*reference);
     }
     // Headroom: the legend sits in the plot's top-right corner, so the curves are kept below its
@@ -317,7 +336,8 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     const double hNow = s.h * (s.isTwoKey() ? xScale : 1.0);
     if (reference) {
         Polyline ref{{}, towardsWhite(methodColor(Method::Slerp), 0.25f), 1.5f * f.pxScale};
-        for (size_t i = 0; i < reference->x.size(); ++i) ref.points.push_back(toPx(reference->x[i], reference->omega[i] * yScale));
+        for (size_t i = 0; i < reference->x.size(); ++i)
+            ref.points.push_back(toPx(reference->x[i] * (s.isTwoKey() ? xScale : 1.0), reference->omega[i] * yScale));
         for (Polyline& d : dashed(ref, 6.0f * f.pxScale, 4.0f * f.pxScale)) o.lines.push_back(std::move(d));
     }
     for (size_t k = 0; k < curves.size(); ++k) {
@@ -348,7 +368,7 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
         ly += 1.25f * font;
     }
     if (reference) {
-        o.texts.push_back({"piecewise SLERP", {lx1 - 2.2f * font, ly}, dimText, small, TextAlign::Right});
+        o.texts.push_back({referenceName, {lx1 - 2.2f * font, ly}, dimText, small, TextAlign::Right});
         Polyline ref{{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)}, towardsWhite(methodColor(Method::Slerp), 0.25f), 1.5f * f.pxScale};
         for (Polyline& d : dashed(ref, 4.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
         ly += 1.25f * font;
@@ -434,11 +454,10 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
 
     const Vec3d axis = unitTraceAxis(s);
     for (Method m : shownMethods(s)) f.traces.push_back(buildTrace(s, m, axis));
-    if (isSquad(s)) {
-        // The corners SQUAD rounds: piecewise SLERP's path through the same keys, thin and faint.
-        SceneState pw = s;
-        pw.sequenceKind = SequenceMethod::Piecewise;
-        const MethodTrace ref = buildTrace(pw, Method::Slerp, axis);
+    if (const std::optional<SceneState> pw = referenceScene(s, nullptr)) {
+        // Thin and faint: the corners SQUAD rounds (piecewise SLERP through the same keys), or
+        // the other arc of q vs -q (SLERP the long way when the short one is shown, and back).
+        const MethodTrace ref = buildTrace(*pw, Method::Slerp, axis);
         glm::vec4 c = methodColor(Method::Slerp);
         c.a = 0.45f;
         f.lines3d.push_back({ref.path, c, 1.2f * f.pxScale, 0.35f});

@@ -140,3 +140,37 @@ TEST(RenderGeometry, AtHZeroTheObjectIsAtP) {
 
 } // namespace
 } // namespace slerpviz::test
+
+namespace slerpviz {
+namespace {
+
+// q vs -q: with p.q < 0 both arcs are drawn, the shown one and, thin, the other (SLERP with the
+// other path option), and the graph names it; with p.q > 0 there is no second arc.
+TEST(RenderGeometry, BothArcsOfQVersusMinusQ) {
+    SceneState s;
+    s.methods = {Method::Slerp};
+    s.sequence.keys = {{0.0, Quatd(1, 0, 0, 0)}, {1.0, fromAxisAngleDeg({0, 0, 1}, 300.0)}};
+    s.traceAxis = {1, 0, 0};
+    for (Path path : {Path::Shortest, Path::AsGiven}) {
+        s.path = path;
+        const FrameData f = buildFrame(s, 640, 360);
+        SceneState other = s;
+        other.path = path == Path::Shortest ? Path::AsGiven : Path::Shortest;
+        // The midpoint of the other arc: the x axis turned by SLERP the other way at h = 1/2.
+        const Vec3d mid = rotateVector(orientationAt(other, Method::Slerp, 0.5), {1, 0, 0});
+        bool found = false;
+        for (const Polyline& l : f.lines3d)
+            if (l.color.a < 0.5f && l.points.size() > 100)
+                found |= glm::length(l.points[l.points.size() / 2] - glm::vec3(mid)) < 1e-3f;
+        EXPECT_TRUE(found) << "no faint trace along the other arc";
+        const char* name = path == Path::Shortest ? "SLERP, long way (q)" : "SLERP, short way (-q)";
+        bool labelled = false;
+        for (const TextItem& t : f.overlay.texts) labelled |= t.text == name;
+        EXPECT_TRUE(labelled) << name;
+    }
+    s.sequence.keys.back().q = fromAxisAngleDeg({0, 0, 1}, 60.0); // p.q > 0: one arc only
+    for (const Polyline& l : buildFrame(s, 640, 360).lines3d) EXPECT_GE(l.color.a, 0.5f);
+}
+
+} // namespace
+} // namespace slerpviz
