@@ -49,6 +49,10 @@ void twoKeyReadouts(const ReadoutNumbers& n, const SceneState& s) {
     }
     ImGui::TextColored(methodImColor(Method::Lerp), "|raw LERP(h)| = %.4f%s", t.rawLerpNorm,
                        t.rawLerpNorm < 0.999 ? "  (not unit: it cuts through S^3)" : "");
+    // The sphere view is S^2 (a body axis's tip): q v q* with |q| < 1 scales v by |q|^2.
+    if (t.rawLerpNorm < 0.999)
+        ImGui::TextDisabled("  on the sphere its trace lies at radius |q|^2 = %.4f: q v q* scales v by |q|^2",
+                            t.rawLerpNorm * t.rawLerpNorm);
 }
 
 void methodsTable(const ReadoutNumbers& n, const SceneState& s) {
