@@ -1,5 +1,5 @@
-// The lesson's prepared scenes (number keys 1-9 in the window, `--preset` for scripts): each one a
-// complete SceneState that shows one point of the lecture. Pure: no GL, no ImGui.
+// The lesson's prepared scenes (number keys 1-9 in the window): each one a complete SceneState,
+// camera included, that shows one point of the lecture. Pure: no GL, no ImGui.
 #pragma once
 
 #include "scene.hpp"
@@ -12,7 +12,8 @@ inline constexpr int kPresetCount = 9;
 SceneState presetScene(int index);
 // Short name for buttons (ASCII, at most 19 characters), e.g. "LERP/SLERP, 90 deg".
 const char* presetName(int index);
-// One sentence for the teacher: what to look at.
+// A sentence or two for the teacher: what to look at. Its numbers are the preset's, computed
+// (tests/core/presets_test.cpp).
 const char* presetHint(int index);
 
 } // namespace slerpviz

@@ -7,9 +7,12 @@ add_executable(slerpviz_core_tests
   quat_functions_test.cpp
   rotation_test.cpp
   sequence_test.cpp
-  scene_io_test.cpp)
+  scene_io_test.cpp
+  presets_test.cpp)
 target_link_libraries(slerpviz_core_tests PRIVATE slerpviz_core slerpviz_scene GTest::gtest_main
                       slerpviz_warnings)
+# The presets test loads every lesson in assets/lessons.
+target_compile_definitions(slerpviz_core_tests PRIVATE SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(slerpviz_core_tests
   PROPERTIES LABELS core TIMEOUT 60
   DISCOVERY_TIMEOUT 30)
