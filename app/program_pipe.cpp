@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -60,7 +61,7 @@ ProgramPipe::~ProgramPipe() {
     if (errFd_ >= 0) ::close(errFd_);
 }
 
-std::string ProgramPipe::start(const std::vector<std::string>& args, int stdoutFd) {
+std::string ProgramPipe::start(const std::vector<std::string>& args, int stdoutFd, int fd3) {
     if (args.empty()) return "no program to start";
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) return std::string("cannot make a pipe: ") + std::strerror(errno);
@@ -68,6 +69,7 @@ std::string ProgramPipe::start(const std::vector<std::string>& args, int stdoutF
     std::vector<char*> argv;
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
+    const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) {
         const std::string err = std::string("cannot start ") + args[0] + ": " + std::strerror(errno);
@@ -79,6 +81,13 @@ std::string ProgramPipe::start(const std::vector<std::string>& args, int stdoutF
         ::dup2(fds[0], STDIN_FILENO);
         if (errFd_ >= 0) ::dup2(errFd_, STDERR_FILENO);
         if (stdoutFd >= 0) ::dup2(stdoutFd, STDOUT_FILENO);
+        if (fd3 >= 0) {
+            if (fd3 != 3) ::dup2(fd3, 3);
+            ::fcntl(3, F_SETFD, 0); // kept across exec
+        }
+        // Dies with slerpviz, whatever kills it (a signal between fork and registerChild too).
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (::getppid() != parent) ::_exit(127);
         // The interrupt clean-up is the parent's: the child dies of SIGINT/SIGTERM as usual.
         for (int sig : {SIGPIPE, SIGINT, SIGTERM, SIGHUP}) std::signal(sig, SIG_DFL);
         ::execvp(argv[0], argv.data());

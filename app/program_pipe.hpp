@@ -20,9 +20,11 @@ public:
     ~ProgramPipe(); // a pipe not finished: closed, and the child waited for (or killed)
 
     // Starts args[0] (looked up on the PATH, no shell) with a pipe as its standard input and its
-    // standard error kept in memory; stdoutFd >= 0: the child's standard output. Returns an
-    // error message, empty on success.
-    std::string start(const std::vector<std::string>& args, int stdoutFd = -1);
+    // standard error kept in memory; stdoutFd >= 0: the child's standard output; fd3 >= 0: a
+    // descriptor the child gets as its fd 3 (ffmpeg writes "file:/proc/self/fd/3": a file that
+    // has no name it could re-create after slerpviz removed it). The child is killed when
+    // slerpviz dies (PR_SET_PDEATHSIG). Returns an error message, empty on success.
+    std::string start(const std::vector<std::string>& args, int stdoutFd = -1, int fd3 = -1);
     // Writes all n bytes; false when the child has gone (it closed its end), writing failed, or
     // the child neither read nor used CPU time for stallSeconds() (then it is killed).
     bool write(const void* data, size_t n);

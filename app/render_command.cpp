@@ -180,14 +180,17 @@ int renderVideo(Session& s, SceneState& scene, int width, int height, int frames
         scratch.emplace(std::string(tmp && *tmp ? tmp : "/tmp") + "/slerpviz-video-" + std::to_string(::getpid()));
         if (!scratch->ok()) return fail(kCmd, kExitCantCreate, scratch->error());
     }
-    const std::string encoded = std::filesystem::absolute(scratch ? scratch->tempPath() : file.tempPath()).string();
+    OutputFile& into = scratch ? *scratch : file;
+    const std::string encoded = std::filesystem::absolute(into.tempPath()).string();
     std::vector<std::string> args{"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb0",
                                   "-s", std::to_string(width) + "x" + std::to_string(height), "-framerate", "30", "-i", "pipe:0"};
     if (gif) args.insert(args.end(), {"-vf", "vflip,split[a][b];[a]palettegen[p];[b][p]paletteuse", "-f", "gif"});
     else args.insert(args.end(), {"-vf", "vflip,pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", "-f", "mp4"});
-    args.push_back("file:" + encoded);
+    // The temporary by its descriptor, not its name: if a signal removes the name while ffmpeg
+    // starts, ffmpeg cannot create it again (and "file:" keeps any name from being a protocol).
+    args.push_back("file:/proc/self/fd/3");
     ProgramPipe ffmpeg;
-    if (std::string e = ffmpeg.start(args); !e.empty()) return fail(kCmd, kExitUnavailable, e);
+    if (std::string e = ffmpeg.start(args, -1, into.descriptor()); !e.empty()) return fail(kCmd, kExitUnavailable, e);
     timing.toFfmpeg = true;
     Image img;
     bool fed = true;
@@ -255,6 +258,10 @@ int runRenderCommand(int argc, char** argv) {
                                        "numbering (frame_{04}.png), or ends in .gif/.mp4 (default 60)");
     app.add_option("--out", out, "output file: .png (or numbered pattern), .gif, .mp4")->required();
     app.add_flag("--no-ui", noUi, "leave out the ImGui panels (the graph and its labels stay)");
+    std::string graphName;
+    app.add_option("--graph", graphName, "what the graph plots: omega (angular speed) or progress (the angle from p "
+                                         "as a share of the whole; two keys)")
+        ->check(CLI::IsMember({"omega", "progress"}));
     app.add_option("--msaa", msaa, "multisample antialiasing: samples a pixel, 0 (off), 2, 4 or 8; the "
                                    "context may offer fewer (llvmpipe: 4). Default 4, but 0 for --frames "
                                    "on a software rasteriser such as llvmpipe (lines, dots and text are "
@@ -319,6 +326,7 @@ int runRenderCommand(int argc, char** argv) {
     if (app.count("--pitch")) scene.camera.pitchDeg = pitch;
     if (app.count("--distance")) scene.camera.distance = distance;
     if (noUi) scene.showUi = false;
+    if (!graphName.empty()) scene.graphMode = graphName == "progress" ? GraphMode::Progress : GraphMode::Omega;
     if (!modelPath.empty()) scene.modelPath = modelPath;
 
     // No output may be an input: checked for every frame's name before anything is drawn.

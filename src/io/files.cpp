@@ -118,7 +118,7 @@ namespace {
 
 constexpr int kSlots = 128;
 struct TempSlot {
-    std::atomic<int> state{0}; // 0 free, 1 being written, 2 holds a path
+    std::atomic<int> state{0}; // 0 free, 1 being claimed, 2 holds a path (or one mkostemp is making)
     char path[PATH_MAX];
 };
 TempSlot tempSlots[kSlots];
@@ -152,6 +152,31 @@ void installInterruptCleanup() {
         if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
         ::sigaction(sig, &sa, nullptr);
     }
+}
+
+int createRegisteredTemporary(std::string& tmpl, int flags, int* slot) {
+    *slot = -1;
+    if (tmpl.size() < PATH_MAX) {
+        for (int i = 0; i < kSlots; ++i) {
+            int expected = 0;
+            if (!tempSlots[i].state.compare_exchange_strong(expected, 1)) continue;
+            std::memcpy(tempSlots[i].path, tmpl.c_str(), tmpl.size() + 1);
+            // From here a signal unlinks whatever name the buffer holds: the template itself (no
+            // such file) or, once mkostemp has made it, the new file.
+            tempSlots[i].state.store(2);
+            const int fd = ::mkostemp(tempSlots[i].path, flags);
+            if (fd < 0) {
+                const int e = errno;
+                tempSlots[i].state.store(0);
+                errno = e;
+                return -1;
+            }
+            tmpl = tempSlots[i].path;
+            *slot = i;
+            return fd;
+        }
+    }
+    return ::mkostemp(tmpl.data(), flags); // no free slot: made, just not cleaned up on a signal
 }
 
 int registerTemporary(const std::string& path) {

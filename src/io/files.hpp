@@ -44,6 +44,10 @@ void installInterruptCleanup();
 // Registration for that clean-up. Async-signal-safe to run; registering is thread-safe. A slot
 // number >= 0, or -1 when the table is full (the path is then just not cleaned up on a signal).
 int registerTemporary(const std::string& path);
+// mkostemp(tmpl) with the name registered before the file exists, so that no signal can fall
+// between the two and leave it behind: tmpl ("….tmp-XXXXXX") gets the name made. Returns the
+// descriptor (-1 with errno set on failure) and the slot in *slot (-1 when the table was full).
+int createRegisteredTemporary(std::string& tmpl, int flags, int* slot);
 void unregisterTemporary(int slot);
 int registerChild(pid_t pid);
 void unregisterChild(int slot);

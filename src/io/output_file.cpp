@@ -70,14 +70,13 @@ OutputFile::OutputFile(const std::string& path, Options opt) : path_(path), opt_
         return;
     }
     temp_ = final_ + ".tmp-XXXXXX";
-    fd_ = ::mkostemp(temp_.data(), O_CLOEXEC);
+    fd_ = createRegisteredTemporary(temp_, O_CLOEXEC, &slot_);
     if (fd_ < 0) {
         const std::string why = std::strerror(errno);
         temp_.clear();
         error_ = path + ": cannot create a temporary file beside it (" + why + ")";
         return;
     }
-    slot_ = registerTemporary(temp_);
     // mkstemp makes 0600: keep the mode (and, where allowed, the owner) of the file replaced;
     // a new file gets what a plain open would give.
     if (exists) {

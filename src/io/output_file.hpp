@@ -40,6 +40,8 @@ public:
     // The temporary beside the target that commit() renames (empty when direct): for a child
     // process (ffmpeg) to write by name; it is removed like any other on failure or a signal.
     const std::string& tempPath() const { return temp_; }
+    // The open descriptor of the temporary (or of the device), for a child to write through.
+    int descriptor() const { return fd_; }
 
     // Buffered; false once anything failed (later writes do nothing).
     bool write(std::string_view bytes);

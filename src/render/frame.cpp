@@ -145,6 +145,28 @@ MethodTrace buildTrace(const SceneState& s, Method m, const Vec3d& axis) {
     return t;
 }
 
+// The progress of method m over h (two keys): the S^3 angle from p to q(h), normalised, as a
+// share of the angle from p to q' (the method's own end); SLERP's is h itself, the closed form.
+Curve buildProgressCurve(const SceneState& s, Method m, double h0, double h1) {
+    Curve c;
+    const Quatd q = alignForPath(s.p(), s.q(), s.path);
+    const double whole = quatAngle(s.p(), q);
+    for (const Sample& smp : sampleMethod(m, s.p(), s.q(), kGraphSteps, s.interpOptions(), h0, h1)) {
+        c.x.push_back(smp.h);
+        const double done = quatAngle(s.p(), normalisedOrIdentity(smp.q));
+        c.omega.push_back(whole > 1e-12 ? done / whole : 0.0);
+    }
+    if (m == Method::Slerp) c.closedForm = c.x;
+    return c;
+}
+
+// The same share at one h (the cursor's dot).
+double progressAt(const SceneState& s, Method m, double h) {
+    const double whole = quatAngle(s.p(), alignForPath(s.p(), s.q(), s.path));
+    const double done = quatAngle(s.p(), normalisedOrIdentity(orientationAt(s, m, h)));
+    return whole > 1e-12 ? done / whole : 0.0;
+}
+
 Curve buildCurve(const SceneState& s, Method m, double h0, double h1) {
     Curve c;
     if (s.isTwoKey()) {
@@ -254,8 +276,10 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     g.xMax = h1 * xScale;
     // omega_deg_s = omega * 180/pi / duration (two keys), or * 180/pi of rad/s (sequences).
     const bool degPerSec = seconds;
-    const double yScale = !degPerSec ? 1.0 : (180.0 / M_PI) / (s.isTwoKey() ? s.durationSec : 1.0);
-    g.yUnit = degPerSec ? "deg/s" : "rad per unit h";
+    // Progress (two keys): a share of the whole angle, whatever the duration.
+    const bool progress = s.graphMode == GraphMode::Progress && s.isTwoKey();
+    const double yScale = progress || !degPerSec ? 1.0 : (180.0 / M_PI) / (s.isTwoKey() ? s.durationSec : 1.0);
+    g.yUnit = progress ? "share of the whole angle" : degPerSec ? "deg/s" : "rad per unit h";
 
     const std::vector<Method> shown = shownMethods(s);
     std::vector<Curve> curves;
@@ -265,14 +289,14 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
         for (double w : c.closedForm) if (std::isfinite(w)) maxOmega = std::max(maxOmega, w * yScale);
     };
     for (Method m : shown) {
-        curves.push_back(buildCurve(s, m, h0, h1));
+        curves.push_back(progress ? buildProgressCurve(s, m, h0, h1) : buildCurve(s, m, h0, h1));
         grow(curves.back());
     }
     // The reference drawn dashed beside the curves (referenceScene): piecewise SLERP under SQUAD,
     // or SLERP the other way round for q vs -q.
     std::optional<Curve> reference;
     const char* referenceName = nullptr;
-    if (const std::optional<SceneState> ref = referenceScene(s, &referenceName)) {
+    if (const std::optional<SceneState> ref = progress ? std::nullopt : referenceScene(s, &referenceName)) {
         reference = buildCurve(*ref, Method::Slerp, h0, h1);
         grow(*reference);
     }
@@ -284,7 +308,9 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     const int legendRows = int(shown.size()) + (reference ? 1 : 0) + (anyClosedForm ? 1 : 0);
     const double legendFrac =
         std::min(0.3, (0.9 + 1.25 * legendRows) * double(font) / std::max(1.0, double(g.plot.height())));
-    g.yMax = niceCeil(maxOmega * 1.04 / (1.0 - legendFrac));
+    // Progress: the legend goes top-left, where curves from (0, 0) to (1, 1) are not.
+    g.yMax = progress ? (maxOmega <= 1.0 + 1e-9 ? 1.0 : niceCeil(maxOmega)) // past 1 only when extrapolating
+                      : niceCeil(maxOmega * 1.04 / (1.0 - legendFrac));
     Overlay2D& o = f.overlay;
     const RectPx& p = g.plot;
     auto toPx = [&](double x, double y) {
@@ -330,7 +356,9 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
             o.texts.push_back({std::to_string(i + 1), {toPx(kt, 0).x, p.y0 - 0.55f * font}, textColor, small, TextAlign::Center});
         }
     }
-    o.texts.push_back({std::string("angular speed \xCF\x89  [") + g.yUnit + "]", {g.panel.x0 + 0.7f * font, g.panel.y0 + 0.95f * font}, textColor, font, TextAlign::Left});
+    o.texts.push_back({progress ? std::string("progress: angle from p / whole angle")
+                                : std::string("angular speed \xCF\x89  [") + g.yUnit + "]",
+                       {g.panel.x0 + 0.7f * font, g.panel.y0 + 0.95f * font}, textColor, font, TextAlign::Left});
 
     // Curves: measured (solid), closed form (thin dashes, lighter) on top.
     const double hNow = s.h * (s.isTwoKey() ? xScale : 1.0);
@@ -354,13 +382,29 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     // Cursor at the current h, with a dot on each curve.
     o.lines.push_back({{toPx(hNow, 0.0), toPx(hNow, g.yMax)}, {1.0f, 1.0f, 1.0f, 0.75f}, 1.5f * f.pxScale});
     for (Method m : shown) {
-        double w = s.isTwoKey() ? angularSpeed(m, s.p(), s.q(), s.h, s.interpOptions())
-                                : sequenceSpeed(s.sequence, sequenceOptions(s, m), s.h, +1);
+        double w = progress ? progressAt(s, m, s.h)
+                   : s.isTwoKey() ? angularSpeed(m, s.p(), s.q(), s.h, s.interpOptions())
+                                  : sequenceSpeed(s.sequence, sequenceOptions(s, m), s.h, +1);
         if (!std::isfinite(w)) continue;
         o.markers.push_back({toPx(hNow, w * yScale), curveColor(s, m), 7.0f * f.pxScale, true});
     }
-    // Legend, top-right inside the plot.
+    // Legend, top-right inside the plot (progress: top-left, its text then to the right of the
+    // line samples).
     float ly = p.y0 + 0.9f * font;
+    if (progress) {
+        const float lx0 = p.x0 + 0.6f * font;
+        for (Method m : shown) {
+            o.texts.push_back({curveLabel(s, m), {lx0 + 2.2f * font, ly}, textColor, small, TextAlign::Left});
+            o.lines.push_back({{glm::vec3(lx0, ly, 0), glm::vec3(lx0 + 1.8f * font, ly, 0)}, curveColor(s, m), 2.5f * f.pxScale});
+            ly += 1.25f * font;
+        }
+        if (anyClosedForm) {
+            o.texts.push_back({"SLERP's: h itself", {lx0 + 2.2f * font, ly}, dimText, small, TextAlign::Left});
+            Polyline cf{{glm::vec3(lx0, ly, 0), glm::vec3(lx0 + 1.8f * font, ly, 0)}, {0.9f, 0.9f, 0.9f, 1.0f}, 1.3f * f.pxScale};
+            for (Polyline& d : dashed(cf, 4.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
+        }
+        return;
+    }
     const float lx1 = p.x1 - 0.5f * font;
     for (Method m : shown) {
         o.texts.push_back({curveLabel(s, m), {lx1 - 2.2f * font, ly}, textColor, small, TextAlign::Right});

@@ -13,6 +13,9 @@
 namespace slerpviz {
 
 enum class PlayMode { Once, Loop, PingPong };
+// What the graph plots against h: the angular speed, or the progress (the S^3 angle from p as a
+// share of the whole, SLERP's straight line against NLERP's S-curve; two keys only).
+enum class GraphMode { Omega, Progress };
 
 struct CameraState {
     double yawDeg = 35.0;    // orbit about world +z (up), degrees
@@ -45,6 +48,7 @@ struct SceneState {
     bool showUi = true;
     double uiScale = 1.0;
     bool highContrast = false;
+    GraphMode graphMode = GraphMode::Omega;
     CameraState camera;
     std::string modelPath;     // empty: the default model in assets/
     int selectedKey = 0;       // key edited in the panels (UI only, not saved)

@@ -232,7 +232,13 @@ SceneState readScene(const json& root) {
     }
     if (root.contains("view")) {
         const json& v = object(root["view"], "view");
-        rejectUnknown(v, {"show_ui", "ui_scale", "high_contrast"}, "view");
+        rejectUnknown(v, {"show_ui", "ui_scale", "high_contrast", "graph"}, "view");
+        if (v.contains("graph")) {
+            const std::string g = string(v["graph"], "view.graph");
+            if (g == "omega") s.graphMode = GraphMode::Omega;
+            else if (g == "progress") s.graphMode = GraphMode::Progress;
+            else fail("view.graph", "expected \"omega\" or \"progress\", got " + jsonString(g));
+        }
         if (v.contains("show_ui")) s.showUi = boolean(v["show_ui"], "view.show_ui");
         if (v.contains("high_contrast")) s.highContrast = boolean(v["high_contrast"], "view.high_contrast");
         if (v.contains("ui_scale")) {
@@ -426,7 +432,10 @@ std::string sceneToJson(const SceneState& s) {
     root["trace_axis"] = {s.traceAxis.x, s.traceAxis.y, s.traceAxis.z};
     root["duration_s"] = s.durationSec;
     root["play"] = {{"playing", s.playing}, {"mode", playModeName(s.playMode)}, {"speed", s.playSpeed}};
-    root["view"] = {{"show_ui", s.showUi}, {"ui_scale", s.uiScale}, {"high_contrast", s.highContrast}};
+    root["view"] = {{"show_ui", s.showUi},
+                    {"ui_scale", s.uiScale},
+                    {"high_contrast", s.highContrast},
+                    {"graph", s.graphMode == GraphMode::Progress ? "progress" : "omega"}};
     root["camera"] = {{"yaw_deg", s.camera.yawDeg},
                       {"pitch_deg", s.camera.pitchDeg},
                       {"distance", s.camera.distance},

@@ -242,6 +242,18 @@ void classroomSection(SceneState& s, UiState& ui) {
     if (ImGui::Button("hide panels (H)")) s.showUi = false;
     ImGui::SameLine();
     if (ImGui::Button("screenshot (S)")) ui.requestScreenshot = true;
+    int graph = int(s.graphMode);
+    ImGui::TextUnformatted("graph:");
+    ImGui::SameLine();
+    ImGui::RadioButton("\xCF\x89", &graph, int(GraphMode::Omega));
+    ImGui::SameLine();
+    ImGui::RadioButton("progress", &graph, int(GraphMode::Progress));
+    noteRect(ui, "graph progress");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The angle from p as a share of the whole: SLERP's is h itself (a straight\n"
+                          "line), NLERP's an S-curve. Two keys only.");
+    s.graphMode = GraphMode(graph);
+    ImGui::SameLine();
     ImGui::Checkbox("teacher: show answers", &ui.teacherMode);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The Homework tab's answer shown without 'show answer'.");
     if (ImGui::Button("reset view (R)")) ui.requestResetView = true;
@@ -349,7 +361,7 @@ void applyPreset(SceneState& s, UiState& ui, int index) {
     next.uiScale = s.uiScale;
     next.highContrast = s.highContrast;
     next.showUi = s.showUi;
-    next.camera = s.camera;
+    // The preset's own camera: each one faces what it is about (presets.cpp).
     next.durationSec = s.durationSec;
     next.playSpeed = s.playSpeed;
     next.playMode = s.playMode;

@@ -50,9 +50,12 @@ void twoKeyReadouts(const ReadoutNumbers& n, const SceneState& s) {
     ImGui::TextColored(methodImColor(Method::Lerp), "|raw LERP(h)| = %.4f%s", t.rawLerpNorm,
                        t.rawLerpNorm < 0.999 ? "  (not unit: it cuts through S^3)" : "");
     // The sphere view is S^2 (a body axis's tip): q v q* with |q| < 1 scales v by |q|^2.
-    if (t.rawLerpNorm < 0.999)
-        ImGui::TextDisabled("  on the sphere its trace lies at radius |q|^2 = %.4f: q v q* scales v by |q|^2",
-                            t.rawLerpNorm * t.rawLerpNorm);
+    if (t.rawLerpNorm < 0.999) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("  on the sphere its trace lies at radius |q|^2 = %.4f (q v q* scales v by |q|^2)",
+                           t.rawLerpNorm * t.rawLerpNorm);
+        ImGui::PopStyleColor();
+    }
 }
 
 void methodsTable(const ReadoutNumbers& n, const SceneState& s) {
@@ -61,6 +64,7 @@ void methodsTable(const ReadoutNumbers& n, const SceneState& s) {
     const ImGuiTableFlags flags = ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg |
                                   ImGuiTableFlags_SizingFixedFit;
     if (!ImGui::BeginTable("methods", two ? 6 : 3, flags)) return;
+    // Headers: omega's max/min and the curvature kappa of the path on S^3 (hover for the words).
     ImGui::TableSetupColumn("method");
     ImGui::TableSetupColumn("q(h) = (w, x, y, z)");
     ImGui::TableSetupColumn("|q|");
@@ -68,8 +72,8 @@ void methodsTable(const ReadoutNumbers& n, const SceneState& s) {
         char hdr[48];
         std::snprintf(hdr, sizeof hdr, OMEGA_LC "(h) %s", speedUnit(s));
         ImGui::TableSetupColumn(hdr);
-        ImGui::TableSetupColumn(OMEGA_LC " max/min");
-        ImGui::TableSetupColumn("\xCE\xBA on S^3");
+        ImGui::TableSetupColumn("max/min");
+        ImGui::TableSetupColumn("\xCE\xBA");
     }
     ImGui::TableHeadersRow();
     for (const MethodNumbers& m : n.methods) {

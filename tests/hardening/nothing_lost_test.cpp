@@ -234,7 +234,10 @@ TEST_F(NothingLost, InterruptedRendersLeaveNothingBehind) {
             }
         }
     }
-    EXPECT_NE(runShell("pgrep -x ffmpeg").exitCode, 0) << "ffmpeg was left running";
+    // None left running (a zombie, dead and waiting for the container's init to reap it, is not:
+    // a signal between fork and registerChild leaves the child to PR_SET_PDEATHSIG).
+    const ProcessResult ps = runShell("ps -eo stat=,comm= | awk '$2 == \"ffmpeg\" && $1 !~ /^Z/'");
+    EXPECT_EQ(ps.out, "") << "ffmpeg was left running";
 }
 
 // Memory running out is exit 70 with a message that says so, never an abort: an 8192x8192

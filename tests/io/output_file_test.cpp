@@ -96,23 +96,24 @@ TEST_F(OutputFileTest, AFifoIsWrittenIntoAndStaysAFifo) {
     OutputFile none(fifo);
     EXPECT_FALSE(none.ok());
     EXPECT_NE(none.error().find("no reader"), std::string::npos) << none.error();
-    // A reader: the bytes arrive through it.
+    // A reader: the bytes arrive through it. The writer opens before the reader reads: a read of
+    // a FIFO with no writer yet would be an end of file at once.
     std::string got;
     const int rfd = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
     ASSERT_GE(rfd, 0);
-    std::thread reader([&] {
-        ::fcntl(rfd, F_SETFL, 0);
-        char buf[4096];
-        for (ssize_t n; (n = ::read(rfd, buf, sizeof buf)) > 0;) got.append(buf, size_t(n));
-    });
     {
         OutputFile f(fifo);
         ASSERT_TRUE(f.ok()) << f.error();
         EXPECT_TRUE(f.direct());
+        ::fcntl(rfd, F_SETFL, 0);
+        std::thread reader([&] {
+            char buf[4096];
+            for (ssize_t n; (n = ::read(rfd, buf, sizeof buf)) > 0;) got.append(buf, size_t(n));
+        });
         f.write(std::string(100000, 'y'));
         EXPECT_EQ(f.commit(), "");
+        reader.join();
     }
-    reader.join();
     ::close(rfd);
     EXPECT_EQ(got, std::string(100000, 'y'));
     EXPECT_TRUE(S_ISFIFO(modeOf(fifo)));

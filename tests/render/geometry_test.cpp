@@ -172,5 +172,42 @@ TEST(RenderGeometry, BothArcsOfQVersusMinusQ) {
     for (const Polyline& l : buildFrame(s, 640, 360).lines3d) EXPECT_GE(l.color.a, 0.5f);
 }
 
+// The progress graph: SLERP's share of the whole angle is h itself (the plot's diagonal), NLERP's
+// an S-curve below it before h = 1/2 and above after; the title says what is plotted.
+TEST(RenderGeometry, ProgressGraphIsTheDiagonalForSlerpAndAnSCurveForNlerp) {
+    SceneState s;
+    s.methods = {Method::Slerp, Method::Nlerp};
+    s.sequence.keys = {{0.0, Quatd(1, 0, 0, 0)}, {1.0, fromAxisAngleDeg({0, 0, 1}, 160.0)}};
+    s.graphMode = GraphMode::Progress;
+    s.showUi = false;
+    const FrameData f = buildFrame(s, 1280, 720);
+    const RectPx& p = f.graph.plot;
+    EXPECT_DOUBLE_EQ(f.graph.yMax, 1.0);
+    // Plot coordinates of a pixel: x in h, y as the share (0 at the bottom).
+    auto share = [&](const glm::vec3& px) { return glm::vec2((px.x - p.x0) / p.width(), (p.y1 - px.y) / p.height()); };
+    const glm::vec4 slerpColor = methodColor(Method::Slerp), nlerpColor = methodColor(Method::Nlerp);
+    int slerpPoints = 0, nlerpBelow = 0, nlerpAbove = 0;
+    for (const Polyline& l : f.overlay.lines) {
+        if (l.points.size() < 100) continue; // the curves have kGraphSteps + 1 points
+        for (const glm::vec3& pt : l.points) {
+            const glm::vec2 v = share(pt);
+            if (l.color == slerpColor) {
+                EXPECT_NEAR(v.y, v.x, 2e-3) << "SLERP off the diagonal at h = " << v.x;
+                ++slerpPoints;
+            } else if (l.color == nlerpColor && v.x > 0.05f && v.x < 0.45f) {
+                nlerpBelow += v.y < v.x - 1e-3f;
+            } else if (l.color == nlerpColor && v.x > 0.55f && v.x < 0.95f) {
+                nlerpAbove += v.y > v.x + 1e-3f;
+            }
+        }
+    }
+    EXPECT_GT(slerpPoints, 100);
+    EXPECT_GT(nlerpBelow, 50);
+    EXPECT_GT(nlerpAbove, 50);
+    bool titled = false;
+    for (const TextItem& t : f.overlay.texts) titled |= t.text.find("progress") != std::string::npos;
+    EXPECT_TRUE(titled);
+}
+
 } // namespace
 } // namespace slerpviz
