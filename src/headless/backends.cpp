@@ -273,7 +273,8 @@ std::unique_ptr<OsMesaContext> makeOsMesaContext(std::string& error);
 // Mesa's OSMesa crashes inside itself (SIGSEGV) when GALLIUM_DRIVER names a driver it lacks
 // (zink, iris, a typo) or MESA_GLSL_VERSION_OVERRIDE is too low, where EGL fails cleanly. So the
 // context is made first in a child process: if the child dies, this process reports why instead
-// of dying too. ~30 ms, only when OSMesa is used.
+// of dying too. It costs one more context creation (fork to exit 64 ms here, under strace),
+// only when OSMesa is used.
 bool osMesaSurvivesInAChild(std::string& error) {
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) return true; // cannot probe: try it here
