@@ -84,6 +84,8 @@ json reportJson(const SceneState& s, const ReadoutNumbers& n) {
             {"sin_formula_residual_rad", e.sinFormulaResidual},
             {"sin_formula_norm_error", e.sinFormulaNormError},
             {"symmetry_residual_rad", e.symmetryResidual},
+            {"nlerp_residual_rad", e.nlerpResidual},
+            {"nlerp_retimed_residual_rad", e.nlerpRetimedResidual},
             {"commutator_norm", e.commutatorNorm},
             {"p_q_commute", e.pqCommute},
             {"form5", {{"agrees", f.agrees()}, {"cause", causeName(f.verdict)}, {"explanation", form5VerdictText(f.verdict)},
@@ -147,6 +149,7 @@ std::string reportText(const ReadoutNumbers& n) {
         line("sin formula residual", fmt("%.3e rad", e.sinFormulaResidual));
         line("sin formula ||q| - 1|", fmt("%.3e", e.sinFormulaNormError));
         line("symmetry residual", fmt("%.3e", e.symmetryResidual));
+        line("NLERP, re-timed NLERP", fmt("%.3e rad, %.3e rad from SLERP", e.nlerpResidual, e.nlerpRetimedResidual));
         line("|pq - qp|", fmt("%.3e", e.commutatorNorm));
         line("form 5 condition", fmt("|log p x log q'| = %.3e, |log p - log q'| = %.6f (pi = 3.141593)", e.form5.logCross,
                                      e.form5.logDistance));
@@ -180,7 +183,7 @@ int runReportCommand(int argc, char** argv) {
     app.add_option("--p", pText, "start rotation p (default 1,0,0,0)");
     app.add_option("--q", qText, "end rotation q (default 0,0,1@90)");
     app.add_option("--h", h, "interpolation parameter (default 0.5; time for a sequence scene)");
-    app.add_option("--method", methodNames, "method, repeatable (default: all nine)");
+    app.add_option("--method", methodNames, "method, repeatable (default: all ten)");
     auto* sh = app.add_flag("--shortest", shortest, "short arc: flip q when p.q < 0 (default)");
     app.add_flag("--as-given", asGiven, "use q as given (long way round when p.q < 0)")->excludes(sh);
     app.add_option("--scene", scenePath, "take keys, methods, path and h from a scene file (flags override)");

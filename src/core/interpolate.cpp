@@ -17,6 +17,7 @@ const char* methodName(Method m) {
     case Method::Form3: return "form3";
     case Method::Form4: return "form4";
     case Method::Form5: return "form5";
+    case Method::NlerpRetimed: return "nlerp-retimed";
     }
     return "slerp";
 }
@@ -32,6 +33,7 @@ const char* methodLabel(Method m) {
     case Method::Form3: return "form 3: (q p^-1)^h p";
     case Method::Form4: return "form 4: q(q^-1 p)^(1-h)";
     case Method::Form5: return "form 5: p^(1-h) q^h";
+    case Method::NlerpRetimed: return "NLERP, re-timed";
     }
     return "SLERP";
 }

@@ -26,10 +26,11 @@ enum class Method {
     Form3,     // (q p^-1)^h p
     Form4,     // q (q^-1 p)^(1-h)
     Form5,     // p^(1-h) q^h: SLERP only under form5Condition (measures.hpp)
+    NlerpRetimed, // NLERP at a corrected h (a cubic in h, as game engines do): SLERP's timing, cheaply
 };
-inline constexpr std::array<Method, 9> kMethods{Method::Lerp,  Method::Nlerp, Method::Slerp,
-                                                Method::EulerLerp, Method::Form1, Method::Form2,
-                                                Method::Form3, Method::Form4, Method::Form5};
+inline constexpr std::array<Method, 10> kMethods{
+    Method::Lerp,  Method::Nlerp, Method::Slerp, Method::EulerLerp, Method::Form1,
+    Method::Form2, Method::Form3, Method::Form4, Method::Form5,     Method::NlerpRetimed};
 
 // CLI / file name: "lerp", "nlerp", "slerp", "euler", "form1".."form5".
 const char* methodName(Method m);
@@ -111,6 +112,18 @@ template <class T> Quat<T> lectureForm(int form, const Quat<T>& p, const Quat<T>
     }
 }
 
+// NLERP's path is SLERP's great circle; only its timing is wrong (fast in the middle). Re-timed:
+// NLERP at u = h + k h (h - 1/2)(h - 1), with k = a (1 - d) + b (1 - d)^2 and d = p.q (after the
+// path choice), a and b fitted here by least squares to the k that minimises the worst angle to
+// SLERP for quaternion angles 2..90 deg. The worst S^3 angle to SLERP is then 0.25 deg at 90 deg
+// (NLERP's: 4.1 deg), 0.01 deg at 45 deg (0.46): tests/core/interpolate_test.cpp measures it.
+inline constexpr double kRetimeA = 0.6275, kRetimeB = 0.3021;
+template <class T> Quat<T> nlerpRetimed(const Quat<T>& p, const Quat<T>& q, T h) {
+    const T e = T(1) - std::clamp(dot4(p, q), T(-1), T(1));
+    const T k = T(kRetimeA) * e + T(kRetimeB) * e * e;
+    return nlerp(p, q, h + k * h * (h - T(0.5)) * (h - T(1)));
+}
+
 // Naive Euler-angle lerp: convert both keys to Euler angles (order given), lerp the three angles,
 // convert back. With Path::Shortest each angle difference is wrapped into (-pi, pi]; AsGiven lerps
 // the raw angles. Either way the path is generally not a great circle and the speed not constant.
@@ -142,6 +155,7 @@ Quat<T> interpolate(Method m, const Quat<T>& p, const Quat<T>& qIn, T h,
     case Method::Form3: return lectureForm(3, p, q, h);
     case Method::Form4: return lectureForm(4, p, q, h);
     case Method::Form5: return lectureForm(5, p, q, h);
+    case Method::NlerpRetimed: return nlerpRetimed(p, q, h);
     }
     return p;
 }

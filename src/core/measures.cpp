@@ -152,6 +152,9 @@ EquivalenceReport equivalenceReport(const Quatd& p, const Quatd& q, int steps, P
         const Quatd s = slerpSin(p, qa, h);
         rep.sinFormulaResidual = std::max(rep.sinFormulaResidual, quatAngle(ref, s));
         rep.sinFormulaNormError = std::max(rep.sinFormulaNormError, std::abs(norm4(s) - 1.0));
+        rep.nlerpResidual = std::max(rep.nlerpResidual, quatAngle(ref, interpolate(Method::Nlerp, p, q, h, opt)));
+        rep.nlerpRetimedResidual =
+            std::max(rep.nlerpRetimedResidual, quatAngle(ref, interpolate(Method::NlerpRetimed, p, q, h, opt)));
         const Quatd back = slerpSin(qa, p, 1.0 - h);
         rep.symmetryResidual = std::max(rep.symmetryResidual, quatAngle(s, back));
     }

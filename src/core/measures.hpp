@@ -92,6 +92,8 @@ struct EquivalenceReport {
     // only); only non-unit input would need the normalising the lecture asks for.
     double sinFormulaNormError = 0.0;
     double form5CurvatureMid = 0.0;       // curvature on S^3 at h = 1/2 (SLERP's is 1)
+    // NLERP's and the re-timed NLERP's distance from SLERP: the same path, the timing corrected.
+    double nlerpResidual = 0.0, nlerpRetimedResidual = 0.0;
     int steps = 0;
 };
 EquivalenceReport equivalenceReport(const Quatd& p, const Quatd& q, int steps = 100,

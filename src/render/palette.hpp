@@ -21,6 +21,7 @@ inline glm::vec4 methodColor(Method m) {
     case Method::Form3: return {0.62f, 0.92f, 0.35f, 1.0f};     // lime
     case Method::Form4: return {1.00f, 0.50f, 0.42f, 1.0f};     // salmon
     case Method::Form5: return {0.90f, 0.90f, 0.90f, 1.0f};     // light grey
+    case Method::NlerpRetimed: return {0.98f, 0.80f, 0.55f, 1.0f}; // pale orange: NLERP's kin
     }
     return {1.0f, 1.0f, 1.0f, 1.0f};
 }

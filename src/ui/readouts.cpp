@@ -184,6 +184,9 @@ void equivalenceTab(const ReadoutNumbers& n, const SceneState& s) {
     ImGui::Text("sin formula: max ||Slerp(h)| - 1| = %.1e: for unit keys it is unit already "
                 "(rounding only); only non-unit keys would need normalising.",
                 r.sinFormulaNormError);
+    ImGui::Text("NLERP re-timed (NLERP at a corrected h): up to %.4f rad from SLERP (NLERP: %.4f): the "
+                "path was right, only the timing was wrong.",
+                r.nlerpRetimedResidual, r.nlerpResidual);
     ImGui::Text("symmetry: max |Slerp(p,q,h) - Slerp(q,p,1-h)| = %.2e", r.symmetryResidual);
     if (dot4(s.p(), s.q()) < 0.0 && s.path == Path::Shortest)
         ImGui::TextDisabled("(p.q < 0: each side flips its second key, so the two sides differ by -1: "

@@ -33,6 +33,7 @@ inline const char* shortMethodLabel(Method m) {
     case Method::Form3: return "form 3";
     case Method::Form4: return "form 4";
     case Method::Form5: return "form 5";
+    case Method::NlerpRetimed: return "NLERP re-timed";
     }
     return "";
 }

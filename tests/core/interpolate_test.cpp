@@ -2,6 +2,8 @@
 // great-circle reference: endpoints, unit norm, the lecture's forms 1-4, the sin formula, symmetry.
 #include "test_support.hpp"
 
+#include "core/measures.hpp"
+
 #include <cstdio>
 
 namespace slerpviz::test {
@@ -134,6 +136,41 @@ TYPED_TEST(NearAntipodalAsGiven, NoNaNAndErrorGrowsAsEpsOverDelta) {
                 "max error * delta / eps %.3g\n",
                 ScalarName::GetName<T>(0).c_str(), err, nrm, amp);
     EXPECT_LE(amp, 16.0);
+}
+
+// The re-timed NLERP: NLERP's path at a corrected h. Against the long-double SLERP over
+// quaternion angles 2..90 deg (the short arc): within 0.25 deg everywhere and a twentieth of
+// NLERP's error past 20 deg, exactly SLERP at h = 0, 1/2 and 1, and its speed nearly flat.
+TEST(NlerpRetimed, SlerpsTimingCheaply) {
+    constexpr double kDeg = M_PI / 180.0;
+    for (int a = 2; a <= 90; a += 2) {
+        const Quatd p = fromAxisAngleDeg({1, -2, 0.5}, 30.0);
+        const Quatd q = p * fromAxisAngleDeg({0.3, 1, -1}, 2.0 * a); // S^3 angle a deg
+        double worst = 0.0, worstNlerp = 0.0;
+        for (int i = 0; i <= 200; ++i) {
+            const double h = i / 200.0;
+            const Quatd ref = slerpReference(p, q, h);
+            const Quatd r = interpolate(Method::NlerpRetimed, p, q, h);
+            EXPECT_NEAR(norm4(r), 1.0, 1e-14);
+            worst = std::max(worst, quatAngle(ref, r));
+            worstNlerp = std::max(worstNlerp, quatAngle(ref, interpolate(Method::Nlerp, p, q, h)));
+        }
+        EXPECT_LT(worst, 0.25 * kDeg) << a << " deg";
+        if (a >= 20) {
+            EXPECT_LT(worst, worstNlerp / 15.0) << a << " deg";
+        }
+        for (double h : {0.0, 0.5, 1.0})
+            EXPECT_LT(quatAngle(interpolate(Method::NlerpRetimed, p, q, h), slerpReference(p, q, h)), 1e-12);
+    }
+    // Its speed: max/min over h within 1.11 at a half turn (quaternion angle 90 deg); NLERP's 2.
+    const Quatd p(1, 0, 0, 0), q = fromAxisAngleDeg({0, 0, 1}, 180.0);
+    double lo = 1e9, hi = 0.0;
+    for (const Sample& smp : sampleMethod(Method::NlerpRetimed, p, q, 200)) {
+        lo = std::min(lo, smp.omega);
+        hi = std::max(hi, smp.omega);
+    }
+    EXPECT_LT(hi / lo, 1.11);
+    EXPECT_EQ(parseMethod("nlerp-retimed"), Method::NlerpRetimed);
 }
 
 } // namespace
