@@ -259,6 +259,9 @@ int runRenderCommand(int argc, char** argv) {
     app.add_option("--out", out, "output file: .png (or numbered pattern), .gif, .mp4")->required();
     app.add_flag("--no-ui", noUi, "leave out the ImGui panels (the graph and its labels stay)");
     std::string graphName;
+    int strip = 0;
+    app.add_option("--strip", strip, "copies of the object below the sphere: 1 one per method side by side at h, "
+                                     "N >= 2 a strip of N copies at equal h per method (0..12)");
     app.add_option("--graph", graphName, "what the graph plots: omega (angular speed) or progress (the angle from p "
                                          "as a share of the whole; two keys)")
         ->check(CLI::IsMember({"omega", "progress"}));
@@ -326,6 +329,10 @@ int runRenderCommand(int argc, char** argv) {
     if (app.count("--pitch")) scene.camera.pitchDeg = pitch;
     if (app.count("--distance")) scene.camera.distance = distance;
     if (noUi) scene.showUi = false;
+    if (app.count("--strip")) {
+        if (std::string e = checkStrip(strip); !e.empty()) return fail(kCmd, kExitUsage, "--strip " + e);
+        scene.strip = strip;
+    }
     if (!graphName.empty()) scene.graphMode = graphName == "progress" ? GraphMode::Progress : GraphMode::Omega;
     if (!modelPath.empty()) scene.modelPath = modelPath;
 

@@ -16,6 +16,7 @@
 #include "render/frame.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_io.hpp"
+#include "scene/scene_rules.hpp"
 #include "ui/arcball.hpp"
 #include "ui/panels.hpp"
 
@@ -54,6 +55,7 @@ struct WindowOptions {
     std::string scenePath, screenshotPath, size, pText, qText;
     std::vector<std::string> methodNames;
     std::optional<double> h, uiScale;
+    std::optional<int> strip;
     std::string tab;
     int frames = 0; // 0: run until closed
     bool fullscreen = false, asGiven = false, shortest = false;
@@ -157,6 +159,10 @@ int buildScene(const WindowOptions& o, SceneState& s) {
         if (!std::isfinite(*o.h)) return fail(kCmd, kExitDataErr, "--h must be a finite number");
         s.h = *o.h;
     }
+    if (o.strip) {
+        if (std::string e = checkStrip(*o.strip); !e.empty()) return fail(kCmd, kExitUsage, "--strip " + e);
+        s.strip = *o.strip;
+    }
     if (o.uiScale) {
         if (!(*o.uiScale >= 0.5 && *o.uiScale <= 4.0)) return fail(kCmd, kExitUsage, "--ui-scale must be in 0.5..4");
         s.uiScale = *o.uiScale;
@@ -207,7 +213,7 @@ void handleViewMouse(App& app, SceneState& s, UiState& ui, int fbW, int fbH) {
     const ImVec2 mouse(io.MousePos.x * sx, io.MousePos.y * sy);
     ViewInput& v = app.view;
     if (v.drag == Drag::None && !io.WantCaptureMouse) {
-        const ObjectDisc disc = objectDisc(s.camera, fbW, fbH);
+        const ObjectDisc disc = objectDisc(s, fbW, fbH);
         if (io.MouseClicked[0]) {
             const bool onObject = ui.arcballEnabled && disc.contains({mouse.x, mouse.y});
             v.drag = onObject ? Drag::Arcball : Drag::Orbit;
@@ -227,7 +233,7 @@ void handleViewMouse(App& app, SceneState& s, UiState& ui, int fbW, int fbH) {
     if (v.drag == Drag::Orbit) {
         orbitCamera(s.camera, mouse.x - v.last.x, mouse.y - v.last.y, float(fbH));
     } else if (v.drag == Drag::Arcball) {
-        const ObjectDisc disc = objectDisc(s.camera, fbW, fbH);
+        const ObjectDisc disc = objectDisc(s, fbW, fbH);
         const Quatd d = arcballDelta(s.camera, disc, {v.last.x, v.last.y}, {mouse.x, mouse.y});
         Quatd& k = s.sequence.keys[size_t(s.selectedKey)].q;
         if (auto unit = safeNormalize(d * k)) k = *unit;
@@ -260,6 +266,7 @@ int runWindowCommand(int argc, char** argv) {
     cli.add_flag("--as-given", o.asGiven, "use q as given (long way round when p.q < 0)")->excludes(sh);
     cli.add_option("--size", o.size, "window size WxH, e.g. 1600x900");
     cli.add_flag("--fullscreen", o.fullscreen, "start fullscreen on the primary monitor");
+    cli.add_option("--strip", o.strip, "copies of the object below the sphere: 1 side by side, N a strip (0..12)");
     cli.add_option("--ui-scale", o.uiScale, "size of the panels' text and widgets (0.5..4)");
     cli.add_option("--tab", o.tab, "readouts tab shown first: live, equivalence or homework")
         ->check(CLI::IsMember({"live", "equivalence", "homework"}));

@@ -8,6 +8,8 @@
 
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -59,6 +61,18 @@ inline glm::vec3 projectToPixel(const CameraMatrices& m, const glm::vec3& world)
     const glm::vec4 clip = m.proj * m.view * glm::vec4(world, 1.0f);
     const glm::vec3 ndc = glm::vec3(clip) / clip.w;
     return {(ndc.x * 0.5f + 0.5f) * float(m.width), (0.5f - ndc.y * 0.5f) * float(m.height), ndc.z};
+}
+
+// The world point on the plane through the origin facing the eye that lands on pixel px (the
+// inverse of projectToPixel there): where to put an object so that it is drawn at px.
+inline glm::vec3 pointAtPixel(const CameraMatrices& m, glm::vec2 px) {
+    const glm::mat4 inv = glm::inverse(m.proj * m.view);
+    const float nx = 2.0f * px.x / float(m.width) - 1.0f, ny = 1.0f - 2.0f * px.y / float(m.height);
+    const glm::vec4 a = inv * glm::vec4(nx, ny, -1.0f, 1.0f), b = inv * glm::vec4(nx, ny, 1.0f, 1.0f);
+    const glm::vec3 from = glm::vec3(a) / a.w, to = glm::vec3(b) / b.w;
+    const glm::vec3 n = glm::normalize(m.eye); // the plane: dot(n, x) = 0
+    const float t = glm::dot(n, from) / glm::dot(n, from - to);
+    return from + t * (to - from);
 }
 
 } // namespace slerpviz

@@ -424,30 +424,91 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     }
 }
 
+// The strip: copies of the object in the band below the sphere, each placed on the plane through
+// the origin where it lands in its cell (pointAtPixel) and scaled to fill ~85 % of it, so that it
+// is drawn by the same camera and light as the object itself. Side by side (strip 1): one per
+// shown method at h, its name under it. Strip N: N copies at equal h over the whole range, one
+// row per method, its name on the left and the h of each column above the first row.
+void addStrip(FrameData& f, const SceneState& s, const FrameLayout& lay) {
+    const RectPx& band = lay.strip;
+    if (!(band.width() > 8.0f && band.height() > 8.0f)) return;
+    std::vector<Method> methods = shownMethods(s);
+    const bool sideBySide = s.strip == 1;
+    if (!sideBySide && int(methods.size()) > kMaxStripRows) methods.resize(kMaxStripRows);
+    const int n = sideBySide ? 1 : std::max(2, s.strip);
+    const int rows = sideBySide ? 1 : int(methods.size()), cols = sideBySide ? int(methods.size()) : n;
+    const float font = 13.0f * f.pxScale;
+    const float labelW = sideBySide ? 0.0f : 6.5f * font;
+    const float top = sideBySide ? 0.0f : 1.1f * font, bottom = sideBySide ? 1.2f * font : 0.0f;
+    const float cellW = (band.width() - labelW) / float(cols);
+    const float cellH = (band.height() - top - bottom) / float(rows);
+    if (!(cellW > 4.0f && cellH > 4.0f)) return;
+    // World units a pixel at the origin's depth, measured through the camera itself.
+    const glm::vec2 c{0.5f * (band.x0 + band.x1), 0.5f * (band.y0 + band.y1)};
+    const float perPx = glm::length(pointAtPixel(f.camera, c + glm::vec2(1.0f, 0.0f)) - pointAtPixel(f.camera, c));
+    const float scale = 0.85f * 0.5f * std::min(cellW, cellH) * perPx / kModelRadius;
+    double h0 = 0.0, h1 = 1.0;
+    if (!s.isTwoKey()) hRange(s, h0, h1);
+    const glm::vec4 dim{0.70f, 0.73f, 0.80f, 1.0f};
+    for (int r = 0; r < rows; ++r)
+        for (int k = 0; k < cols; ++k) {
+            const Method m = methods[size_t(sideBySide ? k : r)];
+            const double h = sideBySide ? s.h : h0 + (h1 - h0) * double(k) / double(n - 1);
+            const Quatd q = normalisedOrIdentity(orientationAt(s, m, h));
+            const glm::vec2 at{band.x0 + labelW + (float(k) + 0.5f) * cellW, band.y0 + top + (float(r) + 0.5f) * cellH};
+            f.ghosts.push_back({glm::quat(float(q.w), float(q.x), float(q.y), float(q.z)), pointAtPixel(f.camera, at), scale, 1.0f});
+            if (sideBySide)
+                f.overlay.texts.push_back({curveLabel(s, m), {at.x, band.y1 - 0.45f * font}, curveColor(s, m), font, TextAlign::Center});
+            if (!sideBySide && r == 0)
+                f.overlay.texts.push_back({formatNumber(h, (h1 - h0) / double(n - 1)), {at.x, band.y0 + 0.55f * font}, dim, font, TextAlign::Center});
+        }
+    if (!sideBySide)
+        for (int r = 0; r < rows; ++r)
+            f.overlay.texts.push_back({curveLabel(s, methods[size_t(r)]), {band.x0, band.y0 + top + (float(r) + 0.5f) * cellH}, curveColor(s, methods[size_t(r)]), font, TextAlign::Left});
+}
+
 } // namespace
 
-FrameLayout frameLayout(int width, int height, bool withUi) {
+FrameLayout frameLayout(int width, int height, bool withUi, int stripRowCount) {
     FrameLayout l;
     const float w = float(std::max(width, 1)), h = float(std::max(height, 1));
     l.pxScale = std::max(h / 720.0f, 0.42f);
     const float m = 12.0f * l.pxScale;
+    // The strip's band: 0.12 h a row (one row alone 0.17 h), at most 0.36 h; the sphere keeps the
+    // room above it.
+    const int rows = std::clamp(stripRowCount, 0, kMaxStripRows);
+    const float band = (rows == 1 ? 0.17f : std::min(0.36f, 0.12f * float(rows))) * h;
     if (w >= 1.15f * h) {
         // Landscape: scene on the left, graph in the bottom-right corner.
-        l.sceneCenterPx = {withUi ? 0.4425f * w : 0.40f * w, 0.50f * h};
+        l.sceneCenterPx = {withUi ? 0.4425f * w : 0.40f * w, 0.50f * (h - band)};
         // Between the panels (0.30 w) and the graph (0.585 w) there is 0.285 w: at 16:9 about
         // 0.9 of the default sphere's diameter, hence the zoom.
-        l.sceneZoom = withUi ? 0.9f : 1.12f;
+        l.sceneZoom = (withUi ? 0.9f : 1.12f) * (h - band) / h;
         l.graphPanel = {0.585f * w, 0.50f * h, w - m, h - m};
+        if (band > 0.0f) l.strip = {withUi ? 0.30f * w + m : m, h - band, 0.585f * w - m, h - m};
     } else {
         // Portrait or square: scene above, graph across the bottom.
-        l.sceneCenterPx = {0.50f * w, 0.34f * h};
-        l.graphPanel = {m, 0.64f * h, w - m, h - m};
+        const float room = 0.64f * h;
+        l.sceneCenterPx = {0.50f * w, 0.34f * h * (room - band) / room};
+        l.sceneZoom = (room - band) / room;
+        l.graphPanel = {m, room, w - m, h - m};
+        if (band > 0.0f) l.strip = {m, room - band, w - m, room - m};
     }
     return l;
 }
 
+int stripRows(const SceneState& s) {
+    if (s.strip <= 0) return 0;
+    if (s.strip == 1) return 1;
+    return std::clamp(int(shownMethods(s).size()), 1, kMaxStripRows);
+}
+
+FrameLayout frameLayout(const SceneState& s, int width, int height) {
+    return frameLayout(width, height, s.showUi, stripRows(s));
+}
+
 CameraMatrices sceneCamera(const SceneState& s, int width, int height) {
-    const FrameLayout lay = frameLayout(width, height, s.showUi);
+    const FrameLayout lay = frameLayout(s, width, height);
     return cameraMatrices(s.camera, std::max(width, 1), std::max(height, 1), lay.sceneCenterPx, lay.sceneZoom);
 }
 
@@ -487,7 +548,7 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
     FrameData f;
     f.width = std::max(width, 1);
     f.height = std::max(height, 1);
-    const FrameLayout lay = frameLayout(f.width, f.height, s.showUi);
+    const FrameLayout lay = frameLayout(s, f.width, f.height);
     f.pxScale = lay.pxScale;
     f.camera = sceneCamera(s, f.width, f.height);
 
@@ -539,6 +600,7 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
         const float out = 1.42f + 0.42f * float(stacked[j]++);
         f.ghosts.push_back({glm::quat(float(g.w), float(g.x), float(g.y), float(g.z)), tip * out, 0.36f, 0.55f});
     }
+    addStrip(f, s, lay);
     addGraph(f, s, lay);
     return f;
 }

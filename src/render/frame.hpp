@@ -140,11 +140,18 @@ struct FrameLayout {
     glm::vec2 sceneCenterPx{0.0f};
     float sceneZoom = 1.0f;
     RectPx graphPanel;
+    RectPx strip; // the band of object copies below the sphere (empty: none)
     float pxScale = 1.0f;
 };
 // withUi: the ImGui panels take the left 30 % (src/ui panelsLayout()); the scene moves into the
-// room between them and the graph, a little smaller.
-FrameLayout frameLayout(int width, int height, bool withUi = false);
+// room between them and the graph, a little smaller. stripRows > 0: a band of that many rows of
+// object copies at the bottom of the scene's room, the sphere above it, smaller.
+FrameLayout frameLayout(int width, int height, bool withUi = false, int stripRows = 0);
+// The layout of s at that size: its panels and its strip (SceneState::strip). Everything that
+// needs a layout (buildFrame, sceneCamera, the arcball) takes it from here.
+FrameLayout frameLayout(const SceneState& s, int width, int height);
+// Rows of the strip: 1 side by side (strip 1), else one per shown method up to kMaxStripRows.
+int stripRows(const SceneState& s);
 // The camera buildFrame() uses for s at that size (layout with s.showUi): use it to hit-test or
 // project in the same pixels as the image.
 CameraMatrices sceneCamera(const SceneState& s, int width, int height);

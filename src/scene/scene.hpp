@@ -49,6 +49,10 @@ struct SceneState {
     double uiScale = 1.0;
     bool highContrast = false;
     GraphMode graphMode = GraphMode::Omega;
+    // Copies of the object below the sphere: 0 none; 1 one per shown method, side by side, each
+    // turned by its own method at h; N >= 2 a strip of N copies at equal h from the first key to
+    // the last, one row per method (at most kMaxStripRows), for slides and handouts.
+    int strip = 0;
     CameraState camera;
     std::string modelPath;     // empty: the default model in assets/
     int selectedKey = 0;       // key edited in the panels (UI only, not saved)
@@ -64,6 +68,8 @@ struct SceneState {
 // The range h moves over: [0, 1] for two keys ([-0.5, 1.5] when extrapolating), the key times
 // of a sequence otherwise. The slider, playback and the drawn traces and graph all use it.
 void hRange(const SceneState& s, double& hMin, double& hMax);
+
+inline constexpr int kMaxStrip = 12, kMaxStripRows = 4;
 
 // How the scene's keys are interpolated by method m: its sequence kind (piecewise for two keys),
 // sign alignment and path option. The one place that says it (frame, readouts, CSV).

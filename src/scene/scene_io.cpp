@@ -232,7 +232,12 @@ SceneState readScene(const json& root) {
     }
     if (root.contains("view")) {
         const json& v = object(root["view"], "view");
-        rejectUnknown(v, {"show_ui", "ui_scale", "high_contrast", "graph"}, "view");
+        rejectUnknown(v, {"show_ui", "ui_scale", "high_contrast", "graph", "strip"}, "view");
+        if (v.contains("strip")) {
+            if (!v["strip"].is_number_integer()) fail("view.strip", "expected an integer from 0 to 12");
+            check("view.strip", checkStrip(v["strip"].get<long long>()));
+            s.strip = v["strip"].get<int>();
+        }
         if (v.contains("graph")) {
             const std::string g = string(v["graph"], "view.graph");
             if (g == "omega") s.graphMode = GraphMode::Omega;
@@ -435,7 +440,8 @@ std::string sceneToJson(const SceneState& s) {
     root["view"] = {{"show_ui", s.showUi},
                     {"ui_scale", s.uiScale},
                     {"high_contrast", s.highContrast},
-                    {"graph", s.graphMode == GraphMode::Progress ? "progress" : "omega"}};
+                    {"graph", s.graphMode == GraphMode::Progress ? "progress" : "omega"},
+                    {"strip", s.strip}};
     root["camera"] = {{"yaw_deg", s.camera.yawDeg},
                       {"pitch_deg", s.camera.pitchDeg},
                       {"distance", s.camera.distance},

@@ -53,6 +53,11 @@ std::string checkTicks(long long n) {
     return {};
 }
 
+std::string checkStrip(long long n) {
+    if (n < 0 || n > kMaxStrip) return "must be an integer from 0 to 12 (got " + std::to_string(n) + ")";
+    return {};
+}
+
 std::string checkScene(const SceneState& s) {
     const auto& keys = s.sequence.keys;
     if (keys.size() < 2) return "keys: needs at least 2 keys";
@@ -67,6 +72,7 @@ std::string checkScene(const SceneState& s) {
         {"camera.pitch_deg", checkPitch(s.camera.pitchDeg)}, {"camera.distance", checkDistance(s.camera.distance)},
         {"camera.fov_y_deg", checkFov(s.camera.fovYDeg)}, {"view.ui_scale", checkUiScale(s.uiScale)},
         {"play.speed", checkPlaySpeed(s.playSpeed)},   {"ticks", checkTicks(s.ticks)},
+        {"view.strip", checkStrip(s.strip)},
     };
     for (const auto& [field, e] : rules)
         if (!e.empty()) return std::string(field) + ": " + e;

@@ -36,9 +36,11 @@ bool ObjectDisc::contains(glm::vec2 px) const {
     return glm::dot(d, d) <= radiusPx * radiusPx;
 }
 
-ObjectDisc objectDisc(const CameraState& cam, int width, int height) {
-    const FrameLayout lay = frameLayout(width, height);
-    const CameraMatrices m = cameraMatrices(cam, width, height, lay.sceneCenterPx);
+ObjectDisc objectDisc(const SceneState& s, int width, int height) {
+    // The camera the frame is drawn with (its layout: panels, strip; its zoom), so that the disc
+    // is the drawn sphere's.
+    const CameraState& cam = s.camera;
+    const CameraMatrices m = sceneCamera(s, width, height);
     glm::dvec3 right, up, back;
     cameraBasis(cam, right, up, back);
     ObjectDisc d;

@@ -15,7 +15,8 @@ struct ObjectDisc {
     float radiusPx = 1.0f;
     bool contains(glm::vec2 px) const;
 };
-ObjectDisc objectDisc(const CameraState& cam, int width, int height);
+// With the camera and layout the frame of s is drawn with (sceneCamera): the drawn sphere.
+ObjectDisc objectDisc(const SceneState& s, int width, int height);
 
 // The world-frame rotation that carries the arcball point under fromPx to the one under toPx
 // (Shoemake's arcball: points on a virtual unit sphere, outside the disc on its rim).

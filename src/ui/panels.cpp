@@ -255,6 +255,12 @@ void classroomSection(SceneState& s, UiState& ui) {
     s.graphMode = GraphMode(graph);
     ImGui::SameLine();
     ImGui::Checkbox("teacher: show answers", &ui.teacherMode);
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
+    ImGui::SliderInt("object strip", &s.strip, 0, kMaxStrip);
+    noteRect(ui, "object strip");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Copies of the object below the sphere. 1: one per method, side by side,\n"
+                          "each turned by its own method at h. N: N copies at equal h, a row a method.");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The Homework tab's answer shown without 'show answer'.");
     if (ImGui::Button("reset view (R)")) ui.requestResetView = true;
     ImGui::SameLine();

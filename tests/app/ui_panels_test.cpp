@@ -3,6 +3,7 @@
 // Label "ui": needs no display and no GL.
 #include "core/measures.hpp"
 #include "render/camera.hpp"
+#include "render/frame.hpp"
 #include "scene/presets.hpp"
 #include "scene/scene_io.hpp"
 #include "ui/arcball.hpp"
@@ -277,8 +278,9 @@ TEST(Playback, PingPongTurnsAtTheEndsAndOnceStops) {
 }
 
 TEST(Arcball, DragAcrossTheDiscTurnsTheFrontPointTowardsTheMouse) {
-    const CameraState cam;
-    const ObjectDisc d = objectDisc(cam, 1600, 900);
+    const SceneState s;
+    const CameraState& cam = s.camera;
+    const ObjectDisc d = objectDisc(s, 1600, 900);
     ASSERT_GT(d.radiusPx, 100.0f);
     const Quatd q = arcballDelta(cam, d, d.centerPx, d.centerPx + glm::vec2(0.5f * d.radiusPx, 0.0f));
     // The point under the centre (towards the eye) moves to the right of the screen by
@@ -288,6 +290,31 @@ TEST(Arcball, DragAcrossTheDiscTurnsTheFrontPointTowardsTheMouse) {
     const glm::dvec3 right = glm::normalize(glm::cross(glm::dvec3(0, 0, 1), back));
     const Vec3d moved = rotateVector(q, back);
     EXPECT_NEAR(glm::dot(moved, right), 0.5, 1e-6);
+}
+
+// The arcball's disc is the drawn sphere's, whatever the layout (panels or not, a strip or not):
+// the unit sphere's silhouette projected with the frame's own camera, within 1 px.
+TEST(Arcball, TheDiscIsTheDrawnSphere) {
+    for (bool ui : {true, false})
+        for (int strip : {0, 1, 5}) {
+            SceneState s;
+            s.showUi = ui;
+            s.strip = strip;
+            s.methods = {Method::Slerp, Method::Nlerp};
+            const ObjectDisc d = objectDisc(s, 1600, 900);
+            const CameraMatrices m = sceneCamera(s, 1600, 900);
+            const glm::vec3 c = projectToPixel(m, glm::vec3(0.0f));
+            EXPECT_NEAR(d.centerPx.x, c.x, 1.0f);
+            EXPECT_NEAR(d.centerPx.y, c.y, 1.0f);
+            // The silhouette's radius in pixels: the projected points of the sphere's rim seen from
+            // the eye (at angle asin(1 / distance) off the view axis).
+            const glm::vec3 eye = m.eye, back = glm::normalize(eye);
+            const glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0, 0, 1), back));
+            const float dist = glm::length(eye);
+            const glm::vec3 rim = back * (1.0f / dist) + right * std::sqrt(1.0f - 1.0f / (dist * dist));
+            EXPECT_NEAR(d.radiusPx, std::abs(projectToPixel(m, rim).x - c.x), 0.05f * d.radiusPx + 1.0f)
+                << "ui " << ui << " strip " << strip;
+        }
 }
 
 } // namespace

@@ -209,5 +209,41 @@ TEST(RenderGeometry, ProgressGraphIsTheDiagonalForSlerpAndAnSCurveForNlerp) {
     EXPECT_TRUE(titled);
 }
 
+// The strip: N copies a method at equal h, each turned by its own method there, drawn inside the
+// strip's band and off the sphere; side by side (strip 1) one per method at h. The arcball and
+// the drawn sphere move together (both take sceneCamera).
+TEST(RenderGeometry, StripCopiesAreEachMethodAtEqualH) {
+    SceneState s;
+    s.methods = {Method::Slerp, Method::Nlerp};
+    s.sequence.keys = {{0.0, Quatd(1, 0, 0, 0)}, {1.0, fromAxisAngleDeg({0.3, 0.2, 1.0}, 170.0)}};
+    for (bool ui : {false, true})
+        for (int strip : {1, 5}) {
+            s.showUi = ui;
+            s.strip = strip;
+            const FrameData f = buildFrame(s, 1280, 720);
+            const FrameLayout lay = frameLayout(s, 1280, 720);
+            ASSERT_GT(lay.strip.width(), 10.0f);
+            std::vector<ModelInstance> copies;
+            for (const ModelInstance& g : f.ghosts)
+                if (g.alpha == 1.0f) copies.push_back(g);
+            ASSERT_EQ(copies.size(), strip == 1 ? 2u : 10u);
+            const glm::vec3 c = projectToPixel(f.camera, glm::vec3(0.0f));
+            const float sphereR = std::abs(projectToPixel(f.camera, glm::vec3(f.camera.view[0][0], f.camera.view[1][0], f.camera.view[2][0])).x - c.x);
+            for (size_t i = 0; i < copies.size(); ++i) {
+                const Method m = s.methods[strip == 1 ? i : i / 5];
+                const double h = strip == 1 ? s.h : double(i % 5) / 4.0;
+                const Quatd want = safeNormalize(orientationAt(s, m, h)).value_or(Quatd(1, 0, 0, 0));
+                const glm::quat& got = copies[i].orientation;
+                EXPECT_LT(rotationAngleBetween(Quatd(got.w, got.x, got.y, got.z), want), 1e-6) << i;
+                const glm::vec3 px = projectToPixel(f.camera, copies[i].position);
+                EXPECT_GE(px.x, lay.strip.x0);
+                EXPECT_LE(px.x, lay.strip.x1);
+                EXPECT_GE(px.y, lay.strip.y0);
+                EXPECT_LE(px.y, lay.strip.y1);
+                EXPECT_GT(glm::length(glm::vec2(px) - glm::vec2(c)), sphereR) << "a copy on the sphere";
+            }
+        }
+}
+
 } // namespace
 } // namespace slerpviz
