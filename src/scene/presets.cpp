@@ -38,8 +38,8 @@ constexpr std::array<PresetInfo, kPresetCount> kPresets{{
      "its ticks bunch at the ends (fastest/slowest = 2.00). Traced: (x+y)/sqrt 2, 45 deg off the "
      "turn axis x."},
     {"axes differ: form 5",
-     "p^(1-h) q^h is not SLERP when p and q do not commute (pq != qp): here its tip leaves "
-     "SLERP's arc by up to 12.2 deg."},
+     "pq != qp: p^(1-h) q^h leaves SLERP's arc by up to 12.2 deg and bends: curvature 1.41 "
+     "at h = 1/2 (SLERP's: 1.00)."},
     {"same axis: form 5",
      "30 and 150 deg about z: one axis, logs the same way, angles within 180 deg, so all five "
      "forms give SLERP here (one axis alone is not enough: see Equivalence)."},

@@ -114,7 +114,8 @@ struct Claim {
 
 // Parts of a text whose digits are formula, not a claim about this preset (p^-1, theta/2).
 const std::vector<std::string> kFormulaParts = {"p^-1",   "p^(1-h)", "theta/2",        "1/sqrt 2",
-                                                "sqrt 2", "p.q < 0", "within 180 deg", "form 5"};
+                                                "sqrt 2", "p.q < 0", "within 180 deg", "form 5",
+                                                "h = 1/2"};
 
 bool isNumberStart(const std::string& t, size_t i) {
     if (!std::isdigit(static_cast<unsigned char>(t[i]))) return false;
@@ -213,7 +214,11 @@ TEST(Presets, HintNumbersAreTheComputedOnes) {
         const EquivalenceReport r = equivalenceReport(s.p(), s.q());
         EXPECT_GT(r.commutatorNorm, 1e-3);
         EXPECT_GT(r.formResidual[4], 1e-3);
-        expectClaims(5, {{"by up to ", tipStrayDeg(s, Method::Form5)}});
+        // The lesson's "curvature 1" and what departs from it (the ω graph cannot show form 5
+        // here: its speed is constant too).
+        expectClaims(5, {{"by up to ", tipStrayDeg(s, Method::Form5)},
+                         {"curvature ", curvatureS3(Method::Form5, s.p(), s.q(), 0.5)},
+                         {"(SLERP's: ", curvatureS3(Method::Slerp, s.p(), s.q(), 0.5)}});
     }
     {
         const SceneState s = presetScene(6);
