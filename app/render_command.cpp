@@ -262,9 +262,9 @@ int runRenderCommand(int argc, char** argv) {
     int strip = 0;
     app.add_option("--strip", strip, "copies of the object below the sphere: 1 one per method side by side at h, "
                                      "N >= 2 a strip of N copies at equal h per method (0..12)");
-    app.add_option("--graph", graphName, "what the graph plots: omega (angular speed) or progress (the angle from p "
-                                         "as a share of the whole; two keys)")
-        ->check(CLI::IsMember({"omega", "progress"}));
+    app.add_option("--graph", graphName, "what the graph plots: omega (angular speed), progress (the angle from p "
+                                         "as a share of the whole; two keys) or both side by side")
+        ->check(CLI::IsMember({"omega", "progress", "both"}));
     app.add_option("--msaa", msaa, "multisample antialiasing: samples a pixel, 0 (off), 2, 4 or 8; the "
                                    "context may offer fewer (llvmpipe: 4). Default 4, but 0 for --frames "
                                    "on a software rasteriser such as llvmpipe (lines, dots and text are "
@@ -333,7 +333,8 @@ int runRenderCommand(int argc, char** argv) {
         if (std::string e = checkStrip(strip); !e.empty()) return fail(kCmd, kExitUsage, "--strip " + e);
         scene.strip = strip;
     }
-    if (!graphName.empty()) scene.graphMode = graphName == "progress" ? GraphMode::Progress : GraphMode::Omega;
+    if (!graphName.empty())
+        scene.graphMode = graphName == "progress" ? GraphMode::Progress : graphName == "both" ? GraphMode::Both : GraphMode::Omega;
     if (!modelPath.empty()) scene.modelPath = modelPath;
 
     // No output may be an input: checked for every frame's name before anything is drawn.

@@ -257,13 +257,14 @@ void addPanelFills(Overlay2D& o, const RectPx& panel, const glm::vec4& panelColo
     o.rects.push_back({box, glm::vec4(rgb, alpha)});
 }
 
-void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
-    GraphLayout& g = f.graph;
-    g.visible = lay.graphPanel.width() > 40.0f && lay.graphPanel.height() > 40.0f;
+// One plot in `panel`: omega against h, or (progressPlot, two keys) the progress. g receives its
+// geometry (FrameData::graph for the main plot).
+void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progressPlot, GraphLayout& g) {
+    g.visible = panel.width() > 40.0f && panel.height() > 40.0f;
     if (!g.visible) return;
     const float font = 15.0f * f.pxScale;
     const float small = 13.0f * f.pxScale;
-    g.panel = lay.graphPanel;
+    g.panel = panel;
     g.plot = {g.panel.x0 + 3.4f * font, g.panel.y0 + 2.1f * font, g.panel.x1 - 1.0f * font,
               g.panel.y1 - 2.4f * font};
 
@@ -277,7 +278,7 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     // omega_deg_s = omega * 180/pi / duration (two keys), or * 180/pi of rad/s (sequences).
     const bool degPerSec = seconds;
     // Progress (two keys): a share of the whole angle, whatever the duration.
-    const bool progress = s.graphMode == GraphMode::Progress && s.isTwoKey();
+    const bool progress = progressPlot && s.isTwoKey();
     const double yScale = progress || !degPerSec ? 1.0 : (180.0 / M_PI) / (s.isTwoKey() ? s.durationSec : 1.0);
     g.yUnit = progress ? "share of the whole angle" : degPerSec ? "deg/s" : "rad per unit h";
 
@@ -356,7 +357,8 @@ void addGraph(FrameData& f, const SceneState& s, const FrameLayout& lay) {
             o.texts.push_back({std::to_string(i + 1), {toPx(kt, 0).x, p.y0 - 0.55f * font}, textColor, small, TextAlign::Center});
         }
     }
-    o.texts.push_back({progress ? std::string("progress: angle from p / whole angle")
+    o.texts.push_back({progress ? std::string(s.graphMode == GraphMode::Both ? "progress: angle done / whole"
+                                                                              : "progress: angle from p / whole angle")
                                 : std::string("angular speed \xCF\x89  [") + g.yUnit + "]",
                        {g.panel.x0 + 0.7f * font, g.panel.y0 + 0.95f * font}, textColor, font, TextAlign::Left});
 
@@ -601,7 +603,16 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
         f.ghosts.push_back({glm::quat(float(g.w), float(g.x), float(g.y), float(g.z)), tip * out, 0.36f, 0.55f});
     }
     addStrip(f, s, lay);
-    addGraph(f, s, lay);
+    if (s.graphMode == GraphMode::Both && s.isTwoKey()) {
+        // omega on the left, the progress beside it: the two readings of the same motion.
+        const RectPx& gp = lay.graphPanel;
+        const float split = gp.x0 + 0.58f * gp.width();
+        GraphLayout beside;
+        addGraph(f, s, {gp.x0, gp.y0, split - 4.0f * f.pxScale, gp.y1}, false, f.graph);
+        addGraph(f, s, {split + 4.0f * f.pxScale, gp.y0, gp.x1, gp.y1}, true, beside);
+    } else {
+        addGraph(f, s, lay.graphPanel, s.graphMode == GraphMode::Progress, f.graph);
+    }
     return f;
 }
 

@@ -13,9 +13,10 @@
 namespace slerpviz {
 
 enum class PlayMode { Once, Loop, PingPong };
-// What the graph plots against h: the angular speed, or the progress (the S^3 angle from p as a
-// share of the whole, SLERP's straight line against NLERP's S-curve; two keys only).
-enum class GraphMode { Omega, Progress };
+// What the graph plots against h: the angular speed, the progress (the S^3 angle from p as a
+// share of the whole, SLERP's straight line against NLERP's S-curve; two keys only), or both
+// side by side.
+enum class GraphMode { Omega, Progress, Both };
 
 struct CameraState {
     double yawDeg = 35.0;    // orbit about world +z (up), degrees

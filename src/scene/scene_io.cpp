@@ -242,7 +242,8 @@ SceneState readScene(const json& root) {
             const std::string g = string(v["graph"], "view.graph");
             if (g == "omega") s.graphMode = GraphMode::Omega;
             else if (g == "progress") s.graphMode = GraphMode::Progress;
-            else fail("view.graph", "expected \"omega\" or \"progress\", got " + jsonString(g));
+            else if (g == "both") s.graphMode = GraphMode::Both;
+            else fail("view.graph", "expected \"omega\", \"progress\" or \"both\", got " + jsonString(g));
         }
         if (v.contains("show_ui")) s.showUi = boolean(v["show_ui"], "view.show_ui");
         if (v.contains("high_contrast")) s.highContrast = boolean(v["high_contrast"], "view.high_contrast");
@@ -440,7 +441,7 @@ std::string sceneToJson(const SceneState& s) {
     root["view"] = {{"show_ui", s.showUi},
                     {"ui_scale", s.uiScale},
                     {"high_contrast", s.highContrast},
-                    {"graph", s.graphMode == GraphMode::Progress ? "progress" : "omega"},
+                    {"graph", s.graphMode == GraphMode::Progress ? "progress" : s.graphMode == GraphMode::Both ? "both" : "omega"},
                     {"strip", s.strip}};
     root["camera"] = {{"yaw_deg", s.camera.yawDeg},
                       {"pitch_deg", s.camera.pitchDeg},

@@ -249,6 +249,8 @@ void classroomSection(SceneState& s, UiState& ui) {
     ImGui::SameLine();
     ImGui::RadioButton("progress", &graph, int(GraphMode::Progress));
     noteRect(ui, "graph progress");
+    ImGui::SameLine();
+    ImGui::RadioButton("both", &graph, int(GraphMode::Both));
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("The angle from p as a share of the whole: SLERP's is h itself (a straight\n"
                           "line), NLERP's an S-curve. Two keys only.");

@@ -152,7 +152,7 @@ TEST(SceneFile, EachBadDocumentGetsItsOwnMessage) {
         {"play unknown", [](json& d) { d["play"] = {{"rate", 1}}; }, {"play.rate: unknown field"}},
         {"ui scale", [](json& d) { d["view"] = {{"ui_scale", 10}}; }, {"view.ui_scale: must be in [0.5, 4]"}},
         {"show_ui type", [](json& d) { d["view"] = {{"show_ui", 1}}; }, {"view.show_ui: expected true or false, got number"}},
-        {"graph mode", [](json& d) { d["view"] = {{"graph", "speed"}}; }, {"view.graph: expected \"omega\" or \"progress\", got \"speed\""}},
+        {"graph mode", [](json& d) { d["view"] = {{"graph", "speed"}}; }, {"view.graph: expected \"omega\", \"progress\" or \"both\", got \"speed\""}},
         {"pitch", [](json& d) { d["camera"] = {{"pitch_deg", 90}}; }, {"camera.pitch_deg: must be in [-89, 89]"}},
         {"distance", [](json& d) { d["camera"] = {{"distance", 0.1}}; }, {"camera.distance: must be in [1.5, 100]"}},
         {"fov", [](json& d) { d["camera"] = {{"fov_y_deg", 200}}; }, {"camera.fov_y_deg: must be in [5, 120]"}},

@@ -207,6 +207,18 @@ TEST(RenderGeometry, ProgressGraphIsTheDiagonalForSlerpAndAnSCurveForNlerp) {
     bool titled = false;
     for (const TextItem& t : f.overlay.texts) titled |= t.text.find("progress") != std::string::npos;
     EXPECT_TRUE(titled);
+    // Both: omega on the left (the frame's graph), the progress beside it, each titled.
+    s.graphMode = GraphMode::Both;
+    const FrameData b = buildFrame(s, 1280, 720);
+    const FrameLayout lay = frameLayout(s, 1280, 720);
+    EXPECT_LT(b.graph.panel.x1, lay.graphPanel.x0 + 0.6f * lay.graphPanel.width());
+    int omegaTitle = 0, progressTitle = 0;
+    for (const TextItem& t : b.overlay.texts) {
+        omegaTitle += t.text.rfind("angular speed", 0) == 0;
+        progressTitle += t.text.rfind("progress", 0) == 0 && t.pos.x > b.graph.panel.x1;
+    }
+    EXPECT_EQ(omegaTitle, 1);
+    EXPECT_EQ(progressTitle, 1);
 }
 
 // The strip: N copies a method at equal h, each turned by its own method there, drawn inside the
