@@ -152,6 +152,19 @@ TEST_F(PanelsTest, HomeworkPresetFillsRWithPInverseQ) {
     EXPECT_DOUBLE_EQ(ui.hwH, scene.h);
 }
 
+// Rounding noise in a key (here -1e-17 in y and z) is shown as 0, not "-0.000".
+TEST_F(PanelsTest, KeyEditorsShowNoNegativeZero) {
+    scene.sequence.keys.back().q = Quatd(std::sqrt(0.5), std::sqrt(0.5), -1e-17, -1e-17);
+    frame(2);
+    for (int i = 1; i < 3; ++i) {
+        EXPECT_EQ(ui.edit[1].axis[i], 0.0);
+        EXPECT_FALSE(std::signbit(ui.edit[1].axis[i])) << "axis " << i;
+        EXPECT_FALSE(std::signbit(ui.edit[1].raw[i + 1])) << "raw " << i + 1;
+    }
+    // Real values are kept exactly (editing one field applies the others as they stand).
+    EXPECT_EQ(ui.edit[1].raw[0], std::sqrt(0.5));
+}
+
 TEST_F(PanelsTest, MethodCheckboxTogglesTheMethod) {
     ASSERT_EQ(std::count(scene.methods.begin(), scene.methods.end(), Method::Lerp), 0);
     clickWidget("method lerp");
