@@ -9,10 +9,14 @@
 namespace slerpviz {
 
 int parseCli(CLI::App& app, int argc, char** argv) {
+    app.set_version_flag("--version", std::string("slerpviz ") + SLERPVIZ_VERSION);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
         std::fputs(app.help().c_str(), stdout);
+        return kExitOk;
+    } catch (const CLI::CallForVersion&) {
+        std::printf("slerpviz %s\n", SLERPVIZ_VERSION);
         return kExitOk;
     } catch (const CLI::CallForAllHelp&) {
         std::fputs(app.help("", CLI::AppFormatMode::All).c_str(), stdout);

@@ -16,28 +16,58 @@
 namespace {
 
 void printUsage(std::FILE* out) {
-    std::fputs("usage: slerpviz [window options]        open the interactive visualizer\n"
-               "       slerpviz render [options] --out FILE.png   render a frame with no display\n"
-               "       slerpviz sample [options] --out FILE.csv   write sampled curves as CSV\n"
-               "       slerpviz report [options] [--json]   every number the Readouts panel shows\n"
-               "Run 'slerpviz <command> --help' for the options of each command.\n",
+    std::fputs("usage: slerpviz [window] [options]   open the interactive visualizer (the default command)\n"
+               "       slerpviz render [options]     render frames, a GIF or an MP4 with no display\n"
+               "       slerpviz sample [options]     write sampled curves as CSV\n"
+               "       slerpviz report [options]     every number the Readouts panel shows, as text or JSON\n"
+               "       slerpviz help [COMMAND]       this list, or the options of one command\n"
+               "       slerpviz --version            the version\n"
+               "Run 'slerpviz help COMMAND' or 'slerpviz COMMAND --help' for a command's options.\n",
                out);
 }
 
+// The commands and what runs them; "window" is the default when the first word is a flag.
+using Command = int (*)(int, char**);
+Command commandNamed(const char* name) {
+    if (std::strcmp(name, "window") == 0) return slerpviz::runWindowCommand;
+    if (std::strcmp(name, "render") == 0) return slerpviz::runRenderCommand;
+    if (std::strcmp(name, "sample") == 0) return slerpviz::runSampleCommand;
+    if (std::strcmp(name, "report") == 0) return slerpviz::runReportCommand;
+    return nullptr;
+}
+
 int run(int argc, char** argv) {
-    if (argc >= 2) {
-        const char* cmd = argv[1];
-        if (std::strcmp(cmd, "sample") == 0) return slerpviz::runSampleCommand(argc - 1, argv + 1);
-        if (std::strcmp(cmd, "report") == 0) return slerpviz::runReportCommand(argc - 1, argv + 1);
-        if (std::strcmp(cmd, "render") == 0) return slerpviz::runRenderCommand(argc - 1, argv + 1);
-        if (std::strcmp(cmd, "window") == 0) return slerpviz::runWindowCommand(argc - 1, argv + 1);
-        if (std::strcmp(cmd, "help") == 0) {
+    if (argc == 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
+        printUsage(stdout);
+        return slerpviz::kExitOk;
+    }
+    if (argc == 2 && std::strcmp(argv[1], "--version") == 0) {
+        std::printf("slerpviz %s\n", SLERPVIZ_VERSION);
+        return slerpviz::kExitOk;
+    }
+    if (argc >= 2 && std::strcmp(argv[1], "help") == 0) {
+        if (argc == 2) {
             printUsage(stdout);
             return slerpviz::kExitOk;
         }
+        const Command c = commandNamed(argv[2]);
+        if (!c) {
+            std::fprintf(stderr, "slerpviz help: unknown command %s (commands: window, render, sample, report)\n",
+                         slerpviz::quotedValue(argv[2]).c_str());
+            return slerpviz::kExitUsage;
+        }
+        char help[] = "--help";
+        char* args[] = {argv[2], help, nullptr};
+        return c(2, args);
+    }
+    if (argc >= 2 && argv[1][0] != '-') {
+        if (const Command c = commandNamed(argv[1])) return c(argc - 1, argv + 1);
+    }
+    if (argc >= 2) {
+        const char* cmd = argv[1];
         if (cmd[0] != '-') {
             std::fprintf(stderr,
-                         "slerpviz: unknown command %s (commands: render, sample, report, window; "
+                         "slerpviz: unknown command %s (commands: window, render, sample, report, help; "
                          "see 'slerpviz help')\n",
                          slerpviz::quotedValue(cmd).c_str());
             return slerpviz::kExitUsage;

@@ -307,7 +307,8 @@ int runWindowCommand(int argc, char** argv) {
     if ((!display || !*display) && (!wayland || !*wayland))
         return fail(kCmd, kExitUnavailable,
                     "no display (DISPLAY and WAYLAND_DISPLAY are not set). To draw without a display "
-                    "use `slerpviz render --out FILE.png` (same options), or run under xvfb-run.");
+                    "use `slerpviz render --out FILE.png` (it takes --scene, --p, --q, --h and --method too), "
+                    "or run under xvfb-run.");
     glfwSetErrorCallback(glfwErrorCallback);
     pinGlLibraries(); // before GLFW can dlclose libGL (see library_pin.hpp)
     if (!glfwInit())

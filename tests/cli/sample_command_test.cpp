@@ -132,6 +132,33 @@ TEST(SampleCommand, AMillionRowsStreamUnderAMemoryLimit) {
 #endif
 }
 
+// The front door: --version everywhere, --help lists the commands a line each, help COMMAND
+// gives that command's flags, and messages name only documented commands.
+TEST(CommandLine, VersionHelpAndCommands) {
+    using slerpviz::test::runProcess;
+    for (const std::vector<std::string>& args : {std::vector<std::string>{"--version"}, {"sample", "--version"},
+                                                 {"render", "--version"}, {"report", "--version"}, {"window", "--version"}}) {
+        std::vector<std::string> argv{SLERPVIZ_EXE};
+        argv.insert(argv.end(), args.begin(), args.end());
+        const auto r = runProcess(argv);
+        EXPECT_EQ(r.exitCode, 0) << args[0] << r.err;
+        EXPECT_EQ(r.out.rfind("slerpviz ", 0), 0u) << r.out;
+        EXPECT_NE(r.out.find('.'), std::string::npos) << "a version number: " << r.out;
+    }
+    const auto help = runProcess({SLERPVIZ_EXE, "--help"});
+    EXPECT_EQ(help.exitCode, 0);
+    for (const char* cmd : {"[window]", "render", "sample", "report", "help"})
+        EXPECT_NE(help.out.find(std::string("slerpviz ") + cmd), std::string::npos) << cmd << "\n" << help.out;
+    const auto sampleHelp = runProcess({SLERPVIZ_EXE, "help", "sample"});
+    EXPECT_EQ(sampleHelp.exitCode, 0);
+    EXPECT_NE(sampleHelp.out.find("--steps"), std::string::npos) << sampleHelp.out;
+    EXPECT_EQ(sampleHelp.out, runProcess({SLERPVIZ_EXE, "sample", "--help"}).out);
+    EXPECT_NE(runProcess({SLERPVIZ_EXE, "help", "window"}).out.find("--screenshot"), std::string::npos);
+    const auto bad = runProcess({SLERPVIZ_EXE, "help", "bogus"});
+    EXPECT_EQ(bad.exitCode, 64);
+    EXPECT_NE(bad.err.find("unknown command 'bogus'"), std::string::npos) << bad.err;
+}
+
 TEST(SampleCommand, OutFileHasTheSameContentAsStdout) {
     const std::string path = ::testing::TempDir() + "slerpviz-cli-" + std::to_string(getpid()) + ".csv";
     const Result f = sample("--method form5 --steps 7 --out '" + path + "'");
