@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <regex>
 
 namespace slerpviz {
 
@@ -34,6 +35,19 @@ const char* activity = "starting";
 
 void setActivity(const char* what) { activity = what; }
 const char* currentActivity() { return activity; }
+
+std::string parseSizeFlag(const std::string& text, int minW, int minH, int maxSide, int& w, int& h) {
+    static const std::regex re(R"(^\s*(\d{1,5})\s*[xX]\s*(\d{1,5})\s*$)");
+    std::smatch m;
+    if (!std::regex_match(text, m, re)) return "--size " + quotedValue(text) + ": expected WxH, e.g. 1280x720";
+    const int a = std::stoi(m[1]), b = std::stoi(m[2]); // at most 5 digits: no overflow
+    if (a < minW || b < minH || a > maxSide || b > maxSide)
+        return "--size " + quotedValue(text) + ": must be " + std::to_string(minW) + "x" + std::to_string(minH) +
+               " to " + std::to_string(maxSide) + "x" + std::to_string(maxSide);
+    w = a;
+    h = b;
+    return {};
+}
 
 int fail(const char* command, int code, const std::string& message) {
     std::fprintf(stderr, "slerpviz %s: %s\n", command, message.c_str());

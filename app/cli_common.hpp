@@ -26,6 +26,11 @@ const char* currentActivity();
 // Prints "slerpviz <command>: <message>" on stderr and returns code.
 int fail(const char* command, int code, const std::string& message);
 
+// --size for every command: "WxH" (x or X, spaces allowed around the numbers) with each side in
+// [minW, maxSide] x [minH, maxSide]. Returns an error message ("--size 'big': expected WxH, e.g.
+// 1280x720", "--size 10x10: each side must be in 16..8192"), empty on success.
+std::string parseSizeFlag(const std::string& text, int minW, int minH, int maxSide, int& w, int& h);
+
 // Parses a rotation flag; on success prints the normalisation notice (if any) on stderr.
 bool parseRotationFlag(const char* command, const char* flag, const std::string& text, Quatd& out,
                        std::string& error);

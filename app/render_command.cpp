@@ -51,15 +51,6 @@ namespace {
 constexpr const char* kCmd = "render";
 constexpr int kMinSize = 16, kMaxSize = 8192;
 
-bool parseSize(const std::string& text, int& w, int& h) {
-    static const std::regex re(R"(^\s*(\d{1,5})\s*[xX]\s*(\d{1,5})\s*$)");
-    std::smatch m;
-    if (!std::regex_match(text, m, re)) return false;
-    w = std::stoi(m[1]);
-    h = std::stoi(m[2]);
-    return true;
-}
-
 bool endsWith(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
@@ -278,9 +269,8 @@ int runRenderCommand(int argc, char** argv) {
 
     // Flags that need no GL first: every usage and data error before a context is made.
     int width = 0, height = 0;
-    if (!parseSize(sizeText, width, height)) return fail(kCmd, kExitUsage, "--size '" + sizeText + "': expected WxH, e.g. 1280x720");
-    if (width < kMinSize || height < kMinSize || width > kMaxSize || height > kMaxSize)
-        return fail(kCmd, kExitUsage, "--size " + sizeText + ": each side must be in 16..8192");
+    if (std::string e = parseSizeFlag(sizeText, kMinSize, kMinSize, kMaxSize, width, height); !e.empty())
+        return fail(kCmd, kExitUsage, e);
     const auto backend = parseHeadlessBackend(backendName);
     if (!backend) return fail(kCmd, kExitUsage, "--backend '" + backendName + "': expected auto, egl or osmesa");
     const bool video = endsWith(out, ".gif") || endsWith(out, ".mp4");

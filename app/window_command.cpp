@@ -125,17 +125,6 @@ Image readBackBuffer(int width, int height) {
     return img;
 }
 
-bool parseSize(const std::string& text, int& w, int& h) {
-    int a = 0, b = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X'))
-        return false;
-    if (a < kMinWindowWidth || b < kMinWindowHeight || a > kMaxWindowSide || b > kMaxWindowSide) return false;
-    w = a;
-    h = b;
-    return true;
-}
-
 // The scene from --scene and the flags (as `slerpviz render` takes them). Returns an exit code
 // on error, -1 to go on.
 int buildScene(const WindowOptions& o, SceneState& s) {
@@ -296,8 +285,10 @@ int runWindowCommand(int argc, char** argv) {
     if (int rc = buildScene(o, scene); rc >= 0) return rc;
     if (!o.tab.empty()) ui.selectTab = o.tab == "live" ? 0 : (o.tab == "equivalence" ? 1 : 2);
     if (!o.size.empty()) {
-        if (!parseSize(o.size, app.geometry.width, app.geometry.height))
-            return fail(kCmd, kExitUsage, "--size '" + o.size + "': expected WxH, e.g. 1600x900 (200x150 to 8192x8192)");
+        if (std::string e = parseSizeFlag(o.size, kMinWindowWidth, kMinWindowHeight, kMaxWindowSide,
+                                          app.geometry.width, app.geometry.height);
+            !e.empty())
+            return fail(kCmd, kExitUsage, e);
         app.geometry.x = app.geometry.y = -1;
     }
 

@@ -126,6 +126,9 @@ const BadInput kSampleCases[] = {
     {"window_h_nan", {"--h", "nan"}, 65, "--h must be a finite number"},
     {"window_unknown_method", {"--method", "warp"}, 64, "unknown method 'warp'"},
     {"window_zero_quaternion", {"--q", "0,0,0,0"}, 65, "zero-length quaternion"},
+    // One --size parser: the same format and message, each command's own range.
+    {"window_size_small", {"--size", "100x100"}, 64, "--size '100x100': must be 200x150 to 8192x8192"},
+    {"render_size_small_same_parser", {"render", "--size", "10x10", "--out", "@DIR/a.png"}, 64, "--size '10x10': must be 16x16 to 8192x8192"},
     // Reading: only regular files of at most 64 MiB; never a hang on a FIFO or a read of /dev/zero.
     {"scene_fifo", {"sample", "--scene", "@DIR/fifo.json", "--out", "@DIR/precious.csv"}, 66, "is a FIFO, not a regular file"},
     {"scene_dev_zero", {"sample", "--scene", "/dev/zero", "--out", "@DIR/precious.csv"}, 66, "is a character device"},
