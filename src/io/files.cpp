@@ -179,19 +179,6 @@ int createRegisteredTemporary(std::string& tmpl, int flags, int* slot) {
     return ::mkostemp(tmpl.data(), flags); // no free slot: made, just not cleaned up on a signal
 }
 
-int registerTemporary(const std::string& path) {
-    if (path.size() >= PATH_MAX) return -1;
-    for (int i = 0; i < kSlots; ++i) {
-        int expected = 0;
-        if (tempSlots[i].state.compare_exchange_strong(expected, 1)) {
-            std::memcpy(tempSlots[i].path, path.c_str(), path.size() + 1);
-            tempSlots[i].state.store(2);
-            return i;
-        }
-    }
-    return -1;
-}
-
 void unregisterTemporary(int slot) {
     if (slot >= 0 && slot < kSlots) tempSlots[slot].state.store(0);
 }

@@ -41,9 +41,7 @@ mode_t processUmask();
 // SIGHUP arrives, then dies of that signal as it would have. Installed by main at start-up.
 void installInterruptCleanup();
 
-// Registration for that clean-up. Async-signal-safe to run; registering is thread-safe. A slot
-// number >= 0, or -1 when the table is full (the path is then just not cleaned up on a signal).
-int registerTemporary(const std::string& path);
+// Registration for that clean-up: running it is async-signal-safe, registering thread-safe.
 // mkostemp(tmpl) with the name registered before the file exists, so that no signal can fall
 // between the two and leave it behind: tmpl ("….tmp-XXXXXX") gets the name made. Returns the
 // descriptor (-1 with errno set on failure) and the slot in *slot (-1 when the table was full).

@@ -145,26 +145,21 @@ MethodTrace buildTrace(const SceneState& s, Method m, const Vec3d& axis) {
     return t;
 }
 
-// The progress of method m over h (two keys): the S^3 angle from p to q(h), normalised, as a
-// share of the angle from p to q' (the method's own end); SLERP's is h itself, the closed form.
-Curve buildProgressCurve(const SceneState& s, Method m, double h0, double h1) {
-    Curve c;
-    const Quatd q = alignForPath(s.p(), s.q(), s.path);
-    const double whole = quatAngle(s.p(), q);
-    for (const Sample& smp : sampleMethod(m, s.p(), s.q(), kGraphSteps, s.interpOptions(), h0, h1)) {
-        c.x.push_back(smp.h);
-        const double done = quatAngle(s.p(), normalisedOrIdentity(smp.q));
-        c.omega.push_back(whole > 1e-12 ? done / whole : 0.0);
-    }
-    if (m == Method::Slerp) c.closedForm = c.x;
-    return c;
+// The progress of a method at q(h) (two keys): the S^3 angle from p to q(h), normalised, as a
+// share of the angle from p to q' (the method's own end); SLERP's is h itself.
+double progressShare(const SceneState& s, const Quatd& qh) {
+    const double whole = quatAngle(s.p(), alignForPath(s.p(), s.q(), s.path));
+    return whole > 1e-12 ? quatAngle(s.p(), normalisedOrIdentity(qh)) / whole : 0.0;
 }
 
-// The same share at one h (the cursor's dot).
-double progressAt(const SceneState& s, Method m, double h) {
-    const double whole = quatAngle(s.p(), alignForPath(s.p(), s.q(), s.path));
-    const double done = quatAngle(s.p(), normalisedOrIdentity(orientationAt(s, m, h)));
-    return whole > 1e-12 ? done / whole : 0.0;
+Curve buildProgressCurve(const SceneState& s, Method m, double h0, double h1) {
+    Curve c;
+    for (const Sample& smp : sampleMethod(m, s.p(), s.q(), kGraphSteps, s.interpOptions(), h0, h1)) {
+        c.x.push_back(smp.h);
+        c.omega.push_back(progressShare(s, smp.q));
+    }
+    if (m == Method::Slerp) c.closedForm = c.x; // the closed form: h itself
+    return c;
 }
 
 Curve buildCurve(const SceneState& s, Method m, double h0, double h1) {
@@ -384,7 +379,7 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
     // Cursor at the current h, with a dot on each curve.
     o.lines.push_back({{toPx(hNow, 0.0), toPx(hNow, g.yMax)}, {1.0f, 1.0f, 1.0f, 0.75f}, 1.5f * f.pxScale});
     for (Method m : shown) {
-        double w = progress ? progressAt(s, m, s.h)
+        double w = progress ? progressShare(s, orientationAt(s, m, s.h))
                    : s.isTwoKey() ? angularSpeed(m, s.p(), s.q(), s.h, s.interpOptions())
                                   : sequenceSpeed(s.sequence, sequenceOptions(s, m), s.h, +1);
         if (!std::isfinite(w)) continue;

@@ -73,6 +73,24 @@ std::string string(const json& j, const std::string& where) {
     return j.get<std::string>();
 }
 
+// A string field that names one of a few values: its value, or fail() listing the names
+// ('expected "once", "loop" or "pingpong", got "bounce"').
+template <class E>
+E choice(const json& j, const std::string& where, std::initializer_list<std::pair<const char*, E>> options) {
+    const std::string v = string(j, where);
+    std::string names;
+    size_t i = 0;
+    for (const auto& [name, value] : options) {
+        if (v == name) return value;
+        if (i > 0) names += i + 1 == options.size() ? " or " : ", ";
+        names += '"';
+        names += name;
+        names += '"';
+        ++i;
+    }
+    fail(where, "expected " + names + ", got " + jsonString(v));
+}
+
 const json& object(const json& j, const std::string& where) {
     if (!j.is_object()) fail(where, std::string("expected an object, got ") + typeName(j));
     return j;
@@ -167,24 +185,17 @@ SceneState readScene(const json& root) {
             const std::string name = string(ms[i], where);
             const auto m = parseMethod(name);
             if (!m)
-                fail(where, "unknown method " + jsonString(name) + " (lerp, nlerp, slerp, euler, form1..form5)");
+                fail(where, "unknown method " + jsonString(name) + " (lerp, nlerp, slerp, euler, form1..form5, nlerp-retimed)");
             // A method named twice is shown once.
             if (std::find(s.methods.begin(), s.methods.end(), *m) == s.methods.end()) s.methods.push_back(*m);
         }
     }
-    if (root.contains("sequence")) {
-        const std::string v = string(root["sequence"], "sequence");
-        if (v == "piecewise") s.sequenceKind = SequenceMethod::Piecewise;
-        else if (v == "squad") s.sequenceKind = SequenceMethod::Squad;
-        else fail("sequence", "expected \"piecewise\" or \"squad\", got " + jsonString(v));
-    }
+    if (root.contains("sequence"))
+        s.sequenceKind = choice<SequenceMethod>(root["sequence"], "sequence",
+                                                {{"piecewise", SequenceMethod::Piecewise}, {"squad", SequenceMethod::Squad}});
     if (root.contains("sign_align")) s.signAlign = boolean(root["sign_align"], "sign_align");
-    if (root.contains("path")) {
-        const std::string v = string(root["path"], "path");
-        if (v == "shortest") s.path = Path::Shortest;
-        else if (v == "as-given") s.path = Path::AsGiven;
-        else fail("path", "expected \"shortest\" or \"as-given\", got " + jsonString(v));
-    }
+    if (root.contains("path"))
+        s.path = choice<Path>(root["path"], "path", {{"shortest", Path::Shortest}, {"as-given", Path::AsGiven}});
     if (root.contains("euler_order")) {
         const std::string v = string(root["euler_order"], "euler_order");
         const auto o = parseEulerOrder(v);
@@ -218,13 +229,9 @@ SceneState readScene(const json& root) {
         const json& p = object(root["play"], "play");
         rejectUnknown(p, {"playing", "mode", "speed"}, "play");
         if (p.contains("playing")) s.playing = boolean(p["playing"], "play.playing");
-        if (p.contains("mode")) {
-            const std::string v = string(p["mode"], "play.mode");
-            if (v == "once") s.playMode = PlayMode::Once;
-            else if (v == "loop") s.playMode = PlayMode::Loop;
-            else if (v == "pingpong") s.playMode = PlayMode::PingPong;
-            else fail("play.mode", "expected \"once\", \"loop\" or \"pingpong\", got " + jsonString(v));
-        }
+        if (p.contains("mode"))
+            s.playMode = choice<PlayMode>(p["mode"], "play.mode",
+                                          {{"once", PlayMode::Once}, {"loop", PlayMode::Loop}, {"pingpong", PlayMode::PingPong}});
         if (p.contains("speed")) {
             s.playSpeed = number(p["speed"], "play.speed");
             check("play.speed", checkPlaySpeed(s.playSpeed));
@@ -238,13 +245,9 @@ SceneState readScene(const json& root) {
             check("view.strip", checkStrip(v["strip"].get<long long>()));
             s.strip = v["strip"].get<int>();
         }
-        if (v.contains("graph")) {
-            const std::string g = string(v["graph"], "view.graph");
-            if (g == "omega") s.graphMode = GraphMode::Omega;
-            else if (g == "progress") s.graphMode = GraphMode::Progress;
-            else if (g == "both") s.graphMode = GraphMode::Both;
-            else fail("view.graph", "expected \"omega\", \"progress\" or \"both\", got " + jsonString(g));
-        }
+        if (v.contains("graph"))
+            s.graphMode = choice<GraphMode>(v["graph"], "view.graph",
+                                            {{"omega", GraphMode::Omega}, {"progress", GraphMode::Progress}, {"both", GraphMode::Both}});
         if (v.contains("show_ui")) s.showUi = boolean(v["show_ui"], "view.show_ui");
         if (v.contains("high_contrast")) s.highContrast = boolean(v["high_contrast"], "view.high_contrast");
         if (v.contains("ui_scale")) {

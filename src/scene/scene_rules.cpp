@@ -58,25 +58,4 @@ std::string checkStrip(long long n) {
     return {};
 }
 
-std::string checkScene(const SceneState& s) {
-    const auto& keys = s.sequence.keys;
-    if (keys.size() < 2) return "keys: needs at least 2 keys";
-    for (size_t i = 0; i < keys.size(); ++i) {
-        const std::string where = "keys[" + std::to_string(i) + "].time: ";
-        if (std::string e = checkKeyTime(keys[i].time); !e.empty()) return where + e;
-        if (i > 0)
-            if (std::string e = checkKeyGap(keys[i - 1].time, keys[i].time); !e.empty()) return where + e;
-    }
-    const std::pair<const char*, std::string> rules[] = {
-        {"duration_s", checkDuration(s.durationSec)},  {"camera.yaw_deg", checkYaw(s.camera.yawDeg)},
-        {"camera.pitch_deg", checkPitch(s.camera.pitchDeg)}, {"camera.distance", checkDistance(s.camera.distance)},
-        {"camera.fov_y_deg", checkFov(s.camera.fovYDeg)}, {"view.ui_scale", checkUiScale(s.uiScale)},
-        {"play.speed", checkPlaySpeed(s.playSpeed)},   {"ticks", checkTicks(s.ticks)},
-        {"view.strip", checkStrip(s.strip)},
-    };
-    for (const auto& [field, e] : rules)
-        if (!e.empty()) return std::string(field) + ": " + e;
-    return {};
-}
-
 } // namespace slerpviz

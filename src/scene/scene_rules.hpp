@@ -31,8 +31,4 @@ std::string checkPlaySpeed(double s);
 std::string checkTicks(long long n);
 std::string checkStrip(long long n); // 0 .. kMaxStrip
 
-// The first rule the whole state breaks, as "field: problem" with the scene file's field names
-// (keys[2].time, camera.pitch_deg, ...); empty when all hold.
-std::string checkScene(const SceneState& s);
-
 } // namespace slerpviz

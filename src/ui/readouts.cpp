@@ -47,15 +47,15 @@ void twoKeyReadouts(const ReadoutNumbers& n, const SceneState& s) {
         ImGui::Text("sin weights at h = %.3f: sin " OMEGA_UC " = 0, limits (1-h, h) = (%.4f, %.4f)",
                     s.h, t.weightP, t.weightQ);
     }
-    ImGui::TextColored(methodImColor(Method::Lerp), "|raw LERP(h)| = %.4f%s", t.rawLerpNorm,
-                       t.rawLerpNorm < 0.999 ? "  (not unit: it cuts through S^3)" : "");
-    // The sphere view is S^2 (a body axis's tip): q v q* with |q| < 1 scales v by |q|^2.
-    if (t.rawLerpNorm < 0.999) {
-        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-        ImGui::TextWrapped("  on the sphere its trace lies at radius |q|^2 = %.4f (q v q* scales v by |q|^2)",
-                           t.rawLerpNorm * t.rawLerpNorm);
-        ImGui::PopStyleColor();
-    }
+    // One wrapped line: the sphere view is S^2 (a body axis's tip), where q v q* with |q| < 1
+    // scales v by |q|^2.
+    ImGui::PushStyleColor(ImGuiCol_Text, methodImColor(Method::Lerp));
+    if (t.rawLerpNorm < 0.999)
+        ImGui::TextWrapped("|raw LERP(h)| = %.4f: not unit (it cuts through S^3); its trace lies at radius "
+                           "|q|^2 = %.4f", t.rawLerpNorm, t.rawLerpNorm * t.rawLerpNorm);
+    else
+        ImGui::Text("|raw LERP(h)| = %.4f", t.rawLerpNorm);
+    ImGui::PopStyleColor();
 }
 
 void methodsTable(const ReadoutNumbers& n, const SceneState& s) {
