@@ -98,35 +98,33 @@ void OutputFile::failErrno(const char* what) {
     error_ = path_ + ": " + what + " (" + (e == ENOSPC ? "no space left on device" : std::strerror(e)) + ")";
 }
 
-bool OutputFile::flush() {
-    const char* p = buf_.data();
-    size_t left = buf_.size();
+bool OutputFile::writeAll(const char* p, size_t left) {
     while (left > 0) {
         const ssize_t n = ::write(fd_, p, left);
         if (n < 0 && errno == EINTR) continue;
         if (n <= 0) {
             if (n == 0) errno = ENOSPC;
             failErrno("write failed");
-            buf_.clear();
             return false;
         }
         p += n;
         left -= size_t(n);
     }
-    buf_.clear();
     return true;
+}
+
+bool OutputFile::flush() {
+    const bool r = writeAll(buf_.data(), buf_.size());
+    buf_.clear();
+    return r;
 }
 
 bool OutputFile::write(std::string_view bytes) {
     if (!ok() || done_) return false;
     if (buf_.size() + bytes.size() > kBufferBytes) {
         if (!flush()) return false;
-        if (bytes.size() >= kBufferBytes) { // large pieces go straight through
-            buf_.assign(bytes.begin(), bytes.end());
-            const bool r = flush();
-            buf_.reserve(kBufferBytes);
-            return r;
-        }
+        // Large pieces (a PNG, a video) go straight from the caller's memory, uncopied.
+        if (bytes.size() >= kBufferBytes) return writeAll(bytes.data(), bytes.size());
     }
     buf_.insert(buf_.end(), bytes.begin(), bytes.end());
     return true;

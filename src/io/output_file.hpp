@@ -52,6 +52,7 @@ public:
 
 private:
     bool flush();
+    bool writeAll(const char* p, size_t n);
     void failErrno(const char* what);
 
     std::string path_, final_, temp_;
