@@ -25,6 +25,17 @@ struct CameraState {
     double fovYDeg = 35.0;
 };
 
+// Which views and panels a frame shows. A lesson step hides some of them until a reveal stage
+// shows them ("predict, then reveal"); H still hides all panels (SceneState::showUi).
+struct ViewSet {
+    bool object = true;   // the object and its axis triad
+    bool sphere = true;   // the unit sphere, the traces, key tips and ghosts
+    bool graph = true;    // the angular-velocity (or progress) graph
+    bool controls = true; // the controls panel (left)
+    bool readouts = true; // the readouts panel (Live, Equivalence, Homework)
+    bool operator==(const ViewSet&) const = default;
+};
+
 struct SceneState {
     // Keys in time order. Two keys are p (keys[0]) and q (keys[1]) with times 0 and 1, so that h
     // and time agree; more keys make a sequence (issue: keyframe sequences).
@@ -46,7 +57,8 @@ struct SceneState {
     PlayMode playMode = PlayMode::PingPong;
     double playSpeed = 1.0;
 
-    bool showUi = true;
+    bool showUi = true;        // H: all panels shown or hidden
+    ViewSet views;
     double uiScale = 1.0;
     bool highContrast = false;
     GraphMode graphMode = GraphMode::Omega;
