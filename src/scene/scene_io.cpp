@@ -1,6 +1,7 @@
 // JSON reading and writing of SceneState with nlohmann::json.
 #include "scene_io.hpp"
 
+#include "scene_io_json.hpp"
 #include "scene_rules.hpp"
 
 #include "io/files.hpp"
@@ -23,12 +24,7 @@ namespace slerpviz {
 
 using nlohmann::json;
 
-namespace {
-
-// Thrown inside the loader with the field path; turned into SceneLoad.error.
-struct FieldError {
-    std::string message;
-};
+namespace strict {
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
     throw FieldError{where + ": " + what};
@@ -38,7 +34,6 @@ void check(const std::string& where, const std::string& problem) {
     if (!problem.empty()) fail(where, problem);
 }
 
-// A string as JSON writes it, clipped to ~80 characters ("abc").
 std::string jsonString(const std::string& v) {
     std::string out(1, '"');
     out += clipped(v);
@@ -46,15 +41,16 @@ std::string jsonString(const std::string& v) {
     return out;
 }
 
-// A value as a message shows it: numbers and short strings as JSON, anything else by its type
-// (never a dump of a nested or huge value: that could be megabytes, or recurse 10^5 deep).
+// Never a dump of a nested or huge value: that could be megabytes, or recurse 10^5 deep.
 std::string shown(const json& j) {
     if (j.is_string()) return jsonString(j.get_ref<const std::string&>());
     if (j.is_primitive()) return clipped(j.dump());
     return std::string("an ") + (j.is_array() ? "array" : "object");
 }
 
+namespace {
 const char* typeName(const json& j) { return j.type_name(); }
+} // namespace
 
 double number(const json& j, const std::string& where) {
     if (!j.is_number()) fail(where, std::string("expected a number, got ") + typeName(j));
@@ -73,28 +69,56 @@ std::string string(const json& j, const std::string& where) {
     return j.get<std::string>();
 }
 
-// A string field that names one of a few values: its value, or fail() listing the names
-// ('expected "once", "loop" or "pingpong", got "bounce"').
-template <class E>
-E choice(const json& j, const std::string& where, std::initializer_list<std::pair<const char*, E>> options) {
-    const std::string v = string(j, where);
-    std::string names;
-    size_t i = 0;
-    for (const auto& [name, value] : options) {
-        if (v == name) return value;
-        if (i > 0) names += i + 1 == options.size() ? " or " : ", ";
-        names += '"';
-        names += name;
-        names += '"';
-        ++i;
-    }
-    fail(where, "expected " + names + ", got " + jsonString(v));
-}
-
 const json& object(const json& j, const std::string& where) {
     if (!j.is_object()) fail(where, std::string("expected an object, got ") + typeName(j));
     return j;
 }
+
+void rejectUnknown(const json& obj, const std::set<std::string>& known, const std::string& where) {
+    for (auto it = obj.begin(); it != obj.end(); ++it)
+        if (!known.count(it.key()))
+            fail(where.empty() ? clipped(it.key()) : where + "." + clipped(it.key()), "unknown field");
+}
+
+Method method(const json& j, const std::string& where) {
+    const std::string name = string(j, where);
+    const auto m = parseMethod(name);
+    if (!m)
+        fail(where, "unknown method " + jsonString(name) + " (lerp, nlerp, slerp, euler, form1..form5, nlerp-retimed)");
+    return *m;
+}
+
+PlayChange play(const json& j, const std::string& where) {
+    const json& p = object(j, where);
+    rejectUnknown(p, {"playing", "mode", "speed"}, where);
+    PlayChange c;
+    if (p.contains("playing")) c.playing = boolean(p["playing"], where + ".playing");
+    if (p.contains("mode"))
+        c.mode = choice<PlayMode>(p["mode"], where + ".mode",
+                                  {{"once", PlayMode::Once}, {"loop", PlayMode::Loop}, {"pingpong", PlayMode::PingPong}});
+    if (p.contains("speed")) {
+        c.speed = number(p["speed"], where + ".speed");
+        check(where + ".speed", checkPlaySpeed(*c.speed));
+    }
+    return c;
+}
+
+void checkFormat(const json& root, const char* format, int version) {
+    const std::string expected = std::string("\"") + format + "\"";
+    if (!root.contains("format")) fail("format", "missing (expected " + expected + ")");
+    if (string(root["format"], "format") != format)
+        fail("format", "expected " + expected + ", got " + shown(root["format"]));
+    if (!root.contains("version")) fail("version", "missing (expected " + std::to_string(version) + ")");
+    if (!root["version"].is_number_integer() || root["version"].get<long long>() != version)
+        fail("version", "unsupported version " + shown(root["version"]) + " (this build reads " +
+                            std::to_string(version) + ")");
+}
+
+} // namespace strict
+
+namespace {
+
+using namespace strict;
 
 std::vector<double> numbers(const json& j, size_t n, const std::string& where) {
     if (!j.is_array() || j.size() != n)
@@ -102,12 +126,6 @@ std::vector<double> numbers(const json& j, size_t n, const std::string& where) {
     std::vector<double> out;
     for (size_t i = 0; i < n; ++i) out.push_back(number(j[i], where + "[" + std::to_string(i) + "]"));
     return out;
-}
-
-void rejectUnknown(const json& obj, const std::set<std::string>& known, const std::string& where) {
-    for (auto it = obj.begin(); it != obj.end(); ++it)
-        if (!known.count(it.key()))
-            fail(where.empty() ? clipped(it.key()) : where + "." + clipped(it.key()), "unknown field");
 }
 
 // Unit vector of a non-zero finite axis. Scaled by its largest component first: |a|^2 of an axis
@@ -142,19 +160,16 @@ const char* playModeName(PlayMode m) {
     return m == PlayMode::Once ? "once" : m == PlayMode::Loop ? "loop" : "pingpong";
 }
 
-SceneState readScene(const json& root) {
+} // namespace
+
+SceneState strict::readScene(const json& root) {
     object(root, "(document)");
     rejectUnknown(root,
                   {"format", "version", "keys", "methods", "sequence", "sign_align", "path",
                    "euler_order", "h", "extrapolate", "ticks", "trace_axis", "duration_s", "play",
                    "view", "camera", "model"},
                   "");
-    if (!root.contains("format")) fail("format", "missing (expected \"slerpviz-scene\")");
-    if (string(root["format"], "format") != kSceneFormat)
-        fail("format", "expected \"slerpviz-scene\", got " + shown(root["format"]));
-    if (!root.contains("version")) fail("version", "missing (expected 1)");
-    if (!root["version"].is_number_integer() || root["version"].get<long long>() != kSceneVersion)
-        fail("version", "unsupported version " + shown(root["version"]) + " (this build reads 1)");
+    checkFormat(root, kSceneFormat, kSceneVersion);
 
     SceneState s;
     if (!root.contains("keys")) fail("keys", "missing (expected an array of at least 2 keys)");
@@ -182,12 +197,9 @@ SceneState readScene(const json& root) {
         s.methods.clear();
         for (size_t i = 0; i < ms.size(); ++i) {
             const std::string where = "methods[" + std::to_string(i) + "]";
-            const std::string name = string(ms[i], where);
-            const auto m = parseMethod(name);
-            if (!m)
-                fail(where, "unknown method " + jsonString(name) + " (lerp, nlerp, slerp, euler, form1..form5, nlerp-retimed)");
+            const Method m = method(ms[i], where);
             // A method named twice is shown once.
-            if (std::find(s.methods.begin(), s.methods.end(), *m) == s.methods.end()) s.methods.push_back(*m);
+            if (std::find(s.methods.begin(), s.methods.end(), m) == s.methods.end()) s.methods.push_back(m);
         }
     }
     if (root.contains("sequence"))
@@ -226,16 +238,7 @@ SceneState readScene(const json& root) {
         check("duration_s", checkDuration(s.durationSec));
     }
     if (root.contains("play")) {
-        const json& p = object(root["play"], "play");
-        rejectUnknown(p, {"playing", "mode", "speed"}, "play");
-        if (p.contains("playing")) s.playing = boolean(p["playing"], "play.playing");
-        if (p.contains("mode"))
-            s.playMode = choice<PlayMode>(p["mode"], "play.mode",
-                                          {{"once", PlayMode::Once}, {"loop", PlayMode::Loop}, {"pingpong", PlayMode::PingPong}});
-        if (p.contains("speed")) {
-            s.playSpeed = number(p["speed"], "play.speed");
-            check("play.speed", checkPlaySpeed(s.playSpeed));
-        }
+        applyPlay(play(root["play"], "play"), s);
     }
     if (root.contains("view")) {
         const json& v = object(root["view"], "view");
@@ -278,6 +281,8 @@ SceneState readScene(const json& root) {
     if (root.contains("model")) s.modelPath = string(root["model"], "model");
     return s;
 }
+
+namespace {
 
 // The JSON parser keeps the last of two equal keys; a strict loader refuses them. A SAX pass
 // before the real parse tracks where it is (objects' keys, arrays' indices) to name the
@@ -366,36 +371,44 @@ std::string lineColumn(const std::string& text, size_t byte) {
 
 } // namespace
 
-SceneLoad parseScene(const std::string& text) {
-    SceneLoad out;
-    out.exitCode = 65;
-    json root;
+std::string strict::parseJson(const std::string& text, json& root) {
     try {
         DuplicateKeyCheck dup;
         json::sax_parse(text, &dup, nlohmann::detail::input_format_t::json, /*strict=*/true,
                         /*ignore_comments=*/false);
-        if (!dup.found.empty()) {
-            out.error = dup.found;
-            return out;
-        }
+        if (!dup.found.empty()) return dup.found;
         root = json::parse(text);
     } catch (const json::parse_error& e) {
         // e.what() is "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
         std::string what = e.what();
         const size_t colon = what.find("] ");
-        out.error = "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2));
-        if (what.find("line") == std::string::npos) out.error += " (" + lineColumn(text, e.byte) + ")";
-        return out;
+        std::string error = "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2));
+        if (what.find("line") == std::string::npos) error += " (" + lineColumn(text, e.byte) + ")";
+        return error;
     } catch (const json::exception& e) {
         // e.g. out_of_range.406 "number overflow parsing '1e999'": not a parse_error, no position.
         const std::string what = e.what();
         const size_t colon = what.find("] ");
-        out.error = "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2));
-        return out;
+        return "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2));
     }
+    return {};
+}
+
+void applyPlay(const PlayChange& c, SceneState& s) {
+    if (c.playing) s.playing = *c.playing;
+    if (c.mode) s.playMode = *c.mode;
+    if (c.speed) s.playSpeed = *c.speed;
+}
+
+SceneLoad parseScene(const std::string& text) {
+    SceneLoad out;
+    out.exitCode = 65;
+    json root;
+    out.error = strict::parseJson(text, root);
+    if (!out.error.empty()) return out;
     try {
-        out.state = readScene(root);
-    } catch (const FieldError& e) {
+        out.state = strict::readScene(root);
+    } catch (const strict::FieldError& e) {
         out.error = e.message;
         return out;
     } catch (const json::exception& e) {

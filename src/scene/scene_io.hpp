@@ -7,6 +7,7 @@
 
 #include "io/output_file.hpp"
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -21,6 +22,15 @@ struct SceneLoad {
     std::string error; // e.g. "keys[1].quat: zero-length quaternion"
     int exitCode = 0;  // 0 ok, 65 bad content, 66 missing or unreadable file
 };
+
+// The scene file's "play" object, each field optional (absent: unchanged). A lesson deck's steps
+// and reveal stages (deck.hpp) change playback with the same fields.
+struct PlayChange {
+    std::optional<bool> playing;
+    std::optional<PlayMode> mode;
+    std::optional<double> speed;
+};
+void applyPlay(const PlayChange& c, SceneState& s);
 
 SceneLoad parseScene(const std::string& jsonText);
 SceneLoad loadSceneFile(const std::string& path);

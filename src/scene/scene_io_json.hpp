@@ -1,0 +1,70 @@
+// The strict JSON reading of the scene file (scene_io.cpp), shared with the files written in the
+// same style (the lesson deck, deck.cpp): one parse that refuses duplicate keys, the format and
+// version check, unknown fields refused, typed values read, and every failure thrown as a
+// FieldError whose message starts with the field's path ("keys[1].quat: zero-length quaternion").
+#pragma once
+
+#include "scene.hpp"
+#include "scene_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <initializer_list>
+#include <set>
+#include <string>
+#include <utility>
+
+namespace slerpviz::strict {
+
+using nlohmann::json;
+
+// Thrown by the readers below with the field path; the loaders turn it into their error.
+struct FieldError {
+    std::string message;
+};
+
+[[noreturn]] void fail(const std::string& where, const std::string& what);
+void check(const std::string& where, const std::string& problem); // fail() unless problem is empty
+
+// Parses text into root, refusing duplicate keys. Empty on success; otherwise the message
+// ("invalid JSON: parse error at line 3, column 5: …", "keys[1].time: duplicate key (given twice)").
+std::string parseJson(const std::string& text, json& root);
+
+// root must be an object whose "format" is `format` and "version" is `version`.
+void checkFormat(const json& root, const char* format, int version);
+
+// A string as JSON writes it, clipped to ~80 characters ("abc"); a value as a message shows it
+// (numbers and short strings as JSON, arrays and objects by their type, never dumped).
+std::string jsonString(const std::string& v);
+std::string shown(const json& j);
+
+double number(const json& j, const std::string& where);
+bool boolean(const json& j, const std::string& where);
+std::string string(const json& j, const std::string& where);
+const json& object(const json& j, const std::string& where);
+void rejectUnknown(const json& obj, const std::set<std::string>& known, const std::string& where);
+Method method(const json& j, const std::string& where); // a method name, as in "methods"
+PlayChange play(const json& j, const std::string& where); // a "play" object
+
+// A string field that names one of a few values: its value, or fail() listing the names
+// ('expected "once", "loop" or "pingpong", got "bounce"').
+template <class E>
+E choice(const json& j, const std::string& where, std::initializer_list<std::pair<const char*, E>> options) {
+    const std::string v = string(j, where);
+    std::string names;
+    size_t i = 0;
+    for (const auto& [name, value] : options) {
+        if (v == name) return value;
+        if (i > 0) names += i + 1 == options.size() ? " or " : ", ";
+        names += '"';
+        names += name;
+        names += '"';
+        ++i;
+    }
+    fail(where, "expected " + names + ", got " + jsonString(v));
+}
+
+// The scene document at root (format, version and every field), as parseScene reads it.
+SceneState readScene(const json& root);
+
+} // namespace slerpviz::strict
