@@ -401,37 +401,12 @@ void applyPlay(const PlayChange& c, SceneState& s) {
 }
 
 SceneLoad parseScene(const std::string& text) {
-    SceneLoad out;
-    out.exitCode = 65;
-    json root;
-    out.error = strict::parseJson(text, root);
-    if (!out.error.empty()) return out;
-    try {
+    return strict::readDocument<SceneLoad>(text, "scene", [](const json& root, SceneLoad& out) {
         out.state = strict::readScene(root);
-    } catch (const strict::FieldError& e) {
-        out.error = e.message;
-        return out;
-    } catch (const json::exception& e) {
-        out.error = std::string("scene: ") + e.what();
-        return out;
-    }
-    out.ok = true;
-    out.exitCode = 0;
-    return out;
+    });
 }
 
-SceneLoad loadSceneFile(const std::string& path) {
-    SceneLoad out;
-    const InputFile in = readInputFile(path);
-    if (!in.ok) {
-        out.error = in.error;
-        out.exitCode = in.exitCode;
-        return out;
-    }
-    out = parseScene(in.bytes);
-    if (!out.ok) out.error = path + ": " + out.error;
-    return out;
-}
+SceneLoad loadSceneFile(const std::string& path) { return strict::loadDocumentFile<SceneLoad>(path, parseScene); }
 
 std::string sceneToJson(const SceneState& s) {
     json root;

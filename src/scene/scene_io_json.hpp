@@ -7,6 +7,8 @@
 #include "scene.hpp"
 #include "scene_io.hpp"
 
+#include "io/files.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <initializer_list>
@@ -18,9 +20,11 @@ namespace slerpviz::strict {
 
 using nlohmann::json;
 
-// Thrown by the readers below with the field path; the loaders turn it into their error.
+// Thrown by the readers below with the field path; the loaders turn it into their error and exit
+// code (65 bad content; 66 when a file the document names cannot be read).
 struct FieldError {
     std::string message;
+    int exitCode = 65;
 };
 
 [[noreturn]] void fail(const std::string& where, const std::string& what);
@@ -66,5 +70,43 @@ E choice(const json& j, const std::string& where, std::initializer_list<std::pai
 
 // The scene document at root (format, version and every field), as parseScene reads it.
 SceneState readScene(const json& root);
+
+// The loaders' frame, for a result with ok, error and exitCode (SceneLoad, DeckLoad): parse
+// text strictly, then read(root, result), which fills the result or throws FieldError.
+template <class Result, class Read> Result readDocument(const std::string& text, const char* what, Read read) {
+    Result out;
+    out.exitCode = 65;
+    json root;
+    out.error = parseJson(text, root);
+    if (!out.error.empty()) return out;
+    try {
+        read(root, out);
+    } catch (const FieldError& e) {
+        out.error = e.message;
+        out.exitCode = e.exitCode;
+        return out;
+    } catch (const json::exception& e) {
+        out.error = std::string(what) + ": " + e.what();
+        return out;
+    }
+    out.ok = true;
+    out.exitCode = 0;
+    return out;
+}
+
+// parse(bytes) of the file at path, read with readInputFile (66 when it cannot be); an error is
+// prefixed with the path ("lesson.json: keys[1].quat: zero-length quaternion").
+template <class Result, class Parse> Result loadDocumentFile(const std::string& path, Parse parse) {
+    Result out;
+    const InputFile in = readInputFile(path);
+    if (!in.ok) {
+        out.error = in.error;
+        out.exitCode = in.exitCode;
+        return out;
+    }
+    out = parse(in.bytes);
+    if (!out.ok) out.error = path + ": " + out.error;
+    return out;
+}
 
 } // namespace slerpviz::strict
