@@ -8,6 +8,7 @@ add_executable(slerpviz_core_tests
   rotation_test.cpp
   sequence_test.cpp
   scene_io_test.cpp
+  deck_test.cpp
   presets_test.cpp)
 target_link_libraries(slerpviz_core_tests PRIVATE slerpviz_core slerpviz_scene GTest::gtest_main
                       slerpviz_warnings)

@@ -4,6 +4,7 @@
 // the first method's traced tip moves; and each camera faces the midpoint of that trace. GL-free.
 #include "core/measures.hpp"
 #include "core/quat_functions.hpp"
+#include "scene/deck.hpp"
 #include "scene/presets.hpp"
 #include "scene/scene_io.hpp"
 
@@ -285,10 +286,20 @@ TEST(Lessons, CameraFacesTheFirstTraceAndItMoves) {
     ASSERT_GE(files.size(), 6u) << dir;
     for (const std::filesystem::path& f : files) {
         SCOPED_TRACE(f.filename().string());
-        const SceneLoad l = loadSceneFile(f.string());
-        ASSERT_TRUE(l.ok) << l.error;
-        expectCameraFacesFirstTrace(l.state);
-        EXPECT_GT(tipTravelDeg(l.state), 20.0);
+        // A lesson deck (lecture.json) is checked scene by scene: each step's, inline or a file.
+        std::vector<SceneState> scenes;
+        if (const DeckLoad deck = loadDeckFile(f.string()); deck.ok) {
+            for (const DeckStep& step : deck.deck.steps) scenes.push_back(step.scene);
+        } else {
+            const SceneLoad l = loadSceneFile(f.string());
+            ASSERT_TRUE(l.ok) << l.error;
+            scenes.push_back(l.state);
+        }
+        for (size_t i = 0; i < scenes.size(); ++i) {
+            SCOPED_TRACE("scene " + std::to_string(i + 1));
+            expectCameraFacesFirstTrace(scenes[i]);
+            EXPECT_GT(tipTravelDeg(scenes[i]), 20.0);
+        }
     }
 }
 

@@ -1,0 +1,285 @@
+// Reading a lesson deck (with the scene file's strict readers, scene_io_json.hpp) and walking it.
+#include "deck.hpp"
+
+#include "scene_io_json.hpp"
+
+#include "io/files.hpp"
+#include "io/quote.hpp"
+
+#include <algorithm>
+#include <array>
+#include <utility>
+
+namespace slerpviz {
+
+using nlohmann::json;
+using namespace strict;
+
+namespace {
+
+constexpr std::array<std::pair<const char*, bool ViewSet::*>, 5> kViews{{
+    {"object", &ViewSet::object},
+    {"sphere", &ViewSet::sphere},
+    {"graph", &ViewSet::graph},
+    {"controls", &ViewSet::controls},
+    {"readouts", &ViewSet::readouts},
+}};
+constexpr const char* kViewNames = "object, sphere, graph, controls, readouts";
+constexpr const char* kStageFields = "show, methods, tab, homework_answer, caption, play";
+
+// A list of view names: a ViewSet with those views on and the others off.
+ViewSet viewList(const json& j, const std::string& where) {
+    if (!j.is_array()) fail(where, std::string("expected an array of view names (") + kViewNames + ")");
+    ViewSet v{false, false, false, false, false};
+    for (size_t i = 0; i < j.size(); ++i) {
+        const std::string name = string(j[i], where + "[" + std::to_string(i) + "]");
+        const auto it = std::find_if(kViews.begin(), kViews.end(), [&](const auto& e) { return name == e.first; });
+        if (it == kViews.end()) fail(where, "unknown view " + jsonString(name) + " (" + kViewNames + ")");
+        v.*(it->second) = true;
+    }
+    return v;
+}
+
+bool anyView(const ViewSet& v) {
+    return std::any_of(kViews.begin(), kViews.end(), [&](const auto& e) { return v.*(e.second); });
+}
+
+std::string oneLine(const json& j, const std::string& where) {
+    const std::string s = string(j, where);
+    if (s.find_first_of("\r\n") != std::string::npos) fail(where, "must be one line");
+    return s;
+}
+
+std::string caption(const json& j, const std::string& where) {
+    const std::string s = string(j, where);
+    if (s.find('\r') != std::string::npos) fail(where, "lines end with \\n only");
+    const long lines = 1 + std::count(s.begin(), s.end(), '\n');
+    if (lines > kMaxCaptionLines)
+        fail(where, "at most " + std::to_string(kMaxCaptionLines) + " lines, got " + std::to_string(lines));
+    return s;
+}
+
+ReadoutsTab tab(const json& j, const std::string& where) {
+    return choice<ReadoutsTab>(j, where,
+                               {{"live", ReadoutsTab::Live},
+                                {"equivalence", ReadoutsTab::Equivalence},
+                                {"homework", ReadoutsTab::Homework}});
+}
+
+RevealStage readStage(const json& j, const std::string& where) {
+    const json& o = object(j, where);
+    if (o.empty()) fail(where, std::string("an empty stage reveals nothing (give one of ") + kStageFields + ")");
+    for (auto it = o.begin(); it != o.end(); ++it) {
+        const std::string& k = it.key();
+        if (k != "show" && k != "methods" && k != "tab" && k != "homework_answer" && k != "caption" && k != "play")
+            fail(where + "." + clipped(k), std::string("unknown reveal field (") + kStageFields + ")");
+    }
+    RevealStage r;
+    if (o.contains("show")) {
+        r.show = viewList(o["show"], where + ".show");
+        if (!anyView(r.show)) fail(where + ".show", "an empty list reveals nothing");
+    }
+    if (o.contains("methods")) {
+        const json& ms = o["methods"];
+        if (!ms.is_array() || ms.empty()) fail(where + ".methods", "expected a non-empty array of method names");
+        for (size_t i = 0; i < ms.size(); ++i)
+            r.methods.push_back(method(ms[i], where + ".methods[" + std::to_string(i) + "]"));
+    }
+    if (o.contains("tab")) r.tab = tab(o["tab"], where + ".tab");
+    if (o.contains("homework_answer")) r.homeworkAnswer = boolean(o["homework_answer"], where + ".homework_answer");
+    if (o.contains("caption")) r.caption = caption(o["caption"], where + ".caption");
+    if (o.contains("play")) r.play = play(o["play"], where + ".play");
+    return r;
+}
+
+std::string resolve(const std::string& baseDir, const std::string& path) {
+    if (path.empty() || path[0] == '/' || baseDir.empty() || baseDir == ".") return path;
+    return baseDir.back() == '/' ? baseDir + path : baseDir + "/" + path;
+}
+
+std::string folderOf(const std::string& path) {
+    const size_t slash = path.rfind('/');
+    if (slash == std::string::npos) return {};
+    return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// True when the file at path is a JSON document of the deck format (read leniently: this only
+// explains why the scene loader refused it).
+bool isDeckFile(const std::string& path) {
+    const InputFile in = readInputFile(path);
+    if (!in.ok) return false;
+    const json j = json::parse(in.bytes, nullptr, /*allow_exceptions=*/false);
+    return j.is_object() && j.contains("format") && j["format"] == kDeckFormat;
+}
+
+SceneState stepScene(const json& j, const std::string& baseDir, const std::string& deckPath,
+                     std::string& scenePath) {
+    if (j.is_object()) {
+        try {
+            return readScene(j);
+        } catch (const FieldError& e) {
+            throw FieldError{"scene." + e.message, e.exitCode};
+        }
+    }
+    if (!j.is_string())
+        fail("scene", std::string("expected a scene object or a scene file's path, got ") + j.type_name());
+    const std::string given = j.get<std::string>();
+    if (given.empty()) fail("scene", "empty path");
+    scenePath = resolve(baseDir, given);
+    if (!deckPath.empty() && sameFile(scenePath, deckPath))
+        fail("scene", jsonString(given) + " is this deck itself, not a scene");
+    const SceneLoad l = loadSceneFile(scenePath);
+    if (l.ok) return l.state;
+    if (l.exitCode == 65 && isDeckFile(scenePath))
+        fail("scene", jsonString(given) + " is a lesson deck, not a scene (decks do not nest)");
+    throw FieldError{"scene: " + l.error, l.exitCode};
+}
+
+DeckStep readStep(const json& o, const std::string& baseDir, const std::string& deckPath) {
+    rejectUnknown(o, {"title", "section", "caption", "scene", "show", "play", "tab", "homework_answer", "reveal"}, "");
+    DeckStep s;
+    if (o.contains("section")) s.section = oneLine(o["section"], "section");
+    if (o.contains("caption")) s.caption = caption(o["caption"], "caption");
+    if (!o.contains("scene")) fail("scene", "missing (a scene object, or a scene file's path)");
+    s.scene = stepScene(o["scene"], baseDir, deckPath, s.scenePath);
+    if (o.contains("show")) s.scene.views = viewList(o["show"], "show");
+    if (o.contains("play")) applyPlay(play(o["play"], "play"), s.scene);
+    if (o.contains("tab")) s.tab = tab(o["tab"], "tab");
+    if (o.contains("homework_answer")) s.homeworkAnswer = boolean(o["homework_answer"], "homework_answer");
+    if (o.contains("reveal")) {
+        const json& r = o["reveal"];
+        if (!r.is_array()) fail("reveal", std::string("expected an array of stages, got ") + r.type_name());
+        for (size_t i = 0; i < r.size(); ++i) s.reveal.push_back(readStage(r[i], "reveal[" + std::to_string(i) + "]"));
+    }
+    return s;
+}
+
+Deck readDeck(const json& root, const std::string& baseDir, const std::string& deckPath) {
+    object(root, "(document)");
+    rejectUnknown(root, {"format", "version", "title", "steps"}, "");
+    checkFormat(root, kDeckFormat, kDeckVersion);
+    Deck d;
+    if (root.contains("title")) d.title = oneLine(root["title"], "title");
+    if (!root.contains("steps")) fail("steps", "missing (expected an array of at least one step)");
+    const json& steps = root["steps"];
+    if (!steps.is_array()) fail("steps", std::string("expected an array of steps, got ") + steps.type_name());
+    if (steps.empty()) fail("steps", "a deck needs at least one step");
+    for (size_t i = 0; i < steps.size(); ++i) {
+        // Messages name the step as the counter does (1-based) and by its title once it is known.
+        std::string step = "step " + std::to_string(i + 1);
+        try {
+            const json& o = object(steps[i], step);
+            if (!o.contains("title")) fail("title", "missing");
+            const std::string title = oneLine(o["title"], "title");
+            if (title.empty()) fail("title", "empty");
+            step += " (" + jsonString(title) + ")";
+            d.steps.push_back(readStep(o, baseDir, deckPath));
+            d.steps.back().title = title;
+        } catch (const FieldError& e) {
+            throw FieldError{e.message.rfind(step, 0) == 0 ? e.message : step + ": " + e.message, e.exitCode};
+        }
+    }
+    return d;
+}
+
+DeckLoad parse(const std::string& text, const std::string& baseDir, const std::string& deckPath) {
+    return readDocument<DeckLoad>(text, "deck", [&](const json& root, DeckLoad& out) {
+        out.deck = readDeck(root, baseDir, deckPath);
+    });
+}
+
+// The cursor brought inside the deck (an empty deck has only {0, 0}).
+DeckCursor clamped(const Deck& d, DeckCursor c) {
+    if (d.steps.empty()) return {};
+    c.step = std::clamp(c.step, 0, int(d.steps.size()) - 1);
+    c.stage = std::clamp(c.stage, 0, d.steps[size_t(c.step)].stageCount() - 1);
+    return c;
+}
+
+bool moveTo(DeckCursor& c, DeckCursor to) {
+    const bool moved = !(to == c);
+    c = to;
+    return moved;
+}
+
+} // namespace
+
+DeckLoad parseDeck(const std::string& jsonText, const std::string& baseDir) {
+    return parse(jsonText, baseDir, "");
+}
+
+DeckLoad loadDeckFile(const std::string& path) {
+    return loadDocumentFile<DeckLoad>(path, [&](const std::string& bytes) { return parse(bytes, folderOf(path), path); });
+}
+
+bool next(const Deck& d, DeckCursor& c) {
+    DeckCursor to = clamped(d, c);
+    if (d.steps.empty()) return moveTo(c, to);
+    if (to.stage + 1 < d.steps[size_t(to.step)].stageCount())
+        ++to.stage;
+    else if (to.step + 1 < int(d.steps.size()))
+        to = {to.step + 1, 0};
+    return moveTo(c, to);
+}
+
+bool back(const Deck& d, DeckCursor& c) {
+    DeckCursor to = clamped(d, c);
+    if (to.stage > 0)
+        --to.stage;
+    else if (to.step > 0)
+        to = {to.step - 1, d.steps[size_t(to.step - 1)].stageCount() - 1};
+    return moveTo(c, to);
+}
+
+bool first(const Deck&, DeckCursor& c) { return moveTo(c, {}); }
+
+bool last(const Deck& d, DeckCursor& c) {
+    if (d.steps.empty()) return moveTo(c, {});
+    return moveTo(c, {int(d.steps.size()) - 1, d.steps.back().stageCount() - 1});
+}
+
+bool jumpTo(const Deck& d, DeckCursor& c, int stepNumber) {
+    return moveTo(c, clamped(d, {stepNumber - 1, 0}));
+}
+
+void applyStage(const RevealStage& r, DeckView& v) {
+    for (const auto& [name, member] : kViews)
+        if (r.show.*member) v.scene.views.*member = true;
+    for (Method m : r.methods)
+        if (std::find(v.scene.methods.begin(), v.scene.methods.end(), m) == v.scene.methods.end())
+            v.scene.methods.push_back(m);
+    if (r.tab) v.tab = *r.tab;
+    if (r.homeworkAnswer) v.homeworkAnswer = *r.homeworkAnswer;
+    if (r.caption) v.caption = *r.caption;
+    applyPlay(r.play, v.scene);
+}
+
+DeckView deckViewAt(const Deck& d, DeckCursor c) {
+    DeckView v;
+    v.cursor = clamped(d, c);
+    v.counter = std::to_string(d.steps.empty() ? 0 : v.cursor.step + 1) + " / " + std::to_string(d.steps.size());
+    if (d.steps.empty()) return v;
+    const DeckStep& s = d.steps[size_t(v.cursor.step)];
+    v.scene = s.scene;
+    v.tab = s.tab;
+    v.homeworkAnswer = s.homeworkAnswer;
+    v.title = s.title;
+    v.section = s.section;
+    v.caption = s.caption;
+    v.stageCount = s.stageCount();
+    for (int i = 0; i < v.cursor.stage; ++i) applyStage(s.reveal[size_t(i)], v);
+    return v;
+}
+
+std::vector<DeckCursor> allCursors(const Deck& d) {
+    std::vector<DeckCursor> out;
+    for (size_t i = 0; i < d.steps.size(); ++i)
+        for (int k = 0; k < d.steps[i].stageCount(); ++k) out.push_back({int(i), k});
+    return out;
+}
+
+const char* readoutsTabName(ReadoutsTab t) {
+    return t == ReadoutsTab::Live ? "live" : t == ReadoutsTab::Equivalence ? "equivalence" : "homework";
+}
+
+} // namespace slerpviz

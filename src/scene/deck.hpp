@@ -1,0 +1,109 @@
+// The lesson deck (issue 12, "Lesson mode"): an ordered list of steps, each a scene with a title,
+// a caption, the views and panels shown, and reveal stages that a presenter's clicker walks
+// through ("predict, then reveal"). One JSON file (format "slerpviz-deck", version 1; documented
+// in README), read as strictly as a scene file. GL-free and ImGui-free: the window and
+// `render --deck` ask deckViewAt() what to show at a DeckCursor and draw it.
+#pragma once
+
+#include "scene.hpp"
+#include "scene_io.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace slerpviz {
+
+inline constexpr const char* kDeckFormat = "slerpviz-deck";
+inline constexpr int kDeckVersion = 1;
+inline constexpr int kMaxCaptionLines = 2; // a caption sits under the title on a projector
+
+// The readouts panel's tabs, in the panel's order (ReadoutsTab::Live is tab 0).
+enum class ReadoutsTab { Live, Equivalence, Homework };
+
+// What one reveal stage changes, on top of the step and the stages before it. Every field that is
+// not set (an empty list, nullopt) leaves that part alone.
+struct RevealStage {
+    ViewSet show{false, false, false, false, false}; // views turned on (the true members)
+    std::vector<Method> methods;                     // added after the shown ones, when not shown yet
+    std::optional<ReadoutsTab> tab;
+    std::optional<bool> homeworkAnswer;
+    std::optional<std::string> caption; // replaces the caption
+    PlayChange play;
+};
+
+struct DeckStep {
+    std::string title;   // one line
+    std::string section; // the lecture part it belongs to ("Motivation"); may be empty
+    std::string caption; // at most kMaxCaptionLines lines; may be empty
+    // The step's scene with the step's own "show" and "play" applied: what stage 0 shows.
+    SceneState scene;
+    std::string scenePath; // the scene file as resolved against the deck's folder; empty: inline
+    ReadoutsTab tab = ReadoutsTab::Live;
+    bool homeworkAnswer = false;
+    std::vector<RevealStage> reveal;
+
+    int stageCount() const { return int(reveal.size()) + 1; } // stage 0: nothing revealed yet
+};
+
+struct Deck {
+    std::string title; // may be empty
+    std::vector<DeckStep> steps; // at least one
+};
+
+struct DeckLoad {
+    bool ok = false;
+    Deck deck;
+    // e.g. 'deck.json: step 3 ("q vs -q"): reveal[1].show: unknown view "grahp" (object, ...)'
+    std::string error;
+    int exitCode = 0; // 0 ok, 65 bad content, 66 a missing or unreadable deck or scene file
+};
+
+// Scene paths in the text are resolved against baseDir ("" or "." : the working directory).
+DeckLoad parseDeck(const std::string& jsonText, const std::string& baseDir);
+// Reads the file with readInputFile; scene paths are relative to the file's folder.
+DeckLoad loadDeckFile(const std::string& path);
+
+// A position in a deck: step (0-based) and stage (0 .. the step's stageCount() - 1; stage k
+// shows the step with its first k reveal stages applied).
+struct DeckCursor {
+    int step = 0;
+    int stage = 0;
+    bool operator==(const DeckCursor&) const = default;
+};
+
+// The clicker. Each returns whether the cursor moved; at either end it stays put. A cursor outside
+// the deck is first brought inside it.
+bool next(const Deck& d, DeckCursor& c);  // the next stage, or the next step's stage 0
+bool back(const Deck& d, DeckCursor& c);  // the previous stage, or the previous step's last stage
+bool first(const Deck& d, DeckCursor& c); // step 1, stage 0
+bool last(const Deck& d, DeckCursor& c);  // the last step's last stage
+// Step `stepNumber` (1-based, as the counter shows it), stage 0; a number outside 1 .. the step
+// count is clamped to the nearest step.
+bool jumpTo(const Deck& d, DeckCursor& c, int stepNumber);
+
+// What the window shows at a cursor.
+struct DeckView {
+    SceneState scene; // the step's scene with the revealed stages' views, methods and play applied
+    ReadoutsTab tab = ReadoutsTab::Live;
+    bool homeworkAnswer = false;
+    std::string title, section, caption;
+    std::string counter; // "3 / 14": the step's number and the step count
+    DeckCursor cursor;   // where it is (clamped into the deck)
+    int stageCount = 1;  // of this step
+};
+
+// Always starts from the step's own scene (DeckStep::scene), so a step is shown the same however
+// it was reached; edits made while in a step are the caller's to keep or drop.
+DeckView deckViewAt(const Deck& d, DeckCursor c);
+// One stage's changes applied to a view (what next() adds within a step). The caller who keeps
+// the students' edits in a step applies only the new stage to its own copy.
+void applyStage(const RevealStage& r, DeckView& v);
+
+// Every (step, stage) in order, first to last: `render --deck` writes one image for each.
+std::vector<DeckCursor> allCursors(const Deck& d);
+
+// "live", "equivalence" or "homework", as the deck file and `--tab` name them.
+const char* readoutsTabName(ReadoutsTab t);
+
+} // namespace slerpviz
