@@ -182,10 +182,23 @@ Deck readDeck(const json& root, const std::string& baseDir, const std::string& d
     return d;
 }
 
+// The duplicate-key pass names a path ("steps[2].reveal[0].show: duplicate key"); the rest of
+// the loader names steps as the counter does ("step 3: reveal[0].show: ...").
+std::string stepNamed(std::string error) {
+    if (error.rfind("steps[", 0) != 0) return error;
+    const size_t close = error.find(']');
+    const std::string index = error.substr(6, close == std::string::npos ? 0 : close - 6);
+    if (index.empty() || index.size() > 9 || index.find_first_not_of("0123456789") != std::string::npos) return error;
+    const std::string rest = error.substr(close + 1);
+    return "step " + std::to_string(std::stol(index) + 1) + (rest.rfind('.', 0) == 0 ? ": " + rest.substr(1) : rest);
+}
+
 DeckLoad parse(const std::string& text, const std::string& baseDir, const std::string& deckPath) {
-    return readDocument<DeckLoad>(text, "deck", [&](const json& root, DeckLoad& out) {
-        out.deck = readDeck(root, baseDir, deckPath);
+    DeckLoad out = readDocument<DeckLoad>(text, "deck", [&](const json& root, DeckLoad& d) {
+        d.deck = readDeck(root, baseDir, deckPath);
     });
+    out.error = stepNamed(out.error);
+    return out;
 }
 
 // The cursor brought inside the deck (an empty deck has only {0, 0}).

@@ -215,6 +215,11 @@ TEST(Deck, FileErrorsAndBrokenJson) {
     EXPECT_NE(l.error.find("broken.json: invalid JSON: parse error at line 2"), std::string::npos) << l.error;
     l = parseDeck(R"({"format": "slerpviz-deck", "version": 1, "version": 1, "steps": []})", "");
     EXPECT_NE(l.error.find("version: duplicate key"), std::string::npos) << l.error;
+    // Inside a step, named as the other messages name steps.
+    l = parseDeck(R"({"format": "slerpviz-deck", "version": 1, "steps": [{"title": "a", "scene": "s.json"},
+        {"title": "b", "scene": "s.json", "reveal": [{"caption": "x", "caption": "y"}]}]})", "");
+    EXPECT_EQ(l.exitCode, 65);
+    EXPECT_EQ(l.error, "step 2: reveal[0].caption: duplicate key (given twice)");
     // A scene file with a duplicate key is refused through the scene loader, naming both files.
     WrittenDeck w(threeSteps());
     w.dir.write("scenes/s.json", R"({"format": "slerpviz-scene", "version": 1, "h": 0.1, "h": 0.2,
