@@ -29,12 +29,15 @@ constexpr const char* kStageFields = "show, methods, tab, homework_answer, capti
 
 // A list of view names: a ViewSet with those views on and the others off.
 ViewSet viewList(const json& j, const std::string& where) {
-    if (!j.is_array()) fail(where, std::string("expected an array of view names (") + kViewNames + ")");
+    if (!j.is_array())
+        fail(where, std::string("expected an array of view names (") + kViewNames + ")");
     ViewSet v{false, false, false, false, false};
     for (size_t i = 0; i < j.size(); ++i) {
         const std::string name = string(j[i], where + "[" + std::to_string(i) + "]");
-        const auto it = std::find_if(kViews.begin(), kViews.end(), [&](const auto& e) { return name == e.first; });
-        if (it == kViews.end()) fail(where, "unknown view " + jsonString(name) + " (" + kViewNames + ")");
+        const auto it = std::find_if(kViews.begin(), kViews.end(),
+                                     [&](const auto& e) { return name == e.first; });
+        if (it == kViews.end())
+            fail(where, "unknown view " + jsonString(name) + " (" + kViewNames + ")");
         v.*(it->second) = true;
     }
     return v;
@@ -55,7 +58,8 @@ std::string caption(const json& j, const std::string& where) {
     if (s.find('\r') != std::string::npos) fail(where, "lines end with \\n only");
     const long lines = 1 + std::count(s.begin(), s.end(), '\n');
     if (lines > kMaxCaptionLines)
-        fail(where, "at most " + std::to_string(kMaxCaptionLines) + " lines, got " + std::to_string(lines));
+        fail(where, "at most " + std::to_string(kMaxCaptionLines) + " lines, got " +
+                        std::to_string(lines));
     return s;
 }
 
@@ -68,11 +72,15 @@ ReadoutsTab tab(const json& j, const std::string& where) {
 
 RevealStage readStage(const json& j, const std::string& where) {
     const json& o = object(j, where);
-    if (o.empty()) fail(where, std::string("an empty stage reveals nothing (give one of ") + kStageFields + ")");
+    if (o.empty())
+        fail(where,
+             std::string("an empty stage reveals nothing (give one of ") + kStageFields + ")");
     for (auto it = o.begin(); it != o.end(); ++it) {
         const std::string& k = it.key();
-        if (k != "show" && k != "methods" && k != "tab" && k != "homework_answer" && k != "caption" && k != "play")
-            fail(where + "." + clipped(k), std::string("unknown reveal field (") + kStageFields + ")");
+        if (k != "show" && k != "methods" && k != "tab" && k != "homework_answer" &&
+            k != "caption" && k != "play")
+            fail(where + "." + clipped(k),
+                 std::string("unknown reveal field (") + kStageFields + ")");
     }
     RevealStage r;
     if (o.contains("show")) {
@@ -81,12 +89,14 @@ RevealStage readStage(const json& j, const std::string& where) {
     }
     if (o.contains("methods")) {
         const json& ms = o["methods"];
-        if (!ms.is_array() || ms.empty()) fail(where + ".methods", "expected a non-empty array of method names");
+        if (!ms.is_array() || ms.empty())
+            fail(where + ".methods", "expected a non-empty array of method names");
         for (size_t i = 0; i < ms.size(); ++i)
             r.methods.push_back(method(ms[i], where + ".methods[" + std::to_string(i) + "]"));
     }
     if (o.contains("tab")) r.tab = tab(o["tab"], where + ".tab");
-    if (o.contains("homework_answer")) r.homeworkAnswer = boolean(o["homework_answer"], where + ".homework_answer");
+    if (o.contains("homework_answer"))
+        r.homeworkAnswer = boolean(o["homework_answer"], where + ".homework_answer");
     if (o.contains("caption")) r.caption = caption(o["caption"], where + ".caption");
     if (o.contains("play")) r.play = play(o["play"], where + ".play");
     return r;
@@ -122,7 +132,8 @@ SceneState stepScene(const json& j, const std::string& baseDir, const std::strin
         }
     }
     if (!j.is_string())
-        fail("scene", std::string("expected a scene object or a scene file's path, got ") + j.type_name());
+        fail("scene",
+             std::string("expected a scene object or a scene file's path, got ") + j.type_name());
     const std::string given = j.get<std::string>();
     if (given.empty()) fail("scene", "empty path");
     scenePath = resolve(baseDir, given);
@@ -136,7 +147,10 @@ SceneState stepScene(const json& j, const std::string& baseDir, const std::strin
 }
 
 DeckStep readStep(const json& o, const std::string& baseDir, const std::string& deckPath) {
-    rejectUnknown(o, {"title", "section", "caption", "scene", "show", "play", "tab", "homework_answer", "reveal"}, "");
+    rejectUnknown(o,
+                  {"title", "section", "caption", "scene", "show", "play", "tab", "homework_answer",
+                   "reveal"},
+                  "");
     DeckStep s;
     if (o.contains("section")) s.section = oneLine(o["section"], "section");
     if (o.contains("caption")) s.caption = caption(o["caption"], "caption");
@@ -145,11 +159,14 @@ DeckStep readStep(const json& o, const std::string& baseDir, const std::string& 
     if (o.contains("show")) s.scene.views = viewList(o["show"], "show");
     if (o.contains("play")) applyPlay(play(o["play"], "play"), s.scene);
     if (o.contains("tab")) s.tab = tab(o["tab"], "tab");
-    if (o.contains("homework_answer")) s.homeworkAnswer = boolean(o["homework_answer"], "homework_answer");
+    if (o.contains("homework_answer"))
+        s.homeworkAnswer = boolean(o["homework_answer"], "homework_answer");
     if (o.contains("reveal")) {
         const json& r = o["reveal"];
-        if (!r.is_array()) fail("reveal", std::string("expected an array of stages, got ") + r.type_name());
-        for (size_t i = 0; i < r.size(); ++i) s.reveal.push_back(readStage(r[i], "reveal[" + std::to_string(i) + "]"));
+        if (!r.is_array())
+            fail("reveal", std::string("expected an array of stages, got ") + r.type_name());
+        for (size_t i = 0; i < r.size(); ++i)
+            s.reveal.push_back(readStage(r[i], "reveal[" + std::to_string(i) + "]"));
     }
     return s;
 }
@@ -162,7 +179,8 @@ Deck readDeck(const json& root, const std::string& baseDir, const std::string& d
     if (root.contains("title")) d.title = oneLine(root["title"], "title");
     if (!root.contains("steps")) fail("steps", "missing (expected an array of at least one step)");
     const json& steps = root["steps"];
-    if (!steps.is_array()) fail("steps", std::string("expected an array of steps, got ") + steps.type_name());
+    if (!steps.is_array())
+        fail("steps", std::string("expected an array of steps, got ") + steps.type_name());
     if (steps.empty()) fail("steps", "a deck needs at least one step");
     for (size_t i = 0; i < steps.size(); ++i) {
         // Messages name the step as the counter does (1-based) and by its title once it is known.
@@ -176,7 +194,8 @@ Deck readDeck(const json& root, const std::string& baseDir, const std::string& d
             d.steps.push_back(readStep(o, baseDir, deckPath));
             d.steps.back().title = title;
         } catch (const FieldError& e) {
-            throw FieldError{e.message.rfind(step, 0) == 0 ? e.message : step + ": " + e.message, e.exitCode};
+            throw FieldError{e.message.rfind(step, 0) == 0 ? e.message : step + ": " + e.message,
+                             e.exitCode};
         }
     }
     return d;
@@ -188,9 +207,12 @@ std::string stepNamed(std::string error) {
     if (error.rfind("steps[", 0) != 0) return error;
     const size_t close = error.find(']');
     const std::string index = error.substr(6, close == std::string::npos ? 0 : close - 6);
-    if (index.empty() || index.size() > 9 || index.find_first_not_of("0123456789") != std::string::npos) return error;
+    if (index.empty() || index.size() > 9 ||
+        index.find_first_not_of("0123456789") != std::string::npos)
+        return error;
     const std::string rest = error.substr(close + 1);
-    return "step " + std::to_string(std::stol(index) + 1) + (rest.rfind('.', 0) == 0 ? ": " + rest.substr(1) : rest);
+    return "step " + std::to_string(std::stol(index) + 1) +
+           (rest.rfind('.', 0) == 0 ? ": " + rest.substr(1) : rest);
 }
 
 DeckLoad parse(const std::string& text, const std::string& baseDir, const std::string& deckPath) {
@@ -222,7 +244,8 @@ DeckLoad parseDeck(const std::string& jsonText, const std::string& baseDir) {
 }
 
 DeckLoad loadDeckFile(const std::string& path) {
-    return loadDocumentFile<DeckLoad>(path, [&](const std::string& bytes) { return parse(bytes, folderOf(path), path); });
+    return loadDocumentFile<DeckLoad>(
+        path, [&](const std::string& bytes) { return parse(bytes, folderOf(path), path); });
 }
 
 bool next(const Deck& d, DeckCursor& c) {
@@ -244,7 +267,9 @@ bool back(const Deck& d, DeckCursor& c) {
     return moveTo(c, to);
 }
 
-bool first(const Deck&, DeckCursor& c) { return moveTo(c, {}); }
+bool first(const Deck&, DeckCursor& c) {
+    return moveTo(c, {});
+}
 
 bool last(const Deck& d, DeckCursor& c) {
     if (d.steps.empty()) return moveTo(c, {});
@@ -270,7 +295,8 @@ void applyStage(const RevealStage& r, DeckView& v) {
 DeckView deckViewAt(const Deck& d, DeckCursor c) {
     DeckView v;
     v.cursor = clamped(d, c);
-    v.counter = std::to_string(d.steps.empty() ? 0 : v.cursor.step + 1) + " / " + std::to_string(d.steps.size());
+    v.counter = std::to_string(d.steps.empty() ? 0 : v.cursor.step + 1) + " / " +
+                std::to_string(d.steps.size());
     if (d.steps.empty()) return v;
     const DeckStep& s = d.steps[size_t(v.cursor.step)];
     v.scene = s.scene;
@@ -280,19 +306,23 @@ DeckView deckViewAt(const Deck& d, DeckCursor c) {
     v.section = s.section;
     v.caption = s.caption;
     v.stageCount = s.stageCount();
-    for (int i = 0; i < v.cursor.stage; ++i) applyStage(s.reveal[size_t(i)], v);
+    for (int i = 0; i < v.cursor.stage; ++i)
+        applyStage(s.reveal[size_t(i)], v);
     return v;
 }
 
 std::vector<DeckCursor> allCursors(const Deck& d) {
     std::vector<DeckCursor> out;
     for (size_t i = 0; i < d.steps.size(); ++i)
-        for (int k = 0; k < d.steps[i].stageCount(); ++k) out.push_back({int(i), k});
+        for (int k = 0; k < d.steps[i].stageCount(); ++k)
+            out.push_back({int(i), k});
     return out;
 }
 
 const char* readoutsTabName(ReadoutsTab t) {
-    return t == ReadoutsTab::Live ? "live" : t == ReadoutsTab::Equivalence ? "equivalence" : "homework";
+    return t == ReadoutsTab::Live          ? "live"
+           : t == ReadoutsTab::Equivalence ? "equivalence"
+                                           : "homework";
 }
 
 } // namespace slerpviz

@@ -25,7 +25,7 @@ enum class ReadoutsTab { Live, Equivalence, Homework };
 // not set (an empty list, nullopt) leaves that part alone.
 struct RevealStage {
     ViewSet show{false, false, false, false, false}; // views turned on (the true members)
-    std::vector<Method> methods;                     // added after the shown ones, when not shown yet
+    std::vector<Method> methods; // added after the shown ones, when not shown yet
     std::optional<ReadoutsTab> tab;
     std::optional<bool> homeworkAnswer;
     std::optional<std::string> caption; // replaces the caption
@@ -47,7 +47,7 @@ struct DeckStep {
 };
 
 struct Deck {
-    std::string title; // may be empty
+    std::string title;           // may be empty
     std::vector<DeckStep> steps; // at least one
 };
 

@@ -31,7 +31,8 @@ struct FieldError {
 void check(const std::string& where, const std::string& problem); // fail() unless problem is empty
 
 // Parses text into root, refusing duplicate keys. Empty on success; otherwise the message
-// ("invalid JSON: parse error at line 3, column 5: …", "keys[1].time: duplicate key (given twice)").
+// ("invalid JSON: parse error at line 3, column 5: …", "keys[1].time: duplicate key (given
+// twice)").
 std::string parseJson(const std::string& text, json& root);
 
 // root must be an object whose "format" is `format` and "version" is `version`.
@@ -47,13 +48,14 @@ bool boolean(const json& j, const std::string& where);
 std::string string(const json& j, const std::string& where);
 const json& object(const json& j, const std::string& where);
 void rejectUnknown(const json& obj, const std::set<std::string>& known, const std::string& where);
-Method method(const json& j, const std::string& where); // a method name, as in "methods"
+Method method(const json& j, const std::string& where);   // a method name, as in "methods"
 PlayChange play(const json& j, const std::string& where); // a "play" object
 
 // A string field that names one of a few values: its value, or fail() listing the names
 // ('expected "once", "loop" or "pingpong", got "bounce"').
 template <class E>
-E choice(const json& j, const std::string& where, std::initializer_list<std::pair<const char*, E>> options) {
+E choice(const json& j, const std::string& where,
+         std::initializer_list<std::pair<const char*, E>> options) {
     const std::string v = string(j, where);
     std::string names;
     size_t i = 0;
@@ -73,7 +75,8 @@ SceneState readScene(const json& root);
 
 // The loaders' frame, for a result with ok, error and exitCode (SceneLoad, DeckLoad): parse
 // text strictly, then read(root, result), which fills the result or throws FieldError.
-template <class Result, class Read> Result readDocument(const std::string& text, const char* what, Read read) {
+template <class Result, class Read>
+Result readDocument(const std::string& text, const char* what, Read read) {
     Result out;
     out.exitCode = 65;
     json root;

@@ -30,8 +30,8 @@ const std::string kLessons = std::string(SLERPVIZ_SOURCE_DIR) + "/assets/lessons
 struct DeckFolder {
     fs::path path;
     DeckFolder() {
-        path = fs::path(::testing::TempDir()) / ("slerpviz-deck-" + std::to_string(getpid()) + "-" +
-                                                 std::to_string(counter()++));
+        path = fs::path(::testing::TempDir()) /
+               ("slerpviz-deck-" + std::to_string(getpid()) + "-" + std::to_string(counter()++));
         fs::remove_all(path);
         fs::create_directories(path);
     }
@@ -51,7 +51,9 @@ struct DeckFolder {
 json sceneDoc(double angleDeg) {
     return {{"format", "slerpviz-scene"},
             {"version", 1},
-            {"keys", {{{"time", 0}, {"quat", {1, 0, 0, 0}}}, {{"time", 1}, {"axis", {0, 0, 1}}, {"angle_deg", angleDeg}}}},
+            {"keys",
+             {{{"time", 0}, {"quat", {1, 0, 0, 0}}},
+              {{"time", 1}, {"axis", {0, 0, 1}}, {"angle_deg", angleDeg}}}},
             {"methods", {"slerp"}}};
 }
 
@@ -66,7 +68,9 @@ json threeSteps() {
                           {"show", {"object"}},
                           {"reveal",
                            {{{"show", {"graph", "sphere"}}, {"caption", "now the graph"}},
-                            {{"methods", {"form5", "slerp", "lerp"}}, {"tab", "equivalence"}, {"play", {{"playing", true}, {"mode", "loop"}}}}}}});
+                            {{"methods", {"form5", "slerp", "lerp"}},
+                             {"tab", "equivalence"},
+                             {"play", {{"playing", true}, {"mode", "loop"}}}}}}});
     d["steps"].push_back({{"title", "second"}, {"section", "B"}, {"scene", "scenes/s.json"}});
     d["steps"].push_back({{"title", "third"},
                           {"scene", sceneDoc(30)},
@@ -92,7 +96,9 @@ Deck loadedThreeSteps() {
     return l.deck;
 }
 
-double angleAboutZDeg(const Quatd& q) { return toAxisAngle(q).angleRad * 180.0 / M_PI; }
+double angleAboutZDeg(const Quatd& q) {
+    return toAxisAngle(q).angleRad * 180.0 / M_PI;
+}
 
 TEST(Deck, LoadsInlineAndFileScenesWithPathsFromTheDecksFolder) {
     WrittenDeck w(threeSteps(), "sub/deck.json"); // the scene's path is relative to sub/
@@ -148,48 +154,113 @@ struct BadDeck {
 
 TEST(Deck, EachBadDeckGetsItsOwnMessage) {
     const std::vector<BadDeck> cases = {
-        {"no steps", [](json& d) { d["steps"] = json::array(); }, 65, {"deck.json: steps: a deck needs at least one step"}},
+        {"no steps",
+         [](json& d) { d["steps"] = json::array(); },
+         65,
+         {"deck.json: steps: a deck needs at least one step"}},
         {"steps missing", [](json& d) { d.erase("steps"); }, 65, {"deck.json: steps: missing"}},
-        {"wrong format", [](json& d) { d["format"] = "slerpviz-scene"; }, 65,
+        {"wrong format",
+         [](json& d) { d["format"] = "slerpviz-scene"; },
+         65,
          {"deck.json: format: expected \"slerpviz-deck\", got \"slerpviz-scene\""}},
-        {"version 2", [](json& d) { d["version"] = 2; }, 65, {"version: unsupported version 2 (this build reads 1)"}},
-        {"unknown deck field", [](json& d) { d["slides"] = 1; }, 65, {"deck.json: slides: unknown field"}},
-        {"unknown view", [](json& d) { d["steps"][0]["reveal"][0]["show"] = {"grahp"}; }, 65,
-         {"deck.json: step 1 (\"first\"): reveal[0].show: unknown view \"grahp\" (object, sphere, graph, controls, readouts)"}},
-        {"unknown step view", [](json& d) { d["steps"][2]["show"] = {"sphere", "panel"}; }, 65,
+        {"version 2",
+         [](json& d) { d["version"] = 2; },
+         65,
+         {"version: unsupported version 2 (this build reads 1)"}},
+        {"unknown deck field",
+         [](json& d) { d["slides"] = 1; },
+         65,
+         {"deck.json: slides: unknown field"}},
+        {"unknown view",
+         [](json& d) { d["steps"][0]["reveal"][0]["show"] = {"grahp"}; },
+         65,
+         {"deck.json: step 1 (\"first\"): reveal[0].show: unknown view \"grahp\" (object, sphere, "
+          "graph, controls, readouts)"}},
+        {"unknown step view",
+         [](json& d) {
+             d["steps"][2]["show"] = {"sphere", "panel"};
+         },
+         65,
          {"step 3 (\"third\"): show: unknown view \"panel\""}},
-        {"unknown reveal name", [](json& d) { d["steps"][2]["reveal"][0] = {{"answer", true}}; }, 65,
-         {"step 3 (\"third\"): reveal[0].answer: unknown reveal field (show, methods, tab, homework_answer, caption, play)"}},
-        {"empty stage", [](json& d) { d["steps"][2]["reveal"][0] = json::object(); }, 65,
+        {"unknown reveal name",
+         [](json& d) {
+             d["steps"][2]["reveal"][0] = {{"answer", true}};
+         },
+         65,
+         {"step 3 (\"third\"): reveal[0].answer: unknown reveal field (show, methods, tab, "
+          "homework_answer, caption, play)"}},
+        {"empty stage",
+         [](json& d) { d["steps"][2]["reveal"][0] = json::object(); },
+         65,
          {"step 3 (\"third\"): reveal[0]: an empty stage reveals nothing"}},
-        {"unknown method", [](json& d) { d["steps"][0]["reveal"][1]["methods"][1] = "slurp"; }, 65,
+        {"unknown method",
+         [](json& d) { d["steps"][0]["reveal"][1]["methods"][1] = "slurp"; },
+         65,
          {"step 1 (\"first\"): reveal[1].methods[1]: unknown method \"slurp\""}},
-        {"unknown tab", [](json& d) { d["steps"][1]["tab"] = "answers"; }, 65,
-         {"step 2 (\"second\"): tab: expected \"live\", \"equivalence\" or \"homework\", got \"answers\""}},
-        {"bad play mode", [](json& d) { d["steps"][0]["reveal"][1]["play"]["mode"] = "bounce"; }, 65,
+        {"unknown tab",
+         [](json& d) { d["steps"][1]["tab"] = "answers"; },
+         65,
+         {"step 2 (\"second\"): tab: expected \"live\", \"equivalence\" or \"homework\", got "
+          "\"answers\""}},
+        {"bad play mode",
+         [](json& d) { d["steps"][0]["reveal"][1]["play"]["mode"] = "bounce"; },
+         65,
          {"step 1 (\"first\"): reveal[1].play.mode: expected \"once\", \"loop\" or \"pingpong\""}},
-        {"three-line caption", [](json& d) { d["steps"][1]["caption"] = "one\ntwo\nthree"; }, 65,
+        {"three-line caption",
+         [](json& d) { d["steps"][1]["caption"] = "one\ntwo\nthree"; },
+         65,
          {"step 2 (\"second\"): caption: at most 2 lines, got 3"}},
-        {"three-line stage caption", [](json& d) { d["steps"][0]["reveal"][0]["caption"] = "a\nb\nc"; }, 65,
+        {"three-line stage caption",
+         [](json& d) { d["steps"][0]["reveal"][0]["caption"] = "a\nb\nc"; },
+         65,
          {"step 1 (\"first\"): reveal[0].caption: at most 2 lines, got 3"}},
-        {"two-line title", [](json& d) { d["steps"][1]["title"] = "a\nb"; }, 65, {"step 2: title: must be one line"}},
+        {"two-line title",
+         [](json& d) { d["steps"][1]["title"] = "a\nb"; },
+         65,
+         {"step 2: title: must be one line"}},
         {"no title", [](json& d) { d["steps"][2].erase("title"); }, 65, {"step 3: title: missing"}},
-        {"no scene", [](json& d) { d["steps"][1].erase("scene"); }, 65, {"step 2 (\"second\"): scene: missing"}},
-        {"scene a number", [](json& d) { d["steps"][1]["scene"] = 3; }, 65,
-         {"step 2 (\"second\"): scene: expected a scene object or a scene file's path, got number"}},
-        {"bad inline scene", [](json& d) { d["steps"][2]["scene"]["keys"][1]["quat"] = {0, 0, 0, 0}; }, 65,
+        {"no scene",
+         [](json& d) { d["steps"][1].erase("scene"); },
+         65,
+         {"step 2 (\"second\"): scene: missing"}},
+        {"scene a number",
+         [](json& d) { d["steps"][1]["scene"] = 3; },
+         65,
+         {"step 2 (\"second\"): scene: expected a scene object or a scene file's path, got "
+          "number"}},
+        {"bad inline scene",
+         [](json& d) {
+             d["steps"][2]["scene"]["keys"][1]["quat"] = {0, 0, 0, 0};
+         },
+         65,
          {"step 3 (\"third\"): scene.keys[1]: give exactly one of"}},
-        {"zero inline quaternion", [](json& d) { d["steps"][0]["scene"]["keys"][0]["quat"] = {0, 0, 0, 0}; }, 65,
+        {"zero inline quaternion",
+         [](json& d) {
+             d["steps"][0]["scene"]["keys"][0]["quat"] = {0, 0, 0, 0};
+         },
+         65,
          {"step 1 (\"first\"): scene.keys[0].quat: zero-length quaternion"}},
-        {"missing scene file", [](json& d) { d["steps"][1]["scene"] = "scenes/none.json"; }, 66,
+        {"missing scene file",
+         [](json& d) { d["steps"][1]["scene"] = "scenes/none.json"; },
+         66,
          {"step 2 (\"second\"): scene: ", "scenes/none.json: cannot open"}},
-        {"scene file is this deck", [](json& d) { d["steps"][1]["scene"] = "deck.json"; }, 65,
+        {"scene file is this deck",
+         [](json& d) { d["steps"][1]["scene"] = "deck.json"; },
+         65,
          {"step 2 (\"second\"): scene: \"deck.json\" is this deck itself, not a scene"}},
-        {"scene file is another deck", [](json& d) { d["steps"][1]["scene"] = "other.json"; }, 65,
-         {"step 2 (\"second\"): scene: \"other.json\" is a lesson deck, not a scene (decks do not nest)"}},
-        {"unknown step field", [](json& d) { d["steps"][1]["methods"] = {"slerp"}; }, 65,
+        {"scene file is another deck",
+         [](json& d) { d["steps"][1]["scene"] = "other.json"; },
+         65,
+         {"step 2 (\"second\"): scene: \"other.json\" is a lesson deck, not a scene (decks do not "
+          "nest)"}},
+        {"unknown step field",
+         [](json& d) { d["steps"][1]["methods"] = {"slerp"}; },
+         65,
          {"step 2 (\"second\"): methods: unknown field"}},
-        {"step not an object", [](json& d) { d["steps"][1] = 7; }, 65, {"step 2: expected an object, got number"}},
+        {"step not an object",
+         [](json& d) { d["steps"][1] = 7; },
+         65,
+         {"step 2: expected an object, got number"}},
     };
     for (const BadDeck& c : cases) {
         SCOPED_TRACE(c.name);
@@ -200,7 +271,8 @@ TEST(Deck, EachBadDeckGetsItsOwnMessage) {
         const DeckLoad l = loadDeckFile(w.path);
         EXPECT_FALSE(l.ok);
         EXPECT_EQ(l.exitCode, c.exitCode) << l.error;
-        for (const std::string& piece : c.pieces) EXPECT_NE(l.error.find(piece), std::string::npos) << l.error;
+        for (const std::string& piece : c.pieces)
+            EXPECT_NE(l.error.find(piece), std::string::npos) << l.error;
         EXPECT_EQ(l.error.find('\n'), std::string::npos) << l.error; // one line
     }
 }
@@ -210,14 +282,18 @@ TEST(Deck, FileErrorsAndBrokenJson) {
     DeckLoad l = loadDeckFile((dir.path / "none.json").string());
     EXPECT_EQ(l.exitCode, 66);
     EXPECT_NE(l.error.find("none.json: cannot open"), std::string::npos) << l.error;
-    l = loadDeckFile(dir.write("broken.json", "{\"format\": \"slerpviz-deck\",\n \"version\": 1,,}"));
+    l = loadDeckFile(
+        dir.write("broken.json", "{\"format\": \"slerpviz-deck\",\n \"version\": 1,,}"));
     EXPECT_EQ(l.exitCode, 65);
-    EXPECT_NE(l.error.find("broken.json: invalid JSON: parse error at line 2"), std::string::npos) << l.error;
+    EXPECT_NE(l.error.find("broken.json: invalid JSON: parse error at line 2"), std::string::npos)
+        << l.error;
     l = parseDeck(R"({"format": "slerpviz-deck", "version": 1, "version": 1, "steps": []})", "");
     EXPECT_NE(l.error.find("version: duplicate key"), std::string::npos) << l.error;
     // Inside a step, named as the other messages name steps.
-    l = parseDeck(R"({"format": "slerpviz-deck", "version": 1, "steps": [{"title": "a", "scene": "s.json"},
-        {"title": "b", "scene": "s.json", "reveal": [{"caption": "x", "caption": "y"}]}]})", "");
+    l = parseDeck(
+        R"({"format": "slerpviz-deck", "version": 1, "steps": [{"title": "a", "scene": "s.json"},
+        {"title": "b", "scene": "s.json", "reveal": [{"caption": "x", "caption": "y"}]}]})",
+        "");
     EXPECT_EQ(l.exitCode, 65);
     EXPECT_EQ(l.error, "step 2: reveal[0].caption: duplicate key (given twice)");
     // A scene file with a duplicate key is refused through the scene loader, naming both files.
@@ -226,7 +302,8 @@ TEST(Deck, FileErrorsAndBrokenJson) {
         "keys": [{"time": 0, "quat": [1,0,0,0]}, {"time": 1, "quat": [0,0,0,1]}]})");
     l = loadDeckFile(w.path);
     EXPECT_EQ(l.exitCode, 65);
-    EXPECT_NE(l.error.find("deck.json: step 2 (\"second\"): scene: "), std::string::npos) << l.error;
+    EXPECT_NE(l.error.find("deck.json: step 2 (\"second\"): scene: "), std::string::npos)
+        << l.error;
     EXPECT_NE(l.error.find("s.json: h: duplicate key"), std::string::npos) << l.error;
 }
 
@@ -332,7 +409,8 @@ TEST(DeckView, StagesRevealViewsMethodsTabAndCaption) {
     DeckCursor c{1, 0};
     back(d, c);
     const DeckView again = deckViewAt(d, c);
-    EXPECT_EQ(again.scene.methods, (std::vector<Method>{Method::Slerp, Method::Form5, Method::Lerp}));
+    EXPECT_EQ(again.scene.methods,
+              (std::vector<Method>{Method::Slerp, Method::Form5, Method::Lerp}));
     EXPECT_EQ(again.caption, "now the graph");
 
     // applyStage on a caller's edited copy adds the stage and keeps the edits.
@@ -351,14 +429,16 @@ Deck lecture() {
 }
 
 const DeckStep& stepTitled(const Deck& d, const std::string& title) {
-    const auto it = std::find_if(d.steps.begin(), d.steps.end(), [&](const DeckStep& s) { return s.title == title; });
+    const auto it = std::find_if(d.steps.begin(), d.steps.end(),
+                                 [&](const DeckStep& s) { return s.title == title; });
     if (it == d.steps.end()) throw std::runtime_error("no step titled " + title);
     return *it;
 }
 
 // Code points of a UTF-8 line: what the panel's width is counted in.
 size_t codePoints(const std::string& s) {
-    return size_t(std::count_if(s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+    return size_t(std::count_if(
+        s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
 }
 
 TEST(LectureDeck, FollowsTheLecturesSectionsInOrder) {
@@ -370,8 +450,9 @@ TEST(LectureDeck, FollowsTheLecturesSectionsInOrder) {
         ASSERT_FALSE(s.section.empty()) << s.title;
         if (sections.empty() || sections.back() != s.section) sections.push_back(s.section);
     }
-    const std::vector<std::string> lectureOrder = {"Motivation", "Definition", "Properties", "Practical use",
-                                                   "Visualisation", "Homework", "Keyframes"};
+    const std::vector<std::string> lectureOrder = {"Motivation",    "Definition",    "Properties",
+                                                   "Practical use", "Visualisation", "Homework",
+                                                   "Keyframes"};
     EXPECT_EQ(sections, lectureOrder); // each section once, in the lecture's order
     // The shipped scenes the brief names are the ones used, where the lecture needs them.
     auto usesScene = [&](const std::string& section, const std::string& file) {
@@ -392,7 +473,8 @@ TEST(LectureDeck, CaptionsAreShortAndEveryStageChangesSomething) {
         SCOPED_TRACE(v.title + " stage " + std::to_string(c.stage));
         EXPECT_FALSE(v.caption.empty());
         size_t start = 0;
-        for (size_t end; (end = v.caption.find('\n', start)) != std::string::npos || start <= v.caption.size();
+        for (size_t end;
+             (end = v.caption.find('\n', start)) != std::string::npos || start <= v.caption.size();
              start = end + 1) {
             if (end == std::string::npos) end = v.caption.size();
             EXPECT_LE(codePoints(v.caption.substr(start, end - start)), 70u);
@@ -419,7 +501,8 @@ TEST(LectureDeck, RevealsWhatItPromises) {
     const DeckStep& forms = stepTitled(d, "Five ways to write SLERP");
     const DeckView all = deckViewAt(d, {int(&forms - d.steps.data()), forms.stageCount() - 1});
     for (Method f : {Method::Form1, Method::Form2, Method::Form3, Method::Form4})
-        EXPECT_NE(std::find(all.scene.methods.begin(), all.scene.methods.end(), f), all.scene.methods.end());
+        EXPECT_NE(std::find(all.scene.methods.begin(), all.scene.methods.end(), f),
+                  all.scene.methods.end());
     const DeckStep& departs = stepTitled(d, "Form 5 departs");
     const DeckView dv = deckViewAt(d, {int(&departs - d.steps.data()), departs.stageCount() - 1});
     EXPECT_EQ(dv.tab, ReadoutsTab::Equivalence);
@@ -429,7 +512,8 @@ TEST(LectureDeck, RevealsWhatItPromises) {
     const DeckStep& hw = stepTitled(d, "Homework: r^h");
     const int hwIndex = int(&hw - d.steps.data());
     for (const DeckCursor& c : allCursors(d))
-        EXPECT_EQ(deckViewAt(d, c).homeworkAnswer, c.step == hwIndex && c.stage == hw.stageCount() - 1)
+        EXPECT_EQ(deckViewAt(d, c).homeworkAnswer,
+                  c.step == hwIndex && c.stage == hw.stageCount() - 1)
             << c.step << "." << c.stage;
     EXPECT_EQ(deckViewAt(d, {hwIndex, 0}).tab, ReadoutsTab::Homework);
 }
@@ -437,19 +521,21 @@ TEST(LectureDeck, RevealsWhatItPromises) {
 // The numbers and claims of the captions, recomputed from the core.
 TEST(LectureDeck, CaptionsSayWhatTheCoreComputes) {
     const Deck d = lecture();
-    {   // "LERP's [speed] peaks mid-way, 1.84 times its slowest at 170°"
+    { // "LERP's [speed] peaks mid-way, 1.84 times its slowest at 170°"
         const SceneState& s = d.steps.front().scene;
         EXPECT_NEAR(angleAboutZDeg(glm::conjugate(s.p()) * s.q()), 170.0, 1e-9);
         double lo = 1e300, hi = 0.0;
         for (const Sample& x : sampleMethod(Method::Lerp, s.p(), s.q(), 64, s.interpOptions()))
             lo = std::min(lo, x.omega), hi = std::max(hi, x.omega);
         EXPECT_NEAR(hi / lo, 1.84, 0.005);
-        EXPECT_NEAR(angularSpeed(Method::Lerp, s.p(), s.q(), 0.5, s.interpOptions()), hi, 1e-6 * hi);
+        EXPECT_NEAR(angularSpeed(Method::Lerp, s.p(), s.q(), 0.5, s.interpOptions()), hi,
+                    1e-6 * hi);
     }
-    {   // forms 1-4 agree here; form 5 leaves the arc when the axes differ, curvature sqrt 2
+    { // forms 1-4 agree here; form 5 leaves the arc when the axes differ, curvature sqrt 2
         const SceneState& f = stepTitled(d, "Five ways to write SLERP").scene;
         const EquivalenceReport r = equivalenceReport(f.p(), f.q());
-        for (int i = 0; i < 4; ++i) EXPECT_LT(r.formResidual[size_t(i)], kEquivalenceTolerance) << i + 1;
+        for (int i = 0; i < 4; ++i)
+            EXPECT_LT(r.formResidual[size_t(i)], kEquivalenceTolerance) << i + 1;
         const SceneState& s = stepTitled(d, "Form 5 departs").scene;
         const EquivalenceReport e = equivalenceReport(s.p(), s.q());
         EXPECT_EQ(e.form5.verdict, Form5Verdict::AxesDiffer);
@@ -457,9 +543,10 @@ TEST(LectureDeck, CaptionsSayWhatTheCoreComputes) {
         EXPECT_NEAR(e.form5CurvatureMid, std::sqrt(2.0), 0.005);
         // "Its ω graph is flat too": form 5's speed here is constant.
         const double w0 = angularSpeed(Method::Form5, s.p(), s.q(), 0.1, s.interpOptions());
-        EXPECT_NEAR(angularSpeed(Method::Form5, s.p(), s.q(), 0.5, s.interpOptions()), w0, 1e-6 * w0);
+        EXPECT_NEAR(angularSpeed(Method::Form5, s.p(), s.q(), 0.5, s.interpOptions()), w0,
+                    1e-6 * w0);
     }
-    {   // one axis, p and q commute, and still form 5 departs: the principal branch
+    { // one axis, p and q commute, and still form 5 departs: the principal branch
         const SceneState& s = stepTitled(d, "One axis is not enough").scene;
         const EquivalenceReport e = equivalenceReport(s.p(), s.q(), 100, s.path);
         EXPECT_TRUE(e.pqCommute);
@@ -467,35 +554,39 @@ TEST(LectureDeck, CaptionsSayWhatTheCoreComputes) {
         EXPECT_GT(e.formResidual[4], 1.0);
         EXPECT_LT(dot4(s.p(), s.q()), 0.0); // "the short arc uses -q"
     }
-    {   // symmetry holds (p.q > 0 here, so without the sign)
+    { // symmetry holds (p.q > 0 here, so without the sign)
         const SceneState& s = stepTitled(d, "Symmetry").scene;
         EXPECT_GT(dot4(s.p(), s.q()), 0.0);
         EXPECT_LT(equivalenceReport(s.p(), s.q()).symmetryResidual, kEquivalenceTolerance);
     }
-    {   // q vs -q: as given, p.q < 0, a 330 degree turn; -q is 30 degrees
+    { // q vs -q: as given, p.q < 0, a 330 degree turn; -q is 30 degrees
         const SceneState& s = stepTitled(d, "q and −q").scene;
         EXPECT_EQ(s.path, Path::AsGiven);
         EXPECT_LT(dot4(s.p(), s.q()), 0.0);
         EXPECT_NEAR(2.0 * quatAngle(s.p(), s.q()) * 180.0 / M_PI, 330.0, 1e-9);
         EXPECT_NEAR(2.0 * quatAngle(s.p(), -s.q()) * 180.0 / M_PI, 30.0, 1e-9);
     }
-    {   // the sin formula needs no normalising for unit keys; raw LERP dips to cos(Omega/2)
+    { // the sin formula needs no normalising for unit keys; raw LERP dips to cos(Omega/2)
         const SceneState& s = stepTitled(d, "The sin formula").scene;
         EXPECT_LT(equivalenceReport(s.p(), s.q()).sinFormulaNormError, 1e-14);
         const double omega = quatAngle(s.p(), s.q());
-        EXPECT_NEAR(norm4(interpolate(Method::Lerp, s.p(), s.q(), 0.5, s.interpOptions())), std::cos(omega / 2), 1e-12);
+        EXPECT_NEAR(norm4(interpolate(Method::Lerp, s.p(), s.q(), 0.5, s.interpOptions())),
+                    std::cos(omega / 2), 1e-12);
         EXPECT_NEAR(slerpSpeedClosedForm(s.p(), s.q()), 2.0 * omega, 1e-12); // "SLERP's ω is 2Ω"
     }
-    {   // piecewise SLERP's speed jumps at the inner keys; SQUAD's does not
+    { // piecewise SLERP's speed jumps at the inner keys; SQUAD's does not
         const SceneState& pw = stepTitled(d, "More keys: piecewise SLERP").scene;
         const SceneState& sq = stepTitled(d, "SQUAD: smooth through the keys").scene;
         ASSERT_EQ(pw.sequence.keys.size(), 4u);
         for (double t : {1.0, 2.0}) {
-            const SequenceOptions po = sequenceOptions(pw, Method::Slerp), so = sequenceOptions(sq, Method::Slerp);
-            const double jump = std::abs(sequenceSpeed(pw.sequence, po, t, +1) - sequenceSpeed(pw.sequence, po, t, -1));
-            const double smooth = std::abs(sequenceSpeed(sq.sequence, so, t, +1) - sequenceSpeed(sq.sequence, so, t, -1));
-            EXPECT_GT(jump, 0.1) << t;      // rad/s: a step the graph shows
-            EXPECT_LT(smooth, 1e-3) << t;   // finite differences of 1e-6 s
+            const SequenceOptions po = sequenceOptions(pw, Method::Slerp),
+                                  so = sequenceOptions(sq, Method::Slerp);
+            const double jump = std::abs(sequenceSpeed(pw.sequence, po, t, +1) -
+                                         sequenceSpeed(pw.sequence, po, t, -1));
+            const double smooth = std::abs(sequenceSpeed(sq.sequence, so, t, +1) -
+                                           sequenceSpeed(sq.sequence, so, t, -1));
+            EXPECT_GT(jump, 0.1) << t;    // rad/s: a step the graph shows
+            EXPECT_LT(smooth, 1e-3) << t; // finite differences of 1e-6 s
         }
     }
 }
