@@ -10,6 +10,7 @@ packages=(
   libstb-dev libdeflate-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev
   xvfb xauth ffmpeg
+  libx11-dev libxtst-dev
 )
 if [ "${SLERPVIZ_DEPS_EXTRA:-}" = "hardening" ]; then
   packages+=(clang libclang-rt-14-dev)

@@ -41,11 +41,16 @@
 
 namespace slerpviz {
 
-// The panels read GLFW key codes from io.KeysDown (ImGui 1.86 + its GLFW backend).
-static_assert(kKeyDigit1 == GLFW_KEY_1 && kKeyH == GLFW_KEY_H && kKeyR == GLFW_KEY_R &&
-              kKeyS == GLFW_KEY_S && kKeySpace == GLFW_KEY_SPACE && kKeyRight == GLFW_KEY_RIGHT &&
-              kKeyLeft == GLFW_KEY_LEFT && kKeyDown == GLFW_KEY_DOWN && kKeyUp == GLFW_KEY_UP &&
-              kKeyF11 == GLFW_KEY_F11);
+// The panels' shortcut keys and modifier bits are GLFW's codes (ui.pendingKeys, filled below).
+static_assert(kKeyDigit0 == GLFW_KEY_0 && kKeyDigit1 == GLFW_KEY_1 && kKeyDigit9 == GLFW_KEY_9 &&
+              kKeyH == GLFW_KEY_H && kKeyR == GLFW_KEY_R && kKeyS == GLFW_KEY_S &&
+              kKeySpace == GLFW_KEY_SPACE && kKeyRight == GLFW_KEY_RIGHT && kKeyLeft == GLFW_KEY_LEFT &&
+              kKeyDown == GLFW_KEY_DOWN && kKeyUp == GLFW_KEY_UP && kKeyF11 == GLFW_KEY_F11 &&
+              kKeyPageUp == GLFW_KEY_PAGE_UP && kKeyPageDown == GLFW_KEY_PAGE_DOWN &&
+              kKeyHome == GLFW_KEY_HOME && kKeyEnd == GLFW_KEY_END && kKeyEscape == GLFW_KEY_ESCAPE &&
+              kKeyEnter == GLFW_KEY_ENTER && kKeyKpEnter == GLFW_KEY_KP_ENTER);
+static_assert(kModShift == GLFW_MOD_SHIFT && kModCtrl == GLFW_MOD_CONTROL && kModAlt == GLFW_MOD_ALT &&
+              kModSuper == GLFW_MOD_SUPER);
 
 namespace {
 
@@ -63,6 +68,17 @@ struct WindowOptions {
 
 void glfwErrorCallback(int code, const char* description) {
     std::fprintf(stderr, "slerpviz: GLFW error %d: %s\n", code, description);
+}
+
+// Every press and auto-repeat goes into ui.pendingKeys (the window's user pointer is the UiState),
+// so that a tap released within the same frame still counts once; ImGui's own callback then sees
+// the key too (text fields, navigation). Installed after ImGui_ImplGlfw_InitForOpenGL(window,
+// true), in place of the callback that installed, which is why it calls ImGui's itself.
+void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods) {
+    ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+    if (action == GLFW_RELEASE || key == GLFW_KEY_UNKNOWN) return;
+    if (auto* ui = static_cast<UiState*>(glfwGetWindowUserPointer(window)))
+        ui->pendingKeys.push_back({key, action == GLFW_REPEAT, mods});
 }
 
 // Mouse state of the 3D view: what the current left/right drag does.
@@ -241,8 +257,9 @@ int runWindowCommand(int argc, char** argv) {
     // ---- flags ---------------------------------------------------------------------------------
     CLI::App cli{"The interactive visualizer of SLERP vs LERP.\n"
                  "Mouse: drag to orbit, drag the object to rotate the selected key, wheel to zoom.\n"
-                 "Keys: 1-9 presets, arrows step h, space play/pause, H panels, R view, S screenshot, "
-                 "F11 fullscreen.\nWith no display use `slerpviz render` instead.",
+                 "Keys: 1-9 presets, arrows and PageUp/PageDown step h, Home/End first/last key, "
+                 "space play/pause, H panels, R view, S screenshot, F11 fullscreen, Esc leave it.\n"
+                 "With no display use `slerpviz render` instead.",
                  "slerpviz"};
     WindowOptions o;
     cli.add_option("--scene", o.scenePath, "scene file (JSON) to open");
@@ -365,6 +382,8 @@ int runWindowCommand(int argc, char** argv) {
             std::fprintf(stderr, "slerpviz: note: %s (ignored)\n", ini.error.c_str());
     }
     ImGui_ImplGlfw_InitForOpenGL(app.window, true);
+    glfwSetWindowUserPointer(app.window, &ui);
+    glfwSetKeyCallback(app.window, keyCallback);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     rebuildFonts(scene, ui);
 
@@ -462,6 +481,12 @@ int runWindowCommand(int argc, char** argv) {
         if (std::string err = writeFileAtomic(app.iniPath, std::string_view(ini, iniSize)); !err.empty())
             std::fprintf(stderr, "slerpviz: note: panel layout not saved: %s\n", err.c_str());
     }
+    // A hidden hook for the app tests (tests/app/app_window_test.cpp): the scene as the window
+    // closes, e.g. h after keys sent through XTest. An environment variable, not a flag: no user
+    // needs it, and a test's window can be closed by the test's X client, not by --frames.
+    if (const char* at = std::getenv("SLERPVIZ_TEST_FINAL_SCENE"); at && *at)
+        if (std::string err = saveSceneFile(at, scene); !err.empty())
+            std::fprintf(stderr, "slerpviz: final scene not saved: %s\n", err.c_str());
     app.canvas.reset(); // GL objects: before the context goes
     app.renderer.reset();
     ImGui_ImplOpenGL3_Shutdown();

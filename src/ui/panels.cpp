@@ -328,19 +328,86 @@ void presetsSection(SceneState& s, UiState& ui) {
     }
 }
 
+// Shortcuts a key press gives in a deck (ui.deckActive): true when it was a deck key.
+bool deckShortcut(UiState& ui, const KeyPress& k) {
+    auto request = [&](PresenterAction a, int slide = 0) {
+        if (!k.repeat) ui.presenterRequests.push_back({a, slide});
+        ui.deckDigits.clear();
+    };
+    switch (k.key) {
+    case kKeyPageDown:
+    case kKeySpace:
+    case kKeyRight: request(PresenterAction::Next); return true;
+    case kKeyPageUp:
+    case kKeyLeft: request(PresenterAction::Back); return true;
+    case kKeyHome: request(PresenterAction::First); return true;
+    case kKeyEnd: request(PresenterAction::Last); return true;
+    case kKeyEnter:
+    case kKeyKpEnter:
+        if (!ui.deckDigits.empty()) request(PresenterAction::JumpTo, std::stoi(ui.deckDigits));
+        return true;
+    default: break;
+    }
+    if (k.key >= kKeyDigit0 && k.key <= kKeyDigit9) {
+        // Six digits are more slides than any deck has, and stoi cannot overflow on them.
+        if (!k.repeat && ui.deckDigits.size() < 6) ui.deckDigits += char('0' + (k.key - kKeyDigit0));
+        return true;
+    }
+    return false;
+}
+
+// The window's own shortcuts: true when k is one of their keys (whether or not it acted).
+bool windowShortcut(SceneState& s, UiState& ui, const KeyPress& k) {
+    switch (k.key) {
+    case kKeyPageDown:
+    case kKeyRight:
+    case kKeyUp: s.h += hStep(s); clampH(s); return true;
+    case kKeyPageUp:
+    case kKeyLeft:
+    case kKeyDown: s.h -= hStep(s); clampH(s); return true;
+    default: break;
+    }
+    const bool once = !k.repeat; // only the h steps repeat while a key is held
+    switch (k.key) {
+    case kKeyHome:
+    case kKeyEnd:
+        // The first or last key: p or q (0 or 1, not the extrapolated range's ends), or the
+        // sequence's first or last key time.
+        if (once && k.key == kKeyHome) s.h = s.isTwoKey() ? 0.0 : s.tMin();
+        if (once && k.key == kKeyEnd) s.h = s.isTwoKey() ? 1.0 : s.tMax();
+        return true;
+    case kKeyH: if (once) s.showUi = !s.showUi; return true;
+    case kKeyR: ui.requestResetView = ui.requestResetView || once; return true;
+    case kKeyS: ui.requestScreenshot = ui.requestScreenshot || once; return true;
+    case kKeySpace: if (once) s.playing = !s.playing; return true;
+    // A request per press: F11 twice in one frame is back where it was. Esc leaves fullscreen
+    // only when the window is fullscreen once this frame's requests are done.
+    case kKeyF11: if (once) ui.requestFullscreenToggle = !ui.requestFullscreenToggle; return true;
+    case kKeyEscape:
+        if (once && ui.fullscreen != ui.requestFullscreenToggle) ui.requestFullscreenToggle = !ui.requestFullscreenToggle;
+        return true;
+    default: break;
+    }
+    if (k.key < kKeyDigit1 || k.key >= kKeyDigit1 + kPresetCount) return false;
+    if (once) applyPreset(s, ui, k.key - kKeyDigit1);
+    return true;
+}
+
+// One key press: the presenter's deck keys first (when a deck is open), then the window's own,
+// which forget a slide number being typed.
+void handleKey(SceneState& s, UiState& ui, const KeyPress& k) {
+    if (ui.deckActive && deckShortcut(ui, k)) return;
+    if (windowShortcut(s, ui, k)) ui.deckDigits.clear();
+}
+
+// Every queued press handled once, in order, then forgotten: none is left for a later frame,
+// also when shortcuts are off or a text field has the keyboard.
 void handleShortcuts(SceneState& s, UiState& ui) {
     const ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput || io.KeyCtrl || io.KeyAlt || io.KeySuper) return;
-    for (int i = 0; i < kPresetCount; ++i)
-        if (ImGui::IsKeyPressed(kKeyDigit1 + i, false)) applyPreset(s, ui, i);
-    if (ImGui::IsKeyPressed(kKeyRight, true) || ImGui::IsKeyPressed(kKeyUp, true)) s.h += hStep(s);
-    if (ImGui::IsKeyPressed(kKeyLeft, true) || ImGui::IsKeyPressed(kKeyDown, true)) s.h -= hStep(s);
-    clampH(s);
-    if (ImGui::IsKeyPressed(kKeyH, false)) s.showUi = !s.showUi;
-    if (ImGui::IsKeyPressed(kKeyR, false)) ui.requestResetView = true;
-    if (ImGui::IsKeyPressed(kKeyS, false)) ui.requestScreenshot = true;
-    if (ImGui::IsKeyPressed(kKeyF11, false)) ui.requestFullscreenToggle = true;
-    if (ImGui::IsKeyPressed(kKeySpace, false)) s.playing = !s.playing;
+    if (ui.keyboardShortcuts && !io.WantTextInput)
+        for (const KeyPress& k : ui.pendingKeys)
+            if (!(k.mods & (kModCtrl | kModAlt | kModSuper))) handleKey(s, ui, k);
+    ui.pendingKeys.clear();
 }
 
 } // namespace
@@ -426,7 +493,7 @@ void advancePlayback(SceneState& s, UiState& ui, double dtSec) {
 }
 
 void drawPanels(SceneState& s, UiState& ui) {
-    if (ui.keyboardShortcuts) handleShortcuts(s, ui);
+    handleShortcuts(s, ui); // empties ui.pendingKeys, also with shortcuts off
     const ImGuiIO& io = ImGui::GetIO();
     const PanelsLayout lay = panelsLayout(io.DisplaySize.x, io.DisplaySize.y, float(s.uiScale));
     if (!s.showUi) return;

@@ -15,26 +15,56 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 namespace slerpviz {
 
 // How a key (p, q, or the selected sequence key) is typed in.
 enum class KeyEditMode { AxisAngle, Euler, Raw };
 
-// Keyboard shortcuts read from io.KeysDown[]. The values are GLFW's key codes, which the GLFW
-// backend writes into io.KeysDown (ImGui 1.86: native key indices); the window checks that they
-// agree with GLFW_KEY_* at compile time. Headless callers and tests set io.KeysDown[code].
+// Keyboard shortcuts. The values are GLFW's key codes; the window checks that they agree with
+// GLFW_KEY_* at compile time. Shortcuts are read from UiState::pendingKeys (below), never from
+// io.KeysDown: a clicker's ~12 ms tap can press and release within one frame, and io.KeysDown
+// then never shows it down.
 enum ShortcutKey : int {
-    kKeyDigit1 = 49, // '1'..'9' are 49..57: presets
+    kKeyDigit0 = 48, // '0'..'9' are 48..57: '1'..'9' presets; with a deck, digits of a slide number
+    kKeyDigit1 = 49,
+    kKeyDigit9 = 57,
     kKeyH = 72,      // hide/show panels
     kKeyR = 82,      // reset the view
     kKeyS = 83,      // screenshot
-    kKeySpace = 32,  // play / pause
+    kKeySpace = 32,  // play / pause (deck: next)
+    kKeyEscape = 256, // leave fullscreen
+    kKeyEnter = 257,  // deck: jump to the slide number typed
     kKeyRight = 262,
     kKeyLeft = 263,
     kKeyDown = 264,
     kKeyUp = 265,
-    kKeyF11 = 300,   // fullscreen
+    kKeyPageUp = 266,   // what a presenter's clicker sends for "back"
+    kKeyPageDown = 267, // ... and for "forward"
+    kKeyHome = 268,
+    kKeyEnd = 269,
+    kKeyF11 = 300,      // fullscreen
+    kKeyKpEnter = 335,  // the keypad's Enter, as Enter
+};
+
+// Modifier bits of a KeyPress: GLFW's GLFW_MOD_* values (the window checks them too).
+enum KeyMod : int { kModShift = 0x1, kModCtrl = 0x2, kModAlt = 0x4, kModSuper = 0x8 };
+
+// One key press as the window's key callback saw it (GLFW_PRESS or GLFW_REPEAT; releases are not
+// queued). Headless callers and tests push these into UiState::pendingKeys themselves.
+struct KeyPress {
+    int key = 0;         // a GLFW key code; those that are no ShortcutKey do nothing
+    bool repeat = false; // the system's auto-repeat of a held key
+    int mods = 0;        // KeyMod bits held at the press
+};
+
+// What a presenter asked of a lesson deck (the slides of src/scene/deck.*), while ui.deckActive.
+enum class PresenterAction { Next, Back, First, Last, JumpTo };
+struct PresenterRequest {
+    PresenterAction action = PresenterAction::Next;
+    int slide = 0; // JumpTo only: the number typed, as typed (1 = the first slide; not clamped)
+    bool operator==(const PresenterRequest& o) const { return action == o.action && slide == o.slide; }
 };
 
 // Typed-in text of one key being edited: kept apart from the key's quaternion so that a raw
@@ -65,7 +95,32 @@ struct UiState {
     KeyEditMode editMode = KeyEditMode::AxisAngle;
     EulerOrder editEulerOrder = EulerOrder::XYZ;
     KeyEditBuffer edit[2];         // [0]: p (or the selected key), [1]: q
-    bool keyboardShortcuts = true; // number keys, arrows, H, R, S, F11, space
+    bool keyboardShortcuts = true; // the keys of pendingKeys below
+
+    // Key presses not yet handled, oldest first: the window's GLFW key callback appends every press
+    // and auto-repeat (so a press released in the same frame is still here); drawPanels hands each
+    // to the shortcuts exactly once and empties the queue, also when shortcuts are off or a text
+    // field has the keyboard (io.WantTextInput: the field gets the keys through ImGui's own
+    // callback, and no shortcut fires). Presses with Ctrl, Alt or Super are not shortcuts.
+    //   step h forward: PageDown, Right, Up (repeats too)    back: PageUp, Left, Down (repeats too)
+    //   Home / End: h to the first / last key's time (0 / 1 for p and q)
+    //   space play/pause; 1..9 presets; H panels; R reset view; S screenshot; F11 fullscreen;
+    //   Esc leaves fullscreen (only when fullscreen, or F11 just asked for it)
+    // Repeats of keys other than the h steps are ignored (holding S takes one screenshot).
+    std::vector<KeyPress> pendingKeys;
+
+    // Lesson decks. While deckActive (set by the window when a deck is open) the presenter's keys
+    // drive the deck instead of h and the presets: PageDown, space, Right give Next; PageUp, Left
+    // give Back; Home / End give First / Last; digits typed then Enter (or the keypad's Enter)
+    // give JumpTo(the number typed), and the digits pick no preset. Up / Down still step h, the
+    // other keys are as above; repeats give no request (a held clicker button is one slide).
+    // Any other shortcut key, or Esc, forgets the digits typed so far.
+    // Contract: drawPanels only appends to presenterRequests, oldest first; the window consumes
+    // them in order after drawPanels (clamping JumpTo to the deck) and clears the vector. Nothing
+    // is queued while deckActive is false.
+    bool deckActive = false;
+    std::vector<PresenterRequest> presenterRequests;
+    std::string deckDigits; // digits typed so far towards a JumpTo (at most 6 kept)
 
     // Requests for the window to act on after drawPanels (the panels cannot do these themselves).
     bool requestScreenshot = false;

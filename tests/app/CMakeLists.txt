@@ -12,9 +12,12 @@ target_compile_definitions(slerpviz_ui_tests PRIVATE
 add_dependencies(slerpviz_ui_tests slerpviz)
 gtest_discover_tests(slerpviz_ui_tests PROPERTIES LABELS ui TIMEOUT 60 DISCOVERY_TIMEOUT 30)
 
+# The window tests tap keys through XTest on the window's Xvfb (libxtst-dev in .ci/deps.sh).
+pkg_check_modules(APPTEST_X11 REQUIRED IMPORTED_TARGET x11 xtst)
+
 add_executable(slerpviz_app_tests app_window_test.cpp)
 target_link_libraries(slerpviz_app_tests PRIVATE slerpviz_test_support slerpviz_render slerpviz_scene PkgConfig::APPTEST_STB
-                      GTest::gtest_main slerpviz_warnings)
+                      PkgConfig::APPTEST_X11 GTest::gtest_main slerpviz_warnings)
 target_compile_definitions(slerpviz_app_tests PRIVATE
   SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
   SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,7 +12,7 @@
 
 #include <sys/stat.h>
 
-
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -20,6 +20,13 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
+
+// Last: Xlib's macros (None, Status, True, ...) would rename things in the headers above.
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <X11/extensions/XTest.h>
+#include <X11/keysym.h>
 
 namespace slerpviz {
 namespace {
@@ -275,6 +282,138 @@ TEST_F(WindowTest, PartialRedrawsWhilePlayingGiveTheWholeFrames) {
     const RunResult still = window("--scene still.json --frames 24 --size 1280x720 --screenshot still.png");
     ASSERT_EQ(still.rc, 0) << still.out;
     EXPECT_FALSE(readPng(dir / "still.png").px == a.px) << "h did not move while playing";
+}
+
+// A presenter's clicker: an X client on the window's Xvfb that finds the window, gives it the
+// keyboard, taps keys through XTest (the server sees them as a keyboard's) and closes the window
+// as a window manager's close button does (WM_DELETE_WINDOW).
+class XClient {
+public:
+    explicit XClient(const std::string& display) : dpy_(XOpenDisplay(display.c_str())) {
+        // Xlib exits the process when the server goes away; say why first (the window died
+        // and xvfb-run stopped its server: see out.txt).
+        XSetIOErrorHandler([](Display*) -> int {
+            std::fprintf(stderr, "the X server went away while the test used it: did the window crash?\n");
+            std::_Exit(1);
+        });
+    }
+    ~XClient() {
+        if (dpy_) XCloseDisplay(dpy_);
+    }
+    bool open() const { return dpy_ != nullptr; }
+    bool hasXTest() {
+        int ev = 0, err = 0, major = 0, minor = 0;
+        return XTestQueryExtension(dpy_, &ev, &err, &major, &minor);
+    }
+    // The mapped top-level window titled `title`, waiting up to `seconds`; 0 if none.
+    Window waitForWindow(const std::string& title, double seconds) {
+        const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+        while (std::chrono::steady_clock::now() < until) {
+            Window root = 0, parent = 0, *children = nullptr;
+            unsigned n = 0;
+            Window found = 0;
+            if (XQueryTree(dpy_, DefaultRootWindow(dpy_), &root, &parent, &children, &n)) {
+                for (unsigned i = 0; i < n && !found; ++i) {
+                    char* name = nullptr;
+                    XWindowAttributes a{};
+                    if (XFetchName(dpy_, children[i], &name) && name) {
+                        if (title == name && XGetWindowAttributes(dpy_, children[i], &a) && a.map_state == IsViewable)
+                            found = children[i];
+                        XFree(name);
+                    }
+                }
+                if (children) XFree(children);
+            }
+            if (found) return found;
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+        return 0;
+    }
+    void focus(Window w) {
+        XSetInputFocus(dpy_, w, RevertToParent, CurrentTime);
+        XSync(dpy_, False);
+    }
+    // n taps of keysym: down for downMs, then up for upMs.
+    void tap(KeySym sym, int n, int downMs, int upMs) {
+        const KeyCode code = XKeysymToKeycode(dpy_, sym);
+        for (int i = 0; i < n; ++i) {
+            XTestFakeKeyEvent(dpy_, code, True, CurrentTime);
+            XFlush(dpy_);
+            std::this_thread::sleep_for(std::chrono::milliseconds(downMs));
+            XTestFakeKeyEvent(dpy_, code, False, CurrentTime);
+            XFlush(dpy_);
+            std::this_thread::sleep_for(std::chrono::milliseconds(upMs));
+        }
+        XSync(dpy_, False);
+    }
+    // Sent after the taps on the same connection, so the window gets it after every one of them.
+    void close(Window w) {
+        XEvent ev{};
+        ev.xclient.type = ClientMessage;
+        ev.xclient.window = w;
+        ev.xclient.message_type = XInternAtom(dpy_, "WM_PROTOCOLS", False);
+        ev.xclient.format = 32;
+        ev.xclient.data.l[0] = long(XInternAtom(dpy_, "WM_DELETE_WINDOW", False));
+        ev.xclient.data.l[1] = CurrentTime;
+        XSendEvent(dpy_, w, False, NoEventMask, &ev);
+        XSync(dpy_, False);
+    }
+
+private:
+    Display* dpy_;
+};
+
+// Waits up to `seconds` for `path` to hold a whole line; returns it without the newline.
+std::string waitForLine(const fs::path& path, double seconds) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < until) {
+        const std::string text = readText(path);
+        if (const size_t nl = text.find('\n'); nl != std::string::npos) return text.substr(0, nl);
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return "";
+}
+
+// Issue 12: a clicker's taps (here 10 ms down, 10 ms up, so that several fall within one frame,
+// press and release together) each step h once. io.KeysDown saw at most one press a frame and
+// none of a key released within the frame: ten taps moved h six steps.
+TEST_F(WindowTest, QuickKeyTapsEachStepHOnce) {
+    REQUIRE_XVFB();
+    SceneState s;
+    s.h = 0.2;
+    s.ticks = 20; // a step is 1/20
+    ASSERT_EQ(saveSceneFile((dir / "taps.json").string(), s), "");
+    // The window in the background under its own Xvfb; the shell inside writes the display's
+    // name for this test's X client, the outer one the exit status. SLERPVIZ_TEST_FINAL_SCENE
+    // makes the window save its scene as it closes.
+    const fs::path auth = dir / "Xauthority";
+    const std::string inner = "echo \"$DISPLAY\" > display.tmp && mv display.tmp display.txt && "
+                              "exec \"$0\" --scene taps.json --size 1280x720";
+    const std::string cmd = "cd " + quote(dir.string()) + " && env XDG_CONFIG_HOME=" +
+                            quote((dir / "config").string()) +
+                            " SLERPVIZ_TEST_FINAL_SCENE=final.json timeout 90 xvfb-run -a -f " +
+                            quote(auth.string()) + " -s '-screen 0 1600x1000x24' sh -c " + quote(inner) +
+                            " " + quote(SLERPVIZ_EXE) + " > out.txt 2>&1; echo $? > rc.txt";
+    ASSERT_EQ(std::system(("(" + cmd + ") </dev/null >/dev/null 2>&1 &").c_str()), 0);
+
+    const std::string display = waitForLine(dir / "display.txt", 30);
+    ASSERT_FALSE(display.empty()) << "xvfb-run did not start: " << readText(dir / "out.txt");
+    ::setenv("XAUTHORITY", auth.c_str(), 1);
+    {
+        XClient x(display);
+        ASSERT_TRUE(x.open()) << "cannot open " << display;
+        ASSERT_TRUE(x.hasXTest()) << "Xvfb has no XTEST extension";
+        const Window w = x.waitForWindow("slerpviz: SLERP vs LERP", 60);
+        ASSERT_NE(w, Window(0)) << "no window appeared: " << readText(dir / "out.txt");
+        x.focus(w);
+        x.tap(XK_Page_Down, 10, 10, 10);
+        x.close(w);
+    }
+    const std::string rc = waitForLine(dir / "rc.txt", 60);
+    ASSERT_EQ(rc, "0") << readText(dir / "out.txt");
+    const SceneLoad closed = loadSceneFile((dir / "final.json").string());
+    ASSERT_TRUE(closed.ok) << closed.error << "\n" << readText(dir / "out.txt");
+    EXPECT_NEAR(closed.state.h, 0.7, 1e-9) << "steps of h: " << (closed.state.h - 0.2) * 20;
 }
 
 } // namespace

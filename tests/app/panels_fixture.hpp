@@ -57,7 +57,10 @@ protected:
         const PanelsRect r = rect(name);
         click(0.5f * (r.x0 + r.x1), 0.5f * (r.y0 + r.y1));
     }
-    void pressKey(int key) {
+    // A key pressed for one frame and released in the next, as the window gives it: a press in
+    // ui.pendingKeys (where the shortcuts read it) and the key down in io (where ImGui does).
+    void pressKey(int key, int mods = 0) {
+        ui.pendingKeys.push_back({key, false, mods});
         ImGuiIO& io = ImGui::GetIO();
         io.KeysDown[key] = true;
         frame();

@@ -20,6 +20,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
+#include <string>
+#include <tuple>
+#include <vector>
 
 namespace slerpviz {
 namespace {
@@ -97,6 +101,128 @@ TEST_F(PanelsTest, ShortcutKeysRaiseRequests) {
     EXPECT_TRUE(ui.requestResetView);
     pressKey(kKeyF11);
     EXPECT_TRUE(ui.requestFullscreenToggle);
+}
+
+// All of these presses in one frame: a clicker's taps, each pressed and released within a frame.
+void queueKeys(UiState& ui, std::initializer_list<int> keys, bool repeat = false) {
+    for (int k : keys) ui.pendingKeys.push_back({k, repeat, 0});
+}
+
+// io.KeysDown sees at most one press of a key a frame; the queue sees each (issue 12: ten
+// taps moved h six steps).
+TEST_F(PanelsTest, EveryPressInOneFrameStepsH) {
+    scene.h = 0.2;
+    scene.ticks = 20;
+    for (int i = 0; i < 10; ++i) queueKeys(ui, {kKeyPageDown});
+    frame();
+    EXPECT_NEAR(scene.h, 0.7, 1e-12);
+    EXPECT_TRUE(ui.pendingKeys.empty());
+    frame(); // handled once: nothing left for the next frame
+    EXPECT_NEAR(scene.h, 0.7, 1e-12);
+    queueKeys(ui, {kKeyPageUp, kKeyLeft, kKeyDown, kKeyPageUp});
+    queueKeys(ui, {kKeyLeft}, true); // a held key's auto-repeat steps too
+    queueKeys(ui, {kKeyRight, kKeyUp});
+    frame();
+    EXPECT_NEAR(scene.h, 0.55, 1e-12);
+}
+
+TEST_F(PanelsTest, HomeAndEndGoToTheFirstAndLastKey) {
+    scene.extrapolate = true; // the ends of h's range are then -0.5 and 1.5, the keys' still 0, 1
+    scene.h = 0.3;
+    pressKey(kKeyEnd);
+    EXPECT_DOUBLE_EQ(scene.h, 1.0);
+    pressKey(kKeyHome);
+    EXPECT_DOUBLE_EQ(scene.h, 0.0);
+    scene.sequence.keys.push_back({2.5, fromAxisAngleDeg({1, 0, 0}, 40.0)});
+    scene.h = 1.2;
+    pressKey(kKeyEnd);
+    EXPECT_DOUBLE_EQ(scene.h, 2.5);
+}
+
+TEST_F(PanelsTest, EscLeavesFullscreenOnlyWhenFullscreen) {
+    ui.fullscreen = false;
+    pressKey(kKeyEscape);
+    EXPECT_FALSE(ui.requestFullscreenToggle);
+    ui.fullscreen = true;
+    pressKey(kKeyEscape);
+    EXPECT_TRUE(ui.requestFullscreenToggle);
+    // Windowed, F11 then Esc in one frame: in and out again, so nothing to do; F11 alone toggles.
+    ui.requestFullscreenToggle = ui.fullscreen = false;
+    queueKeys(ui, {kKeyF11, kKeyEscape});
+    frame();
+    EXPECT_FALSE(ui.requestFullscreenToggle);
+    queueKeys(ui, {kKeyF11, kKeyEscape, kKeyF11});
+    frame();
+    EXPECT_TRUE(ui.requestFullscreenToggle);
+}
+
+// A text field being edited gets the digits (ImGui's characters); no preset is applied, and the
+// press is not kept for after the field is left. Ctrl, Alt and Super combinations are no shortcuts.
+TEST_F(PanelsTest, TextFieldTakesDigitsAndNoShortcutFires) {
+    scene.sequence.keys.push_back({2.0, fromAxisAngleDeg({1, 0, 0}, 40.0)});
+    const auto methods = scene.methods;
+    // Without a deck the digits would be presets 2 and 5 (two keys again); with one, slide numbers.
+    for (const auto& [deck, typed, want] : {std::tuple{false, "2.5", 2.5}, std::tuple{true, "2.75", 2.75}}) {
+        ui.deckActive = deck;
+        clickWidget("key time 3");
+        ASSERT_TRUE(ImGui::GetIO().WantTextInput) << "the key's time field did not take the keyboard";
+        // As the window gives them: each key a press in the queue and a character for ImGui.
+        for (const char* c = typed; *c; ++c) {
+            if (*c != '.') ui.pendingKeys.push_back({kKeyDigit0 + (*c - '0'), false, 0});
+            const char one[2] = {*c, 0};
+            ImGui::GetIO().AddInputCharactersUTF8(one);
+            frame();
+        }
+        click(900.0f, 700.0f); // leave the field: the time is applied
+        frame();
+        EXPECT_FALSE(ImGui::GetIO().WantTextInput);
+        ASSERT_EQ(scene.sequence.keys.size(), 3u) << "a preset was applied";
+        EXPECT_DOUBLE_EQ(scene.sequence.keys[2].time, want);
+        EXPECT_EQ(ui.lastPreset, -1);
+        EXPECT_EQ(scene.methods, methods);
+        EXPECT_TRUE(ui.deckDigits.empty());
+        EXPECT_TRUE(ui.presenterRequests.empty());
+    }
+    ui.deckActive = false;
+
+    pressKey(kKeyDigit1 + 1, kModCtrl);
+    pressKey(kKeyH, kModAlt);
+    pressKey(kKeyS, kModSuper);
+    EXPECT_EQ(ui.lastPreset, -1);
+    EXPECT_TRUE(scene.showUi);
+    EXPECT_FALSE(ui.requestScreenshot);
+    pressKey(kKeyDigit1 + 1, kModShift); // Shift is no combination
+    EXPECT_EQ(ui.lastPreset, 1);
+}
+
+// With a deck open the presenter's keys become requests for the window, h and the presets stay.
+TEST_F(PanelsTest, DeckTurnsPresenterKeysIntoRequests) {
+    using A = PresenterAction;
+    scene.h = 0.5;
+    scene.ticks = 20;
+    queueKeys(ui, {kKeyPageDown, kKeySpace});
+    frame();
+    EXPECT_TRUE(ui.presenterRequests.empty()) << "requests without a deck";
+    EXPECT_NEAR(scene.h, 0.55, 1e-12);
+    EXPECT_TRUE(scene.playing);
+    scene.playing = false;
+
+    ui.deckActive = true;
+    queueKeys(ui, {kKeyPageDown, kKeySpace, kKeyRight, kKeyPageUp, kKeyLeft, kKeyHome, kKeyEnd});
+    queueKeys(ui, {kKeyPageDown}, true); // a held button is one slide, not many
+    queueKeys(ui, {kKeyDigit1, kKeyDigit0 + 2, kKeyEnter});
+    queueKeys(ui, {kKeyDigit0 + 3, kKeyKpEnter, kKeyEnter}); // Enter with no digits: nothing
+    queueKeys(ui, {kKeyDigit0 + 4, kKeyEscape, kKeyEnter});  // Esc forgets the digits
+    queueKeys(ui, {kKeyDigit0 + 5, kKeyUp, kKeyEnter});      // so does an h step
+    frame();
+    const std::vector<PresenterRequest> want = {
+        {A::Next, 0}, {A::Next, 0}, {A::Next, 0}, {A::Back, 0}, {A::Back, 0},
+        {A::First, 0}, {A::Last, 0}, {A::JumpTo, 12}, {A::JumpTo, 3}};
+    EXPECT_EQ(ui.presenterRequests, want);
+    EXPECT_NEAR(scene.h, 0.6, 1e-12); // only Up moved it
+    EXPECT_FALSE(scene.playing);
+    EXPECT_EQ(ui.lastPreset, -1) << "a slide number's digits picked a preset";
+    EXPECT_TRUE(ui.deckDigits.empty());
 }
 
 TEST_F(PanelsTest, NegateQButtonFlipsTheSignOfPDotQ) {
