@@ -181,15 +181,12 @@ int buildScene(const WindowOptions& o, SceneState& s) {
     return -1;
 }
 
-// Rebuilds the font atlas at the scene's UI scale and re-uploads it (ImGui's GL3 backend keeps
-// one texture), and restyles.
-void rebuildFonts(const SceneState& s, UiState& ui) {
-    loadFonts(float(s.uiScale));
-    applyUiStyle(float(s.uiScale), s.highContrast);
+// Rebuilds the font atlas at the panels' scale for this framebuffer and re-uploads it (ImGui's
+// GL3 backend keeps one texture), and restyles.
+void rebuildFonts(const SceneState& s, UiState& ui, int fbW, int fbH) {
+    buildUiFonts(s, ui, fbW, fbH);
     ImGui_ImplOpenGL3_DestroyFontsTexture();
     ImGui_ImplOpenGL3_CreateFontsTexture();
-    ui.loadedFontScale = float(s.uiScale);
-    ui.fontRebuild = false;
 }
 
 void toggleFullscreen(App& app) {
@@ -385,7 +382,11 @@ int runWindowCommand(int argc, char** argv) {
     glfwSetWindowUserPointer(app.window, &ui);
     glfwSetKeyCallback(app.window, keyCallback);
     ImGui_ImplOpenGL3_Init("#version 330 core");
-    rebuildFonts(scene, ui);
+    {
+        int fbW = 1, fbH = 1;
+        glfwGetFramebufferSize(app.window, &fbW, &fbH);
+        rebuildFonts(scene, ui, fbW, fbH);
+    }
 
     int exitCode = kExitOk;
     try {
@@ -407,8 +408,10 @@ int runWindowCommand(int argc, char** argv) {
             lastTime = glfwGetTime();
             continue;
         }
-        if (ui.fontRebuild || ui.loadedFontScale != float(scene.uiScale)) {
-            rebuildFonts(scene, ui);
+        int fbW = 1, fbH = 1;
+        glfwGetFramebufferSize(app.window, &fbW, &fbH);
+        if (uiFontsOutOfDate(scene, ui, fbW, fbH)) {
+            rebuildFonts(scene, ui, fbW, fbH);
             app.drawn.reset(); // new glyphs may sit at the old ones' places: draw the next frame whole
         }
         const double now = glfwGetTime();
@@ -422,8 +425,6 @@ int runWindowCommand(int argc, char** argv) {
         ImGui::NewFrame();
         ui.fullscreen = app.fullscreen;
         drawPanels(scene, ui);
-        int fbW = 1, fbH = 1;
-        glfwGetFramebufferSize(app.window, &fbW, &fbH);
         handleViewMouse(app, scene, ui, fbW, fbH);
         ImGui::Render();
 

@@ -28,10 +28,9 @@ HeadlessUi::HeadlessUi(const HeadlessContext& context, const SceneState& s, cons
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr; // a screenshot must not read or write imgui.ini
     io.LogFilename = nullptr;
-    loadFonts(float(s.uiScale));
-    applyUiStyle(float(s.uiScale), s.highContrast);
-    state_->ui.loadedFontScale = float(s.uiScale);
+    // The fonts are built in build(), at the scale of the image's size.
     state_->ui.keyboardShortcuts = false;
+    (void)s;
     if (context.backend() == HeadlessBackend::Egl) {
         official_ = ImGui_ImplOpenGL3_Init("#version 330 core");
         if (!official_) throw RenderError("ImGui's OpenGL3 backend could not start on the EGL context");
@@ -59,6 +58,16 @@ void HeadlessUi::build(SceneState& s, int width, int height) {
     io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
     io.DeltaTime = 1.0f / 60.0f;
     io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+    if (uiFontsOutOfDate(s, state_->ui, width, height)) {
+        buildUiFonts(s, state_->ui, width, height);
+        if (official_) {
+            ImGui_ImplOpenGL3_DestroyFontsTexture();
+            ImGui_ImplOpenGL3_CreateFontsTexture();
+        } else {
+            own_->uploadFonts();
+        }
+        state_->built = false; // new glyphs: nothing drawn before can be kept
+    }
     // Auto-sized windows take their size on the second frame; the third is the one drawn.
     for (int i = 0; i < 3; ++i) {
         if (official_) ImGui_ImplOpenGL3_NewFrame();

@@ -5,6 +5,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_library(slerpviz_render STATIC
   frame.cpp
+  layout.cpp
   damage.cpp
   line_mesh.cpp
   model.cpp

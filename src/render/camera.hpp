@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace slerpviz {
 
@@ -73,6 +74,26 @@ inline glm::vec3 pointAtPixel(const CameraMatrices& m, glm::vec2 px) {
     const glm::vec3 n = glm::normalize(m.eye); // the plane: dot(n, x) = 0
     const float t = glm::dot(n, from) / glm::dot(n, from - to);
     return from + t * (to - from);
+}
+
+// The outline of a sphere (centre and radius in world units) as the camera draws it: n points of
+// its silhouette, in pixels. The eye sees the sphere's edge on the circle where the cone from the
+// eye touches it: at (d^2 - r^2) / d along the view ray, radius r sqrt(d^2 - r^2) / d.
+inline std::vector<glm::vec2> sphereOutlinePx(const CameraMatrices& m, glm::vec3 centre, float radius, int n = 64) {
+    std::vector<glm::vec2> out;
+    const glm::vec3 toCentre = centre - m.eye;
+    const float d = glm::length(toCentre);
+    if (!(d > radius) || n < 1) return out; // the eye is inside: no outline
+    const glm::vec3 u = toCentre / d;
+    const glm::vec3 a = glm::normalize(glm::cross(u, std::abs(u.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0)));
+    const glm::vec3 b = glm::cross(u, a);
+    const float along = (d * d - radius * radius) / d, ring = radius * std::sqrt(d * d - radius * radius) / d;
+    for (int i = 0; i < n; ++i) {
+        const float t = 2.0f * float(M_PI) * float(i) / float(n);
+        const glm::vec3 p = projectToPixel(m, m.eye + u * along + (a * std::cos(t) + b * std::sin(t)) * ring);
+        out.push_back({p.x, p.y});
+    }
+    return out;
 }
 
 } // namespace slerpviz

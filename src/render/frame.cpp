@@ -25,23 +25,10 @@ Quatd normalisedOrIdentity(const Quatd& q) {
     return Quatd(q.w / n, q.x / n, q.y / n, q.z / n);
 }
 
-Vec3d unitTraceAxis(const SceneState& s) {
-    const double n = glm::length(s.traceAxis);
-    if (!(n > 1e-12) || !std::isfinite(n)) return {1, 0, 0};
-    return s.traceAxis / n;
-}
 
 // The x axis never gets more labels than this (a sequence's nice step gives at most ~6).
 constexpr int kMaxAxisLabels = 64;
 
-// The keys that get a ghost, a label and a graph line: all, or the ends of a long sequence.
-std::vector<size_t> decoratedKeys(const SceneState& s) {
-    const size_t n = s.sequence.keys.size();
-    if (n > kMaxDecoratedKeys) return {0, n - 1};
-    std::vector<size_t> all(n);
-    for (size_t i = 0; i < n; ++i) all[i] = i;
-    return all;
-}
 
 // 1, 2, 2.5, 5 times a power of ten, at least v.
 double niceCeil(double v) {
@@ -75,7 +62,6 @@ std::vector<double> hValues(double h0, double h1, int steps) {
     return v;
 }
 
-bool isSquad(const SceneState& s) { return !s.isTwoKey() && s.sequenceKind == SequenceMethod::Squad; }
 
 // What is drawn thin and dashed beside the scene's own curves, as a scene for SLERP: under SQUAD
 // piecewise SLERP through the same keys (the steps SQUAD smooths); for two keys with p.q < 0 SLERP
@@ -96,12 +82,6 @@ std::optional<SceneState> referenceScene(const SceneState& s, const char** name)
     return std::nullopt;
 }
 
-// The methods drawn: SQUAD ignores the method, so a SQUAD sequence shows one curve.
-std::vector<Method> shownMethods(const SceneState& s) {
-    if (!isSquad(s)) return s.methods;
-    if (s.methods.empty()) return {};
-    return {s.methods.front()};
-}
 glm::vec4 curveColor(const SceneState& s, Method m) { return isSquad(s) ? squadColor() : methodColor(m); }
 // Legend text: short, so it never runs into the curves ("form 5", not the whole formula, which
 // the panels spell out).
@@ -257,8 +237,10 @@ void addPanelFills(Overlay2D& o, const RectPx& panel, const glm::vec4& panelColo
 void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progressPlot, GraphLayout& g) {
     g.visible = panel.width() > 40.0f && panel.height() > 40.0f;
     if (!g.visible) return;
-    const float font = 15.0f * f.pxScale;
-    const float small = 13.0f * f.pxScale;
+    // The UI scale's size, but never so large that the axes' box is squeezed flat or the title
+    // (~15 em) runs out of the panel.
+    const float font = std::min({15.0f * f.textScale, panel.height() / 9.0f, panel.width() / 15.5f});
+    const float small = font * (13.0f / 15.0f);
     g.panel = panel;
     g.plot = {g.panel.x0 + 3.4f * font, g.panel.y0 + 2.1f * font, g.panel.x1 - 1.0f * font,
               g.panel.y1 - 2.4f * font};
@@ -328,7 +310,11 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
     }
     // x grid: quarters of h; for sequences (any key times) a nice step of at most a fifth, so
     // that the labels stay short.
-    const double xStep = s.isTwoKey() ? (g.xMax - g.xMin) / 4.0 : niceCeil((g.xMax - g.xMin) / 5.0);
+    // Labels ("0.25", "12.5") need ~3 em between their centres: fewer, coarser steps where the
+    // plot is narrow.
+    const bool roomy = g.plot.width() >= 4.0f * 3.0f * small;
+    const double xStep = s.isTwoKey() ? (g.xMax - g.xMin) / (roomy ? 4.0 : 2.0)
+                                      : niceCeil((g.xMax - g.xMin) / (roomy ? 5.0 : 2.5));
     // Integer steps: no "-0.0" from ceil(-tiny), no drift from adding up.
     // At most kMaxAxisLabels whatever the numbers (a degenerate range must not loop forever).
     const double firstK = std::ceil(g.xMin / xStep - 1e-9);
@@ -434,7 +420,7 @@ void addStrip(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     if (!sideBySide && int(methods.size()) > kMaxStripRows) methods.resize(kMaxStripRows);
     const int n = sideBySide ? 1 : std::max(2, s.strip);
     const int rows = sideBySide ? 1 : int(methods.size()), cols = sideBySide ? int(methods.size()) : n;
-    const float font = 13.0f * f.pxScale;
+    const float font = 13.0f * f.textScale;
     const float labelW = sideBySide ? 0.0f : 6.5f * font;
     const float top = sideBySide ? 0.0f : 1.1f * font, bottom = sideBySide ? 1.2f * font : 0.0f;
     const float cellW = (band.width() - labelW) / float(cols);
@@ -465,49 +451,6 @@ void addStrip(FrameData& f, const SceneState& s, const FrameLayout& lay) {
 }
 
 } // namespace
-
-FrameLayout frameLayout(int width, int height, bool withUi, int stripRowCount) {
-    FrameLayout l;
-    const float w = float(std::max(width, 1)), h = float(std::max(height, 1));
-    l.pxScale = std::max(h / 720.0f, 0.42f);
-    const float m = 12.0f * l.pxScale;
-    // The strip's band: 0.12 h a row (one row alone 0.17 h), at most 0.36 h; the sphere keeps the
-    // room above it.
-    const int rows = std::clamp(stripRowCount, 0, kMaxStripRows);
-    const float band = (rows == 1 ? 0.17f : std::min(0.36f, 0.12f * float(rows))) * h;
-    if (w >= 1.15f * h) {
-        // Landscape: scene on the left, graph in the bottom-right corner.
-        l.sceneCenterPx = {withUi ? 0.4425f * w : 0.40f * w, 0.50f * (h - band)};
-        // Between the panels (0.30 w) and the graph (0.585 w) there is 0.285 w: at 16:9 about
-        // 0.9 of the default sphere's diameter, hence the zoom.
-        l.sceneZoom = (withUi ? 0.9f : 1.12f) * (h - band) / h;
-        l.graphPanel = {0.585f * w, 0.50f * h, w - m, h - m};
-        if (band > 0.0f) l.strip = {withUi ? 0.30f * w + m : m, h - band, 0.585f * w - m, h - m};
-    } else {
-        // Portrait or square: scene above, graph across the bottom.
-        const float room = 0.64f * h;
-        l.sceneCenterPx = {0.50f * w, 0.34f * h * (room - band) / room};
-        l.sceneZoom = (room - band) / room;
-        l.graphPanel = {m, room, w - m, h - m};
-        if (band > 0.0f) l.strip = {m, room - band, w - m, room - m};
-    }
-    return l;
-}
-
-int stripRows(const SceneState& s) {
-    if (s.strip <= 0) return 0;
-    if (s.strip == 1) return 1;
-    return std::clamp(int(shownMethods(s).size()), 1, kMaxStripRows);
-}
-
-FrameLayout frameLayout(const SceneState& s, int width, int height) {
-    return frameLayout(width, height, s.showUi, stripRows(s));
-}
-
-CameraMatrices sceneCamera(const SceneState& s, int width, int height) {
-    const FrameLayout lay = frameLayout(s, width, height);
-    return cameraMatrices(s.camera, std::max(width, 1), std::max(height, 1), lay.sceneCenterPx, lay.sceneZoom);
-}
 
 Quatd displayedOrientation(const SceneState& s) {
     const Method m = s.methods.empty() ? Method::Slerp : s.methods.front();
@@ -547,16 +490,20 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
     f.height = std::max(height, 1);
     const FrameLayout lay = frameLayout(s, f.width, f.height);
     f.pxScale = lay.pxScale;
+    f.textScale = lay.textScale;
     f.camera = sceneCamera(s, f.width, f.height);
 
     const Quatd qd = displayedOrientation(s);
     f.object.orientation = glm::quat(float(qd.w), float(qd.x), float(qd.y), float(qd.z));
-    addSphereGrid(f);
-    addAxisTriad(f, f.object.orientation);
+    f.showObject = s.views.object;
+    f.showSphere = s.views.sphere;
+    if (f.showSphere) addSphereGrid(f);
+    if (f.showObject) addAxisTriad(f, f.object.orientation);
 
     const Vec3d axis = unitTraceAxis(s);
-    for (Method m : shownMethods(s)) f.traces.push_back(buildTrace(s, m, axis));
-    if (const std::optional<SceneState> pw = referenceScene(s, nullptr)) {
+    if (f.showSphere)
+        for (Method m : shownMethods(s)) f.traces.push_back(buildTrace(s, m, axis));
+    if (const std::optional<SceneState> pw = f.showSphere ? referenceScene(s, nullptr) : std::nullopt) {
         // Thin and faint: the corners SQUAD rounds (piecewise SLERP through the same keys), or
         // the other arc of q vs -q (SLERP the long way when the short one is shown, and back).
         const MethodTrace ref = buildTrace(*pw, Method::Slerp, axis);
@@ -575,38 +522,30 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
     // translucent copy of the object at that key's orientation just outside the sphere.
     // Keys whose tips coincide (same traced axis, e.g. a turn about that axis) share one label
     // ("1, 3") and their ghosts stack outwards, so that every key stays visible.
-    const glm::vec3 keyColor{0.95f, 0.95f, 0.97f};
-    std::vector<glm::vec3> tips;
-    std::vector<size_t> labelOf; // index into f.overlay.texts of the label at tips[j]
-    std::vector<int> stacked;    // ghosts already at tips[j]
-    for (size_t i : decoratedKeys(s)) {
-        const Quatd g = normalisedOrIdentity(s.sequence.keys[i].q);
-        const glm::vec3 tip = toVec3f(rotateVector(g, axis));
-        const std::string name = s.isTwoKey() ? (i == 0 ? "p" : "q") : std::to_string(i + 1);
-        size_t j = 0;
-        while (j < tips.size() && glm::length(tips[j] - tip) > 0.05f) ++j; // 0.05: ~3 degrees
-        if (j == tips.size()) {
-            tips.push_back(tip);
-            stacked.push_back(0);
-            const glm::vec3 px = projectToPixel(f.camera, tip * 1.10f);
-            labelOf.push_back(f.overlay.texts.size());
-            f.overlay.texts.push_back({name, {px.x, px.y}, glm::vec4(keyColor, 1.0f), 15.0f * f.pxScale, TextAlign::Center});
-        } else {
-            f.overlay.texts[labelOf[j]].text += ", " + name;
+    const glm::vec4 keyColor{0.95f, 0.95f, 0.97f, 1.0f};
+    if (s.views.sphere) {
+        std::vector<std::pair<size_t, glm::vec3>> ghostAt; // key index, position: in key order below
+        for (const KeyMark& k : keyMarks(s)) {
+            const glm::vec3 px = projectToPixel(f.camera, k.tip * 1.10f);
+            f.overlay.texts.push_back({k.label, {px.x, px.y}, keyColor, 15.0f * f.textScale, TextAlign::Center});
+            for (size_t j = 0; j < k.keys.size(); ++j) ghostAt.push_back({k.keys[j], k.ghostPositions[j]});
         }
-        const float out = 1.42f + 0.42f * float(stacked[j]++);
-        f.ghosts.push_back({glm::quat(float(g.w), float(g.x), float(g.y), float(g.z)), tip * out, 0.36f, 0.55f});
+        std::sort(ghostAt.begin(), ghostAt.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (const auto& [key, pos] : ghostAt) {
+            const Quatd g = normalisedOrIdentity(s.sequence.keys[key].q);
+            f.ghosts.push_back({glm::quat(float(g.w), float(g.x), float(g.y), float(g.z)), pos, kGhostScale, 0.55f});
+        }
     }
     addStrip(f, s, lay);
     if (s.graphMode == GraphMode::Both && s.isTwoKey()) {
         // omega on the left, the progress beside it: the two readings of the same motion.
-        const RectPx& gp = lay.graphPanel;
+        const RectPx& gp = lay.graph;
         const float split = gp.x0 + 0.58f * gp.width();
         GraphLayout beside;
         addGraph(f, s, {gp.x0, gp.y0, split - 4.0f * f.pxScale, gp.y1}, false, f.graph);
         addGraph(f, s, {split + 4.0f * f.pxScale, gp.y0, gp.x1, gp.y1}, true, beside);
     } else {
-        addGraph(f, s, lay.graphPanel, s.graphMode == GraphMode::Progress, f.graph);
+        addGraph(f, s, lay.graph, s.graphMode == GraphMode::Progress, f.graph);
     }
     return f;
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "camera.hpp"
+#include "layout.hpp"
 #include "scene/scene.hpp"
 
 #include <glm/gtc/quaternion.hpp>
@@ -15,9 +16,6 @@
 
 namespace slerpviz {
 
-// Radius of the default (and every loaded) model after normalisation, world units: the model sits
-// inside the unit sphere with room for the axis triad (length 1) to reach the sphere.
-inline constexpr float kModelRadius = 0.72f;
 // Intervals of each trace polyline: 256 segments keep the chord error of a 180 degree arc below
 // 1 - cos(pi/512) ~ 2e-5 of the radius, far under a pixel at 8192 px.
 inline constexpr int kTraceSteps = 256;
@@ -31,17 +29,6 @@ inline constexpr int kGraphSteps = 200;
 // (64 segments' worth: past that a segment is a few pixels long and the cost would be the
 // rasteriser's, ~30 KB a key and method).
 inline constexpr int kMaxTraceSteps = 64 * kTraceSteps;
-// Per-key decorations (ghost objects, key labels, the graph's key lines and numbers) are drawn
-// for sequences of up to this many keys; longer ones show only the first and last key's: at that
-// density they would be a smear, and every ghost is a draw of the whole model.
-inline constexpr size_t kMaxDecoratedKeys = 64;
-
-struct RectPx {
-    float x0 = 0, y0 = 0, x1 = 0, y1 = 0; // pixels, origin top-left, y down
-    float width() const { return x1 - x0; }
-    float height() const { return y1 - y0; }
-    bool operator==(const RectPx&) const = default;
-};
 
 struct Polyline {
     std::vector<glm::vec3> points; // world units (3D) or pixels with z = 0 (2D)
@@ -117,7 +104,8 @@ struct GraphLayout {
 
 struct FrameData {
     int width = 1, height = 1;
-    float pxScale = 1.0f; // line widths and fonts scale with the image height (1 at 720 px)
+    float pxScale = 1.0f;   // line widths and markers scale with the image height (1 at 720 px)
+    float textScale = 1.0f; // texts: pxScale times the UI scale (FrameLayout)
     glm::vec4 background{0.11f, 0.12f, 0.15f, 1.0f};
     CameraMatrices camera;
     ModelInstance object;
@@ -134,27 +122,6 @@ struct FrameData {
     GraphLayout graph;
     Overlay2D overlay;
 };
-
-// Where things go in a width x height image: the scene's origin and the graph panel.
-struct FrameLayout {
-    glm::vec2 sceneCenterPx{0.0f};
-    float sceneZoom = 1.0f;
-    RectPx graphPanel;
-    RectPx strip; // the band of object copies below the sphere (empty: none)
-    float pxScale = 1.0f;
-};
-// withUi: the ImGui panels take the left 30 % (src/ui panelsLayout()); the scene moves into the
-// room between them and the graph, a little smaller. stripRows > 0: a band of that many rows of
-// object copies at the bottom of the scene's room, the sphere above it, smaller.
-FrameLayout frameLayout(int width, int height, bool withUi = false, int stripRows = 0);
-// The layout of s at that size: its panels and its strip (SceneState::strip). Everything that
-// needs a layout (buildFrame, sceneCamera, the arcball) takes it from here.
-FrameLayout frameLayout(const SceneState& s, int width, int height);
-// Rows of the strip: 1 side by side (strip 1), else one per shown method up to kMaxStripRows.
-int stripRows(const SceneState& s);
-// The camera buildFrame() uses for s at that size (layout with s.showUi): use it to hit-test or
-// project in the same pixels as the image.
-CameraMatrices sceneCamera(const SceneState& s, int width, int height);
 
 // Precondition: width, height >= 1. Never throws for a SceneState whose keys are unit quaternions.
 FrameData buildFrame(const SceneState& s, int width, int height);

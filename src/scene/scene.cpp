@@ -1,6 +1,10 @@
 // Orientation of the object for a scene: the two-key case and sequences share one path.
 #include "scene.hpp"
 
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
 namespace slerpviz {
 
 void hRange(const SceneState& s, double& hMin, double& hMax) {
@@ -11,6 +15,20 @@ void hRange(const SceneState& s, double& hMin, double& hMax) {
         hMin = s.tMin();
         hMax = s.tMax();
     }
+}
+
+bool isSquad(const SceneState& s) { return !s.isTwoKey() && s.sequenceKind == SequenceMethod::Squad; }
+
+std::vector<Method> shownMethods(const SceneState& s) {
+    if (!isSquad(s)) return s.methods;
+    if (s.methods.empty()) return {};
+    return {s.methods.front()};
+}
+
+Vec3d unitTraceAxis(const SceneState& s) {
+    const double n = glm::length(s.traceAxis);
+    if (!(n > 1e-12) || !std::isfinite(n)) return {1, 0, 0};
+    return s.traceAxis / n;
 }
 
 SequenceOptions sequenceOptions(const SceneState& s, Method m) {

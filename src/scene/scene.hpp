@@ -84,6 +84,14 @@ void hRange(const SceneState& s, double& hMin, double& hMax);
 
 inline constexpr int kMaxStrip = 12, kMaxStripRows = 4;
 
+// A SQUAD sequence: more than two keys and sequenceKind Squad.
+bool isSquad(const SceneState& s);
+// The methods drawn: the scene's, or only the first for SQUAD, which ignores the method (one
+// curve). Frame, strip and layout use it.
+std::vector<Method> shownMethods(const SceneState& s);
+// The traced body axis as a unit vector ((1, 0, 0) when it has no direction).
+Vec3d unitTraceAxis(const SceneState& s);
+
 // How the scene's keys are interpolated by method m: its sequence kind (piecewise for two keys),
 // sign alignment and path option. The one place that says it (frame, readouts, CSV).
 SequenceOptions sequenceOptions(const SceneState& s, Method m);

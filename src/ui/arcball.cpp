@@ -45,7 +45,11 @@ ObjectDisc objectDisc(const SceneState& s, int width, int height) {
     cameraBasis(cam, right, up, back);
     ObjectDisc d;
     const glm::vec3 c = projectToPixel(m, glm::vec3(0.0f));
-    const glm::vec3 e = projectToPixel(m, glm::vec3(right));
+    // The sphere's edge as drawn: its silhouette point to the right (sphereOutlinePx), a little
+    // further out than the point at distance 1 in the plane through the origin.
+    const double dist = glm::length(glm::dvec3(m.eye));
+    const glm::dvec3 edge = dist > 1.0 ? back * (1.0 / dist) + right * std::sqrt(1.0 - 1.0 / (dist * dist)) : right;
+    const glm::vec3 e = projectToPixel(m, glm::vec3(edge));
     d.centerPx = {c.x, c.y};
     d.radiusPx = std::max(1.0f, std::fabs(e.x - c.x));
     return d;

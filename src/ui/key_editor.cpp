@@ -49,14 +49,13 @@ bool keyEditor(const char* label, const char* name, SceneState& s, UiState& ui, 
     ImGui::TextUnformatted(label);
     bool changed = false;
     std::optional<Quatd> next;
-    const float w = ImGui::GetContentRegionAvail().x;
     switch (ui.editMode) {
     case KeyEditMode::AxisAngle: {
-        ImGui::SetNextItemWidth(w * 0.62f);
+        fitField("axis", 9.0f);
         const bool a = ImGui::InputScalarN("axis", ImGuiDataType_Double, b.axis, 3, nullptr,
                                            nullptr, "%.3f");
         noteRect(ui, std::string(name) + " axis");
-        ImGui::SetNextItemWidth(w * 0.62f);
+        fitField("angle (deg)");
         const bool g = ImGui::DragScalar("angle (deg)", ImGuiDataType_Double, &b.angleDeg, 0.5f,
                                          nullptr, nullptr, "%.2f");
         noteRect(ui, std::string(name) + " angle");
@@ -71,9 +70,9 @@ bool keyEditor(const char* label, const char* name, SceneState& s, UiState& ui, 
         break;
     }
     case KeyEditMode::Euler: {
-        ImGui::SetNextItemWidth(w * 0.62f);
         char lbl[32];
         std::snprintf(lbl, sizeof lbl, "%s (deg)", eulerOrderName(ui.editEulerOrder));
+        fitField(lbl, 9.0f);
         const bool edited = ImGui::DragScalarN(lbl, ImGuiDataType_Double, b.eulerDeg, 3, 0.5f,
                                                nullptr, nullptr, "%.1f");
         noteRect(ui, std::string(name) + " euler");
@@ -88,7 +87,7 @@ bool keyEditor(const char* label, const char* name, SceneState& s, UiState& ui, 
         break;
     }
     case KeyEditMode::Raw: {
-        ImGui::SetNextItemWidth(w * 0.70f);
+        fitField("w,x,y,z", 12.0f);
         const bool edited = ImGui::InputScalarN("w,x,y,z", ImGuiDataType_Double, b.raw, 4,
                                                 nullptr, nullptr, "%.4f");
         noteRect(ui, std::string(name) + " raw");

@@ -48,7 +48,7 @@ void keyframeList(SceneState& s, UiState& ui) {
                                 "A third key with the orientation shown now, at time h\n"
                                 "(p and q are the keys at times 0 and 1): a sequence.");
         if (add) report(ui, addKeyAtCurrentTime(s));
-        ImGui::SameLine();
+        sameLineIfFits(buttonWidth("duplicate p"));
         const bool dup = button(ui, s.selectedKey == 0 ? "duplicate p" : "duplicate q", "duplicate key",
                                 true, "A copy of the key chosen under 'drag object rotates'.");
         if (dup) report(ui, duplicateKey(s, s.selectedKey));
@@ -113,19 +113,19 @@ void keyframeList(SceneState& s, UiState& ui) {
                "A key with the orientation shown now, at the current time\n"
                "(halfway to the next key if one is already there)."))
         report(ui, addKeyAtCurrentTime(s));
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("duplicate"));
     if (button(ui, "duplicate", "duplicate key", true,
                "A copy of the selected key halfway to the next one (a hold)."))
         report(ui, duplicateKey(s, sel));
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("delete"));
     if (button(ui, "delete", "delete key", n > 2, "Remove the selected key (at least 2 stay)."))
         report(ui, deleteKey(s, sel));
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("up"));
     if (button(ui, "up", "key up", sel > 0,
                "Swap the selected key's rotation with the previous key's;\n"
                "the times stay in their slots, so they stay increasing."))
         report(ui, moveKey(s, sel, -1));
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("down"));
     if (button(ui, "down", "key down", sel + 1 < int(keys.size()),
                "Swap the selected key's rotation with the next key's (times kept)."))
         report(ui, moveKey(s, sel, +1));
@@ -141,13 +141,13 @@ void sequenceControls(SceneState& s, UiState& ui) {
     if (s.isTwoKey()) return; // p and q: the methods alone
     int kind = int(s.sequenceKind);
     ImGui::TextUnformatted("across the keys:");
-    ImGui::SameLine();
+    sameLineIfFits(checkboxWidth("piecewise"));
     ImGui::RadioButton("piecewise", &kind, int(SequenceMethod::Piecewise));
     noteRect(ui, "sequence piecewise");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Each segment by the methods ticked below (raw LERP, NLERP, SLERP...):\n"
                           "SLERP is constant speed inside a segment, but omega jumps at each key.");
-    ImGui::SameLine();
+    sameLineIfFits(checkboxWidth("SQUAD"));
     ImGui::RadioButton("SQUAD", &kind, int(SequenceMethod::Squad));
     noteRect(ui, "sequence squad");
     if (ImGui::IsItemHovered())
@@ -160,7 +160,7 @@ void sequenceControls(SceneState& s, UiState& ui) {
     int negative = 0;
     for (size_t i = 1; i < s.sequence.keys.size(); ++i)
         negative += dot4(s.sequence.keys[i - 1].q, s.sequence.keys[i].q) < 0.0 ? 1 : 0;
-    ImGui::SameLine();
+    sameLineIfFits(ImGui::CalcTextSize("(no key has dot < 0)").x);
     if (negative > 0)
         ImGui::TextColored(s.signAlign ? kOkColor : kWarnColor, "%d key%s with dot < 0 %s", negative,
                            negative == 1 ? "" : "s", s.signAlign ? "negated" : "as given");
@@ -234,14 +234,19 @@ void timeline(SceneState& s, UiState& ui) {
 }
 
 void csvExportRow(SceneState& s, UiState& ui) {
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::GetFontSize() * 10.5f);
+    // Path, steps and the button on one line when the path keeps 8 em, else the path alone above.
+    const float stepsW = ImGui::GetFontSize() * 4.0f;
+    const float rest = stepsW + labelWidth("steps") + buttonWidth("export CSV") + 2.0f * ImGui::GetStyle().ItemSpacing.x;
+    const float avail = ImGui::GetContentRegionAvail().x;
+    const bool oneLine = avail - rest >= 8.0f * ImGui::GetFontSize();
+    ImGui::SetNextItemWidth(oneLine ? avail - rest : avail);
     ImGui::InputText("##csvpath", &ui.csvPath);
     noteRect(ui, "csv path");
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 4.0f);
+    if (oneLine) ImGui::SameLine();
+    ImGui::SetNextItemWidth(stepsW);
     ImGui::InputInt("steps", &ui.csvSteps, 0, 0);
     ui.csvSteps = std::clamp(ui.csvSteps, 1, 1000000); // the sample command's range
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("export CSV"));
     const bool pressed = ImGui::Button("export CSV");
     noteRect(ui, "export csv");
     if (ImGui::IsItemHovered())

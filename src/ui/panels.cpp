@@ -6,6 +6,7 @@
 
 #include "scene/presets.hpp"
 #include "scene/scene_io.hpp"
+#include "render/layout.hpp"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -38,9 +39,9 @@ void clampH(SceneState& s) {
 void keysSection(SceneState& s, UiState& ui) {
     int mode = int(ui.editMode);
     ImGui::RadioButton("axis-angle", &mode, int(KeyEditMode::AxisAngle));
-    ImGui::SameLine();
+    sameLineIfFits(checkboxWidth("Euler"));
     ImGui::RadioButton("Euler", &mode, int(KeyEditMode::Euler));
-    ImGui::SameLine();
+    sameLineIfFits(checkboxWidth("w,x,y,z"));
     ImGui::RadioButton("w,x,y,z", &mode, int(KeyEditMode::Raw));
     ui.editMode = KeyEditMode(mode);
     if (ui.editMode == KeyEditMode::Euler) {
@@ -71,12 +72,12 @@ void keysSection(SceneState& s, UiState& ui) {
     // Which key the arcball drag of the object rotates.
     if (s.isTwoKey()) {
         ImGui::TextUnformatted("drag object rotates:");
-        ImGui::SameLine();
+        sameLineIfFits(checkboxWidth("p") * 2.0f + ImGui::GetStyle().ItemSpacing.x);
         ImGui::RadioButton("p##drag", &s.selectedKey, 0);
         ImGui::SameLine();
         ImGui::RadioButton("q##drag", &s.selectedKey, 1);
         if (ui.arcballDragging) {
-            ImGui::SameLine();
+            sameLineIfFits(ImGui::CalcTextSize("(dragging)").x);
             ImGui::TextColored(kWarnColor, "(dragging)");
         }
     }
@@ -98,7 +99,7 @@ void keysSection(SceneState& s, UiState& ui) {
     if (s.isTwoKey()) {
         // Symmetry: Slerp(q, p, 1 - h) = Slerp(p, q, h). With h mirrored the object stays put and
         // the path is the same one, run backwards.
-        ImGui::SameLine();
+        sameLineIfFits(buttonWidth("swap p, q"));
         if (ImGui::Button("swap p, q")) {
             std::swap(s.sequence.keys.front().q, s.sequence.keys.back().q);
             s.h = 1.0 - s.h;
@@ -109,7 +110,7 @@ void keysSection(SceneState& s, UiState& ui) {
                               "stays where it is. When p.q < 0 each side flips its own second key:\n"
                               "the two differ by -1, the same rotation.");
     }
-    ImGui::SameLine();
+    sameLineIfFits(checkboxWidth("shortest arc"));
     bool shortest = s.path == Path::Shortest;
     if (ImGui::Checkbox("shortest arc", &shortest)) s.path = shortest ? Path::Shortest : Path::AsGiven;
     noteRect(ui, "shortest arc");
@@ -134,12 +135,12 @@ void keysSection(SceneState& s, UiState& ui) {
 void parameterSection(SceneState& s, UiState& ui) {
     double lo, hi;
     hRange(s, lo, hi);
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::GetFontSize() * 1.5f);
+    fitField(s.isTwoKey() ? "h" : "t");
     ImGui::SliderScalar(s.isTwoKey() ? "h" : "t", ImGuiDataType_Double, &s.h, &lo, &hi,
                         s.isTwoKey() ? "h = %.3f" : "t = %.3f s");
     noteRect(ui, "h slider");
     timeline(s, ui);
-    if (s.isTwoKey() && ImGui::Checkbox("extrapolate: h in [-0.5, 1.5]", &s.extrapolate)) clampH(s);
+    if (s.isTwoKey() && ImGui::Checkbox("extrapolate h: -0.5..1.5", &s.extrapolate)) clampH(s);
 
     const bool playPressed = ImGui::Button(s.playing ? "pause" : "play", ImVec2(ImGui::GetFontSize() * 4.0f, 0));
     noteRect(ui, "play");
@@ -152,21 +153,32 @@ void parameterSection(SceneState& s, UiState& ui) {
     ImGui::SameLine();
     if (ImGui::ArrowButton("##hfwd", ImGuiDir_Right)) s.h += hStep(s);
     clampH(s);
-    ImGui::SameLine();
-    int mode = int(s.playMode);
     const char* modes[] = {"once", "loop", "ping-pong"};
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+    const float modeW = buttonWidth("ping-pong") + ImGui::GetFrameHeight();
+    sameLineIfFits(modeW);
+    int mode = int(s.playMode);
+    ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x, modeW));
     ImGui::Combo("##playmode", &mode, modes, 3);
     noteRect(ui, "play mode");
     s.playMode = PlayMode(std::clamp(mode, 0, 2));
 
-    const float half = ImGui::GetContentRegionAvail().x * 0.30f;
     const double speedMin = 0.05, speedMax = 4.0;
-    ImGui::SetNextItemWidth(half);
+    // Side by side when both fit at 4 em a field, else one under the other.
+    const float field = 4.0f * ImGui::GetFontSize();
+    const bool oneLine = 2.0f * field + labelWidth("speed") + labelWidth("duration (s)") +
+                             ImGui::GetStyle().ItemSpacing.x <= ImGui::GetContentRegionAvail().x;
+    if (oneLine)
+        ImGui::SetNextItemWidth(field);
+    else
+        fitField("speed");
     ImGui::SliderScalar("speed", ImGuiDataType_Double, &s.playSpeed, &speedMin, &speedMax, "%.2fx",
                         ImGuiSliderFlags_Logarithmic);
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(half);
+    if (oneLine) {
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(field);
+    } else {
+        fitField("duration (s)");
+    }
     const double durMin = 0.0, durMax = 60.0;
     if (ImGui::DragScalar("duration (s)", ImGuiDataType_Double, &s.durationSec, 0.05f, &durMin,
                           &durMax, s.durationSec > 0.0 ? "%.2f" : "off"))
@@ -204,10 +216,14 @@ void methodCheckbox(SceneState& s, UiState& ui, Method m) {
 }
 
 void methodsSection(SceneState& s, UiState& ui) {
-    const float col = ImGui::GetContentRegionAvail().x / 3.0f;
+    float widest = 0.0f;
+    for (Method m : kMethods) widest = std::max(widest, checkboxWidth(shortMethodLabel(m)));
+    const float avail = ImGui::GetContentRegionAvail().x, spacing = ImGui::GetStyle().ItemSpacing.x;
+    const int cols = std::clamp(int((avail + spacing) / (widest + spacing)), 1, 3);
+    const float col = avail / float(cols);
     const float x0 = ImGui::GetCursorPosX();
     for (size_t i = 0; i < kMethods.size(); ++i) {
-        if (i % 3 != 0) ImGui::SameLine(x0 + col * float(i % 3));
+        if (i % size_t(cols) != 0) ImGui::SameLine(x0 + col * float(i % size_t(cols)));
         methodCheckbox(s, ui, kMethods[i]);
     }
     if (std::find(s.methods.begin(), s.methods.end(), Method::EulerLerp) != s.methods.end()) {
@@ -234,28 +250,28 @@ void classroomSection(SceneState& s, UiState& ui) {
     } else if (ImGui::IsItemActive()) {
         s.uiScale = scale;
     }
-    ImGui::SameLine();
+    sameLineIfFits(checkboxWidth("high contrast"));
     if (ImGui::Checkbox("high contrast", &s.highContrast)) ui.fontRebuild = true;
 
-    if (ImGui::Button(ui.fullscreen ? "windowed (F11)" : "fullscreen (F11)")) ui.requestFullscreenToggle = true;
-    ImGui::SameLine();
+    const char* fullLabel = ui.fullscreen ? "windowed (F11)" : "fullscreen (F11)";
+    if (ImGui::Button(fullLabel)) ui.requestFullscreenToggle = true;
+    sameLineIfFits(buttonWidth("hide panels (H)"));
     if (ImGui::Button("hide panels (H)")) s.showUi = false;
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("screenshot (S)"));
     if (ImGui::Button("screenshot (S)")) ui.requestScreenshot = true;
     int graph = int(s.graphMode);
     ImGui::TextUnformatted("graph:");
-    ImGui::SameLine();
+    sameLineIfFits(checkboxWidth("\xCF\x89"));
     ImGui::RadioButton("\xCF\x89", &graph, int(GraphMode::Omega));
-    ImGui::SameLine();
+    sameLineIfFits(checkboxWidth("progress"));
     ImGui::RadioButton("progress", &graph, int(GraphMode::Progress));
     noteRect(ui, "graph progress");
-    ImGui::SameLine();
+    sameLineIfFits(checkboxWidth("both"));
     ImGui::RadioButton("both", &graph, int(GraphMode::Both));
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("The angle from p as a share of the whole: SLERP's is h itself (a straight\n"
                           "line), NLERP's an S-curve. Two keys only.");
     s.graphMode = GraphMode(graph);
-    ImGui::SameLine();
     ImGui::Checkbox("teacher: show answers", &ui.teacherMode);
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
     ImGui::SliderInt("object strip", &s.strip, 0, kMaxStrip);
@@ -265,10 +281,10 @@ void classroomSection(SceneState& s, UiState& ui) {
                           "each turned by its own method at h. N: N copies at equal h, a row a method.");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The Homework tab's answer shown without 'show answer'.");
     if (ImGui::Button("reset view (R)")) ui.requestResetView = true;
-    ImGui::SameLine();
+    sameLineIfFits(ImGui::GetFontSize() * 5.0f + labelWidth("ticks"));
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5.0f);
     ImGui::SliderInt("ticks", &s.ticks, 0, 40);
-    ImGui::SameLine();
+    sameLineIfFits(ImGui::GetFontSize() * 3.0f + labelWidth("traced axis"));
     int axis = s.traceAxis.x != 0.0 ? 0 : (s.traceAxis.y != 0.0 ? 1 : 2);
     const char* axes[] = {"x", "y", "z"};
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 3.0f);
@@ -278,10 +294,14 @@ void classroomSection(SceneState& s, UiState& ui) {
 }
 
 void fileSection(SceneState& s, UiState& ui) {
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::GetFontSize() * 7.5f);
+    // The path field and its two buttons on one line, or the buttons below a full-width field.
+    const float buttons = buttonWidth("save") + buttonWidth("load") + 2.0f * ImGui::GetStyle().ItemSpacing.x;
+    const float avail = ImGui::GetContentRegionAvail().x;
+    const bool oneLine = avail - buttons >= 8.0f * ImGui::GetFontSize();
+    ImGui::SetNextItemWidth(oneLine ? avail - buttons : avail);
     ImGui::InputText("##scenepath", &ui.scenePath);
     noteRect(ui, "scene path");
-    ImGui::SameLine();
+    if (oneLine) ImGui::SameLine();
     const bool save = ImGui::Button("save");
     noteRect(ui, "save");
     if (save) {
@@ -310,13 +330,21 @@ void fileSection(SceneState& s, UiState& ui) {
 }
 
 void presetsSection(SceneState& s, UiState& ui) {
-    // Two columns of "N  name" rows; the number is the key that applies it.
-    const float colW = ImGui::GetContentRegionAvail().x * 0.5f;
+    // "N  name" rows, the number the key that applies it: two columns when every name fits
+    // half the width, else one.
+    char lbl[kPresetCount][48];
+    float widest = 0.0f;
     for (int i = 0; i < kPresetCount; ++i) {
-        char lbl[48];
-        std::snprintf(lbl, sizeof lbl, "%d  %s", i + 1, presetName(i));
-        if (i % 2 == 1) ImGui::SameLine(colW + ImGui::GetStyle().WindowPadding.x);
-        const bool pressed = ImGui::Selectable(lbl, ui.lastPreset == i, 0, ImVec2(colW - 4.0f, 0));
+        std::snprintf(lbl[i], sizeof lbl[i], "%d  %s", i + 1, presetName(i));
+        widest = std::max(widest, ImGui::CalcTextSize(lbl[i]).x);
+    }
+    const float avail = ImGui::GetContentRegionAvail().x, gap = ImGui::GetStyle().ItemSpacing.x;
+    const int cols = widest * 2.0f + gap <= avail ? 2 : 1;
+    const float colW = cols == 2 ? (avail - gap) * 0.5f : avail;
+    const float x0 = ImGui::GetCursorPosX();
+    for (int i = 0; i < kPresetCount; ++i) {
+        if (cols == 2 && i % 2 == 1) ImGui::SameLine(x0 + colW + gap);
+        const bool pressed = ImGui::Selectable(lbl[i], ui.lastPreset == i, 0, ImVec2(colW, 0));
         noteRect(ui, std::string("preset ") + std::to_string(i + 1));
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (key %d)\n%s", presetName(i), i + 1, presetHint(i));
         if (pressed) applyPreset(s, ui, i);
@@ -412,24 +440,6 @@ void handleShortcuts(SceneState& s, UiState& ui) {
 
 } // namespace
 
-PanelsLayout panelsLayout(float displayW, float displayH, float uiScale) {
-    PanelsLayout l;
-    const float w = std::max(displayW, 1.0f), h = std::max(displayH, 1.0f);
-    const float m = 8.0f;
-    // The renderer's frameLayout(): landscape puts the scene's centre at 0.40 w and the graph in
-    // [0.585 w, w] x [0.5 h, h]; the controls take the left edge, up to 0.30 w, and the readouts
-    // the corner above the graph.
-    const float colW = std::min(380.0f * uiScale, 0.30f * w);
-    if (w >= 1.15f * h) {
-        l.controls = {m, m, m + colW, h - m};
-        l.readouts = {0.585f * w, m, w - m, 0.5f * h - m};
-    } else {
-        l.controls = {m, m, m + colW, 0.64f * h - m};
-        l.readouts = {w - std::min(colW, 0.45f * w) - m, m, w - m, 0.64f * h - m};
-    }
-    return l;
-}
-
 void applyPreset(SceneState& s, UiState& ui, int index) {
     if (index < 0 || index >= kPresetCount) return;
     SceneState next = presetScene(index);
@@ -495,35 +505,48 @@ void advancePlayback(SceneState& s, UiState& ui, double dtSec) {
 void drawPanels(SceneState& s, UiState& ui) {
     handleShortcuts(s, ui); // empties ui.pendingKeys, also with shortcuts off
     const ImGuiIO& io = ImGui::GetIO();
-    const PanelsLayout lay = panelsLayout(io.DisplaySize.x, io.DisplaySize.y, float(s.uiScale));
-    if (!s.showUi) return;
+    const FrameLayout lay = frameLayout(s, int(io.DisplaySize.x), int(io.DisplaySize.y));
     if (s.sequence.keys.size() < 2) return; // not a valid scene: nothing to edit
 
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
-    ImGui::SetNextWindowPos(ImVec2(lay.controls.x0, lay.controls.y0));
-    ImGui::SetNextWindowSize(ImVec2(lay.controls.x1 - lay.controls.x0, lay.controls.y1 - lay.controls.y0));
-    if (ImGui::Begin("SLERP vs LERP###controls", nullptr, fixed)) {
-        auto header = [&](const char* title, const char* name, bool open) {
-            const bool shown = ImGui::CollapsingHeader(title, open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
-            noteRect(ui, std::string("header ") + name);
-            return shown;
-        };
-        if (header("Presets (keys 1-9)", "presets", true)) presetsSection(s, ui);
-        if (header("Keys", "keys", true)) keysSection(s, ui);
-        if (header("Parameter h (arrow keys step)", "h", true)) parameterSection(s, ui);
-        if (header("Methods", "methods", true)) methodsSection(s, ui);
-        if (header("Classroom", "classroom", false)) classroomSection(s, ui);
-        if (header("Scene file", "file", false)) fileSection(s, ui);
-        if (!ui.status.empty()) {
-            ImGui::Separator();
-            ImGui::PushTextWrapPos(0.0f);
-            ImGui::TextColored(ui.statusIsError ? kErrorColor : ImGui::GetStyleColorVec4(ImGuiCol_Text),
-                               "%s", ui.status.c_str());
-            ImGui::PopTextWrapPos();
+    if (!lay.controls.empty()) {
+        ImGui::SetNextWindowPos(ImVec2(lay.controls.x0, lay.controls.y0));
+        ImGui::SetNextWindowSize(ImVec2(lay.controls.width(), lay.controls.height()));
+        if (ImGui::Begin("SLERP vs LERP###controls", nullptr, fixed | ImGuiWindowFlags_NoScrollbar)) {
+            // The status line (where a screenshot went, a load error) stays in view below the
+            // sections, which scroll.
+            const float wrapW = ImGui::GetContentRegionAvail().x;
+            const ImGuiStyle& st = ImGui::GetStyle();
+            const float statusH = ui.status.empty() ? 0.0f
+                : ImGui::CalcTextSize(ui.status.c_str(), nullptr, false, wrapW).y + 2.0f * st.ItemSpacing.y + 1.0f;
+            if (ImGui::BeginChild("sections", ImVec2(0.0f, -statusH))) {
+                ImGui::PushTextWrapPos(0.0f); // every text line wraps at the panel's edge
+                auto header = [&](const char* title, const char* name, bool open) {
+                    const bool shown = ImGui::CollapsingHeader(title, open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+                    noteRect(ui, std::string("header ") + name);
+                    return shown;
+                };
+                if (header("Presets (keys 1-9)", "presets", true)) presetsSection(s, ui);
+                if (header("Keys", "keys", true)) keysSection(s, ui);
+                if (header("h and playback", "h", true)) parameterSection(s, ui);
+                if (header("Methods", "methods", true)) methodsSection(s, ui);
+                if (header("Classroom", "classroom", false)) classroomSection(s, ui);
+                if (header("Scene file", "file", false)) fileSection(s, ui);
+                ImGui::PopTextWrapPos();
+            }
+            ImGui::EndChild();
+            if (!ui.status.empty()) {
+                ImGui::Separator();
+                ImGui::PushTextWrapPos(0.0f);
+                ImGui::TextColored(ui.statusIsError ? kErrorColor : ImGui::GetStyleColorVec4(ImGuiCol_Text),
+                                   "%s", ui.status.c_str());
+                ImGui::PopTextWrapPos();
+                noteRect(ui, "status");
+            }
         }
+        ImGui::End();
     }
-    ImGui::End();
     drawReadoutsWindow(s, ui, lay.readouts);
 }
 

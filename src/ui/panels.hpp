@@ -4,10 +4,10 @@
 // panels, and the tests drive them with a backend-less ImGui context.
 //
 // Frame order for a caller (window or headless):
-//   loadFonts(scale) + applyUiStyle(scale, highContrast)   once, and again when ui.fontRebuild
+//   buildUiFonts(scene, ui, w, h)   once, and again when uiFontsOutOfDate()
 //   ImGui::NewFrame(); drawPanels(scene, ui); ImGui::Render(); then draw the scene, then ImGui.
-// The panels sit where the renderer's frameLayout() leaves room: a controls column on the left
-// edge and a readouts window in the top-right corner above the graph (see panelsLayout()).
+// The panels sit where frameLayout() (src/render/layout.hpp) puts them, at its panelScale: the
+// caller builds the fonts and style at that scale for the display size (io.DisplaySize).
 #pragma once
 
 #include "core/rotation.hpp"
@@ -85,11 +85,6 @@ struct PanelsRect {
     float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     bool contains(float x, float y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
 };
-struct PanelsLayout {
-    PanelsRect controls; // left column
-    PanelsRect readouts; // top-right window
-};
-PanelsLayout panelsLayout(float displayW, float displayH, float uiScale);
 
 struct UiState {
     KeyEditMode editMode = KeyEditMode::AxisAngle;
@@ -177,6 +172,14 @@ struct UiState {
 bool loadFonts(float scale);
 // Dark (default) or high-contrast style, sizes scaled by scale. Resets the style first.
 void applyUiStyle(float scale, bool highContrast);
+
+// The fonts and style the panels need for s in a display of that size are built at frameLayout's
+// panelScale (the UI scale relative to a 720 px high display). Out of date when that scale or the
+// contrast changed (ui.fontRebuild): then the caller calls buildUiFonts() and re-uploads the atlas.
+bool uiFontsOutOfDate(const SceneState& s, const UiState& ui, int displayW, int displayH);
+// loadFonts + applyUiStyle at that scale; sets ui.loadedFontScale and clears ui.fontRebuild.
+// Returns loadFonts()'s result (false: the TTF is missing, ImGui's own font is used).
+bool buildUiFonts(const SceneState& s, UiState& ui, int displayW, int displayH);
 
 // All the panels for one frame, between ImGui::NewFrame() and ImGui::Render().
 void drawPanels(SceneState& s, UiState& ui);

@@ -13,6 +13,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace slerpviz::uidetail {
 
@@ -58,51 +61,94 @@ void twoKeyReadouts(const ReadoutNumbers& n, const SceneState& s) {
     ImGui::PopStyleColor();
 }
 
+// A table of text cells when its columns fit the panel; else (a narrow panel at a large UI
+// scale) one wrapped line a row, "header value" after the row's first cell, so that nothing is
+// cut off or broken inside a number.
+struct TextCell {
+    std::string text;
+    std::optional<ImVec4> color;
+    std::string tooltip;
+};
+void fittedTable(const char* id, const std::vector<std::string>& headers, const std::vector<std::vector<TextCell>>& rows) {
+    const ImGuiStyle& st = ImGui::GetStyle();
+    float need = 0.0f;
+    for (size_t c = 0; c < headers.size(); ++c) {
+        float w = ImGui::CalcTextSize(headers[c].c_str()).x;
+        for (const auto& r : rows)
+            if (c < r.size()) w = std::max(w, ImGui::CalcTextSize(r[c].text.c_str()).x);
+        need += w + 2.0f * st.CellPadding.x + 1.0f;
+    }
+    auto cell = [](const TextCell& t) {
+        if (t.color)
+            ImGui::TextColored(*t.color, "%s", t.text.c_str());
+        else
+            ImGui::TextUnformatted(t.text.c_str());
+        if (!t.tooltip.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", t.tooltip.c_str());
+    };
+    if (need <= ImGui::GetContentRegionAvail().x) {
+        const ImGuiTableFlags flags = ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
+        if (!ImGui::BeginTable(id, int(headers.size()), flags)) return;
+        for (const std::string& h : headers) ImGui::TableSetupColumn(h.c_str());
+        ImGui::TableHeadersRow();
+        for (const auto& r : rows) {
+            ImGui::TableNextRow();
+            for (const TextCell& t : r) {
+                ImGui::TableNextColumn();
+                cell(t);
+            }
+        }
+        ImGui::EndTable();
+        return;
+    }
+    for (const auto& r : rows) {
+        if (r.empty()) continue;
+        cell(r[0]);
+        ImGui::Indent();
+        for (size_t c = 1; c < r.size(); ++c) {
+            const std::string text = (c < headers.size() && !headers[c].empty() ? headers[c] + " " : "") + r[c].text;
+            if (c > 1) sameLineIfFits(ImGui::CalcTextSize(text.c_str()).x);
+            TextCell t = r[c];
+            t.text = text;
+            cell(t);
+        }
+        ImGui::Unindent();
+    }
+}
+
 void methodsTable(const ReadoutNumbers& n, const SceneState& s) {
     const bool two = s.isTwoKey();
     const bool squad = !two && s.sequenceKind == SequenceMethod::Squad;
-    const ImGuiTableFlags flags = ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg |
-                                  ImGuiTableFlags_SizingFixedFit;
-    if (!ImGui::BeginTable("methods", two ? 6 : 3, flags)) return;
-    // Headers: omega's max/min and the curvature kappa of the path on S^3 (hover for the words).
-    ImGui::TableSetupColumn("method");
-    ImGui::TableSetupColumn("q(h) = (w, x, y, z)");
-    ImGui::TableSetupColumn("|q|");
-    if (two) {
-        char hdr[48];
-        std::snprintf(hdr, sizeof hdr, OMEGA_LC "(h) %s", speedUnit(s));
-        ImGui::TableSetupColumn(hdr);
-        ImGui::TableSetupColumn("max/min");
-        ImGui::TableSetupColumn("\xCE\xBA");
-    }
-    ImGui::TableHeadersRow();
+    char omegaHeader[48];
+    std::snprintf(omegaHeader, sizeof omegaHeader, OMEGA_LC "(h) %s", speedUnit(s));
+    // Headers: omega's max/min and the curvature kappa of the path on S^3.
+    const std::vector<std::string> headers = two
+        ? std::vector<std::string>{"method", "q(h) = (w, x, y, z)", "|q|", omegaHeader, "max/min", "\xCE\xBA"}
+        : std::vector<std::string>{"method", "q(h) = (w, x, y, z)", "|q|"};
+    auto format = [](const char* fmt, auto... v) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, fmt, v...);
+        return std::string(buf);
+    };
+    std::vector<std::vector<TextCell>> rows;
     for (const MethodNumbers& m : n.methods) {
         const Quatd& qh = m.q;
-        ImGui::TableNextRow();
-        ImGui::TableNextColumn();
         // A SQUAD sequence draws one curve whatever the methods: name it so.
-        ImGui::TextColored(methodImColor(m.method), "%s", squad ? "SQUAD" : shortMethodLabel(m.method));
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", squad ? "SQUAD through the keys" : methodLabel(m.method));
-        ImGui::TableNextColumn();
-        ImGui::Text("%+.3f %+.3f %+.3f %+.3f", shownZero(qh.w), shownZero(qh.x), shownZero(qh.y), shownZero(qh.z));
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", formatQuat(qh).c_str());
-        ImGui::TableNextColumn();
-        ImGui::Text("%.4f", m.norm);
+        std::vector<TextCell> r{
+            {squad ? "SQUAD" : shortMethodLabel(m.method), methodImColor(m.method), squad ? "SQUAD through the keys" : methodLabel(m.method)},
+            {format("%+.3f %+.3f %+.3f %+.3f", shownZero(qh.w), shownZero(qh.x), shownZero(qh.y), shownZero(qh.z)), std::nullopt, formatQuat(qh)},
+            {format("%.4f", m.norm), std::nullopt, ""}};
+        if (two) {
+            r.push_back({format("%.3f", speedInUnit(s, m.omega)), std::nullopt, ""});
+            if (!m.omegaMaxOverMin)
+                r.push_back({"(at rest)", ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled), ""});
+            else
+                r.push_back({std::isinf(*m.omegaMaxOverMin) ? std::string("\xE2\x88\x9E") : format("%.3f", *m.omegaMaxOverMin), std::nullopt, ""});
+            r.push_back({format("%.3f", m.curvature), std::nullopt, ""});
+        }
+        rows.push_back(std::move(r));
         if (squad) break;
-        if (!two) continue;
-        ImGui::TableNextColumn();
-        ImGui::Text("%.3f", speedInUnit(s, m.omega));
-        ImGui::TableNextColumn();
-        if (!m.omegaMaxOverMin)
-            ImGui::TextDisabled("(at rest)");
-        else if (std::isinf(*m.omegaMaxOverMin))
-            ImGui::Text("\xE2\x88\x9E");
-        else
-            ImGui::Text("%.3f", *m.omegaMaxOverMin);
-        ImGui::TableNextColumn();
-        ImGui::Text("%.3f", m.curvature);
     }
-    ImGui::EndTable();
+    fittedTable("methods", headers, rows);
     if (two) {
         const auto has = [&](Method m) {
             return std::any_of(n.methods.begin(), n.methods.end(), [m](const MethodNumbers& x) { return x.method == m; });
@@ -158,28 +204,18 @@ void equivalenceTab(const ReadoutNumbers& n, const SceneState& s) {
     const EquivalenceReport& r = *n.equivalence;
     ImGui::TextWrapped("Max over h of the S^3 angle to a long-double great-circle SLERP (%d steps):",
                        r.steps);
-    if (ImGui::BeginTable("equiv", 3, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg)) {
-        ImGui::TableSetupColumn("expression", ImGuiTableColumnFlags_WidthStretch, 3.0f);
-        ImGui::TableSetupColumn("max residual", ImGuiTableColumnFlags_WidthStretch, 1.2f);
-        ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthStretch, 1.0f);
-        ImGui::TableHeadersRow();
-        auto row = [](Method m, double residual, const char* label) {
-            ImGui::TableNextRow();
-            ImGui::TableNextColumn();
-            ImGui::TextColored(methodImColor(m), "%s", label);
-            ImGui::TableNextColumn();
-            ImGui::Text("%.2e rad", residual);
-            ImGui::TableNextColumn();
-            if (residual < kEquivalenceTolerance)
-                ImGui::TextColored(kOkColor, "agrees");
-            else
-                ImGui::TextColored(kErrorColor, "departs");
-        };
-        const Method forms[5] = {Method::Form1, Method::Form2, Method::Form3, Method::Form4, Method::Form5};
-        for (int i = 0; i < 5; ++i) row(forms[i], r.formResidual[size_t(i)], methodLabel(forms[i]));
-        row(Method::Slerp, r.sinFormulaResidual, "sin formula");
-        ImGui::EndTable();
-    }
+    std::vector<std::vector<TextCell>> rows;
+    auto row = [&](Method m, double residual, const char* label) {
+        char res[32];
+        std::snprintf(res, sizeof res, "%.2e rad", residual);
+        const bool agrees = residual < kEquivalenceTolerance;
+        rows.push_back({{label, methodImColor(m), ""}, {res, std::nullopt, ""},
+                        {agrees ? "agrees" : "departs", agrees ? kOkColor : kErrorColor, ""}});
+    };
+    const Method forms[5] = {Method::Form1, Method::Form2, Method::Form3, Method::Form4, Method::Form5};
+    for (int i = 0; i < 5; ++i) row(forms[i], r.formResidual[size_t(i)], methodLabel(forms[i]));
+    row(Method::Slerp, r.sinFormulaResidual, "sin formula");
+    fittedTable("equiv", {"expression", "max residual", ""}, rows);
     ImGui::PushTextWrapPos(0.0f);
     ImGui::Text("sin formula: max ||Slerp(h)| - 1| = %.1e: for unit keys it is unit already "
                 "(rounding only); only non-unit keys would need normalising.",
@@ -208,13 +244,12 @@ void equivalenceTab(const ReadoutNumbers& n, const SceneState& s) {
 void homeworkTab(const ReadoutNumbers& n, SceneState& s, UiState& ui) {
     ImGui::TextWrapped("Homework: for r = (cos(" THETA "/2), u sin(" THETA "/2)), show that r^h = (cos(h" THETA
                        "/2), u sin(h" THETA "/2)), and that SLERP = p (p^-1 q)^h. Compare with exp(h log r).");
-    const float w = ImGui::GetFontSize() * 14.0f;
-    ImGui::SetNextItemWidth(w);
+    fitField("axis u", 9.0f);
     ImGui::InputScalarN("axis u", ImGuiDataType_Double, ui.hwAxis, 3, nullptr, nullptr, "%.3f");
-    ImGui::SetNextItemWidth(w);
+    fitField("angle " THETA " (deg)");
     ImGui::DragScalar("angle " THETA " (deg)", ImGuiDataType_Double, &ui.hwAngleDeg, 0.5f, nullptr,
                       nullptr, "%.2f");
-    ImGui::SetNextItemWidth(w);
+    fitField("h##hw");
     const double h0 = -1.0, h1 = 2.0;
     ImGui::SliderScalar("h##hw", ImGuiDataType_Double, &ui.hwH, &h0, &h1, "%.3f");
     if (s.isTwoKey() && ImGui::Button("use r = p^-1 q and h of the scene")) {
@@ -254,13 +289,14 @@ void homeworkTab(const ReadoutNumbers& n, SceneState& s, UiState& ui) {
 
 } // namespace
 
-void drawReadoutsWindow(SceneState& s, UiState& ui, const PanelsRect& r) {
-    if (r.x1 - r.x0 < 50.0f || r.y1 - r.y0 < 50.0f) return;
+void drawReadoutsWindow(SceneState& s, UiState& ui, const RectPx& r) {
+    if (r.width() < 50.0f || r.height() < 50.0f) return; // hidden (empty) or too small to hold anything
     ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0));
     ImGui::SetNextWindowSize(ImVec2(r.x1 - r.x0, r.y1 - r.y0));
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
     if (ImGui::Begin("Readouts###readouts", nullptr, fixed)) {
+        ImGui::PushTextWrapPos(0.0f); // every text line wraps at the panel's edge
         if (ImGui::BeginTabBar("tabs")) {
             auto flag = [&](int tab) { return ui.selectTab == tab ? ImGuiTabItemFlags_SetSelected : 0; };
             // The numbers `slerpviz report` prints, computed once a frame.
@@ -285,6 +321,7 @@ void drawReadoutsWindow(SceneState& s, UiState& ui, const PanelsRect& r) {
             ImGui::EndTabBar();
             ui.selectTab = -1;
         }
+        ImGui::PopTextWrapPos();
     }
     ImGui::End();
 }

@@ -2,6 +2,8 @@
 // projector at any UI scale, never a stretched bitmap), a dark style and a high-contrast one.
 #include "panels.hpp"
 
+#include "render/layout.hpp"
+
 #include <imgui.h>
 
 #include <cstdio>
@@ -12,7 +14,7 @@ namespace {
 
 constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 // 16 px at scale 1: DejaVu's x-height makes this read like 11 pt at a desktop's 96 dpi.
-constexpr float kBaseFontPx = 16.0f;
+constexpr float kBaseFontPx = kPanelFontPx;
 
 // Latin-1, Greek (Omega, theta, omega), general punctuation (the dash, the bullet),
 // super/subscripts (the ^-1 of p^-1), arrows and mathematical operators (minus, approx, <=).
@@ -84,6 +86,19 @@ void applyUiStyle(float scale, bool highContrast) {
     st.GrabRounding = 3.0f;
     st.ItemSpacing = ImVec2(8.0f, 5.0f);
     st.ScaleAllSizes(scale > 0.0f ? scale : 1.0f);
+}
+
+bool uiFontsOutOfDate(const SceneState& s, const UiState& ui, int displayW, int displayH) {
+    return ui.fontRebuild || ui.loadedFontScale != frameLayout(s, displayW, displayH).panelScale;
+}
+
+bool buildUiFonts(const SceneState& s, UiState& ui, int displayW, int displayH) {
+    const float scale = frameLayout(s, displayW, displayH).panelScale;
+    const bool ttf = loadFonts(scale);
+    applyUiStyle(scale, s.highContrast);
+    ui.loadedFontScale = scale;
+    ui.fontRebuild = false;
+    return ttf;
 }
 
 } // namespace slerpviz

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "panels.hpp"
+#include "render/layout.hpp"
 #include "render/palette.hpp"
 
 #include <imgui.h>
@@ -38,12 +39,22 @@ inline const char* shortMethodLabel(Method m) {
     return "";
 }
 
-void drawReadoutsWindow(SceneState& s, UiState& ui, const PanelsRect& r);
+void drawReadoutsWindow(SceneState& s, UiState& ui, const RectPx& r);
 
 // ui_common.cpp: the status line (also printed), and where the last item was drawn
 // (UiState::widgetRects).
 void setStatus(UiState& ui, std::string text, bool isError);
 void noteRect(UiState& ui, const std::string& name);
+
+// Narrow panels (large UI scales, small windows): rows of widgets wrap instead of running past
+// the panel's edge, and a field leaves room for its label.
+float labelWidth(const char* label);    // the visible part (up to "##") and its spacing; 0 if none
+float buttonWidth(const char* label);
+float checkboxWidth(const char* label); // also radio buttons
+// SameLine() when an item itemWidth wide still fits on the line, else the item starts a new one.
+void sameLineIfFits(float itemWidth);
+// SetNextItemWidth so that the field and its label fill the line (the field at least minEm wide).
+void fitField(const char* label, float minEm = 4.0f);
 
 // key_editor.cpp: the editor of key `key` in ui.editMode; name prefixes its widget rects
 // ("p axis", "key raw", ...). Returns true when the key changed.

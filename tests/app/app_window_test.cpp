@@ -124,10 +124,10 @@ TEST_F(WindowTest, ScreenshotShowsPanelsAndScene) {
         colours.insert(unsigned(img.px[i]) << 16 | unsigned(img.px[i + 1]) << 8 | img.px[i + 2]);
     EXPECT_GT(colours.size(), 500u) << "image is (nearly) uniform";
 
-    // Controls column (panelsLayout: x in [8, 388]): mostly the panel background, with text.
+    // Controls column (frameLayout's controls: x in [8, 328]): mostly the panel background, with text.
     int panel = 0, total = 0, bright = 0;
     for (int y = 60; y < 700; y += 2)
-        for (int x = 12; x < 380; x += 2) {
+        for (int x = 12; x < 320; x += 2) {
             ++total;
             panel += near(img.at(x, y), kPanelR, kPanelG, kPanelB, 4);
             bright += img.at(x, y)[0] > 150 || img.at(x, y)[1] > 150;
@@ -137,7 +137,7 @@ TEST_F(WindowTest, ScreenshotShowsPanelsAndScene) {
 
     // Scene: around the scene's centre (frameLayout) the object and axes differ from the
     // background; far in the bottom-left corner of the scene area it is background.
-    const FrameLayout lay = frameLayout(1280, 720);
+    const FrameLayout lay = frameLayout(SceneState{}, 1280, 720);
     int object = 0, box = 0;
     for (int y = int(lay.sceneCenterPx.y) - 60; y < int(lay.sceneCenterPx.y) + 60; ++y)
         for (int x = int(lay.sceneCenterPx.x) - 60; x < int(lay.sceneCenterPx.x) + 60; ++x) {

@@ -211,7 +211,7 @@ TEST(RenderGeometry, ProgressGraphIsTheDiagonalForSlerpAndAnSCurveForNlerp) {
     s.graphMode = GraphMode::Both;
     const FrameData b = buildFrame(s, 1280, 720);
     const FrameLayout lay = frameLayout(s, 1280, 720);
-    EXPECT_LT(b.graph.panel.x1, lay.graphPanel.x0 + 0.6f * lay.graphPanel.width());
+    EXPECT_LT(b.graph.panel.x1, lay.graph.x0 + 0.6f * lay.graph.width());
     int omegaTitle = 0, progressTitle = 0;
     for (const TextItem& t : b.overlay.texts) {
         omegaTitle += t.text.rfind("angular speed", 0) == 0;

@@ -1,0 +1,135 @@
+// frameLayout(), sceneCamera() and the key marks: the one place that says where things go.
+#include "layout.hpp"
+
+#include "core/measures.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slerpviz {
+
+namespace {
+
+// Ghosts sit this far out along their tip (then one step further for each key sharing it).
+constexpr float kGhostOut = 1.30f, kGhostStep = 0.30f;
+// The lens zoom is fitted at the default camera distance: the wheel still zooms in and out.
+constexpr double kFitDistance = CameraState{}.distance;
+
+glm::vec3 toVec3f(const Vec3d& v) { return {float(v.x), float(v.y), float(v.z)}; }
+
+float sanitisedUiScale(double s) { return std::isfinite(s) ? float(std::clamp(s, 0.5, 4.0)) : 1.0f; }
+
+// The lens zoom that makes a sphere of radius r at the origin fill `fraction` of the room's
+// smaller side, seen from kFitDistance through the scene's field of view. The silhouette of a
+// sphere seen from distance d spans the angle asin(r / d) off the view axis.
+float fittedZoom(const SceneState& s, const RectPx& room, int height, float r, float fraction) {
+    const double fov = std::clamp(s.camera.fovYDeg, 5.0, 120.0) * M_PI / 180.0;
+    const double a = std::asin(std::min(double(r) / kFitDistance, 0.95));
+    const double radiusAtZoom1 = 0.5 * double(height) * std::tan(a) / std::tan(0.5 * fov);
+    const double want = 0.5 * fraction * std::min(room.width(), room.height());
+    return want > 0.0 ? float(want / radiusAtZoom1) : 0.05f;
+}
+
+} // namespace
+
+std::vector<size_t> decoratedKeys(const SceneState& s) {
+    const size_t n = s.sequence.keys.size();
+    if (n > kMaxDecoratedKeys) return {0, n - 1};
+    std::vector<size_t> all(n);
+    for (size_t i = 0; i < n; ++i) all[i] = i;
+    return all;
+}
+
+std::vector<KeyMark> keyMarks(const SceneState& s) {
+    std::vector<KeyMark> marks;
+    const Vec3d axis = unitTraceAxis(s);
+    for (size_t i : decoratedKeys(s)) {
+        const glm::vec3 tip = toVec3f(rotateVector(s.sequence.keys[i].q, axis));
+        const std::string name = s.isTwoKey() ? (i == 0 ? "p" : "q") : std::to_string(i + 1);
+        auto same = std::find_if(marks.begin(), marks.end(), [&](const KeyMark& k) {
+            return glm::length(k.tip - tip) <= 0.05f; // 0.05: ~3 degrees
+        });
+        if (same == marks.end()) {
+            marks.push_back({tip, name, {}, {}});
+            same = marks.end() - 1;
+        } else {
+            same->label += ", " + name;
+        }
+        same->ghostPositions.push_back(tip * (kGhostOut + kGhostStep * float(same->keys.size())));
+        same->keys.push_back(i);
+    }
+    return marks;
+}
+
+float sceneRadius(const SceneState& s) {
+    if (!s.views.sphere) return 1.0f; // the object's axis triad (length 1)
+    // The ghosts' ring, and room for one key stacked on another (two keys: p and q on one tip;
+    // sequences: up to three on one tip). It depends on the number of keys only, so the zoom
+    // stays put while a key is dragged; the key labels sit at 1.10, inside the ring.
+    const int stack = s.isTwoKey() ? 2 : std::min<int>(int(s.sequence.keys.size()), 3);
+    return kGhostOut + kGhostStep * float(stack - 1) + kGhostScale * kModelRadius;
+}
+
+int stripRows(const SceneState& s) {
+    if (s.strip <= 0) return 0;
+    if (s.strip == 1) return 1;
+    return std::clamp(int(shownMethods(s).size()), 1, kMaxStripRows);
+}
+
+FrameLayout frameLayout(const SceneState& s, int width, int height) {
+    FrameLayout l;
+    l.width = std::max(width, 1);
+    l.height = std::max(height, 1);
+    const float w = float(l.width), h = float(l.height);
+    l.pxScale = std::max(h / kReferenceHeightPx, 0.42f);
+    l.textScale = l.pxScale * sanitisedUiScale(s.uiScale);
+    const float m = 8.0f * l.pxScale;
+    const bool editable = s.sequence.keys.size() >= 2;
+    const bool controls = s.showUi && s.views.controls && editable;
+    const bool readouts = s.showUi && s.views.readouts && editable;
+    const bool graph = s.views.graph;
+    const bool landscape = w >= 1.15f * h;
+
+    // The columns: landscape, the controls on the left and a right column of 0.38 w with the
+    // readouts above the graph; portrait, both panels above the graph, which spans the bottom.
+    const float rightW = landscape ? 0.38f * w : 0.30f * w;
+    const float controlsCap = landscape ? 0.34f * w : 0.30f * w;
+    l.panelScale = l.textScale;
+    if (controls) l.panelScale = std::min(l.panelScale, controlsCap / (kMinControlsEm * kPanelFontPx));
+    if (readouts) l.panelScale = std::min(l.panelScale, (rightW - m) / (kMinReadoutsEm * kPanelFontPx));
+    // Half-pixel steps of the font: a window being resized does not rebuild the atlas every frame.
+    l.panelScale = std::max(std::floor(l.panelScale * 32.0f) / 32.0f, 1.0f / 32.0f);
+    const float em = kPanelFontPx * l.panelScale;
+    const float controlsW = std::min(20.0f * em, controlsCap);
+
+    const float graphTop = landscape ? 0.5f * h : 0.64f * h;
+    if (graph) l.graph = landscape ? RectPx{w - rightW, graphTop, w - m, h - m} : RectPx{m, graphTop, w - m, h - m};
+    if (controls) l.controls = {m, m, m + controlsW, landscape ? h - m : graphTop - m};
+    const float panelsBottom = landscape && !graph ? h - m : graphTop - m;
+    if (readouts) l.readouts = {w - rightW, m, w - m, panelsBottom};
+
+    // The scene's room: between the panels (and beside the graph's column in landscape).
+    l.scene.x0 = controls ? l.controls.x1 + m : 0.0f;
+    l.scene.x1 = landscape ? (graph || readouts ? w - rightW - m : w) : (readouts ? l.readouts.x0 - m : w);
+    l.scene.y0 = 0.0f;
+    l.scene.y1 = landscape || !graph ? h : graphTop - m;
+    // The strip's band: 0.12 h a row (one row alone 0.17 h), at most 0.36 h, at the room's foot.
+    const int rows = stripRows(s);
+    if (rows > 0) {
+        const float band = (rows == 1 ? 0.17f : std::min(0.36f, 0.12f * float(rows))) * h;
+        l.strip = {l.scene.x0 + m, l.scene.y1 - band, l.scene.x1 - m, l.scene.y1 - m};
+        l.scene.y1 -= band;
+    }
+    l.scene.x1 = std::max(l.scene.x1, l.scene.x0);
+    l.scene.y1 = std::max(l.scene.y1, l.scene.y0);
+    l.sceneCenterPx = {0.5f * (l.scene.x0 + l.scene.x1), 0.5f * (l.scene.y0 + l.scene.y1)};
+    l.sceneZoom = fittedZoom(s, l.scene, l.height, sceneRadius(s), 0.96f);
+    return l;
+}
+
+CameraMatrices sceneCamera(const SceneState& s, int width, int height) {
+    const FrameLayout lay = frameLayout(s, width, height);
+    return cameraMatrices(s.camera, lay.width, lay.height, lay.sceneCenterPx, lay.sceneZoom);
+}
+
+} // namespace slerpviz

@@ -1,0 +1,91 @@
+// Where everything goes in a width x height window or image, derived once from the scene: the
+// panels' rectangles, the graph's, the strip's, the free room the scene is framed in, and the
+// camera that frames the sphere, its ghosts and labels inside that room. The renderer
+// (buildFrame), the panels (drawPanels), arcball picking, the window and `slerpviz render` all
+// take it from here. GL-free and ImGui-free (GLM only), so tests check it directly.
+//
+// Sizes: the layout is that of a 720 px high window, scaled. pxScale = height / 720 sizes lines
+// and markers; textScale = pxScale * uiScale sizes every text (the panels' font is 16 px times
+// it, the graph's 15 px). So UI scale 1 means the same picture at 720p, 1080p and 4K, and 2 is
+// twice the text of 1. The panels' own scale stops growing where the window cannot hold their
+// columns at their narrowest (kMinControlsEm, kMinReadoutsEm): past it they would clip.
+#pragma once
+
+#include "camera.hpp"
+#include "scene/scene.hpp"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <string>
+#include <vector>
+
+namespace slerpviz {
+
+inline constexpr float kReferenceHeightPx = 720.0f;
+// Radius of the default (and every loaded) model after normalisation, world units: the model sits
+// inside the unit sphere with room for the axis triad (length 1) to reach the sphere.
+inline constexpr float kModelRadius = 0.72f;
+// Per-key decorations (ghost objects, key labels, the graph's key lines and numbers) are drawn
+// for sequences of up to this many keys; longer ones show only the first and last key's: at that
+// density they would be a smear, and every ghost is a draw of the whole model.
+inline constexpr size_t kMaxDecoratedKeys = 64;
+inline constexpr float kPanelFontPx = 16.0f; // ImGui's font at textScale 1
+// The narrowest columns the panels are laid out for, in ems of their font.
+inline constexpr float kMinControlsEm = 15.0f, kMinReadoutsEm = 17.0f;
+
+struct RectPx {
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0; // pixels, origin top-left, y down
+    float width() const { return x1 - x0; }
+    float height() const { return y1 - y0; }
+    bool empty() const { return !(x1 > x0 && y1 > y0); }
+    bool contains(glm::vec2 p) const { return p.x >= x0 && p.x < x1 && p.y >= y0 && p.y < y1; }
+    bool contains(const RectPx& r) const { return r.x0 >= x0 && r.x1 <= x1 && r.y0 >= y0 && r.y1 <= y1; }
+    bool meets(const RectPx& r) const {
+        return !empty() && !r.empty() && r.x0 < x1 && x0 < r.x1 && r.y0 < y1 && y0 < r.y1;
+    }
+    bool operator==(const RectPx&) const = default;
+};
+
+struct FrameLayout {
+    int width = 1, height = 1;
+    float pxScale = 1.0f;    // height / 720, at least 0.42: line widths and markers
+    float textScale = 1.0f;  // pxScale * uiScale: the graph's and the scene's text
+    float panelScale = 1.0f; // the panels' text: textScale, capped where their columns would not fit
+    RectPx controls;         // the controls panel (empty: hidden)
+    RectPx readouts;         // the readouts panel (empty: hidden)
+    RectPx graph;            // the graph panel (empty: hidden)
+    RectPx strip;            // the band of object copies below the sphere (empty: none)
+    RectPx scene;            // the free room: the sphere, ghosts and labels are framed inside it
+    glm::vec2 sceneCenterPx{0.0f};
+    float sceneZoom = 1.0f;  // the lens zoom that frames sceneRadius() at the default distance
+};
+
+// The layout of s at that size: its UI scale, its panels (showUi and views), its graph, its
+// strip (SceneState::strip). Precondition: none (sizes below 1 count as 1).
+FrameLayout frameLayout(const SceneState& s, int width, int height);
+// Rows of the strip: 1 side by side (strip 1), else one per shown method up to kMaxStripRows.
+int stripRows(const SceneState& s);
+// The camera buildFrame() uses for s at that size: use it to hit-test or project in the same
+// pixels as the image.
+CameraMatrices sceneCamera(const SceneState& s, int width, int height);
+
+// A key's mark on the sphere: the traced axis tip, its label ("p", "q", "1, 3") and the
+// translucent copies of the object beside it (keys whose tips coincide share one mark, their
+// ghosts stacked outwards).
+struct KeyMark {
+    glm::vec3 tip{0.0f};
+    std::string label;
+    std::vector<glm::vec3> ghostPositions;
+    std::vector<size_t> keys; // indices into s.sequence.keys, one per ghost
+};
+inline constexpr float kGhostScale = 0.36f; // of the model, whose radius is kModelRadius
+std::vector<KeyMark> keyMarks(const SceneState& s);
+// The keys that get a ghost, a label and a graph line: all, or the ends of a long sequence.
+std::vector<size_t> decoratedKeys(const SceneState& s);
+// The radius about the origin, in world units, that the scene's room is fitted to: the sphere
+// (and the axis triad), the key labels and the ghosts (up to 2 stacked for two keys, 3 for a
+// sequence). It depends on the views and the number of keys, never on the keys' values.
+float sceneRadius(const SceneState& s);
+
+} // namespace slerpviz

@@ -1,0 +1,203 @@
+// The panels at classroom sizes: for every window size and UI scale a teacher uses, no text of
+// the panels runs past its window's content region (what ImGui would clip), the preset grid's
+// labels fit their cells, and the panels' font follows the UI scale relative to the window.
+#include "render/frame.hpp"
+#include "render/layout.hpp"
+#include "ui/arcball.hpp"
+#include "scene/presets.hpp"
+#include "scene/scene_io.hpp"
+#include "ui/panels.hpp"
+
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace slerpviz {
+namespace {
+
+struct Size { int w, h; };
+const Size kSizes[] = {{1024, 768}, {1280, 720}, {1920, 1080}, {3840, 2160}};
+const double kScales[] = {1.0, 1.5, 2.0, 2.5};
+
+class PanelsAtSize {
+public:
+    PanelsAtSize() {
+        ctx_ = ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr;
+        ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+    }
+    ~PanelsAtSize() { ImGui::DestroyContext(ctx_); }
+    PanelsAtSize(const PanelsAtSize&) = delete;
+    PanelsAtSize& operator=(const PanelsAtSize&) = delete;
+
+    // Three frames at that size (windows take their sizes and tables their widths on the
+    // second), with the fonts built as the window builds them.
+    void frames(SceneState& s, UiState& ui, Size size) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.DisplaySize = ImVec2(float(size.w), float(size.h));
+        if (uiFontsOutOfDate(s, ui, size.w, size.h)) {
+            ASSERT_TRUE(buildUiFonts(s, ui, size.w, size.h)) << "DejaVuSans.ttf missing";
+            unsigned char* px = nullptr;
+            int w = 0, h = 0;
+            io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
+            io.Fonts->SetTexID(ImTextureID(1));
+        }
+        for (int i = 0; i < 3; ++i) {
+            ImGui::NewFrame();
+            drawPanels(s, ui);
+            ImGui::Render();
+        }
+    }
+
+    // Opens the collapsed sections (Classroom, Scene file) as a click on their headers would.
+    static void openAllSections() {
+        for (ImGuiWindow* w : GImGui->Windows)
+            if (std::string(w->Name).find("/sections") != std::string::npos)
+                for (const char* header : {"Classroom", "Scene file"}) w->StateStorage.SetInt(w->GetID(header), 1);
+    }
+
+    // Each panel window (and child) whose content reaches past its content region: text ImGui
+    // clips. Tooltips and ImGui's implicit debug window are not panels.
+    static std::vector<std::string> overflowing() {
+        std::vector<std::string> out;
+        for (ImGuiWindow* w : GImGui->Windows) {
+            if (!w->WasActive || w->Hidden || (w->Flags & ImGuiWindowFlags_Tooltip)) continue;
+            const std::string root = w->RootWindow ? w->RootWindow->Name : w->Name;
+            if (root.find("###controls") == std::string::npos && root.find("###readouts") == std::string::npos) continue;
+            const float right = w->ContentRegionRect.Max.x;
+            const float reach = std::max(w->DC.IdealMaxPos.x, w->DC.CursorMaxPos.x);
+            if (reach > right + 1.0f) {
+                char buf[256];
+                std::snprintf(buf, sizeof buf, "%s: content reaches x = %.1f, region ends at %.1f", w->Name, reach, right);
+                out.push_back(buf);
+            }
+        }
+        return out;
+    }
+
+private:
+    ImGuiContext* ctx_;
+};
+
+std::string where(Size z, double scale, const char* what) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%dx%d, UI scale %.1f, %s", z.w, z.h, scale, what);
+    return buf;
+}
+
+// Every tab and section open, for the two-key default, a sequence and the homework answer shown.
+TEST(PanelsLayout, NoTextClippedAtClassroomSizes) {
+    for (const Size z : kSizes)
+        for (const double scale : kScales)
+            for (int variant = 0; variant < 3; ++variant)
+                for (int tab = 0; tab < 3; ++tab) {
+                    PanelsAtSize imgui;
+                    SceneState s = variant == 1 ? presetScene(7) : SceneState{};
+                    if (variant == 2) {
+                        const SceneLoad load = loadSceneFile(SLERPVIZ_SOURCE_DIR "/assets/lessons/squad_sequence.json");
+                        ASSERT_TRUE(load.ok) << load.error;
+                        s = load.state;
+                    }
+                    s.uiScale = scale;
+                    UiState ui;
+                    ui.selectTab = tab;
+                    ui.teacherMode = variant == 0;
+                    ui.status = "screenshot saved: /home/teacher/slerpviz-20261217-101500.png";
+                    imgui.frames(s, ui, z);
+                    PanelsAtSize::openAllSections();
+                    imgui.frames(s, ui, z);
+                    const std::vector<std::string> over = PanelsAtSize::overflowing();
+                    for (const std::string& o : over) ADD_FAILURE() << where(z, scale, ("tab " + std::to_string(tab) + " variant " + std::to_string(variant)).c_str()) << ": " << o;
+                    if (!over.empty()) return; // one picture of the failure is enough
+                }
+}
+
+// The one layout: for every size and scale, with the panels shown and hidden, and for every preset
+// (each has its own keys, so its own ghosts), the sphere's outline and each ghost's lie inside
+// the scene's room, which no panel and not the graph meets; the panels and the graph lie in the
+// window and do not overlap; the arcball's disc is the drawn sphere's within 1 px.
+TEST(FrameLayout, SceneRoomHoldsTheSphereAndGhostsAndNothingCoversIt) {
+    int checked = 0;
+    for (const Size z : kSizes)
+        for (const double scale : kScales)
+            for (const bool panels : {true, false})
+                for (int preset = 0; preset < kPresetCount; ++preset) {
+                    SceneState s = presetScene(preset);
+                    s.camera = CameraState{}; // the framing is for the default distance
+                    s.uiScale = scale;
+                    s.showUi = panels;
+                    const std::string at = where(z, scale, panels ? "panels" : "no panels") + ", preset " + std::to_string(preset + 1);
+                    const FrameLayout lay = frameLayout(s, z.w, z.h);
+                    const RectPx window{0, 0, float(z.w), float(z.h)};
+                    ASSERT_FALSE(lay.scene.empty()) << at;
+                    EXPECT_EQ(lay.controls.empty(), !panels) << at;
+                    EXPECT_EQ(lay.readouts.empty(), !panels) << at;
+                    const RectPx others[] = {lay.controls, lay.readouts, lay.graph};
+                    for (size_t i = 0; i < 3; ++i) {
+                        EXPECT_FALSE(others[i].meets(lay.scene)) << at << ", rect " << i;
+                        if (!others[i].empty()) EXPECT_TRUE(window.contains(others[i])) << at << ", rect " << i;
+                        for (size_t j = i + 1; j < 3; ++j) EXPECT_FALSE(others[i].meets(others[j])) << at << ", " << i << " and " << j;
+                    }
+                    const FrameData f = buildFrame(s, z.w, z.h);
+                    auto inside = [&](const std::vector<glm::vec2>& outline, const char* what) {
+                        ASSERT_FALSE(outline.empty()) << at << ": " << what;
+                        for (const glm::vec2& p : outline)
+                            ASSERT_TRUE(lay.scene.contains(p)) << at << ": " << what << " at (" << p.x << ", " << p.y << ")";
+                    };
+                    const std::vector<glm::vec2> sphere = sphereOutlinePx(f.camera, glm::vec3(0.0f), 1.0f);
+                    inside(sphere, "the sphere");
+                    for (const ModelInstance& g : f.ghosts)
+                        inside(sphereOutlinePx(f.camera, g.position, g.scale * kModelRadius), "a ghost");
+                    const ObjectDisc disc = objectDisc(s, z.w, z.h);
+                    for (const glm::vec2& p : sphere)
+                        ASSERT_NEAR(glm::length(p - disc.centerPx), disc.radiusPx, 1.0f) << at << ": arcball disc";
+                    ++checked;
+                }
+    EXPECT_EQ(checked, 4 * 4 * 2 * kPresetCount);
+}
+
+// Text follows the UI scale, the same at every window size: the graph's labels and the key
+// labels at scale 2 are twice their size at scale 1, and at 1080p 1.5 times their size at 720p;
+// the panels' font (as built) likewise, as long as the panels fit.
+TEST(FrameLayout, TextFollowsTheUiScaleRelativeToTheWindow) {
+    auto textSizes = [](double scale, Size z) {
+        SceneState s;
+        s.uiScale = scale;
+        std::vector<float> sizes;
+        for (const TextItem& t : buildFrame(s, z.w, z.h).overlay.texts) sizes.push_back(t.sizePx);
+        return sizes;
+    };
+    const std::vector<float> one = textSizes(1.0, {1280, 720}), two = textSizes(2.0, {1280, 720});
+    const std::vector<float> big = textSizes(1.0, {1920, 1080});
+    ASSERT_EQ(one.size(), two.size());
+    ASSERT_EQ(one.size(), big.size());
+    ASSERT_GT(one.size(), 10u); // ticks, titles, the legend, p and q
+    for (size_t i = 0; i < one.size(); ++i) {
+        EXPECT_NEAR(two[i], 2.0f * one[i], 1e-3f) << i;
+        EXPECT_NEAR(big[i], 1.5f * one[i], 1e-3f) << i;
+    }
+    // Past the scale at which the columns would be narrower than their minimum (at 1080p
+    // about 1.75) the panels' font stops growing, where the graph's goes on.
+    for (const double scale : {1.0, 1.5, 2.5}) {
+        PanelsAtSize imgui;
+        SceneState s;
+        s.uiScale = scale;
+        UiState ui;
+        imgui.frames(s, ui, {1920, 1080});
+        const FrameLayout lay = frameLayout(s, 1920, 1080);
+        EXPECT_FLOAT_EQ(ImGui::GetFontSize(), kPanelFontPx * lay.panelScale) << scale;
+        if (scale < 2.0)
+            EXPECT_FLOAT_EQ(lay.panelScale, float(scale) * 1.5f) << scale;
+        else
+            EXPECT_LT(lay.panelScale, float(scale) * 1.5f);
+        EXPECT_GE(lay.controls.width(), kMinControlsEm * ImGui::GetFontSize() - 1.0f) << scale;
+    }
+}
+
+} // namespace
+} // namespace slerpviz
