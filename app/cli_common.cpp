@@ -36,6 +36,13 @@ const char* activity = "starting";
 void setActivity(const char* what) { activity = what; }
 const char* currentActivity() { return activity; }
 
+std::string parseThemeFlag(const std::string& text, Theme& out) {
+    const std::optional<Theme> t = parseTheme(text);
+    if (!t) return "--theme " + quotedValue(text) + ": expected " + themeNameList();
+    out = *t;
+    return {};
+}
+
 std::string parseSizeFlag(const std::string& text, int minW, int minH, int maxSide, int& w, int& h) {
     static const std::regex re(R"(^\s*(\d{1,5})\s*[xX]\s*(\d{1,5})\s*$)");
     std::smatch m;

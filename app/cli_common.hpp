@@ -6,6 +6,7 @@
 
 #include "core/interpolate.hpp"
 #include "core/rotation.hpp"
+#include "scene/theme.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -30,6 +31,10 @@ int fail(const char* command, int code, const std::string& message);
 // [minW, maxSide] x [minH, maxSide]. Returns an error message ("--size 'big': expected WxH, e.g.
 // 1280x720", "--size 10x10: each side must be in 16..8192"), empty on success.
 std::string parseSizeFlag(const std::string& text, int minW, int minH, int maxSide, int& w, int& h);
+
+// --theme for the window and render: a name from kThemeNames. Returns an error message
+// ("--theme 'purple': expected dark, light or high-contrast"), empty on success.
+std::string parseThemeFlag(const std::string& text, Theme& out);
 
 // Parses a rotation flag; on success prints the normalisation notice (if any) on stderr.
 bool parseRotationFlag(const char* command, const char* flag, const std::string& text, Quatd& out,

@@ -256,6 +256,8 @@ int runRenderCommand(int argc, char** argv) {
     app.add_option("--graph", graphName, "what the graph plots: omega (angular speed), progress (the angle from p "
                                          "as a share of the whole; two keys) or both side by side")
         ->check(CLI::IsMember({"omega", "progress", "both"}));
+    std::string themeName;
+    app.add_option("--theme", themeName, "colours: " + themeNameList() + " (default: the scene's, else dark)");
     app.add_option("--msaa", msaa, "multisample antialiasing: samples a pixel, 0 (off), 2, 4 or 8; the "
                                    "context may offer fewer (llvmpipe: 4). Default 4, but 0 for --frames "
                                    "on a software rasteriser such as llvmpipe (lines, dots and text are "
@@ -323,6 +325,8 @@ int runRenderCommand(int argc, char** argv) {
         if (std::string e = checkStrip(strip); !e.empty()) return fail(kCmd, kExitUsage, "--strip " + e);
         scene.strip = strip;
     }
+    if (!themeName.empty())
+        if (std::string e = parseThemeFlag(themeName, scene.theme); !e.empty()) return fail(kCmd, kExitUsage, e);
     if (!graphName.empty())
         scene.graphMode = graphName == "progress" ? GraphMode::Progress : graphName == "both" ? GraphMode::Both : GraphMode::Omega;
     if (!modelPath.empty()) scene.modelPath = modelPath;

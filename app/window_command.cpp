@@ -57,13 +57,13 @@ namespace {
 constexpr const char* kCmd = "window";
 
 struct WindowOptions {
-    std::string scenePath, screenshotPath, size, pText, qText;
+    std::string scenePath, screenshotPath, size, pText, qText, theme;
     std::vector<std::string> methodNames;
     std::optional<double> h, uiScale;
     std::optional<int> strip;
     std::string tab;
     int frames = 0; // 0: run until closed
-    bool fullscreen = false, asGiven = false, shortest = false;
+    bool fullscreen = false, windowed = false, asGiven = false, shortest = false;
 };
 
 void glfwErrorCallback(int code, const char* description) {
@@ -141,13 +141,16 @@ Image readBackBuffer(int width, int height) {
     return img;
 }
 
-// The scene from --scene and the flags (as `slerpviz render` takes them). Returns an exit code
-// on error, -1 to go on.
-int buildScene(const WindowOptions& o, SceneState& s) {
+// The scene from --scene and the flags (as `slerpviz render` takes them), over s, which holds
+// the room's settings (window.json): the file's lesson replaces s, its UI scale and theme only
+// where it sets them (room: which), and the flags beat both. Returns an exit code on error, -1
+// to go on.
+int buildScene(const WindowOptions& o, SceneState& s, RoomFields& room) {
     if (!o.scenePath.empty()) {
         SceneLoad load = loadSceneFile(o.scenePath);
         if (!load.ok) return fail(kCmd, load.exitCode, load.error);
-        s = load.state;
+        takeLesson(load, s);
+        room = load.room;
     }
     std::string err;
     if (!o.pText.empty() || !o.qText.empty()) {
@@ -172,6 +175,8 @@ int buildScene(const WindowOptions& o, SceneState& s) {
         if (!(*o.uiScale >= 0.5 && *o.uiScale <= 4.0)) return fail(kCmd, kExitUsage, "--ui-scale must be in 0.5..4");
         s.uiScale = *o.uiScale;
     }
+    if (!o.theme.empty())
+        if (std::string e = parseThemeFlag(o.theme, s.theme); !e.empty()) return fail(kCmd, kExitUsage, e);
     double lo, hi;
     hRange(s, lo, hi);
     if (!(s.h >= lo && s.h <= hi)) {
@@ -268,7 +273,9 @@ int runWindowCommand(int argc, char** argv) {
     auto* sh = cli.add_flag("--shortest", o.shortest, "take the short arc (flip q if p.q < 0)");
     cli.add_flag("--as-given", o.asGiven, "use q as given (long way round when p.q < 0)")->excludes(sh);
     cli.add_option("--size", o.size, "window size WxH, e.g. 1600x900");
-    cli.add_flag("--fullscreen", o.fullscreen, "start fullscreen on the primary monitor");
+    auto* fs = cli.add_flag("--fullscreen", o.fullscreen, "start fullscreen on the primary monitor");
+    cli.add_flag("--windowed", o.windowed, "start in a window (when the saved settings say fullscreen)")->excludes(fs);
+    cli.add_option("--theme", o.theme, "colours: " + themeNameList() + " (default: the saved one, else dark)");
     cli.add_option("--strip", o.strip, "copies of the object below the sphere: 1 side by side, N a strip (0..12)");
     cli.add_option("--ui-scale", o.uiScale, "size of the panels' text and widgets (0.5..4)");
     cli.add_option("--tab", o.tab, "readouts tab shown first: live, equivalence or homework")
@@ -292,11 +299,13 @@ int runWindowCommand(int argc, char** argv) {
     app.configDir = configDir();
     if (auto w = loadWindowSettings(app.configDir)) {
         app.geometry = *w;
-        scene.uiScale = w->uiScale;
-        scene.highContrast = w->highContrast;
         ui.editMode = KeyEditMode(w->editMode);
     }
-    if (int rc = buildScene(o, scene); rc >= 0) return rc;
+    // Room settings (README): the flags, else what the scene file sets explicitly, else the saved
+    // ones, else the defaults.
+    scene.uiScale = app.geometry.uiScale;
+    scene.theme = app.geometry.theme;
+    if (int rc = buildScene(o, scene, ui.sceneRoom); rc >= 0) return rc;
     if (!o.tab.empty()) ui.selectTab = o.tab == "live" ? 0 : (o.tab == "equivalence" ? 1 : 2);
     if (!o.size.empty()) {
         if (std::string e = parseSizeFlag(o.size, kMinWindowWidth, kMinWindowHeight, kMaxWindowSide,
@@ -397,7 +406,7 @@ int runWindowCommand(int argc, char** argv) {
         std::fprintf(stderr, "slerpviz window: cannot set up the renderer: %s\n", e.what());
         exitCode = kExitSoftware;
     }
-    if (o.fullscreen && exitCode == kExitOk) toggleFullscreen(app);
+    if ((o.fullscreen || (app.geometry.fullscreen && !o.windowed)) && exitCode == kExitOk) toggleFullscreen(app);
 
     // ---- loop: poll, new frame, UI, render, swap -------------------------------------------------
     double lastTime = glfwGetTime();
@@ -471,8 +480,11 @@ int runWindowCommand(int argc, char** argv) {
         glfwGetWindowPos(app.window, &app.geometry.x, &app.geometry.y);
         glfwGetWindowSize(app.window, &app.geometry.width, &app.geometry.height);
     }
-    app.geometry.uiScale = scene.uiScale;
-    app.geometry.highContrast = scene.highContrast;
+    // The room keeps its own settings: a lesson's UI scale or theme (set by its file, unchanged
+    // since) is not saved as the room's; one chosen in the panels or by a flag is.
+    if (scene.uiScale != ui.sceneRoom.uiScale) app.geometry.uiScale = scene.uiScale;
+    if (scene.theme != ui.sceneRoom.theme) app.geometry.theme = scene.theme;
+    app.geometry.fullscreen = app.fullscreen;
     app.geometry.editMode = int(ui.editMode);
     if (!app.configDir.empty() && !scripted) {
         if (std::string err = saveWindowSettings(app.configDir, app.geometry); !err.empty())
@@ -486,7 +498,7 @@ int runWindowCommand(int argc, char** argv) {
     // closes, e.g. h after keys sent through XTest. An environment variable, not a flag: no user
     // needs it, and a test's window can be closed by the test's X client, not by --frames.
     if (const char* at = std::getenv("SLERPVIZ_TEST_FINAL_SCENE"); at && *at)
-        if (std::string err = saveSceneFile(at, scene); !err.empty())
+        if (std::string err = saveSceneFile(at, scene, {scene.uiScale, scene.theme}); !err.empty())
             std::fprintf(stderr, "slerpviz: final scene not saved: %s\n", err.c_str());
     app.canvas.reset(); // GL objects: before the context goes
     app.renderer.reset();

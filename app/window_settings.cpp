@@ -50,8 +50,12 @@ std::optional<WindowSettings> loadWindowSettings(const std::string& dir) {
         const double s = j["ui_scale"].get<double>();
         if (s >= 0.5 && s <= 4.0) w.uiScale = s;
     }
-    if (j.contains("high_contrast") && j["high_contrast"].is_boolean())
-        w.highContrast = j["high_contrast"].get<bool>();
+    // "high_contrast": true is what builds before themes saved for that theme.
+    if (j.contains("high_contrast") && j["high_contrast"].is_boolean() && j["high_contrast"].get<bool>())
+        w.theme = Theme::HighContrast;
+    if (j.contains("theme") && j["theme"].is_string())
+        if (const auto t = parseTheme(j["theme"].get<std::string>())) w.theme = *t;
+    if (j.contains("fullscreen") && j["fullscreen"].is_boolean()) w.fullscreen = j["fullscreen"].get<bool>();
     return w;
 }
 
@@ -62,7 +66,8 @@ std::string saveWindowSettings(const std::string& dir, const WindowSettings& w) 
                         {"width", w.width},
                         {"height", w.height},
                         {"ui_scale", w.uiScale},
-                        {"high_contrast", w.highContrast},
+                        {"fullscreen", w.fullscreen},
+                        {"theme", themeName(w.theme)},
                         {"edit_mode", w.editMode}};
     return writeFileAtomic((std::filesystem::path(dir) / "window.json").string(), j.dump(2) + "\n");
 }

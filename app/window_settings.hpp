@@ -1,7 +1,9 @@
 // What the window keeps between runs, in the user's config directory
 // ($XDG_CONFIG_HOME/slerpviz/, else ~/.config/slerpviz/): ImGui's imgui.ini and window.json
-// (window position and size, UI scale, high contrast, key editor mode). GLFW-free.
+// (window position and size, fullscreen, UI scale, theme, key editor mode). GLFW-free.
 #pragma once
+
+#include "scene/theme.hpp"
 
 #include <cstddef>
 #include <optional>
@@ -18,8 +20,9 @@ inline constexpr size_t kMaxSettingsBytes = size_t(1) << 20;
 struct WindowSettings {
     int x = -1, y = -1;          // -1: let the window manager place it
     int width = 1600, height = 900;
+    bool fullscreen = false;     // the window was fullscreen when it closed
     double uiScale = 1.0;
-    bool highContrast = false;
+    Theme theme = Theme::Dark;
     int editMode = 0;            // KeyEditMode as int
 };
 

@@ -5,7 +5,6 @@
 // mesh.frag, plus a glassy rim.
 #version 330 core
 layout(location = 0) in vec3 aCap; // (cos phi, sin phi, t): t = 0 at the centre, 1 on the silhouette
-layout(location = 2) in vec3 aColor;
 uniform mat4 uViewProj;
 uniform mat3 uCapFrame;  // columns u, v, w: w is the unit vector towards the eye
 uniform float uThetaMax; // angle from w to the silhouette, acos(1 / |eye|)
@@ -13,6 +12,8 @@ uniform vec3 uEye;
 uniform vec3 uLightDir; // unit, towards the light
 uniform float uAlpha;
 uniform float uRim;
+uniform vec3 uGlass;    // the theme's tint (render/palette.hpp), and its rim's
+uniform vec3 uRimColor;
 out vec4 vColor;
 void main() {
     float th = aCap.z * uThetaMax;
@@ -20,9 +21,9 @@ void main() {
     vec3 v = normalize(uEye - n);
     float nv = dot(n, v);
     float diffuse = max(dot(n, uLightDir), 0.0);
-    vec3 c = aColor * (0.25 + 0.55 * diffuse + 0.30 * max(nv, 0.0));
+    vec3 c = uGlass * (0.25 + 0.55 * diffuse + 0.30 * max(nv, 0.0));
     float t = 1.0 - clamp(nv, 0.0, 1.0);
     float r = t * t * t;
-    vColor = vec4(mix(c, vec3(0.70, 0.80, 1.00), 0.5 * r), uAlpha + uRim * r);
+    vColor = vec4(mix(c, uRimColor, 0.5 * r), uAlpha + uRim * r);
     gl_Position = uViewProj * vec4(n, 1.0);
 }

@@ -206,7 +206,8 @@ std::optional<std::vector<PixelRect>> damagedRects(const FrameData& a, const Fra
     // Changes that reach everywhere (or nearly): draw the frame whole.
     if (a.width != b.width || a.height != b.height || a.pxScale != b.pxScale || a.background != b.background ||
         a.camera.view != b.camera.view || a.camera.proj != b.camera.proj || a.camera.eye != b.camera.eye ||
-        a.showSphere != b.showSphere || a.sphereAlpha != b.sphereAlpha || !(a.sphereGrid == b.sphereGrid))
+        a.showSphere != b.showSphere || a.sphereAlpha != b.sphereAlpha || a.sphereGlass != b.sphereGlass ||
+        a.sphereRim != b.sphereRim || !(a.sphereGrid == b.sphereGrid))
         return std::nullopt;
 
     Collector c{a, b, {}};

@@ -82,7 +82,7 @@ std::optional<SceneState> referenceScene(const SceneState& s, const char** name)
     return std::nullopt;
 }
 
-glm::vec4 curveColor(const SceneState& s, Method m) { return isSquad(s) ? squadColor() : methodColor(m); }
+glm::vec4 curveColor(const SceneState& s, Method m) { return isSquad(s) ? squadColor(s.theme) : methodColor(m, s.theme); }
 // Legend text: short, so it never runs into the curves ("form 5", not the whole formula, which
 // the panels spell out).
 std::string curveLabel(const SceneState& s, Method m) {
@@ -174,9 +174,9 @@ Curve buildCurve(const SceneState& s, Method m, double h0, double h1) {
     return c;
 }
 
-void addSphereGrid(FrameData& f) {
-    const glm::vec4 grid{0.75f, 0.80f, 0.90f, 0.16f};
-    const glm::vec4 equator{0.80f, 0.85f, 0.95f, 0.30f};
+void addSphereGrid(FrameData& f, const ThemePalette& pal) {
+    const glm::vec4 grid = pal.sphereGrid;
+    const glm::vec4 equator = pal.sphereEquator;
     const float w = 1.0f * f.pxScale;
     constexpr int kSeg = 96;
     constexpr float kPi = 3.14159265358979f;
@@ -206,12 +206,12 @@ void addSphereGrid(FrameData& f) {
     }
 }
 
-void addAxisTriad(FrameData& f, const glm::quat& q) {
+void addAxisTriad(FrameData& f, const glm::quat& q, Theme theme) {
     for (int a = 0; a < 3; ++a) {
         glm::vec3 e(0.0f);
         e[a] = 1.0f;
         Polyline l;
-        l.color = axisColor(a);
+        l.color = axisColor(a, theme);
         l.widthPx = 3.0f * f.pxScale;
         l.points = {glm::vec3(0.0f), q * e};
         f.axes.push_back(std::move(l));
@@ -297,10 +297,11 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
         return glm::vec3(float(p.x0 + tx * p.width()), float(p.y1 - ty * p.height()), 0.0f);
     };
 
-    addPanelFills(o, g.panel, {0.07f, 0.08f, 0.10f, 0.88f}, p, {0.04f, 0.05f, 0.06f, 0.90f});
-    const glm::vec4 gridColor{0.55f, 0.60f, 0.70f, 0.22f};
-    const glm::vec4 textColor{0.88f, 0.90f, 0.94f, 1.0f};
-    const glm::vec4 dimText{0.70f, 0.73f, 0.80f, 1.0f};
+    const ThemePalette& pal = themePalette(s.theme);
+    addPanelFills(o, g.panel, pal.graphPanel, p, pal.graphBox);
+    const glm::vec4 gridColor = pal.graphGrid;
+    const glm::vec4 textColor = pal.text;
+    const glm::vec4 dimText = pal.dimText;
     // y grid and labels: 5 steps of a nice size.
     const double yStep = g.yMax / 5.0;
     for (int i = 0; i <= 5; ++i) {
@@ -329,7 +330,7 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
     o.texts.push_back({seconds ? "t [s]" : "h", {0.5f * (p.x0 + p.x1), p.y1 + 1.75f * font}, textColor, font, TextAlign::Center});
     // Key markers: a dashed vertical line at each key's time, its number above the plot.
     if (!s.isTwoKey()) {
-        const glm::vec4 keyLine{0.95f, 0.95f, 0.97f, 0.50f};
+        const glm::vec4 keyLine = pal.keyLine;
         for (size_t i : decoratedKeys(s)) {
             const double kt = s.sequence.keys[i].time;
             g.keyMarkers.push_back(kt);
@@ -346,7 +347,7 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
     // Curves: measured (solid), closed form (thin dashes, lighter) on top.
     const double hNow = s.h * (s.isTwoKey() ? xScale : 1.0);
     if (reference) {
-        Polyline ref{{}, towardsWhite(methodColor(Method::Slerp), 0.25f), 1.5f * f.pxScale};
+        Polyline ref{{}, towardsWhite(methodColor(Method::Slerp, s.theme), 0.25f), 1.5f * f.pxScale};
         for (size_t i = 0; i < reference->x.size(); ++i)
             ref.points.push_back(toPx(reference->x[i] * (s.isTwoKey() ? xScale : 1.0), reference->omega[i] * yScale));
         for (Polyline& d : dashed(ref, 6.0f * f.pxScale, 4.0f * f.pxScale)) o.lines.push_back(std::move(d));
@@ -363,7 +364,7 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
         }
     }
     // Cursor at the current h, with a dot on each curve.
-    o.lines.push_back({{toPx(hNow, 0.0), toPx(hNow, g.yMax)}, {1.0f, 1.0f, 1.0f, 0.75f}, 1.5f * f.pxScale});
+    o.lines.push_back({{toPx(hNow, 0.0), toPx(hNow, g.yMax)}, pal.cursor, 1.5f * f.pxScale});
     for (Method m : shown) {
         double w = progress ? progressShare(s, orientationAt(s, m, s.h))
                    : s.isTwoKey() ? angularSpeed(m, s.p(), s.q(), s.h, s.interpOptions())
@@ -383,7 +384,7 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
         }
         if (anyClosedForm) {
             o.texts.push_back({"SLERP's: h itself", {lx0 + 2.2f * font, ly}, dimText, small, TextAlign::Left});
-            Polyline cf{{glm::vec3(lx0, ly, 0), glm::vec3(lx0 + 1.8f * font, ly, 0)}, {0.9f, 0.9f, 0.9f, 1.0f}, 1.3f * f.pxScale};
+            Polyline cf{{glm::vec3(lx0, ly, 0), glm::vec3(lx0 + 1.8f * font, ly, 0)}, pal.legendLine, 1.3f * f.pxScale};
             for (Polyline& d : dashed(cf, 4.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
         }
         return;
@@ -396,13 +397,13 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
     }
     if (reference) {
         o.texts.push_back({referenceName, {lx1 - 2.2f * font, ly}, dimText, small, TextAlign::Right});
-        Polyline ref{{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)}, towardsWhite(methodColor(Method::Slerp), 0.25f), 1.5f * f.pxScale};
+        Polyline ref{{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)}, towardsWhite(methodColor(Method::Slerp, s.theme), 0.25f), 1.5f * f.pxScale};
         for (Polyline& d : dashed(ref, 4.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
         ly += 1.25f * font;
     }
     if (anyClosedForm) {
         o.texts.push_back({"closed form", {lx1 - 2.2f * font, ly}, dimText, small, TextAlign::Right});
-        Polyline cf{{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)}, {0.9f, 0.9f, 0.9f, 1.0f}, 1.3f * f.pxScale};
+        Polyline cf{{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)}, pal.legendLine, 1.3f * f.pxScale};
         for (Polyline& d : dashed(cf, 4.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
     }
 }
@@ -432,7 +433,7 @@ void addStrip(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     const float scale = 0.85f * 0.5f * std::min(cellW, cellH) * perPx / kModelRadius;
     double h0 = 0.0, h1 = 1.0;
     if (!s.isTwoKey()) hRange(s, h0, h1);
-    const glm::vec4 dim{0.70f, 0.73f, 0.80f, 1.0f};
+    const glm::vec4 dim = themePalette(s.theme).dimText;
     for (int r = 0; r < rows; ++r)
         for (int k = 0; k < cols; ++k) {
             const Method m = methods[size_t(sideBySide ? k : r)];
@@ -497,8 +498,12 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
     f.object.orientation = glm::quat(float(qd.w), float(qd.x), float(qd.y), float(qd.z));
     f.showObject = s.views.object;
     f.showSphere = s.views.sphere;
-    if (f.showSphere) addSphereGrid(f);
-    if (f.showObject) addAxisTriad(f, f.object.orientation);
+    const ThemePalette& pal = themePalette(s.theme);
+    f.background = pal.background;
+    f.sphereGlass = pal.sphereGlass;
+    f.sphereRim = pal.sphereRim;
+    if (f.showSphere) addSphereGrid(f, pal);
+    if (f.showObject) addAxisTriad(f, f.object.orientation, s.theme);
 
     const Vec3d axis = unitTraceAxis(s);
     if (f.showSphere)
@@ -507,7 +512,7 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
         // Thin and faint: the corners SQUAD rounds (piecewise SLERP through the same keys), or
         // the other arc of q vs -q (SLERP the long way when the short one is shown, and back).
         const MethodTrace ref = buildTrace(*pw, Method::Slerp, axis);
-        glm::vec4 c = methodColor(Method::Slerp);
+        glm::vec4 c = methodColor(Method::Slerp, s.theme);
         c.a = 0.45f;
         f.lines3d.push_back({ref.path, c, 1.2f * f.pxScale, 0.35f});
     }
@@ -522,7 +527,7 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
     // translucent copy of the object at that key's orientation just outside the sphere.
     // Keys whose tips coincide (same traced axis, e.g. a turn about that axis) share one label
     // ("1, 3") and their ghosts stack outwards, so that every key stays visible.
-    const glm::vec4 keyColor{0.95f, 0.95f, 0.97f, 1.0f};
+    const glm::vec4 keyColor = pal.keyLabel;
     if (s.views.sphere) {
         std::vector<std::pair<size_t, glm::vec3>> ghostAt; // key index, position: in key order below
         for (const KeyMark& k : keyMarks(s)) {

@@ -80,7 +80,7 @@ struct ModelInstance {
 };
 
 // One method's trace of the body axis tip on the unit sphere. A SQUAD sequence has one trace,
-// whatever the methods (method: the first one; colour: squadColor()).
+// whatever the methods (method: the first one; colour: squadColor(theme)).
 struct MethodTrace {
     Method method = Method::Slerp;
     glm::vec4 color{1.0f};
@@ -114,6 +114,7 @@ struct FrameData {
                                        // tips coincide are stacked outwards)
     bool showSphere = true;
     float sphereAlpha = 0.10f;
+    glm::vec3 sphereGlass{0.50f, 0.62f, 0.85f}, sphereRim{0.70f, 0.80f, 1.00f}; // the theme's (palette.hpp)
     std::vector<Polyline> sphereGrid;  // drawn before the traces
     std::vector<Polyline> axes;        // body-axis triad of the object (opaque)
     std::vector<Polyline> lines3d;     // traces

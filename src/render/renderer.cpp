@@ -44,7 +44,7 @@ IndexedMesh sphereCapMesh() {
     };
     static constexpr Ring kRings[] = {{0.0f, 1}, {0.3f, 16}, {0.55f, 32}, {0.75f, 64}, {0.88f, 128}, {0.96f, 128}, {1.0f, 128}};
     IndexedMesh m;
-    const glm::vec3 c{0.50f, 0.62f, 0.85f};
+    const glm::vec3 c{1.0f}; // unused: glass.vert takes the theme's tint (FrameData::sphereGlass)
     std::vector<GLuint> first; // index of each ring's first vertex
     for (const Ring& r : kRings) {
         first.push_back(GLuint(m.vertices.size()));
@@ -209,6 +209,8 @@ void Renderer::drawGlassSphere(const FrameData& f) {
     glUniform3fv(uniform(glassProgram_, "uLightDir"), 1, glm::value_ptr(keyLight(f)));
     glUniform1f(uniform(glassProgram_, "uAlpha"), f.sphereAlpha);
     glUniform1f(uniform(glassProgram_, "uRim"), 0.35f);
+    glUniform3fv(uniform(glassProgram_, "uGlass"), 1, glm::value_ptr(f.sphereGlass));
+    glUniform3fv(uniform(glassProgram_, "uRimColor"), 1, glm::value_ptr(f.sphereRim));
     glBindVertexArray(sphereCap_.vao.id());
     glDrawElements(GL_TRIANGLES, sphereCap_.count, GL_UNSIGNED_INT, nullptr);
     SLERPVIZ_GL_CHECK();

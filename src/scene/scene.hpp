@@ -5,6 +5,7 @@
 
 #include "core/interpolate.hpp"
 #include "core/sequence.hpp"
+#include "theme.hpp"
 
 #include <optional>
 #include <string>
@@ -59,8 +60,8 @@ struct SceneState {
 
     bool showUi = true;        // H: all panels shown or hidden
     ViewSet views;
-    double uiScale = 1.0;
-    bool highContrast = false;
+    double uiScale = 1.0;      // room settings (README: Room settings): window.json, flags,
+    Theme theme = Theme::Dark; // or a scene file that sets them explicitly
     GraphMode graphMode = GraphMode::Omega;
     // Copies of the object below the sphere: 0 none; 1 one per shown method, side by side, each
     // turned by its own method at h; N >= 2 a strip of N copies at equal h from the first key to

@@ -162,7 +162,8 @@ const char* playModeName(PlayMode m) {
 
 } // namespace
 
-SceneState strict::readScene(const json& root) {
+SceneState strict::readScene(const json& root, RoomFields* room) {
+    RoomFields set;
     object(root, "(document)");
     rejectUnknown(root,
                   {"format", "version", "keys", "methods", "sequence", "sign_align", "path",
@@ -242,7 +243,7 @@ SceneState strict::readScene(const json& root) {
     }
     if (root.contains("view")) {
         const json& v = object(root["view"], "view");
-        rejectUnknown(v, {"show_ui", "ui_scale", "high_contrast", "graph", "strip"}, "view");
+        rejectUnknown(v, {"show_ui", "ui_scale", "theme", "high_contrast", "graph", "strip"}, "view");
         if (v.contains("strip")) {
             if (!v["strip"].is_number_integer()) fail("view.strip", "expected an integer from 0 to 12");
             check("view.strip", checkStrip(v["strip"].get<long long>()));
@@ -252,10 +253,23 @@ SceneState strict::readScene(const json& root) {
             s.graphMode = choice<GraphMode>(v["graph"], "view.graph",
                                             {{"omega", GraphMode::Omega}, {"progress", GraphMode::Progress}, {"both", GraphMode::Both}});
         if (v.contains("show_ui")) s.showUi = boolean(v["show_ui"], "view.show_ui");
-        if (v.contains("high_contrast")) s.highContrast = boolean(v["high_contrast"], "view.high_contrast");
+        // The field before themes: true is the high-contrast theme; false, which every scene
+        // saved then wrote, says nothing (it was the default, not a choice of the file).
+        if (v.contains("high_contrast") && boolean(v["high_contrast"], "view.high_contrast")) {
+            s.theme = Theme::HighContrast;
+            set.theme = s.theme;
+        }
+        if (v.contains("theme")) {
+            const std::string name = string(v["theme"], "view.theme");
+            const std::optional<Theme> t = parseTheme(name);
+            if (!t) fail("view.theme", "expected " + themeNameList("\"") + ", got " + jsonString(name));
+            s.theme = *t;
+            set.theme = s.theme;
+        }
         if (v.contains("ui_scale")) {
             s.uiScale = number(v["ui_scale"], "view.ui_scale");
             check("view.ui_scale", checkUiScale(s.uiScale));
+            set.uiScale = s.uiScale;
         }
     }
     if (root.contains("camera")) {
@@ -279,6 +293,7 @@ SceneState strict::readScene(const json& root) {
         }
     }
     if (root.contains("model")) s.modelPath = string(root["model"], "model");
+    if (room) *room = set;
     return s;
 }
 
@@ -402,13 +417,21 @@ void applyPlay(const PlayChange& c, SceneState& s) {
 
 SceneLoad parseScene(const std::string& text) {
     return strict::readDocument<SceneLoad>(text, "scene", [](const json& root, SceneLoad& out) {
-        out.state = strict::readScene(root);
+        out.state = strict::readScene(root, &out.room);
     });
+}
+
+void takeLesson(const SceneLoad& load, SceneState& s) {
+    const double uiScale = s.uiScale;
+    const Theme theme = s.theme;
+    s = load.state;
+    if (!load.room.uiScale) s.uiScale = uiScale;
+    if (!load.room.theme) s.theme = theme;
 }
 
 SceneLoad loadSceneFile(const std::string& path) { return strict::loadDocumentFile<SceneLoad>(path, parseScene); }
 
-std::string sceneToJson(const SceneState& s) {
+std::string sceneToJson(const SceneState& s, RoomFields room) {
     json root;
     root["format"] = kSceneFormat;
     root["version"] = kSceneVersion;
@@ -430,10 +453,10 @@ std::string sceneToJson(const SceneState& s) {
     root["duration_s"] = s.durationSec;
     root["play"] = {{"playing", s.playing}, {"mode", playModeName(s.playMode)}, {"speed", s.playSpeed}};
     root["view"] = {{"show_ui", s.showUi},
-                    {"ui_scale", s.uiScale},
-                    {"high_contrast", s.highContrast},
                     {"graph", s.graphMode == GraphMode::Progress ? "progress" : s.graphMode == GraphMode::Both ? "both" : "omega"},
                     {"strip", s.strip}};
+    if (room.uiScale) root["view"]["ui_scale"] = s.uiScale;
+    if (room.theme) root["view"]["theme"] = themeName(s.theme);
     root["camera"] = {{"yaw_deg", s.camera.yawDeg},
                       {"pitch_deg", s.camera.pitchDeg},
                       {"distance", s.camera.distance},
@@ -442,8 +465,8 @@ std::string sceneToJson(const SceneState& s) {
     return root.dump(2) + "\n";
 }
 
-std::string saveSceneFile(const std::string& path, const SceneState& s) {
-    return writeFileAtomic(path, sceneToJson(s));
+std::string saveSceneFile(const std::string& path, const SceneState& s, RoomFields room) {
+    return writeFileAtomic(path, sceneToJson(s, room));
 }
 
 } // namespace slerpviz

@@ -16,9 +16,19 @@ namespace slerpviz {
 inline constexpr const char* kSceneFormat = "slerpviz-scene";
 inline constexpr int kSceneVersion = 1;
 
+// The room settings a scene file names (view.ui_scale, view.theme, or the old
+// view.high_contrast: true), with their values; nullopt where it names none. They belong to the
+// room (window.json, flags): a file changes them only where it says so; the rest of a scene is
+// the lesson.
+struct RoomFields {
+    std::optional<double> uiScale;
+    std::optional<Theme> theme;
+};
+
 struct SceneLoad {
     bool ok = false;
     SceneState state;
+    RoomFields room; // which room settings the file set explicitly
     std::string error; // e.g. "keys[1].quat: zero-length quaternion"
     int exitCode = 0;  // 0 ok, 65 bad content, 66 missing or unreadable file
 };
@@ -35,9 +45,16 @@ void applyPlay(const PlayChange& c, SceneState& s);
 SceneLoad parseScene(const std::string& jsonText);
 SceneLoad loadSceneFile(const std::string& path);
 
-std::string sceneToJson(const SceneState& s);
+// The lesson of `load` into s: everything the file holds, but the room settings (UI scale,
+// theme) only where the file set them; s keeps its own otherwise. The window opening a scene
+// (--scene, the load button) goes through here, so that a lesson never resets the room.
+void takeLesson(const SceneLoad& load, SceneState& s);
+
+// Saved scenes leave the room settings out (they belong to the room, not to the lesson) but for
+// those `room` names, written with s's values: a lesson loaded with its own theme keeps one.
+std::string sceneToJson(const SceneState& s, RoomFields room = {});
 
 // Written through OutputFile (io/output_file.hpp): atomically, nothing lost on failure.
-std::string saveSceneFile(const std::string& path, const SceneState& s);
+std::string saveSceneFile(const std::string& path, const SceneState& s, RoomFields room = {});
 
 } // namespace slerpviz

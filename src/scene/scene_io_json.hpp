@@ -70,8 +70,9 @@ E choice(const json& j, const std::string& where,
     fail(where, "expected " + names + ", got " + jsonString(v));
 }
 
-// The scene document at root (format, version and every field), as parseScene reads it.
-SceneState readScene(const json& root);
+// The scene document at root (format, version and every field), as parseScene reads it; room
+// (when given) says which room settings the document set.
+SceneState readScene(const json& root, RoomFields* room = nullptr);
 
 // The loaders' frame, for a result with ok, error and exitCode (SceneLoad, DeckLoad): parse
 // text strictly, then read(root, result), which fills the result or throws FieldError.

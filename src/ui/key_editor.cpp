@@ -116,7 +116,7 @@ bool keyEditor(const char* label, const char* name, SceneState& s, UiState& ui, 
         ImGui::SameLine();
         // |input| - 1 beyond 1e-9 is what parseRotation also calls "not unit".
         if (std::isfinite(n) && std::fabs(n - 1.0) > 1e-9 && n > 0.0)
-            ImGui::TextColored(kWarnColor, "|input| = %.4f, used normalised", n);
+            ImGui::TextColored(warnColor(), "|input| = %.4f, used normalised", n);
         else if (n > 0.0)
             ImGui::TextDisabled("|input| = 1");
         break;
@@ -128,7 +128,7 @@ bool keyEditor(const char* label, const char* name, SceneState& s, UiState& ui, 
         b.error.clear();
         changed = true;
     }
-    if (!b.error.empty()) ImGui::TextColored(kErrorColor, "%s", b.error.c_str());
+    if (!b.error.empty()) ImGui::TextColored(errorColor(), "%s", b.error.c_str());
     ImGui::TextDisabled("= (%.4f, %.4f, %.4f, %.4f)", q.w, q.x, q.y, q.z);
     ImGui::PopID();
     return changed;

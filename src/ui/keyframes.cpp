@@ -53,7 +53,7 @@ void keyframeList(SceneState& s, UiState& ui) {
                                 true, "A copy of the key chosen under 'drag object rotates'.");
         if (dup) report(ui, duplicateKey(s, s.selectedKey));
         if (!ui.keyframeMessage.empty() && ui.keyframeMessageIsError)
-            ImGui::TextColored(kErrorColor, "%s", ui.keyframeMessage.c_str());
+            ImGui::TextColored(errorColor(), "%s", ui.keyframeMessage.c_str());
         return;
     }
     // A long list scrolls after 7 rows.
@@ -98,7 +98,7 @@ void keyframeList(SceneState& s, UiState& ui) {
                         aa.axis.y, aa.axis.z);
             if (k > 0 && dot4(keys[k - 1].q, keys[k].q) < 0.0) {
                 ImGui::SameLine();
-                ImGui::TextColored(kWarnColor, "\xC2\xB7<0");
+                ImGui::TextColored(warnColor(), "\xC2\xB7<0");
                 if (ImGui::IsItemHovered())
                     ImGui::SetTooltip("dot with the previous key < 0: the same rotation as its "
                                       "negative,\non the far side of S^3 (see sign align)");
@@ -131,7 +131,7 @@ void keyframeList(SceneState& s, UiState& ui) {
         report(ui, moveKey(s, sel, +1));
     if (!ui.keyframeMessage.empty()) {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextColored(ui.keyframeMessageIsError ? kErrorColor : kOkColor, "%s",
+        ImGui::TextColored(ui.keyframeMessageIsError ? errorColor() : okColor(), "%s",
                            ui.keyframeMessage.c_str());
         ImGui::PopTextWrapPos();
     }
@@ -162,7 +162,7 @@ void sequenceControls(SceneState& s, UiState& ui) {
         negative += dot4(s.sequence.keys[i - 1].q, s.sequence.keys[i].q) < 0.0 ? 1 : 0;
     sameLineIfFits(ImGui::CalcTextSize("(no key has dot < 0)").x);
     if (negative > 0)
-        ImGui::TextColored(s.signAlign ? kOkColor : kWarnColor, "%d key%s with dot < 0 %s", negative,
+        ImGui::TextColored(s.signAlign ? okColor() : warnColor(), "%d key%s with dot < 0 %s", negative,
                            negative == 1 ? "" : "s", s.signAlign ? "negated" : "as given");
     else
         ImGui::TextDisabled("(no key has dot < 0)");
@@ -217,7 +217,7 @@ void timeline(SceneState& s, UiState& ui) {
     const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
     dl->AddRectFilled(ImVec2(x0, yMid - font * 0.12f), ImVec2(x1, yMid + font * 0.12f), track, 2.0f);
     const ImU32 keyCol = ImGui::GetColorU32(ImVec4(0.95f, 0.95f, 0.97f, 1.0f));
-    const ImU32 selCol = ImGui::GetColorU32(kWarnColor);
+    const ImU32 selCol = ImGui::GetColorU32(warnColor());
     for (size_t i = 0; i < keys.size(); ++i) {
         const double kt = keys[i].time;
         const float x = toX(kt), r = font * 0.32f;

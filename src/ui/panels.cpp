@@ -78,7 +78,7 @@ void keysSection(SceneState& s, UiState& ui) {
         ImGui::RadioButton("q##drag", &s.selectedKey, 1);
         if (ui.arcballDragging) {
             sameLineIfFits(ImGui::CalcTextSize("(dragging)").x);
-            ImGui::TextColored(kWarnColor, "(dragging)");
+            ImGui::TextColored(warnColor(), "(dragging)");
         }
     }
 
@@ -122,11 +122,11 @@ void keysSection(SceneState& s, UiState& ui) {
     if (!s.isTwoKey()) return;
     const double d = dot4(p, q);
     if (d < 0.0) {
-        ImGui::TextColored(kWarnColor, "p\xC2\xB7q = %+.4f  < 0: %s", d,
+        ImGui::TextColored(warnColor(), "p\xC2\xB7q = %+.4f  < 0: %s", d,
                            s.path == Path::Shortest ? "shortest arc uses -q"
                                                     : "long way round (as given)");
     } else {
-        ImGui::TextColored(kOkColor, "p\xC2\xB7q = %+.4f  \xE2\x89\xA5 0: q is on the short arc", d);
+        ImGui::TextColored(okColor(), "p\xC2\xB7q = %+.4f  \xE2\x89\xA5 0: q is on the short arc", d);
     }
 }
 
@@ -234,7 +234,7 @@ void methodsSection(SceneState& s, UiState& ui) {
             ImGui::EndCombo();
         }
     }
-    if (s.methods.empty()) ImGui::TextColored(kWarnColor, "no method shown: the object uses SLERP");
+    if (s.methods.empty()) ImGui::TextColored(warnColor(), "no method shown: the object uses SLERP");
 }
 
 // ---- view, classroom and file --------------------------------------------------------------
@@ -250,8 +250,18 @@ void classroomSection(SceneState& s, UiState& ui) {
     } else if (ImGui::IsItemActive()) {
         s.uiScale = scale;
     }
-    sameLineIfFits(checkboxWidth("high contrast"));
-    if (ImGui::Checkbox("high contrast", &s.highContrast)) ui.fontRebuild = true;
+    // The theme: a radio button each, wrapping as the panel narrows.
+    ImGui::TextUnformatted("theme:");
+    int theme = int(s.theme);
+    for (const auto& [name, value] : kThemeNames) {
+        sameLineIfFits(checkboxWidth(name));
+        ImGui::RadioButton(name, &theme, int(value));
+        noteRect(ui, std::string("theme ") + name);
+    }
+    if (Theme(theme) != s.theme) {
+        s.theme = Theme(theme);
+        ui.fontRebuild = true;
+    }
 
     const char* fullLabel = ui.fullscreen ? "windowed (F11)" : "fullscreen (F11)";
     if (ImGui::Button(fullLabel)) ui.requestFullscreenToggle = true;
@@ -305,7 +315,7 @@ void fileSection(SceneState& s, UiState& ui) {
     const bool save = ImGui::Button("save");
     noteRect(ui, "save");
     if (save) {
-        const std::string err = saveSceneFile(ui.scenePath, s);
+        const std::string err = saveSceneFile(ui.scenePath, s, ui.sceneRoom);
         if (err.empty())
             setStatus(ui, "saved scene to " + ui.scenePath, false);
         else
@@ -317,10 +327,12 @@ void fileSection(SceneState& s, UiState& ui) {
     if (load) {
         SceneLoad loaded = loadSceneFile(ui.scenePath);
         if (loaded.ok) {
-            const bool restyle = loaded.state.uiScale != s.uiScale || loaded.state.highContrast != s.highContrast;
+            // The lesson, not the room: UI scale and theme change only where the file sets them.
+            const SceneState before = s;
             loaded.state.selectedKey = std::clamp(s.selectedKey, 0, int(loaded.state.sequence.keys.size()) - 1);
-            s = loaded.state;
-            ui.fontRebuild = ui.fontRebuild || restyle;
+            takeLesson(loaded, s);
+            ui.sceneRoom = loaded.room;
+            ui.fontRebuild = ui.fontRebuild || s.uiScale != before.uiScale || s.theme != before.theme;
             setStatus(ui, "loaded " + ui.scenePath, false);
         } else {
             setStatus(ui, "load failed (scene kept): " + loaded.error, true);
@@ -351,7 +363,7 @@ void presetsSection(SceneState& s, UiState& ui) {
     }
     if (ui.lastPreset >= 0) {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextColored(kWarnColor, "%s", presetHint(ui.lastPreset));
+        ImGui::TextColored(warnColor(), "%s", presetHint(ui.lastPreset));
         ImGui::PopTextWrapPos();
     }
 }
@@ -444,7 +456,7 @@ void applyPreset(SceneState& s, UiState& ui, int index) {
     if (index < 0 || index >= kPresetCount) return;
     SceneState next = presetScene(index);
     next.uiScale = s.uiScale;
-    next.highContrast = s.highContrast;
+    next.theme = s.theme;
     next.showUi = s.showUi;
     // The preset's own camera: each one faces what it is about (presets.cpp).
     next.durationSec = s.durationSec;
@@ -503,6 +515,7 @@ void advancePlayback(SceneState& s, UiState& ui, double dtSec) {
 }
 
 void drawPanels(SceneState& s, UiState& ui) {
+    setPanelTheme(s.theme);
     handleShortcuts(s, ui); // empties ui.pendingKeys, also with shortcuts off
     const ImGuiIO& io = ImGui::GetIO();
     const FrameLayout lay = frameLayout(s, int(io.DisplaySize.x), int(io.DisplaySize.y));
@@ -539,7 +552,7 @@ void drawPanels(SceneState& s, UiState& ui) {
             if (!ui.status.empty()) {
                 ImGui::Separator();
                 ImGui::PushTextWrapPos(0.0f);
-                ImGui::TextColored(ui.statusIsError ? kErrorColor : ImGui::GetStyleColorVec4(ImGuiCol_Text),
+                ImGui::TextColored(ui.statusIsError ? errorColor() : ImGui::GetStyleColorVec4(ImGuiCol_Text),
                                    "%s", ui.status.c_str());
                 ImGui::PopTextWrapPos();
                 noteRect(ui, "status");

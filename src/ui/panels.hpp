@@ -12,6 +12,7 @@
 
 #include "core/rotation.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_io.hpp"
 
 #include <map>
 #include <string>
@@ -121,7 +122,7 @@ struct UiState {
     bool requestScreenshot = false;
     bool requestFullscreenToggle = false;
     bool requestResetView = false;
-    bool fontRebuild = false;      // uiScale or contrast changed: call loadFonts/applyUiStyle again
+    bool fontRebuild = false;      // uiScale or theme changed: call loadFonts/applyUiStyle again
     float loadedFontScale = 0.0f;  // the scale the current atlas was built at
 
     // The arcball drag of the object (driven by the window; the panels show whether it is on).
@@ -130,6 +131,9 @@ struct UiState {
 
     // Scene file box, and the CSV export beside it (the bytes of `slerpviz sample --scene`).
     std::string scenePath = "scene.json";
+    // The room settings the open scene file set explicitly (UI scale, theme): saving writes
+    // those, and only those, back into it (README: Room settings).
+    RoomFields sceneRoom;
     std::string csvPath = "samples.csv";
     int csvSteps = 100;
 
@@ -170,8 +174,9 @@ struct UiState {
 // Clears io.Fonts first. Falls back to ImGui's built-in font (at its size) and returns false when
 // the TTF is missing. The caller re-uploads the atlas texture (ImGui_ImplOpenGL3_*FontsTexture).
 bool loadFonts(float scale);
-// Dark (default) or high-contrast style, sizes scaled by scale. Resets the style first.
-void applyUiStyle(float scale, bool highContrast);
+// The theme's style (dark, light or high contrast; colours from render/palette.hpp), sizes scaled
+// by scale. Resets the style first.
+void applyUiStyle(float scale, Theme theme);
 
 // The fonts and style the panels need for s in a display of that size are built at frameLayout's
 // panelScale (the UI scale relative to a 720 px high display). Out of date when that scale or the

@@ -188,9 +188,9 @@ void equivalenceSummary(const ReadoutNumbers& n) {
     ImGui::Spacing();
     ImGui::PushTextWrapPos(0.0f);
     if (agree == 5)
-        ImGui::TextColored(kOkColor, "all five lecture forms agree with SLERP here");
+        ImGui::TextColored(okColor(), "all five lecture forms agree with SLERP here");
     else
-        ImGui::TextColored(kWarnColor, "%d of the five forms agree with SLERP%s (see Equivalence)", agree,
+        ImGui::TextColored(warnColor(), "%d of the five forms agree with SLERP%s (see Equivalence)", agree,
                            r.form5.agrees() ? "" : form5CauseShort(r.form5.verdict));
     ImGui::PopTextWrapPos();
 }
@@ -210,7 +210,7 @@ void equivalenceTab(const ReadoutNumbers& n, const SceneState& s) {
         std::snprintf(res, sizeof res, "%.2e rad", residual);
         const bool agrees = residual < kEquivalenceTolerance;
         rows.push_back({{label, methodImColor(m), ""}, {res, std::nullopt, ""},
-                        {agrees ? "agrees" : "departs", agrees ? kOkColor : kErrorColor, ""}});
+                        {agrees ? "agrees" : "departs", agrees ? okColor() : errorColor(), ""}});
     };
     const Method forms[5] = {Method::Form1, Method::Form2, Method::Form3, Method::Form4, Method::Form5};
     for (int i = 0; i < 5; ++i) row(forms[i], r.formResidual[size_t(i)], methodLabel(forms[i]));
@@ -231,7 +231,7 @@ void equivalenceTab(const ReadoutNumbers& n, const SceneState& s) {
     ImGui::Text("form 5 is SLERP iff log p || log q' and |log p - log q'| <= \xCF\x80:");
     ImGui::Text("  |log p x log q'| = %.2e, |log p - log q'| = %.4f (\xCF\x80 = 3.1416), |pq - qp| = %.2e",
                 r.form5.logCross, r.form5.logDistance, r.commutatorNorm);
-    ImGui::TextColored(r.form5.agrees() ? kOkColor : kWarnColor, "%s.", form5VerdictText(r.form5.verdict));
+    ImGui::TextColored(r.form5.agrees() ? okColor() : warnColor(), "%s.", form5VerdictText(r.form5.verdict));
     if (!r.form5.agrees())
         ImGui::Text("What shows it (its speed may be constant): its path is up to %.3f rad from SLERP's, "
                     "curvature on S^3 at h = 1/2: %.3f (SLERP: 1).",
@@ -261,7 +261,7 @@ void homeworkTab(const ReadoutNumbers& n, SceneState& s, UiState& ui) {
     const Vec3d axis(ui.hwAxis[0], ui.hwAxis[1], ui.hwAxis[2]);
     const double len = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
     if (!(len > 1e-12) || !std::isfinite(len) || !std::isfinite(ui.hwAngleDeg)) {
-        ImGui::TextColored(kErrorColor, "the axis must be a non-zero vector");
+        ImGui::TextColored(errorColor(), "the axis must be a non-zero vector");
         return;
     }
     const HomeworkNumbers hw = homeworkNumbers(fromAxisAngleDeg(axis, ui.hwAngleDeg), ui.hwH);
@@ -276,7 +276,7 @@ void homeworkTab(const ReadoutNumbers& n, SceneState& s, UiState& ui) {
     if (!shown) return;
     ImGui::Text("closed form  = (%+.6f, %+.6f, %+.6f, %+.6f)", hw.closedForm.w, hw.closedForm.x, hw.closedForm.y,
                 hw.closedForm.z);
-    ImGui::TextColored(hw.difference < 1e-12 ? kOkColor : kWarnColor, "|difference| = %.2e", hw.difference);
+    ImGui::TextColored(hw.difference < 1e-12 ? okColor() : warnColor(), "|difference| = %.2e", hw.difference);
     if (s.isTwoKey()) {
         // The homework's answer: Slerp(p, q, h) = p r^h with r = p^-1 q.
         const Quatd& answer = n.homeworkAnswer;

@@ -1,8 +1,10 @@
 // Fonts and colours of the panels: DejaVu Sans rasterised at the scaled size (crisp on a
-// projector at any UI scale, never a stretched bitmap), a dark style and a high-contrast one.
+// projector at any UI scale, never a stretched bitmap), and a style per theme: dark, light (dark
+// text on near-white, for slides and bright rooms) and high contrast.
 #include "panels.hpp"
 
 #include "render/layout.hpp"
+#include "render/palette.hpp"
 
 #include <imgui.h>
 
@@ -40,16 +42,18 @@ bool loadFonts(float scale) {
     return false;
 }
 
-void applyUiStyle(float scale, bool highContrast) {
+void applyUiStyle(float scale, Theme theme) {
     ImGuiStyle& st = ImGui::GetStyle();
     st = ImGuiStyle();
-    if (highContrast) {
+    const ThemePalette& pal = themePalette(theme);
+    const ImVec4 panelBg(pal.panelBg.r, pal.panelBg.g, pal.panelBg.b, pal.panelBg.a);
+    if (theme == Theme::HighContrast) {
         ImGui::StyleColorsDark(&st);
         ImVec4* c = st.Colors;
         const ImVec4 black(0, 0, 0, 1), white(1, 1, 1, 1), yellow(1.0f, 0.92f, 0.0f, 1);
         c[ImGuiCol_Text] = white;
         c[ImGuiCol_TextDisabled] = ImVec4(0.8f, 0.8f, 0.8f, 1);
-        c[ImGuiCol_WindowBg] = black;
+        c[ImGuiCol_WindowBg] = panelBg; // black
         c[ImGuiCol_ChildBg] = black;
         c[ImGuiCol_PopupBg] = black;
         c[ImGuiCol_Border] = white;
@@ -74,11 +78,25 @@ void applyUiStyle(float scale, bool highContrast) {
         c[ImGuiCol_Separator] = white;
         st.WindowBorderSize = 2.0f;
         st.FrameBorderSize = 1.0f;
+    } else if (theme == Theme::Light) {
+        // ImGui's light style, its text darker (0.09 on 0.97: 17:1) and the disabled text at
+        // 0.35 (7:1), not ImGui's 0.60 (3.3:1): readable across a bright room.
+        ImGui::StyleColorsLight(&st);
+        ImVec4* c = st.Colors;
+        const ImVec4 ink(0.06f, 0.07f, 0.09f, 1.0f);
+        c[ImGuiCol_Text] = ink;
+        c[ImGuiCol_TextDisabled] = ImVec4(0.35f, 0.35f, 0.38f, 1.0f);
+        c[ImGuiCol_WindowBg] = panelBg;
+        c[ImGuiCol_Border] = ImVec4(0.45f, 0.47f, 0.52f, 0.60f);
+        c[ImGuiCol_FrameBg] = ImVec4(0.86f, 0.87f, 0.90f, 1.0f);
+        c[ImGuiCol_TitleBgActive] = ImVec4(0.70f, 0.80f, 0.93f, 1.0f);
+        st.WindowBorderSize = 1.0f;
+        st.FrameBorderSize = 1.0f;
     } else {
         ImGui::StyleColorsDark(&st);
         ImVec4* c = st.Colors;
         // Opaque enough to read over the scene; tinted to match the renderer's background.
-        c[ImGuiCol_WindowBg] = ImVec4(0.07f, 0.08f, 0.10f, 0.94f);
+        c[ImGuiCol_WindowBg] = panelBg;
         c[ImGuiCol_TitleBgActive] = ImVec4(0.16f, 0.29f, 0.48f, 1.0f);
     }
     st.WindowRounding = 4.0f;
@@ -95,7 +113,7 @@ bool uiFontsOutOfDate(const SceneState& s, const UiState& ui, int displayW, int 
 bool buildUiFonts(const SceneState& s, UiState& ui, int displayW, int displayH) {
     const float scale = frameLayout(s, displayW, displayH).panelScale;
     const bool ttf = loadFonts(scale);
-    applyUiStyle(scale, s.highContrast);
+    applyUiStyle(scale, s.theme);
     ui.loadedFontScale = scale;
     ui.fontRebuild = false;
     return ttf;

@@ -6,6 +6,13 @@
 
 namespace slerpviz::uidetail {
 
+namespace {
+Theme gPanelTheme = Theme::Dark; // one ImGui context a process, one theme: as ImGui's own style
+} // namespace
+
+Theme panelTheme() { return gPanelTheme; }
+void setPanelTheme(Theme t) { gPanelTheme = t; }
+
 void setStatus(UiState& ui, std::string text, bool isError) {
     std::fprintf(isError ? stderr : stdout, "slerpviz: %s\n", text.c_str());
     ui.status = std::move(text);

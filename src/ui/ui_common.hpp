@@ -12,15 +12,21 @@
 namespace slerpviz::uidetail {
 
 inline ImVec4 toImVec4(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a); }
-inline ImVec4 methodImColor(Method m) { return toImVec4(methodColor(m)); }
+
+// The theme the panels are drawn in: drawPanels() sets it from the scene each frame, as ImGui's
+// style (applyUiStyle) is set for it; the colours below follow it.
+Theme panelTheme();
+void setPanelTheme(Theme t);
+
+inline ImVec4 methodImColor(Method m) { return toImVec4(methodColor(m, panelTheme())); }
 
 inline constexpr double kRadToDeg = 180.0 / M_PI;
 inline constexpr double kDegToRad = M_PI / 180.0;
 
-// Colours of notes in the panels (readable on the dark and on the high-contrast style).
-inline const ImVec4 kErrorColor(1.0f, 0.38f, 0.33f, 1.0f);
-inline const ImVec4 kWarnColor(1.0f, 0.78f, 0.25f, 1.0f);
-inline const ImVec4 kOkColor(0.45f, 0.92f, 0.45f, 1.0f);
+// Colours of notes in the panels, readable on the theme's panels (render/palette.hpp).
+inline ImVec4 errorColor() { return toImVec4(themePalette(panelTheme()).error); }
+inline ImVec4 warnColor() { return toImVec4(themePalette(panelTheme()).warn); }
+inline ImVec4 okColor() { return toImVec4(themePalette(panelTheme()).ok); }
 
 // Short names for the narrow places (method grid, readouts table); methodLabel() has the formula.
 inline const char* shortMethodLabel(Method m) {

@@ -102,6 +102,13 @@ protected:
                             " -s '-screen 0 1600x1000x24' " + quote(SLERPVIZ_EXE) + " " + args,
                         dir);
     }
+    // The config directory's window.json, as an interactive run would have saved it.
+    fs::path saveSettings(const std::string& json) {
+        const fs::path conf = dir / "config" / "slerpviz";
+        fs::create_directories(conf);
+        std::ofstream(conf / "window.json") << json;
+        return conf;
+    }
     fs::path dir;
 };
 
@@ -187,9 +194,7 @@ TEST_F(WindowTest, BrokenShaderExits70WithFileStageAndLog) {
 // their size and UI scale; a scripted run (--frames) reads them but never writes them.
 TEST_F(WindowTest, SavedSettingsApplyAndScriptedRunsLeaveThemAlone) {
     REQUIRE_XVFB();
-    const fs::path conf = dir / "config" / "slerpviz";
-    fs::create_directories(conf);
-    std::ofstream(conf / "window.json") << R"({"x": -1, "y": -1, "width": 1440, "height": 810, "ui_scale": 1.5})";
+    const fs::path conf = saveSettings(R"({"x": -1, "y": -1, "width": 1440, "height": 810, "ui_scale": 1.5})");
     const std::string before = readText(conf / "window.json");
     const RunResult r = window("--frames 2 --screenshot again.png");
     ASSERT_EQ(r.rc, 0) << r.out;
@@ -199,6 +204,45 @@ TEST_F(WindowTest, SavedSettingsApplyAndScriptedRunsLeaveThemAlone) {
     ASSERT_EQ(window("--frames 2 --size 640x400 --ui-scale 2").rc, 0);
     EXPECT_EQ(readText(conf / "window.json"), before) << "a scripted run rewrote the settings";
     EXPECT_FALSE(fs::exists(conf / "imgui.ini"));
+}
+
+// Room settings (README: Room settings): a lesson that does not set the UI scale or the theme
+// leaves the saved ones (./run.sh always passes --scene); a flag beats the saved setting; a
+// scene that sets the theme itself beats the saved one, and its silence on the UI scale keeps
+// the saved scale. The scene at close (SLERPVIZ_TEST_FINAL_SCENE) says what the window used.
+TEST_F(WindowTest, RoomSettingsSurviveALessonFlagsAndExplicitScenesBeatThem) {
+    REQUIRE_XVFB();
+    const fs::path conf = saveSettings(R"({"width": 1280, "height": 720, "ui_scale": 1.5, "theme": "light"})");
+    const std::string before = readText(conf / "window.json");
+    const std::string lesson = quote((fs::path(SLERPVIZ_SOURCE_DIR) / "assets/lessons/default.json").string());
+    const std::string finalScene = "SLERPVIZ_TEST_FINAL_SCENE=" + quote((dir / "final.json").string());
+    auto run = [&](const std::string& args) {
+        fs::remove(dir / "final.json");
+        const RunResult r = window("--frames 2 " + args, finalScene);
+        EXPECT_EQ(r.rc, 0) << args << ": " << r.out;
+        const SceneLoad l = loadSceneFile((dir / "final.json").string());
+        EXPECT_TRUE(l.ok) << args << ": " << l.error;
+        return l.state;
+    };
+    SceneState s = run("--scene " + lesson + " --screenshot room.png");
+    EXPECT_EQ(s.uiScale, 1.5);
+    EXPECT_EQ(s.theme, Theme::Light);
+    const Png img = readPng(dir / "room.png");
+    ASSERT_EQ(img.w, 1280);
+    EXPECT_TRUE(near(img.at(640, 10), 247, 247, 250, 6)) << "the light background: " << int(img.at(640, 10)[0]);
+
+    s = run("--scene " + lesson + " --theme dark --ui-scale 2");
+    EXPECT_EQ(s.uiScale, 2.0);
+    EXPECT_EQ(s.theme, Theme::Dark);
+
+    std::ofstream(dir / "hc.json") << R"({"format": "slerpviz-scene", "version": 1, "view": {"theme": "high-contrast"},
+        "keys": [{"time": 0, "quat": [1, 0, 0, 0]}, {"time": 1, "axis": [0, 0, 1], "angle_deg": 90}]})";
+    s = run("--scene hc.json");
+    EXPECT_EQ(s.theme, Theme::HighContrast);
+    EXPECT_EQ(s.uiScale, 1.5);
+    s = run("--scene hc.json --theme light");
+    EXPECT_EQ(s.theme, Theme::Light);
+    EXPECT_EQ(readText(conf / "window.json"), before) << "a scripted run rewrote the settings";
 }
 
 // Settings files that are FIFOs (or devices) are not waited on: the window starts with its

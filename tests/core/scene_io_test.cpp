@@ -44,10 +44,10 @@ TEST(SceneFile, RoundTripKeepsEveryField) {
     s.playSpeed = 0.5;
     s.showUi = false;
     s.uiScale = 1.5;
-    s.highContrast = true;
+    s.theme = Theme::Light;
     s.camera = {-120.0, 45.0, 9.5, 60.0};
     s.modelPath = "assets/teapot.obj";
-    const std::string text = sceneToJson(s);
+    const std::string text = sceneToJson(s, {s.uiScale, s.theme}); // the room settings included
     const SceneLoad l = parseScene(text);
     ASSERT_TRUE(l.ok) << l.error;
     EXPECT_EQ(l.exitCode, 0);
@@ -72,7 +72,9 @@ TEST(SceneFile, RoundTripKeepsEveryField) {
     EXPECT_EQ(r.playSpeed, s.playSpeed);
     EXPECT_EQ(r.showUi, s.showUi);
     EXPECT_EQ(r.uiScale, s.uiScale);
-    EXPECT_EQ(r.highContrast, s.highContrast);
+    EXPECT_EQ(r.theme, s.theme);
+    EXPECT_EQ(l.room.uiScale, s.uiScale); // reported as set by the file
+    EXPECT_EQ(l.room.theme, s.theme);
     EXPECT_EQ(r.camera.yawDeg, s.camera.yawDeg);
     EXPECT_EQ(r.camera.pitchDeg, s.camera.pitchDeg);
     EXPECT_EQ(r.camera.distance, s.camera.distance);
@@ -81,6 +83,69 @@ TEST(SceneFile, RoundTripKeepsEveryField) {
     EXPECT_EQ(sceneToJson(r), sceneToJson(parseScene(sceneToJson(r)).state)); // a fixed point
     // The default state round trips too.
     EXPECT_TRUE(parseScene(sceneToJson(SceneState{})).ok);
+}
+
+// The room settings (UI scale, theme) belong to the room: a file reports which it sets, a saved
+// scene leaves them out unless asked, and takeLesson changes them only where the file set them.
+TEST(SceneFile, ThemeAndUiScaleAreRoomSettings) {
+    for (const auto& [name, theme] : kThemeNames) {
+        json d = validDoc();
+        d["view"] = {{"theme", name}};
+        const SceneLoad l = parseScene(d.dump());
+        ASSERT_TRUE(l.ok) << l.error;
+        EXPECT_EQ(l.state.theme, theme) << name;
+        EXPECT_EQ(l.room.theme, theme) << name;
+        EXPECT_FALSE(l.room.uiScale) << name;
+        // Round trip with the theme written.
+        const SceneLoad again = parseScene(sceneToJson(l.state, l.room));
+        ASSERT_TRUE(again.ok) << again.error;
+        EXPECT_EQ(again.state.theme, theme) << name;
+        EXPECT_EQ(again.room.theme, theme) << name;
+    }
+    // Saved without room fields: none in the file, none reported.
+    SceneState s;
+    s.theme = Theme::Light;
+    s.uiScale = 2.0;
+    const std::string plain = sceneToJson(s);
+    EXPECT_EQ(plain.find("theme"), std::string::npos) << plain;
+    EXPECT_EQ(plain.find("ui_scale"), std::string::npos) << plain;
+    const SceneLoad l = parseScene(plain);
+    ASSERT_TRUE(l.ok) << l.error;
+    EXPECT_FALSE(l.room.theme);
+    EXPECT_FALSE(l.room.uiScale);
+    // takeLesson keeps the room's settings where the file is silent, takes the file's where not.
+    SceneState room;
+    room.theme = Theme::HighContrast;
+    room.uiScale = 1.5;
+    takeLesson(l, room);
+    EXPECT_EQ(room.theme, Theme::HighContrast);
+    EXPECT_EQ(room.uiScale, 1.5);
+    json d = validDoc();
+    d["view"] = {{"theme", "light"}, {"ui_scale", 2.5}};
+    takeLesson(parseScene(d.dump()), room);
+    EXPECT_EQ(room.theme, Theme::Light);
+    EXPECT_EQ(room.uiScale, 2.5);
+}
+
+// Scenes saved before themes have view.high_contrast: true is the high-contrast theme, set by
+// the file; false (which they all wrote) sets nothing. "theme" after it wins.
+TEST(SceneFile, OldHighContrastFieldStillReads) {
+    json d = validDoc();
+    d["view"] = {{"high_contrast", true}};
+    SceneLoad l = parseScene(d.dump());
+    ASSERT_TRUE(l.ok) << l.error;
+    EXPECT_EQ(l.state.theme, Theme::HighContrast);
+    EXPECT_EQ(l.room.theme, Theme::HighContrast);
+    d["view"] = {{"high_contrast", false}, {"ui_scale", 1}};
+    l = parseScene(d.dump());
+    ASSERT_TRUE(l.ok) << l.error;
+    EXPECT_EQ(l.state.theme, Theme::Dark);
+    EXPECT_FALSE(l.room.theme);
+    EXPECT_EQ(l.room.uiScale, 1.0);
+    d["view"] = {{"high_contrast", true}, {"theme", "light"}};
+    EXPECT_EQ(parseScene(d.dump()).state.theme, Theme::Light);
+    d["view"] = {{"high_contrast", "yes"}};
+    EXPECT_NE(parseScene(d.dump()).error.find("view.high_contrast: expected true or false"), std::string::npos);
 }
 
 TEST(SceneFile, MinimalDocumentGetsDefaults) {
@@ -152,6 +217,8 @@ TEST(SceneFile, EachBadDocumentGetsItsOwnMessage) {
         {"play unknown", [](json& d) { d["play"] = {{"rate", 1}}; }, {"play.rate: unknown field"}},
         {"ui scale", [](json& d) { d["view"] = {{"ui_scale", 10}}; }, {"view.ui_scale: must be in [0.5, 4]"}},
         {"show_ui type", [](json& d) { d["view"] = {{"show_ui", 1}}; }, {"view.show_ui: expected true or false, got number"}},
+        {"theme", [](json& d) { d["view"] = {{"theme", "purple"}}; }, {"view.theme: expected \"dark\", \"light\" or \"high-contrast\", got \"purple\""}},
+        {"theme type", [](json& d) { d["view"] = {{"theme", true}}; }, {"view.theme: expected a string, got boolean"}},
         {"graph mode", [](json& d) { d["view"] = {{"graph", "speed"}}; }, {"view.graph: expected \"omega\", \"progress\" or \"both\", got \"speed\""}},
         {"pitch", [](json& d) { d["camera"] = {{"pitch_deg", 90}}; }, {"camera.pitch_deg: must be in [-89, 89]"}},
         {"distance", [](json& d) { d["camera"] = {{"distance", 0.1}}; }, {"camera.distance: must be in [1.5, 100]"}},

@@ -153,6 +153,8 @@ const BadInput kRenderCases[] = {
     {"render_size_huge", {"render", "--size", "100000x100000", "--out", "@DIR/a.png"}, 64, "--size"},
     {"render_size_garbage", {"render", "--size", "big", "--out", "@DIR/a.png"}, 64, "--size"},
     {"render_unknown_backend", {"render", "--backend", "vulkan", "--out", "@DIR/a.png"}, 64, "vulkan"},
+    {"render_unknown_theme", {"render", "--theme", "purple", "--out", "@DIR/a.png"}, 64, "--theme 'purple': expected dark, light or high-contrast"},
+    {"window_unknown_theme", {"--theme", "purple"}, 64, "--theme 'purple': expected dark, light or high-contrast"},
     {"render_missing_out", {"render"}, 64, "--out"},
     {"render_frames_zero", {"render", "--frames", "0", "--out", "@DIR/f_{04}.png"}, 64, "--frames"},
     {"render_h_nan", {"render", "--h", "nan", "--out", "@DIR/a.png"}, 65, "--h"},

@@ -29,3 +29,11 @@ add_executable(row_deflate_tests row_deflate_test.cpp)
 target_link_libraries(row_deflate_tests PRIVATE slerpviz_headless GTest::gtest_main PkgConfig::TSTB PkgConfig::TDEFLATE
                       slerpviz_warnings)
 gtest_discover_tests(row_deflate_tests PROPERTIES TIMEOUT 120)
+
+# `render --theme`: light background and dark text (the built executable, a PNG decoded here).
+add_executable(theme_render_tests theme_render_test.cpp)
+target_link_libraries(theme_render_tests PRIVATE slerpviz_test_support GTest::gtest_main PkgConfig::TSTB slerpviz_warnings)
+target_compile_definitions(theme_render_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
+  SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(theme_render_tests slerpviz)
+gtest_discover_tests(theme_render_tests PROPERTIES LABELS gl TIMEOUT 120)

@@ -58,7 +58,7 @@ TEST(RenderGeometry, TicksCarryTheMethodColour) {
             if (!facesCamera(f, t.ticks[i])) continue; // far side: faded on purpose
             const glm::vec2 p = besideTick(f, t, i);
             // 60/255: the glass sphere and the rim tint the disc a little (measured <= 35).
-            EXPECT_LE(colorDistance(pixel(img, int(std::lround(p.x - 0.5f)), int(std::lround(p.y - 0.5f))), methodColor(m)), 60)
+            EXPECT_LE(colorDistance(pixel(img, int(std::lround(p.x - 0.5f)), int(std::lround(p.y - 0.5f))), methodColor(m, Theme::Dark)), 60)
                 << methodName(m) << " tick " << i << " at " << p.x << "," << p.y;
             ++checked;
         }
@@ -87,8 +87,8 @@ TEST(RenderGeometry, NlerpAndSlerpTicksPartInsideAndMeetAtEndsAndMiddle) {
     for (size_t i : {size_t(5), mid}) {
         if (!facesCamera(fs, ts.ticks[i])) continue;
         const glm::vec2 p = besideTick(fs, ts, i);
-        EXPECT_LE(colorDistance(pixel(is, int(std::lround(p.x - 0.5f)), int(std::lround(p.y - 0.5f))), methodColor(Method::Slerp)), 60) << "tick " << i;
-        const int dn = colorDistance(pixel(in, int(std::lround(p.x - 0.5f)), int(std::lround(p.y - 0.5f))), methodColor(Method::Nlerp));
+        EXPECT_LE(colorDistance(pixel(is, int(std::lround(p.x - 0.5f)), int(std::lround(p.y - 0.5f))), methodColor(Method::Slerp, Theme::Dark)), 60) << "tick " << i;
+        const int dn = colorDistance(pixel(in, int(std::lround(p.x - 0.5f)), int(std::lround(p.y - 0.5f))), methodColor(Method::Nlerp, Theme::Dark));
         if (i == mid) EXPECT_LE(dn, 60) << "middle tick shared by NLERP";
         else EXPECT_GT(dn, 90) << "NLERP has no tick at SLERP's tick 5";
     }
@@ -185,7 +185,7 @@ TEST(RenderGeometry, ProgressGraphIsTheDiagonalForSlerpAndAnSCurveForNlerp) {
     EXPECT_DOUBLE_EQ(f.graph.yMax, 1.0);
     // Plot coordinates of a pixel: x in h, y as the share (0 at the bottom).
     auto share = [&](const glm::vec3& px) { return glm::vec2((px.x - p.x0) / p.width(), (p.y1 - px.y) / p.height()); };
-    const glm::vec4 slerpColor = methodColor(Method::Slerp), nlerpColor = methodColor(Method::Nlerp);
+    const glm::vec4 slerpColor = methodColor(Method::Slerp, Theme::Dark), nlerpColor = methodColor(Method::Nlerp, Theme::Dark);
     int slerpPoints = 0, nlerpBelow = 0, nlerpAbove = 0;
     for (const Polyline& l : f.overlay.lines) {
         if (l.points.size() < 100) continue; // the curves have kGraphSteps + 1 points

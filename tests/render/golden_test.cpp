@@ -59,6 +59,13 @@ std::vector<GoldenCase> cases() {
     seq.methods = {Method::Slerp};
     seq.h = 1.4;
     c.push_back({"sequence_three_keys", seq});
+    // The light theme (slides, bright rooms): dark ink on white, the methods' darker colours.
+    SceneState light = base();
+    light.theme = Theme::Light;
+    c.push_back({"light_default_slerp_nlerp", light});
+    SceneState lightSeq = seq;
+    lightSeq.theme = Theme::Light;
+    c.push_back({"light_sequence_three_keys", lightSeq});
     return c;
 }
 

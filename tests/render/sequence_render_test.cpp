@@ -97,7 +97,7 @@ TEST(RenderSequence, PiecewiseSlerpStepsAtTheKeysAndSquadDoesNot) {
     const glm::vec2 mid(graphX(f.graph, 1.0), graphY(f.graph, 105.0));
     int teal = 0;
     for (int dx = -1; dx <= 1; ++dx)
-        teal += colorDistance(pixel(img, int(mid.x) + dx, int(mid.y)), methodColor(Method::Slerp)) < 70;
+        teal += colorDistance(pixel(img, int(mid.x) + dx, int(mid.y)), methodColor(Method::Slerp, Theme::Dark)) < 70;
     EXPECT_GE(teal, 1) << "the jump of omega at key 2 is not drawn as a step";
     // SQUAD through the same keys: no step anywhere. The largest jump between neighbouring
     // samples of its curve stays under 3 % of the plot height (the piecewise step is 15 %).
@@ -112,8 +112,8 @@ TEST(RenderSequence, PiecewiseSlerpStepsAtTheKeysAndSquadDoesNot) {
         }
         return most;
     };
-    const float pwStep = largestStep(f, methodColor(Method::Slerp));
-    const float sqStep = largestStep(fs, squadColor());
+    const float pwStep = largestStep(f, methodColor(Method::Slerp, Theme::Dark));
+    const float sqStep = largestStep(fs, squadColor(Theme::Dark));
     EXPECT_GT(pwStep, 0.12f * f.graph.plot.height());
     EXPECT_LT(sqStep, 0.03f * fs.graph.plot.height());
     EXPECT_GT(sqStep, 0.0f) << "no SQUAD curve found";
