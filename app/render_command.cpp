@@ -19,6 +19,7 @@
 #include "headless/png.hpp"
 #include "render/renderer.hpp"
 #include "render/shader.hpp"
+#include "scene/deck.hpp"
 #include "scene/scene_io.hpp"
 
 #include <CLI/CLI.hpp>
@@ -266,6 +267,14 @@ int runRenderCommand(int argc, char** argv) {
                                                       "drawn, 1..64 (default: the cores less one, at least 1)");
     app.add_option("--backend", backendName, "headless context: auto (EGL, then OSMesa), egl, osmesa");
     app.add_option("--model", modelPath, "OBJ model to rotate instead of the default airplane");
+    std::string deckPath, tabName;
+    double uiScale = 1.0;
+    app.add_option("--deck", deckPath, "lesson deck (JSON): one image per step and reveal stage, as the window "
+                                       "shows them; --out numbered from 1 (slides/step_{02}.png)");
+    app.add_option("--tab", tabName, "readouts tab shown: live, equivalence or homework (default: the "
+                                     "scene's Live, or the deck step's)")
+        ->check(CLI::IsMember({"live", "equivalence", "homework"}));
+    app.add_option("--ui-scale", uiScale, "size of every text, relative to a 720 px high image (0.5..4)");
 
     if (int rc = parseCli(app, argc, argv); rc >= 0) return rc;
 
@@ -288,7 +297,23 @@ int runRenderCommand(int argc, char** argv) {
     if (app.count("--encode-threads") && (encodeThreads < 1 || encodeThreads > 64))
         return fail(kCmd, kExitUsage, "--encode-threads must be in 1..64");
     if (app.count("--ticks") && (ticks < 1 || ticks > 1000)) return fail(kCmd, kExitUsage, "--ticks must be in 1..1000");
+    if (app.count("--ui-scale"))
+        if (std::string e = checkUiScale(uiScale); !e.empty()) return fail(kCmd, kExitUsage, "--ui-scale " + e);
+    if (!deckPath.empty()) {
+        // A deck is its own lesson: the flags that would edit one scene do not apply to it.
+        for (const char* flag : {"--scene", "--frames", "--p", "--q", "--h", "--method", "--strip", "--graph"})
+            if (app.count(flag)) return fail(kCmd, kExitUsage, std::string("--deck and ") + flag + " do not go together");
+        if (video || !numbered(out, 1))
+            return fail(kCmd, kExitUsage, "--deck needs a numbered --out such as slides/step_{02}.png (one PNG a step and stage)");
+    }
 
+    std::optional<Deck> deck;
+    if (!deckPath.empty()) {
+        setActivity("reading the deck");
+        DeckLoad load = loadDeckFile(deckPath);
+        if (!load.ok) return fail(kCmd, load.exitCode, load.error);
+        deck = std::move(load.deck);
+    }
     SceneState scene;
     setActivity("reading the scene");
     if (!scenePath.empty()) {
@@ -330,11 +355,35 @@ int runRenderCommand(int argc, char** argv) {
     if (!graphName.empty())
         scene.graphMode = graphName == "progress" ? GraphMode::Progress : graphName == "both" ? GraphMode::Both : GraphMode::Omega;
     if (!modelPath.empty()) scene.modelPath = modelPath;
+    if (app.count("--ui-scale")) scene.uiScale = uiScale;
+    // The deck's images, each the step's scene at its stage with the room's flags applied.
+    std::vector<SceneState> slides;
+    std::vector<DeckView> slideViews;
+    if (deck) {
+        for (const DeckCursor& c : allCursors(*deck)) {
+            DeckView v = deckViewAt(*deck, c);
+            SceneState& sc = v.scene;
+            sc.slide = {v.title, v.counter, v.caption, false};
+            if (app.count("--ui-scale")) sc.uiScale = uiScale;
+            if (!themeName.empty()) sc.theme = scene.theme;
+            if (noUi) sc.showUi = false;
+            if (app.count("--ticks")) sc.ticks = ticks;
+            if (!modelPath.empty()) sc.modelPath = modelPath;
+            if (!tabName.empty()) v.tab = *readoutsTabNamed(tabName);
+            slides.push_back(sc);
+            slideViews.push_back(std::move(v));
+        }
+        scene = slides.front();
+        scene.showUi = !noUi;
+        frames = int(slides.size());
+    }
 
     // No output may be an input: checked for every frame's name before anything is drawn.
-    const std::vector<std::string> inputs{scenePath, scene.modelPath};
+    std::vector<std::string> inputs{scenePath, scene.modelPath, deckPath};
+    for (const DeckStep& step : deck ? deck->steps : std::vector<DeckStep>{}) inputs.push_back(step.scenePath);
+    const int firstNumber = deck ? 1 : 0; // slides count from 1, as the deck's "1 / 14" does
     for (int i = 0; i < std::max(frames, 1); ++i) {
-        const std::string name = frames > 0 && !video ? *numbered(out, i) : out;
+        const std::string name = frames > 0 && !video ? *numbered(out, i + firstNumber) : out;
         if (std::string e = outputClobbersInput(name, inputs); !e.empty()) return fail(kCmd, kExitUsage, e);
         if (frames == 0 || video) break;
     }
@@ -359,6 +408,8 @@ int runRenderCommand(int argc, char** argv) {
         if (std::getenv("SLERPVIZ_VERBOSE")) std::fprintf(stderr, "slerpviz render: %dx%d, %d samples\n", width, height, s.target->samples());
         if (scene.showUi) s.ui = std::make_unique<HeadlessUi>(*s.context, scene, defaultShaderDir());
         s.frames.emplace(*s.renderer, *s.target, s.ui.get());
+        if (s.ui && !tabName.empty() && !deck)
+            s.ui->showReadouts(int(*readoutsTabNamed(tabName)), false);
 
         Timing timing;
         const double wall0 = now();
@@ -390,10 +441,15 @@ int runRenderCommand(int argc, char** argv) {
             // write stops the drawing; the lowest-numbered failure is the one reported.
             FrameWriter writer(app.count("--encode-threads") ? encodeThreads : defaultEncodeThreads());
             for (int i = 0; i < frames; ++i) {
-                scene.h = hAt(i);
+                if (deck) {
+                    scene = slides[size_t(i)];
+                    if (s.ui) s.ui->showReadouts(int(slideViews[size_t(i)].tab), slideViews[size_t(i)].homeworkAnswer);
+                } else {
+                    scene.h = hAt(i);
+                }
                 Image img = writer.takeImage();
                 s.frames->renderInto(scene, img);
-                if (!writer.submit(i, *numbered(out, i), std::move(img))) break;
+                if (!writer.submit(i, *numbered(out, i + firstNumber), std::move(img))) break;
             }
             const std::string e = writer.finish();
             timing.encode = writer.encodeSeconds();

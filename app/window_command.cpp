@@ -8,6 +8,9 @@
 #include "exit_codes.hpp"
 #include "window_settings.hpp"
 
+#include "scene/deck.hpp"
+#include "ui/presenter.hpp"
+
 #include "io/files.hpp"
 
 #include "headless/imgui_diff.hpp"
@@ -62,6 +65,9 @@ struct WindowOptions {
     std::optional<double> h, uiScale;
     std::optional<int> strip;
     std::string tab;
+    std::string deckPath;       // a lesson deck: the clicker walks its steps
+    double autoSeconds = 0.0;   // > 0: the unattended mode, a step every so many seconds
+    int step = 1;               // the deck's step to open at
     int frames = 0; // 0: run until closed
     bool fullscreen = false, windowed = false, asGiven = false, shortest = false;
 };
@@ -284,10 +290,25 @@ int runWindowCommand(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber);
     cli.add_option("--screenshot", o.screenshotPath,
                    "with --frames: write the last frame (window and panels) to this PNG");
+    cli.add_option("--deck", o.deckPath, "lesson deck (JSON) to present: PageDown/space/Right reveal or go on, "
+                                         "PageUp/Left back, Home/End, a number then Enter jumps");
+    cli.add_option("--auto", o.autoSeconds, "with --deck: the unattended mode, a step every SECONDS (1..3600), "
+                                            "playing, looping, the title large");
+    cli.add_option("--step", o.step, "with --deck: the step to open at (1 = the first)");
     if (int rc = parseCli(cli, argc, argv); rc >= 0) return rc;
+    if (o.deckPath.empty()) {
+        for (const char* flag : {"--auto", "--step"})
+            if (cli.count(flag)) return fail(kCmd, kExitUsage, std::string(flag) + " needs --deck FILE");
+    } else {
+        // A deck is its own lesson: the flags that would make one scene do not apply to it.
+        for (const char* flag : {"--scene", "--p", "--q", "--h", "--method", "--strip", "--shortest", "--as-given"})
+            if (cli.count(flag)) return fail(kCmd, kExitUsage, std::string("--deck and ") + flag + " do not go together");
+        if (cli.count("--auto") && !(o.autoSeconds >= 1.0 && o.autoSeconds <= 3600.0))
+            return fail(kCmd, kExitUsage, "--auto must be in 1..3600 seconds");
+    }
     if (!o.screenshotPath.empty() && o.frames <= 0)
         return fail(kCmd, kExitUsage, "--screenshot needs --frames N (N >= 1)");
-    if (std::string e = outputClobbersInput(o.screenshotPath, {o.scenePath}); !e.empty())
+    if (std::string e = outputClobbersInput(o.screenshotPath, {o.scenePath, o.deckPath}); !e.empty())
         return fail(kCmd, kExitUsage, "--screenshot: " + e);
     // A scripted run (--frames N: tests, screenshots) reads the saved settings but never writes
     // them, so that its --size is not every later window's size.
@@ -306,7 +327,14 @@ int runWindowCommand(int argc, char** argv) {
     scene.uiScale = app.geometry.uiScale;
     scene.theme = app.geometry.theme;
     if (int rc = buildScene(o, scene, ui.sceneRoom); rc >= 0) return rc;
-    if (!o.tab.empty()) ui.selectTab = o.tab == "live" ? 0 : (o.tab == "equivalence" ? 1 : 2);
+    std::optional<DeckPresenter> presenter;
+    if (!o.deckPath.empty()) {
+        DeckLoad load = loadDeckFile(o.deckPath);
+        if (!load.ok) return fail(kCmd, load.exitCode, load.error);
+        presenter.emplace(std::move(load.deck), o.autoSeconds);
+        presenter->start(scene, ui, o.step);
+    }
+    if (!o.tab.empty()) ui.selectTab = int(*readoutsTabNamed(o.tab));
     if (!o.size.empty()) {
         if (std::string e = parseSizeFlag(o.size, kMinWindowWidth, kMinWindowHeight, kMaxWindowSide,
                                           app.geometry.width, app.geometry.height);
@@ -375,6 +403,7 @@ int runWindowCommand(int argc, char** argv) {
     glfwSwapInterval(1); // vsync
 
     IMGUI_CHECKVERSION();
+    useThrowingImGuiAllocator();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     // imgui.ini read and written by us, not by ImGui's fopen: a FIFO or device there must not
@@ -426,7 +455,8 @@ int runWindowCommand(int argc, char** argv) {
         const double now = glfwGetTime();
         // --frames: time goes 1/60 s a frame, whatever the machine's speed, so that a run (and
         // its screenshot) is the same every time.
-        advancePlayback(scene, ui, o.frames > 0 ? 1.0 / 60.0 : now - lastTime);
+        const double dt = o.frames > 0 ? 1.0 / 60.0 : now - lastTime;
+        advancePlayback(scene, ui, dt);
         lastTime = now;
 
         ImGui_ImplOpenGL3_NewFrame();
@@ -435,6 +465,12 @@ int runWindowCommand(int argc, char** argv) {
         ui.fullscreen = app.fullscreen;
         drawPanels(scene, ui);
         handleViewMouse(app, scene, ui, fbW, fbH);
+        if (presenter) {
+            presenter->update(scene, ui, dt);
+            for (const std::string& move : presenter->takeMoves()) // where the presenter went, for scripts
+                std::printf("slerpviz: %s\n", move.c_str());
+            std::fflush(stdout);
+        }
         ImGui::Render();
 
         try {

@@ -24,6 +24,7 @@ struct HeadlessUi::State {
 HeadlessUi::HeadlessUi(const HeadlessContext& context, const SceneState& s, const std::string& shaderDir)
     : state_(std::make_unique<State>()) {
     IMGUI_CHECKVERSION();
+    useThrowingImGuiAllocator();
     state_->context = ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr; // a screenshot must not read or write imgui.ini
@@ -37,6 +38,11 @@ HeadlessUi::HeadlessUi(const HeadlessContext& context, const SceneState& s, cons
     } else {
         own_ = std::make_unique<ImGuiDrawGl>(shaderDir);
     }
+}
+
+void HeadlessUi::showReadouts(int tab, bool homeworkAnswer) {
+    state_->ui.selectTab = tab;
+    state_->ui.homeworkAnswerShown = homeworkAnswer;
 }
 
 HeadlessUi::~HeadlessUi() {

@@ -41,6 +41,9 @@ public:
     void render(const PixelRect* within = nullptr);
     void rendered();
     bool usesOfficialBackend() const { return official_; }
+    // The readouts tab shown from the next build() on (0 Live, 1 Equivalence, 2 Homework), and
+    // whether the homework's answer is shown: what a lesson step or --tab asks for.
+    void showReadouts(int tab, bool homeworkAnswer);
 
 private:
     struct State;

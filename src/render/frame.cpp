@@ -542,6 +542,20 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
         }
     }
     addStrip(f, s, lay);
+    if (!lay.slide.empty()) {
+        // The step's band: title on the left, "3 / 14" on the right, the caption below.
+        const float m = 8.0f * f.pxScale;
+        const ThemePalette& band = themePalette(s.theme);
+        f.overlay.rects.push_back({lay.slide, band.panelBg});
+        const float titleY = m + 0.65f * lay.slideTitlePx;
+        f.overlay.texts.push_back({s.slide.title, {lay.slide.x0 + 2.0f * m, titleY}, band.keyLabel, lay.slideTitlePx, TextAlign::Left});
+        f.overlay.texts.push_back({s.slide.counter, {lay.slide.x1 - 2.0f * m, titleY}, band.dimText, lay.slideTitlePx, TextAlign::Right});
+        float y = m + 1.35f * lay.slideTitlePx + 0.6f * lay.slideCaptionPx;
+        for (const std::string& line : slideCaptionLines(s.slide)) {
+            f.overlay.texts.push_back({line, {lay.slide.x0 + 2.0f * m, y}, band.text, lay.slideCaptionPx, TextAlign::Left});
+            y += 1.3f * lay.slideCaptionPx;
+        }
+    }
     if (s.graphMode == GraphMode::Both && s.isTwoKey()) {
         // omega on the left, the progress beside it: the two readings of the same motion.
         const RectPx& gp = lay.graph;

@@ -70,6 +70,16 @@ float sceneRadius(const SceneState& s) {
     return kGhostOut + kGhostStep * float(stack - 1) + kGhostScale * kModelRadius;
 }
 
+std::vector<std::string> slideCaptionLines(const SlideText& t) {
+    std::vector<std::string> lines;
+    for (size_t a = 0; !t.caption.empty() && a <= t.caption.size();) {
+        const size_t b = std::min(t.caption.find('\n', a), t.caption.size());
+        lines.push_back(t.caption.substr(a, b - a));
+        a = b + 1;
+    }
+    return lines;
+}
+
 int stripRows(const SceneState& s) {
     if (s.strip <= 0) return 0;
     if (s.strip == 1) return 1;
@@ -97,21 +107,39 @@ FrameLayout frameLayout(const SceneState& s, int width, int height) {
     l.panelScale = l.textScale;
     if (controls) l.panelScale = std::min(l.panelScale, controlsCap / (kMinControlsEm * kPanelFontPx));
     if (readouts) l.panelScale = std::min(l.panelScale, (rightW - m) / (kMinReadoutsEm * kPanelFontPx));
+    l.panelScale = std::min(l.panelScale, kMaxPanelFontPx / kPanelFontPx);
     // Half-pixel steps of the font: a window being resized does not rebuild the atlas every frame.
     l.panelScale = std::max(std::floor(l.panelScale * 32.0f) / 32.0f, 1.0f / 32.0f);
     const float em = kPanelFontPx * l.panelScale;
     const float controlsW = std::min(20.0f * em, controlsCap);
 
-    const float graphTop = landscape ? 0.5f * h : 0.64f * h;
+    // A lesson step's band across the top: its title (large in the unattended mode) and caption,
+    // each line at most as large as fits the width (~0.55 em a character of DejaVu Sans).
+    float top = 0.0f;
+    if (!s.slide.title.empty()) {
+        auto fit = [&](float px, const std::string& text) {
+            const float chars = float(std::max<size_t>(text.size(), 12));
+            return std::min(px, (w - 2.0f * m) / (0.55f * chars));
+        };
+        const std::vector<std::string> lines = slideCaptionLines(s.slide);
+        l.slideTitlePx = fit((s.slide.large ? 40.0f : 24.0f) * l.textScale, s.slide.title + "    " + s.slide.counter);
+        float caption = 17.0f * l.textScale;
+        for (const std::string& line : lines) caption = fit(caption, line);
+        l.slideCaptionPx = lines.empty() ? 0.0f : caption;
+        top = std::min(m + 1.35f * l.slideTitlePx + 1.3f * l.slideCaptionPx * float(lines.size()) + m, 0.3f * h);
+        l.slide = {0.0f, 0.0f, w, top};
+    }
+
+    const float graphTop = top + (landscape ? 0.5f : 0.64f) * (h - top);
     if (graph) l.graph = landscape ? RectPx{w - rightW, graphTop, w - m, h - m} : RectPx{m, graphTop, w - m, h - m};
-    if (controls) l.controls = {m, m, m + controlsW, landscape ? h - m : graphTop - m};
+    if (controls) l.controls = {m, top + m, m + controlsW, landscape ? h - m : graphTop - m};
     const float panelsBottom = landscape && !graph ? h - m : graphTop - m;
-    if (readouts) l.readouts = {w - rightW, m, w - m, panelsBottom};
+    if (readouts) l.readouts = {w - rightW, top + m, w - m, panelsBottom};
 
     // The scene's room: between the panels (and beside the graph's column in landscape).
     l.scene.x0 = controls ? l.controls.x1 + m : 0.0f;
     l.scene.x1 = landscape ? (graph || readouts ? w - rightW - m : w) : (readouts ? l.readouts.x0 - m : w);
-    l.scene.y0 = 0.0f;
+    l.scene.y0 = top;
     l.scene.y1 = landscape || !graph ? h : graphTop - m;
     // The strip's band: 0.12 h a row (one row alone 0.17 h), at most 0.36 h, at the room's foot.
     const int rows = stripRows(s);

@@ -33,6 +33,9 @@ inline constexpr size_t kMaxDecoratedKeys = 64;
 inline constexpr float kPanelFontPx = 16.0f; // ImGui's font at textScale 1
 // The narrowest columns the panels are laid out for, in ems of their font.
 inline constexpr float kMinControlsEm = 15.0f, kMinReadoutsEm = 17.0f;
+// The panels' font at most (a 8192 px high image would ask for 182 px): ImGui bakes every glyph
+// into one texture, which at that size would take hundreds of megabytes.
+inline constexpr float kMaxPanelFontPx = 96.0f;
 
 struct RectPx {
     float x0 = 0, y0 = 0, x1 = 0, y1 = 0; // pixels, origin top-left, y down
@@ -57,6 +60,8 @@ struct FrameLayout {
     RectPx graph;            // the graph panel (empty: hidden)
     RectPx strip;            // the band of object copies below the sphere (empty: none)
     RectPx scene;            // the free room: the sphere, ghosts and labels are framed inside it
+    RectPx slide;            // a lesson step's title band across the top (empty: no step)
+    float slideTitlePx = 0, slideCaptionPx = 0; // its fonts
     glm::vec2 sceneCenterPx{0.0f};
     float sceneZoom = 1.0f;  // the lens zoom that frames sceneRadius() at the default distance
 };
@@ -64,6 +69,8 @@ struct FrameLayout {
 // The layout of s at that size: its UI scale, its panels (showUi and views), its graph, its
 // strip (SceneState::strip). Precondition: none (sizes below 1 count as 1).
 FrameLayout frameLayout(const SceneState& s, int width, int height);
+// The caption's lines (split at '\n'; none when empty).
+std::vector<std::string> slideCaptionLines(const SlideText& t);
 // Rows of the strip: 1 side by side (strip 1), else one per shown method up to kMaxStripRows.
 int stripRows(const SceneState& s);
 // The camera buildFrame() uses for s at that size: use it to hit-test or project in the same

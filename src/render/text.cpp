@@ -12,11 +12,13 @@
 namespace slerpviz {
 namespace {
 
-// Baked code point ranges: ASCII, Latin-1 (degree sign, middle dot), Greek (omega, Omega, theta).
+// Baked code point ranges: ASCII, Latin-1 (degree sign, middle dot), Greek (omega, Omega, theta),
+// general punctuation (dashes), super/subscripts, arrows and mathematical operators (minus, the
+// square root, not equal, approx): what lesson captions write.
 struct Range {
     int first, count;
 };
-constexpr Range kRanges[] = {{32, 95}, {0xA0, 96}, {0x391, 57}};
+constexpr Range kRanges[] = {{32, 95}, {0xA0, 96}, {0x391, 57}, {0x2010, 0x20}, {0x2070, 0x30}, {0x2190, 0x10}, {0x2200, 0x70}};
 constexpr int kRangeCount = int(std::size(kRanges));
 
 int glyphCount() {
@@ -61,9 +63,9 @@ FontAtlas bakeFont(const std::string& ttfPath, float pixelSize) {
     }
     FontAtlas a;
     a.pixelSize = pixelSize;
-    // 220 glyphs of up to ~pixelSize^2 each: a square side of 16 pixelSize has room to spare.
+    // ~500 glyphs of up to ~pixelSize^2 each: a square side of 24 pixelSize has room to spare.
     a.width = 64;
-    while (a.width < int(16.0f * pixelSize) && a.width < 4096) a.width *= 2;
+    while (a.width < int(24.0f * pixelSize) && a.width < 4096) a.width *= 2;
     a.height = a.width;
     a.pixels.assign(size_t(a.width) * size_t(a.height), 0);
     a.packed.resize(sizeof(stbtt_packedchar) * size_t(glyphCount()));

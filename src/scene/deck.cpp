@@ -65,9 +65,9 @@ std::string caption(const json& j, const std::string& where) {
 
 ReadoutsTab tab(const json& j, const std::string& where) {
     return choice<ReadoutsTab>(j, where,
-                               {{"live", ReadoutsTab::Live},
-                                {"equivalence", ReadoutsTab::Equivalence},
-                                {"homework", ReadoutsTab::Homework}});
+                               {{readoutsTabName(ReadoutsTab::Live), ReadoutsTab::Live},
+                                {readoutsTabName(ReadoutsTab::Equivalence), ReadoutsTab::Equivalence},
+                                {readoutsTabName(ReadoutsTab::Homework), ReadoutsTab::Homework}});
 }
 
 RevealStage readStage(const json& j, const std::string& where) {
@@ -317,6 +317,12 @@ std::vector<DeckCursor> allCursors(const Deck& d) {
         for (int k = 0; k < d.steps[i].stageCount(); ++k)
             out.push_back({int(i), k});
     return out;
+}
+
+std::optional<ReadoutsTab> readoutsTabNamed(const std::string& name) {
+    for (ReadoutsTab t : {ReadoutsTab::Live, ReadoutsTab::Equivalence, ReadoutsTab::Homework})
+        if (name == readoutsTabName(t)) return t;
+    return std::nullopt;
 }
 
 const char* readoutsTabName(ReadoutsTab t) {

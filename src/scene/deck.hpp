@@ -105,5 +105,7 @@ std::vector<DeckCursor> allCursors(const Deck& d);
 
 // "live", "equivalence" or "homework", as the deck file and `--tab` name them.
 const char* readoutsTabName(ReadoutsTab t);
+// The tab of that name (the flags' --tab); nullopt for any other.
+std::optional<ReadoutsTab> readoutsTabNamed(const std::string& name);
 
 } // namespace slerpviz

@@ -37,6 +37,16 @@ struct ViewSet {
     bool operator==(const ViewSet&) const = default;
 };
 
+// A lesson step's words (window --deck and render --deck): drawn in a band across the top of the
+// window, above the panels and the scene. No title: no band. Not part of scene files.
+struct SlideText {
+    std::string title;   // one line
+    std::string counter; // "3 / 14"
+    std::string caption; // up to two lines, '\n' between them
+    bool large = false;  // the unattended mode (--auto): the title big, for across a room
+    bool operator==(const SlideText&) const = default;
+};
+
 struct SceneState {
     // Keys in time order. Two keys are p (keys[0]) and q (keys[1]) with times 0 and 1, so that h
     // and time agree; more keys make a sequence (issue: keyframe sequences).
@@ -70,6 +80,7 @@ struct SceneState {
     CameraState camera;
     std::string modelPath;     // empty: the default model in assets/
     int selectedKey = 0;       // key edited in the panels (UI only, not saved)
+    SlideText slide;           // a lesson step's title band (not saved)
 
     const Quatd& p() const { return sequence.keys.front().q; }
     const Quatd& q() const { return sequence.keys.back().q; }

@@ -416,7 +416,14 @@ bool windowShortcut(SceneState& s, UiState& ui, const KeyPress& k) {
         if (once && k.key == kKeyHome) s.h = s.isTwoKey() ? 0.0 : s.tMin();
         if (once && k.key == kKeyEnd) s.h = s.isTwoKey() ? 1.0 : s.tMax();
         return true;
-    case kKeyH: if (once) s.showUi = !s.showUi; return true;
+    case kKeyH:
+        if (!once) return true;
+        // Panels a lesson step hides come out with H (a student asks "what if"); else H toggles.
+        if (s.showUi && !s.views.controls && !s.views.readouts)
+            s.views.controls = s.views.readouts = true;
+        else
+            s.showUi = !s.showUi;
+        return true;
     case kKeyR: ui.requestResetView = ui.requestResetView || once; return true;
     case kKeyS: ui.requestScreenshot = ui.requestScreenshot || once; return true;
     case kKeySpace: if (once) s.playing = !s.playing; return true;

@@ -170,6 +170,11 @@ struct UiState {
     std::map<std::string, PanelsRect> widgetRects;
 };
 
+// Makes ImGui's allocations throw std::bad_alloc when memory runs out (ImGui itself would use the
+// null pointer): an out-of-memory render or window then ends as every other one does (exit 70,
+// nothing half written) instead of crashing. Call before ImGui::CreateContext.
+void useThrowingImGuiAllocator();
+
 // Builds the font atlas: DejaVu Sans at 16 px * scale (rasterised at that size, not stretched).
 // Clears io.Fonts first. Falls back to ImGui's built-in font (at its size) and returns false when
 // the TTF is missing. The caller re-uploads the atlas texture (ImGui_ImplOpenGL3_*FontsTexture).

@@ -87,7 +87,13 @@ void fittedTable(const char* id, const std::vector<std::string>& headers, const 
     };
     if (need <= ImGui::GetContentRegionAvail().x) {
         const ImGuiTableFlags flags = ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
-        if (!ImGui::BeginTable(id, int(headers.size()), flags)) return;
+        // Unwrapped: the columns take their text's width (they fit, measured above); wrapped
+        // text would take the column's width and never let it grow.
+        ImGui::PushTextWrapPos(-1.0f);
+        if (!ImGui::BeginTable(id, int(headers.size()), flags)) {
+            ImGui::PopTextWrapPos();
+            return;
+        }
         for (const std::string& h : headers) ImGui::TableSetupColumn(h.c_str());
         ImGui::TableHeadersRow();
         for (const auto& r : rows) {
@@ -98,6 +104,7 @@ void fittedTable(const char* id, const std::vector<std::string>& headers, const 
             }
         }
         ImGui::EndTable();
+        ImGui::PopTextWrapPos();
         return;
     }
     for (const auto& r : rows) {

@@ -9,6 +9,8 @@
 #include <imgui.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <new>
 
 namespace slerpviz {
 
@@ -24,6 +26,15 @@ const ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x206F, 
                                 0x2190, 0x21FF, 0x2200, 0x22FF, 0};
 
 } // namespace
+
+void useThrowingImGuiAllocator() {
+    ImGui::SetAllocatorFunctions(
+        [](size_t size, void*) -> void* {
+            if (void* p = std::malloc(size)) return p;
+            throw std::bad_alloc();
+        },
+        [](void* p, void*) { std::free(p); });
+}
 
 bool loadFonts(float scale) {
     ImGuiIO& io = ImGui::GetIO();

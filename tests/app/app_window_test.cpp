@@ -4,6 +4,7 @@
 #include "render/frame.hpp"
 #include "run_process.hpp"
 #include "scene/presets.hpp"
+#include "scene/deck.hpp"
 #include "scene/scene_io.hpp"
 
 #include <stb_image.h>
@@ -418,6 +419,23 @@ std::string waitForLine(const fs::path& path, double seconds) {
     return "";
 }
 
+// The window in the background under its own Xvfb, in dir; the shell inside writes the display's
+// name for the test's X client (returned; empty if none came within 30 s), the outer one the exit
+// status into rc.txt, the window's output into out.txt. SLERPVIZ_TEST_FINAL_SCENE makes the
+// window save its scene as it closes (final.json).
+std::string startWindowInBackground(const fs::path& dir, const std::string& args) {
+    const fs::path auth = dir / "Xauthority";
+    const std::string inner = "echo \"$DISPLAY\" > display.tmp && mv display.tmp display.txt && "
+                              "exec \"$0\" " + args;
+    const std::string cmd = "cd " + quote(dir.string()) + " && env XDG_CONFIG_HOME=" +
+                            quote((dir / "config").string()) +
+                            " SLERPVIZ_TEST_FINAL_SCENE=final.json timeout 90 xvfb-run -a -f " +
+                            quote(auth.string()) + " -s '-screen 0 1600x1000x24' sh -c " + quote(inner) +
+                            " " + quote(SLERPVIZ_EXE) + " > out.txt 2>&1; echo $? > rc.txt";
+    if (std::system(("(" + cmd + ") </dev/null >/dev/null 2>&1 &").c_str()) != 0) return "";
+    return waitForLine(dir / "display.txt", 30);
+}
+
 // Issue 12: a clicker's taps (here 10 ms down, 10 ms up, so that several fall within one frame,
 // press and release together) each step h once. io.KeysDown saw at most one press a frame and
 // none of a key released within the frame: ten taps moved h six steps.
@@ -427,21 +445,9 @@ TEST_F(WindowTest, QuickKeyTapsEachStepHOnce) {
     s.h = 0.2;
     s.ticks = 20; // a step is 1/20
     ASSERT_EQ(saveSceneFile((dir / "taps.json").string(), s), "");
-    // The window in the background under its own Xvfb; the shell inside writes the display's
-    // name for this test's X client, the outer one the exit status. SLERPVIZ_TEST_FINAL_SCENE
-    // makes the window save its scene as it closes.
-    const fs::path auth = dir / "Xauthority";
-    const std::string inner = "echo \"$DISPLAY\" > display.tmp && mv display.tmp display.txt && "
-                              "exec \"$0\" --scene taps.json --size 1280x720";
-    const std::string cmd = "cd " + quote(dir.string()) + " && env XDG_CONFIG_HOME=" +
-                            quote((dir / "config").string()) +
-                            " SLERPVIZ_TEST_FINAL_SCENE=final.json timeout 90 xvfb-run -a -f " +
-                            quote(auth.string()) + " -s '-screen 0 1600x1000x24' sh -c " + quote(inner) +
-                            " " + quote(SLERPVIZ_EXE) + " > out.txt 2>&1; echo $? > rc.txt";
-    ASSERT_EQ(std::system(("(" + cmd + ") </dev/null >/dev/null 2>&1 &").c_str()), 0);
-
-    const std::string display = waitForLine(dir / "display.txt", 30);
+    const std::string display = startWindowInBackground(dir, "--scene taps.json --size 1280x720");
     ASSERT_FALSE(display.empty()) << "xvfb-run did not start: " << readText(dir / "out.txt");
+    const fs::path auth = dir / "Xauthority";
     ::setenv("XAUTHORITY", auth.c_str(), 1);
     {
         XClient x(display);
@@ -458,6 +464,88 @@ TEST_F(WindowTest, QuickKeyTapsEachStepHOnce) {
     const SceneLoad closed = loadSceneFile((dir / "final.json").string());
     ASSERT_TRUE(closed.ok) << closed.error << "\n" << readText(dir / "out.txt");
     EXPECT_NEAR(closed.state.h, 0.7, 1e-9) << "steps of h: " << (closed.state.h - 0.2) * 20;
+}
+
+// A lesson deck under the clicker: taps walk the shipped lecture deck through its reveal stages
+// and steps, back, to a typed step number and to the end, each tap once; the window says where it
+// is after each move (stdout), and that is where the deck model's cursor goes for the same keys.
+TEST_F(WindowTest, ClickerTapsWalkTheLectureDeck) {
+    REQUIRE_XVFB();
+    const std::string deckPath = SLERPVIZ_SOURCE_DIR "/assets/lessons/lecture.json";
+    const DeckLoad deck = loadDeckFile(deckPath);
+    ASSERT_TRUE(deck.ok) << deck.error;
+    const std::string display = startWindowInBackground(dir, "--deck " + quote(deckPath) + " --size 1280x720");
+    ASSERT_FALSE(display.empty()) << "xvfb-run did not start: " << readText(dir / "out.txt");
+    ::setenv("XAUTHORITY", (dir / "Xauthority").c_str(), 1);
+    {
+        XClient x(display);
+        ASSERT_TRUE(x.open()) << "cannot open " << display;
+        const Window w = x.waitForWindow("slerpviz: SLERP vs LERP", 60);
+        ASSERT_NE(w, Window(0)) << "no window appeared: " << readText(dir / "out.txt");
+        x.focus(w);
+        x.tap(XK_Page_Down, 3, 10, 10);
+        x.tap(XK_Page_Up, 1, 10, 10);
+        x.tap(XK_1, 1, 10, 10);
+        x.tap(XK_0, 1, 10, 10);
+        x.tap(XK_Return, 1, 10, 10);
+        x.tap(XK_End, 1, 10, 10);
+        x.close(w);
+    }
+    ASSERT_EQ(waitForLine(dir / "rc.txt", 60), "0") << readText(dir / "out.txt");
+    // The same keys through the model: what the window must have printed, move by move.
+    DeckCursor c;
+    std::vector<std::string> want;
+    auto said = [&] {
+        const DeckView v = deckViewAt(deck.deck, c);
+        want.push_back("slerpviz: step " + v.counter + ": " + v.title + " (stage " + std::to_string(c.stage + 1) +
+                       " of " + std::to_string(v.stageCount) + ")");
+    };
+    said(); // the start
+    for (int i = 0; i < 3; ++i)
+        if (next(deck.deck, c)) said();
+    if (back(deck.deck, c)) said();
+    if (jumpTo(deck.deck, c, 10)) said();
+    if (last(deck.deck, c)) said();
+    std::vector<std::string> got;
+    std::istringstream lines(readText(dir / "out.txt"));
+    for (std::string line; std::getline(lines, line);)
+        if (line.rfind("slerpviz: step ", 0) == 0) got.push_back(line);
+    EXPECT_EQ(got, want) << readText(dir / "out.txt");
+    ASSERT_EQ(want.size(), 7u); // every tap moved: the deck is long enough for the walk
+}
+
+// The window opens a deck at a step (--step) and shows it as `render --deck` draws it: the same
+// picture (one render path), and another step is another picture.
+TEST_F(WindowTest, DeckStepsInTheWindowAreRenderDecksImages) {
+    REQUIRE_XVFB();
+    const std::string deckPath = SLERPVIZ_SOURCE_DIR "/assets/lessons/lecture.json";
+    const DeckLoad deck = loadDeckFile(deckPath);
+    ASSERT_TRUE(deck.ok) << deck.error;
+    const RunResult h = runShell(quote(SLERPVIZ_EXE) + " render --deck " + quote(deckPath) +
+                                     " --size 1280x720 --out slide_{02}.png", dir);
+    ASSERT_EQ(h.rc, 0) << h.out;
+    Png previous;
+    for (int step : {2, 3}) {
+        const RunResult w = window("--deck " + quote(deckPath) + " --step " + std::to_string(step) +
+                                   " --frames 3 --size 1280x720 --screenshot window.png");
+        ASSERT_EQ(w.rc, 0) << w.out;
+        // The slide of that step's first stage: after every stage of the steps before it.
+        int index = 1;
+        for (int i = 0; i + 1 < step; ++i) index += deck.deck.steps[size_t(i)].stageCount();
+        char name[32];
+        std::snprintf(name, sizeof name, "slide_%02d.png", index);
+        const Png a = readPng(dir / "window.png"), b = readPng(dir / name);
+        ASSERT_EQ(a.w, b.w) << name;
+        ASSERT_EQ(a.h, b.h) << name;
+        double sum = 0.0;
+        for (size_t i = 0; i < a.px.size(); ++i)
+            if (i % 4 != 3) sum += std::abs(int(a.px[i]) - int(b.px[i]));
+        EXPECT_LE(sum / double(a.px.size() * 3 / 4), 0.75) << "step " << step << " differs from " << name;
+        if (!previous.px.empty()) {
+            EXPECT_FALSE(previous.px == a.px) << "steps 2 and 3 look the same";
+        }
+        previous = a;
+    }
 }
 
 } // namespace

@@ -140,7 +140,9 @@ TEST(FrameLayout, SceneRoomHoldsTheSphereAndGhostsAndNothingCoversIt) {
                     const RectPx others[] = {lay.controls, lay.readouts, lay.graph};
                     for (size_t i = 0; i < 3; ++i) {
                         EXPECT_FALSE(others[i].meets(lay.scene)) << at << ", rect " << i;
-                        if (!others[i].empty()) EXPECT_TRUE(window.contains(others[i])) << at << ", rect " << i;
+                        if (!others[i].empty()) {
+                            EXPECT_TRUE(window.contains(others[i])) << at << ", rect " << i;
+                        }
                         for (size_t j = i + 1; j < 3; ++j) EXPECT_FALSE(others[i].meets(others[j])) << at << ", " << i << " and " << j;
                     }
                     const FrameData f = buildFrame(s, z.w, z.h);

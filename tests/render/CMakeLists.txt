@@ -20,7 +20,8 @@ endforeach()
 
 add_executable(render_cli_tests render_cli_test.cpp)
 target_link_libraries(render_cli_tests PRIVATE slerpviz_test_support GTest::gtest_main slerpviz_warnings)
-target_compile_definitions(render_cli_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>")
+target_compile_definitions(render_cli_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
+  SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(render_cli_tests slerpviz)
 gtest_discover_tests(render_cli_tests PROPERTIES LABELS gl TIMEOUT 120)
 

@@ -3,6 +3,7 @@
 #include "run_process.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
@@ -50,7 +51,11 @@ protected:
         fs::create_directories(dir);
     }
     void TearDown() override { fs::remove_all(dir); }
-    std::string out(const std::string& name) const { return "'" + (dir / name).string() + "'"; }
+    std::string out(const std::string& name) const {
+        std::string quoted = "'"; // built up: GCC 12 warns (-Wrestrict, falsely) on "'" + string
+        quoted += (dir / name).string();
+        return quoted += "'";
+    }
     void expectOneLine(const CliRun& r) {
         EXPECT_EQ(r.err.rfind("slerpviz render: ", 0), 0u) << r.err;
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -244,6 +249,54 @@ TEST_F(RenderCli, GifThroughFfmpegOr69) {
     const CliRun noFfmpeg = render("--no-ui --size 48x32 --frames 2 --out " + out("b.gif"), "PATH=/nonexistent ");
     EXPECT_EQ(noFfmpeg.code, 69) << noFfmpeg.err;
     EXPECT_FALSE(fs::exists(dir / "b.gif"));
+}
+
+// render --deck: one PNG a step and reveal stage, numbered from 1 as the deck's counter is; each
+// shows something new (a reveal changes the picture), and the last is the last step's last stage.
+TEST_F(RenderCli, DeckWritesOneImageAStepAndStage) {
+    requireGl();
+    const std::string deck = SLERPVIZ_SOURCE_DIR "/assets/lessons/lecture.json";
+    std::ifstream in(deck);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    size_t images = 0;
+    for (const auto& step : j.at("steps")) images += 1 + (step.contains("reveal") ? step.at("reveal").size() : 0);
+    ASSERT_GT(images, j.at("steps").size()); // the lecture has reveal stages
+    const CliRun r = render("--deck '" + deck + "' --size 320x180 --out " + out("step_{02}.png"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::string previous;
+    for (size_t i = 1; i <= images; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "step_%02zu.png", i);
+        const std::string png = slurp(dir / name);
+        ASSERT_FALSE(png.empty()) << name;
+        EXPECT_NE(png, previous) << name << " shows what the image before it showed";
+        previous = png;
+    }
+    EXPECT_FALSE(fs::exists(dir / "step_00.png"));
+    char after[32];
+    std::snprintf(after, sizeof after, "step_%02zu.png", images + 1);
+    EXPECT_FALSE(fs::exists(dir / after));
+}
+
+TEST_F(RenderCli, BadDecksAreTheSceneFilesCodes) {
+    {
+        std::ofstream bad(dir / "bad.json");
+        bad << R"({"format": "slerpviz-deck", "version": 1, "steps": [{"title": "One", "scene": ")"
+            << SLERPVIZ_SOURCE_DIR << R"(/assets/lessons/default.json", "show": ["grahp"]}]})";
+    }
+    CliRun r = render("--deck " + out("bad.json") + " --out " + out("s_{02}.png"));
+    EXPECT_EQ(r.code, 65) << r.err;
+    EXPECT_NE(r.err.find("step 1"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("grahp"), std::string::npos) << r.err;
+    expectOneLine(r);
+    r = render("--deck " + out("missing.json") + " --out " + out("s_{02}.png"));
+    EXPECT_EQ(r.code, 66) << r.err;
+    r = render("--deck " + out("bad.json") + " --out " + out("s.png"));
+    EXPECT_EQ(r.code, 64) << r.err;
+    EXPECT_NE(r.err.find("numbered"), std::string::npos) << r.err;
+    r = render("--deck " + out("bad.json") + " --frames 3 --out " + out("s_{02}.png"));
+    EXPECT_EQ(r.code, 64) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "s_01.png"));
 }
 
 } // namespace
