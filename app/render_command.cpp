@@ -363,7 +363,7 @@ int runRenderCommand(int argc, char** argv) {
         for (const DeckCursor& c : allCursors(*deck)) {
             DeckView v = deckViewAt(*deck, c);
             SceneState& sc = v.scene;
-            sc.slide = {v.title, v.counter, v.caption, false};
+            sc.slide = slideText(v);
             if (app.count("--ui-scale")) sc.uiScale = uiScale;
             if (!themeName.empty()) sc.theme = scene.theme;
             if (noUi) sc.showUi = false;

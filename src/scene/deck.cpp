@@ -292,6 +292,8 @@ void applyStage(const RevealStage& r, DeckView& v) {
     applyPlay(r.play, v.scene);
 }
 
+SlideText slideText(const DeckView& v) { return {v.title, v.counter, v.caption, false}; }
+
 DeckView deckViewAt(const Deck& d, DeckCursor c) {
     DeckView v;
     v.cursor = clamped(d, c);

@@ -93,6 +93,9 @@ struct DeckView {
     int stageCount = 1;  // of this step
 };
 
+// The band of a view's step (title, counter, caption) as the window and `render --deck` draw it.
+SlideText slideText(const DeckView& v);
+
 // Always starts from the step's own scene (DeckStep::scene), so a step is shown the same however
 // it was reached; edits made while in a step are the caller's to keep or drop.
 DeckView deckViewAt(const Deck& d, DeckCursor c);

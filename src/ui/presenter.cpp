@@ -24,7 +24,8 @@ void DeckPresenter::show(SceneState& s, UiState& ui, const DeckView& v) {
     next.uiScale = s.uiScale;
     next.theme = s.theme;
     next.showUi = s.showUi;
-    next.slide = {v.title, v.counter, v.caption, secondsPerStep_ > 0.0};
+    next.slide = slideText(v);
+    next.slide.large = secondsPerStep_ > 0.0;
     if (secondsPerStep_ > 0.0) next.playing = true; // the unattended mode plays every step
     s = std::move(next);
     ui.selectTab = int(v.tab);

@@ -7,8 +7,10 @@
 #include "gl_env.hpp"
 
 #include "headless/png.hpp"
+#include "scene/deck.hpp"
 
 #include <cstdlib>
+#include <stdexcept>
 #include <filesystem>
 #include <string>
 
@@ -33,7 +35,7 @@ constexpr int kMaxChannelTolerance = 48;
 constexpr double kMeanChannelTolerance = 0.05;
 
 struct GoldenCase {
-    const char* name;
+    std::string name;
     SceneState scene;
 };
 
@@ -66,6 +68,22 @@ std::vector<GoldenCase> cases() {
     SceneState lightSeq = seq;
     lightSeq.theme = Theme::Light;
     c.push_back({"light_sequence_three_keys", lightSeq});
+    // Two steps of the shipped lecture deck with their title band, as the window and
+    // `render --deck` show them (panels left out, as everywhere here), dark and light: step 1 with
+    // its graph revealed, and step 7 (q vs -q), both arcs.
+    const DeckLoad lecture = loadDeckFile(SLERPVIZ_SOURCE_DIR "/assets/lessons/lecture.json");
+    if (!lecture.ok) throw std::runtime_error(lecture.error);
+    for (const DeckCursor at : {DeckCursor{0, 1}, DeckCursor{6, 0}})
+        for (const Theme theme : {Theme::Dark, Theme::Light}) {
+            const DeckView v = deckViewAt(lecture.deck, at);
+            SceneState step = v.scene;
+            step.slide = slideText(v);
+            step.showUi = false;
+            step.theme = theme;
+            c.push_back({std::string(theme == Theme::Dark ? "deck" : "light_deck") + "_step" +
+                             std::to_string(at.step + 1) + "_stage" + std::to_string(at.stage + 1),
+                         step});
+        }
     return c;
 }
 
@@ -92,7 +110,7 @@ TEST(RenderGolden, MatchesGoldenImages) {
         Image want;
         ASSERT_TRUE(loadPng(golden, want)) << "missing golden " << golden << " (bless with SLERPVIZ_BLESS=1)";
         const ImageDiff d = compareImages(img, want);
-        std::printf("golden %s [%s]: max %d, mean %.4f\n", gc.name, backend.c_str(), d.maxChannel, d.meanChannel);
+        std::printf("golden %s [%s]: max %d, mean %.4f\n", gc.name.c_str(), backend.c_str(), d.maxChannel, d.meanChannel);
         if (d.maxChannel > kMaxChannelTolerance || d.meanChannel > kMeanChannelTolerance) {
             const std::string out = std::string(SLERPVIZ_TEST_OUT_DIR) + "/" + gc.name + "." + backend;
             std::filesystem::create_directories(SLERPVIZ_TEST_OUT_DIR);
