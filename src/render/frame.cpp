@@ -252,12 +252,11 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
     const double xScale = (s.isTwoKey() && s.durationSec > 0.0) ? s.durationSec : 1.0;
     g.xMin = h0 * xScale;
     g.xMax = h1 * xScale;
-    // omega_deg_s = omega * 180/pi / duration (two keys), or * 180/pi of rad/s (sequences).
-    const bool degPerSec = seconds;
     // Progress (two keys): a share of the whole angle, whatever the duration.
     const bool progress = progressPlot && s.isTwoKey();
-    const double yScale = progress || !degPerSec ? 1.0 : (180.0 / M_PI) / (s.isTwoKey() ? s.durationSec : 1.0);
-    g.yUnit = progress ? "share of the whole angle" : degPerSec ? "deg/s" : "rad per unit h";
+    const SpeedUnit unit = speedUnit(s);
+    const double yScale = progress ? 1.0 : unit.perRad;
+    g.yUnit = progress ? "share of the whole angle" : unit.name;
 
     const std::vector<Method> shown = shownMethods(s);
     std::vector<Curve> curves;

@@ -25,6 +25,13 @@ std::vector<Method> shownMethods(const SceneState& s) {
     return {s.methods.front()};
 }
 
+SpeedUnit speedUnit(const SceneState& s) {
+    constexpr double kDeg = 180.0 / M_PI;
+    if (!s.isTwoKey()) return {kDeg, "deg/s", "deg/s"};
+    if (s.durationSec > 0.0) return {kDeg / s.durationSec, "deg/s", "deg/s"};
+    return {};
+}
+
 Vec3d unitTraceAxis(const SceneState& s) {
     const double n = glm::length(s.traceAxis);
     if (!(n > 1e-12) || !std::isfinite(n)) return {1, 0, 0};

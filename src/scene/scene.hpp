@@ -101,6 +101,15 @@ bool isSquad(const SceneState& s);
 // The methods drawn: the scene's, or only the first for SQUAD, which ignores the method (one
 // curve). Frame, strip and layout use it.
 std::vector<Method> shownMethods(const SceneState& s);
+// How angular speed is shown for s, the graph and the readouts alike: rad per unit h, or deg/s
+// when h runs over a duration (two keys) or for a sequence (its key times are seconds).
+struct SpeedUnit {
+    double perRad = 1.0;              // shown value = omega (rad per unit h, or rad/s) * perRad
+    const char* name = "rad per unit h";
+    const char* shortName = "rad/h"; // for narrow places (a table header)
+};
+SpeedUnit speedUnit(const SceneState& s);
+
 // The traced body axis as a unit vector ((1, 0, 0) when it has no direction).
 Vec3d unitTraceAxis(const SceneState& s);
 

@@ -31,11 +31,8 @@ namespace {
 // A value printed with 3 decimals that would read "-0.000" reads "+0.000".
 double shownZero(double v) { return std::abs(v) < 5e-4 ? 0.0 : v; }
 
-// Angular speed in the graph's unit: rad per unit h, or deg/s when a duration is set.
-double speedInUnit(const SceneState& s, double omegaRadPerH) {
-    return s.durationSec > 0.0 ? omegaRadPerH * kRadToDeg / s.durationSec : omegaRadPerH;
-}
-const char* speedUnit(const SceneState& s) { return s.durationSec > 0.0 ? "deg/s" : "rad/h"; }
+// Angular speed in the graph's unit (speedUnit: rad per unit h, or deg/s).
+double speedInUnit(const SceneState& s, double omega) { return omega * speedUnit(s).perRad; }
 
 void twoKeyReadouts(const ReadoutNumbers& n, const SceneState& s) {
     const TwoKeyNumbers& t = *n.twoKey;
@@ -126,7 +123,7 @@ void methodsTable(const ReadoutNumbers& n, const SceneState& s) {
     const bool two = s.isTwoKey();
     const bool squad = !two && s.sequenceKind == SequenceMethod::Squad;
     char omegaHeader[48];
-    std::snprintf(omegaHeader, sizeof omegaHeader, OMEGA_LC "(h) %s", speedUnit(s));
+    std::snprintf(omegaHeader, sizeof omegaHeader, OMEGA_LC "(h) %s", speedUnit(s).shortName);
     // Headers: omega's max/min and the curvature kappa of the path on S^3.
     const std::vector<std::string> headers = two
         ? std::vector<std::string>{"method", "q(h) = (w, x, y, z)", "|q|", omegaHeader, "max/min", "\xCE\xBA"}
