@@ -279,12 +279,12 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
     }
     // Headroom: the legend sits in the plot's top-right corner, so the curves are kept below its
     // last row (rows of 1.25 font from 0.9 font down; capped so a long legend cannot flatten the
-    // curves to nothing), then rounded up to a nice scale.
+    // curves to nothing: at most half the plot, reached at large UI scales), then rounded up to a nice scale.
     const bool anyClosedForm = std::any_of(curves.begin(), curves.end(),
                                            [](const Curve& c) { return !c.closedForm.empty(); });
     const int legendRows = int(shown.size()) + (reference ? 1 : 0) + (anyClosedForm ? 1 : 0);
     const double legendFrac =
-        std::min(0.3, (0.9 + 1.25 * legendRows) * double(font) / std::max(1.0, double(g.plot.height())));
+        std::min(0.5, (0.9 + 1.25 * legendRows) * double(font) / std::max(1.0, double(g.plot.height())));
     // Progress: the legend goes top-left, where curves from (0, 0) to (1, 1) are not.
     g.yMax = progress ? (maxOmega <= 1.0 + 1e-9 ? 1.0 : niceCeil(maxOmega)) // past 1 only when extrapolating
                       : niceCeil(maxOmega * 1.04 / (1.0 - legendFrac));
