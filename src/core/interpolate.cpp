@@ -38,6 +38,18 @@ const char* methodLabel(Method m) {
     return "SLERP";
 }
 
+const char* shortMethodLabel(Method m) {
+    switch (m) {
+    case Method::Form1: return "form 1";
+    case Method::Form2: return "form 2";
+    case Method::Form3: return "form 3";
+    case Method::Form4: return "form 4";
+    case Method::Form5: return "form 5";
+    case Method::NlerpRetimed: return "NLERP re-timed";
+    default: return methodLabel(m);
+    }
+}
+
 std::optional<Method> parseMethod(std::string_view name) {
     std::string lower(name);
     for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

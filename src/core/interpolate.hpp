@@ -36,6 +36,9 @@ inline constexpr std::array<Method, 10> kMethods{
 const char* methodName(Method m);
 // Longer label for legends and panels, e.g. "SLERP", "form 5: p^(1-h) q^h".
 const char* methodLabel(Method m);
+// The short name for narrow places (the panels' grid and tables, the graph's legend, the strip):
+// "form 1", not its formula; methodLabel() has the formula.
+const char* shortMethodLabel(Method m);
 std::optional<Method> parseMethod(std::string_view name);
 
 // Shortest: if p.q < 0, q is replaced by -q first (same rotation, short arc). AsGiven: the

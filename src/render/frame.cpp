@@ -87,9 +87,7 @@ glm::vec4 curveColor(const SceneState& s, Method m) { return isSquad(s) ? squadC
 // the panels spell out).
 std::string curveLabel(const SceneState& s, Method m) {
     if (isSquad(s)) return "SQUAD";
-    const bool form = m >= Method::Form1 && m <= Method::Form5;
-    const std::string label =
-        form ? "form " + std::to_string(int(m) - int(Method::Form1) + 1) : methodLabel(m);
+    const std::string label = shortMethodLabel(m);
     return s.isTwoKey() ? label : label + " piecewise";
 }
 

@@ -28,23 +28,6 @@ inline ImVec4 errorColor() { return toImVec4(themePalette(panelTheme()).error); 
 inline ImVec4 warnColor() { return toImVec4(themePalette(panelTheme()).warn); }
 inline ImVec4 okColor() { return toImVec4(themePalette(panelTheme()).ok); }
 
-// Short names for the narrow places (method grid, readouts table); methodLabel() has the formula.
-inline const char* shortMethodLabel(Method m) {
-    switch (m) {
-    case Method::Lerp: return "raw LERP";
-    case Method::Nlerp: return "NLERP";
-    case Method::Slerp: return "SLERP";
-    case Method::EulerLerp: return "Euler LERP";
-    case Method::Form1: return "form 1";
-    case Method::Form2: return "form 2";
-    case Method::Form3: return "form 3";
-    case Method::Form4: return "form 4";
-    case Method::Form5: return "form 5";
-    case Method::NlerpRetimed: return "NLERP re-timed";
-    }
-    return "";
-}
-
 void drawReadoutsWindow(SceneState& s, UiState& ui, const RectPx& r);
 
 // ui_common.cpp: the status line (also printed), and where the last item was drawn

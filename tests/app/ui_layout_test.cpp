@@ -111,6 +111,14 @@ TEST(PanelsLayout, NoTextClippedAtClassroomSizes) {
                     imgui.frames(s, ui, z);
                     PanelsAtSize::openAllSections();
                     imgui.frames(s, ui, z);
+                    // The preset grid: every name fits its cell (two columns only where they fit).
+                    for (int i = 0; i < kPresetCount; ++i) {
+                        const auto r = ui.widgetRects.find("preset " + std::to_string(i + 1));
+                        ASSERT_NE(r, ui.widgetRects.end()) << where(z, scale, "presets");
+                        const std::string label = std::to_string(i + 1) + "  " + presetName(i);
+                        EXPECT_GE(r->second.x1 - r->second.x0 + 0.5f, ImGui::CalcTextSize(label.c_str()).x)
+                            << where(z, scale, "presets") << ": " << label;
+                    }
                     const std::vector<std::string> over = PanelsAtSize::overflowing();
                     for (const std::string& o : over) ADD_FAILURE() << where(z, scale, ("tab " + std::to_string(tab) + " variant " + std::to_string(variant)).c_str()) << ": " << o;
                     if (!over.empty()) return; // one picture of the failure is enough
