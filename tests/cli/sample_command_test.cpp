@@ -153,7 +153,11 @@ TEST(CommandLine, VersionHelpAndCommands) {
     EXPECT_EQ(sampleHelp.exitCode, 0);
     EXPECT_NE(sampleHelp.out.find("--steps"), std::string::npos) << sampleHelp.out;
     EXPECT_EQ(sampleHelp.out, runProcess({SLERPVIZ_EXE, "sample", "--help"}).out);
+#if SLERPVIZ_TEST_WITH_GL // a core-only build's window only says it has none (exit 69)
     EXPECT_NE(runProcess({SLERPVIZ_EXE, "help", "window"}).out.find("--screenshot"), std::string::npos);
+#else
+    EXPECT_EQ(runProcess({SLERPVIZ_EXE, "help", "window"}).exitCode, 69);
+#endif
     const auto bad = runProcess({SLERPVIZ_EXE, "help", "bogus"});
     EXPECT_EQ(bad.exitCode, 64);
     EXPECT_NE(bad.err.find("unknown command 'bogus'"), std::string::npos) << bad.err;
