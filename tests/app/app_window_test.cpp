@@ -335,6 +335,11 @@ TEST_F(WindowTest, PartialRedrawsWhilePlayingGiveTheWholeFrames) {
 class XClient {
 public:
     explicit XClient(const std::string& display) : dpy_(XOpenDisplay(display.c_str())) {
+        // Windows come and go while the client looks for its window (slerpviz makes its window
+        // again without multisampling on llvmpipe): a request about one that just went is a
+        // BadWindow error, which Xlib's default handler turns into exit(1). Such a request
+        // fails (XFetchName returns 0) and the search goes on.
+        XSetErrorHandler([](Display*, XErrorEvent*) -> int { return 0; });
         // Xlib exits the process when the server goes away; say why first (the window died
         // and xvfb-run stopped its server: see out.txt).
         XSetIOErrorHandler([](Display*) -> int {
