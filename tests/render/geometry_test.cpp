@@ -257,5 +257,38 @@ TEST(RenderGeometry, StripCopiesAreEachMethodAtEqualH) {
         }
 }
 
+// Issue 12: the graph's text follows the UI scale in the pixels drawn, not only in the sizes asked
+// for: the x axis's title "h" is twice as tall at UI scale 2 as at scale 1 (same 1280x720 image).
+TEST(RenderGeometry, GraphGlyphsAtScaleTwoAreTwiceAsTall) {
+    SLERPVIZ_REQUIRE_GL();
+    auto glyphHeight = [](double uiScale) {
+        SceneState s;
+        s.showUi = false;
+        s.uiScale = uiScale;
+        const FrameData f = buildFrame(s, 1280, 720);
+        const Image img = test::drawFrame(f);
+        const TextItem* title = nullptr;
+        for (const TextItem& t : f.overlay.texts)
+            if (t.text == "h" && t.pos.x > f.graph.plot.x0 && t.pos.y > f.graph.plot.y1) title = &t;
+        if (!title) return -1;
+        // Rows around the title's middle that hold pixels of the text's colour.
+        int top = 1 << 30, bottom = -1;
+        // (The box holds the one glyph and nothing else: the tick labels are dimmer and above it.)
+        const int x0 = int(title->pos.x - 0.5f * title->sizePx), x1 = int(title->pos.x + 0.5f * title->sizePx);
+        const int y0 = int(title->pos.y - 0.7f * title->sizePx), y1 = int(title->pos.y + 0.7f * title->sizePx);
+        for (int y = std::max(y0, 0); y <= std::min(y1, 719); ++y)
+            for (int x = std::max(x0, 0); x <= std::min(x1, 1279); ++x)
+                if (test::colorDistance(test::pixel(img, x, y), title->color) < 40) {
+                    top = std::min(top, y);
+                    bottom = std::max(bottom, y);
+                }
+        return bottom >= top ? bottom - top + 1 : 0;
+    };
+    const int one = glyphHeight(1.0), two = glyphHeight(2.0);
+    ASSERT_GT(one, 5) << "no title glyph found at scale 1";
+    // +-1 px of antialiasing on a glyph ~9 px tall.
+    EXPECT_NEAR(double(two) / double(one), 2.0, 0.3) << one << " px at scale 1, " << two << " px at scale 2";
+}
+
 } // namespace
 } // namespace slerpviz
