@@ -4,14 +4,30 @@
 #include "core/measures.hpp"
 
 #include <algorithm>
+#include <glm/geometric.hpp>
 #include <cmath>
 
 namespace slerpviz {
 
 namespace {
 
-// Ghosts sit this far out along their tip (then one step further for each key sharing it).
-constexpr float kGhostOut = 1.30f, kGhostStep = 0.30f;
+// Ghosts sit this far out along their tip. Keys sharing a tip (within ~3 degrees) put their
+// ghosts beside the first one, one to each side along the ring (kGhostAside: a ghost's width),
+// and only a fourth and later further out: the room is fitted to the three.
+constexpr float kGhostOut = 1.30f, kGhostAside = 0.55f, kGhostStep = 0.30f;
+
+// Where the k-th ghost at a tip goes (k = 0 the first key there).
+glm::vec3 ghostPosition(const glm::vec3& tip, size_t k) {
+    if (k == 0) return tip * kGhostOut;
+    if (k <= 2) {
+        // Along the ring: perpendicular to the tip, in the plane of the tip and world z (x when
+        // the tip is near z), so the pair sits side by side from most views.
+        const glm::vec3 ref = std::abs(tip.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0);
+        const glm::vec3 aside = glm::normalize(glm::cross(tip, ref));
+        return tip * kGhostOut + aside * (k == 1 ? kGhostAside : -kGhostAside);
+    }
+    return tip * (kGhostOut + kGhostStep * float(k - 2));
+}
 // The lens zoom is fitted at the default camera distance: the wheel still zooms in and out.
 constexpr double kFitDistance = CameraState{}.distance;
 
@@ -55,7 +71,7 @@ std::vector<KeyMark> keyMarks(const SceneState& s) {
         } else {
             same->label += ", " + name;
         }
-        same->ghostPositions.push_back(tip * (kGhostOut + kGhostStep * float(same->keys.size())));
+        same->ghostPositions.push_back(ghostPosition(tip, same->keys.size()));
         same->keys.push_back(i);
     }
     return marks;
@@ -63,11 +79,10 @@ std::vector<KeyMark> keyMarks(const SceneState& s) {
 
 float sceneRadius(const SceneState& s) {
     if (!s.views.sphere) return 1.0f; // the object's axis triad (length 1)
-    // The ghosts' ring, and room for one key stacked on another (two keys: p and q on one tip;
-    // sequences: up to three on one tip). It depends on the number of keys only, so the zoom
-    // stays put while a key is dragged; the key labels sit at 1.10, inside the ring.
-    const int stack = s.isTwoKey() ? 2 : std::min<int>(int(s.sequence.keys.size()), 3);
-    return kGhostOut + kGhostStep * float(stack - 1) + kGhostScale * kModelRadius;
+    // The ghosts' ring with up to three keys on one tip (one beside the other: ghostPosition),
+    // whatever the keys: the zoom stays put while a key is dragged. The key labels sit at 1.10,
+    // inside the ring.
+    return std::sqrt(kGhostOut * kGhostOut + kGhostAside * kGhostAside) + kGhostScale * kModelRadius;
 }
 
 std::vector<std::string> slideCaptionLines(const SlideText& t) {

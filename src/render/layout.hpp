@@ -79,7 +79,7 @@ CameraMatrices sceneCamera(const SceneState& s, int width, int height);
 
 // A key's mark on the sphere: the traced axis tip, its label ("p", "q", "1, 3") and the
 // translucent copies of the object beside it (keys whose tips coincide share one mark, their
-// ghosts stacked outwards).
+// ghosts side by side along the ring).
 struct KeyMark {
     glm::vec3 tip{0.0f};
     std::string label;
@@ -91,8 +91,8 @@ std::vector<KeyMark> keyMarks(const SceneState& s);
 // The keys that get a ghost, a label and a graph line: all, or the ends of a long sequence.
 std::vector<size_t> decoratedKeys(const SceneState& s);
 // The radius about the origin, in world units, that the scene's room is fitted to: the sphere
-// (and the axis triad), the key labels and the ghosts (up to 2 stacked for two keys, 3 for a
-// sequence). It depends on the views and the number of keys, never on the keys' values.
+// (and the axis triad), the key labels and the ghosts (up to three keys on one tip; a fourth
+// there sits further out). It depends on the views only, never on the keys.
 float sceneRadius(const SceneState& s);
 
 } // namespace slerpviz

@@ -51,12 +51,20 @@ TEST(RenderSequence, AGhostAtEveryKeyBesideItsAxisTip) {
     const Image with = drawFrame(f), none = drawFrame(without);
     const Vec3d axis = s.traceAxis;
     for (size_t i = 0; i < s.sequence.keys.size(); ++i) {
-        // The key's trace-axis tip, out along its radius: the ghost's centre (keys 1 and 3 share a
-        // tip here, so key 3's ghost is stacked one step further out).
+        // The key's trace-axis tip, out along its radius: the ghost's centre; keys 1 and 3 share a
+        // tip here, so key 3's ghost sits beside key 1's, a ghost's width along the ring (within
+        // 25 degrees of the tip, and apart from key 1's).
         const Vec3d tip = rotateVector(s.sequence.keys[i].q, axis);
         const ModelInstance& g = f.ghosts[i];
         const glm::vec3 dir = glm::normalize(g.position);
-        EXPECT_NEAR(glm::dot(dir, glm::vec3(float(tip.x), float(tip.y), float(tip.z))), 1.0f, 1e-5f) << i;
+        const float along = glm::dot(dir, glm::vec3(float(tip.x), float(tip.y), float(tip.z)));
+        if (i == 2) {
+            EXPECT_GT(along, std::cos(glm::radians(25.0f))) << i;
+            EXPECT_GT(glm::length(g.position - f.ghosts[0].position), 2.0f * kGhostScale * kModelRadius * 0.9f)
+                << "key 3's ghost lies on key 1's";
+        } else {
+            EXPECT_NEAR(along, 1.0f, 1e-5f) << i;
+        }
         EXPECT_NEAR(rotationAngleBetween(Quatd(g.orientation.w, g.orientation.x, g.orientation.y, g.orientation.z),
                                          s.sequence.keys[i].q), 0.0, 1e-6) << i;
         const glm::vec3 px = projectToPixel(f.camera, g.position);
