@@ -209,9 +209,10 @@ TEST_F(NothingLost, InterruptedRendersLeaveNothingBehind) {
             pid_t pid = 0;
             ASSERT_EQ(posix_spawn(&pid, kExe.c_str(), nullptr, &attr, args.data(), environ), 0);
             posix_spawnattr_destroy(&attr);
-            // Wait until it is writing (a temporary exists, or for PNGs some frames are out).
+            // Wait until it is writing (a temporary exists, or for PNGs some frames are out): up
+            // to 30 s, for an ASan build on a loaded 2-core machine (10 s was once too short).
             bool writing = false;
-            for (int i = 0; i < 400 && !writing; ++i) {
+            for (int i = 0; i < 1200 && !writing; ++i) {
                 std::this_thread::sleep_for(std::chrono::milliseconds(25));
                 int pngs = 0;
                 for (const auto& e : fs::directory_iterator(sub)) {
