@@ -387,6 +387,7 @@ int runWindowCommand(int argc, char** argv) {
         app.redrawChangesOnly = glVersion != 0;
     }
     if (!app.window) {
+        pinGlLibraries(); // the driver GLX loaded while it tried: glfwTerminate would unload it
         glfwTerminate();
         return fail(kCmd, kExitUnavailable,
                     "cannot create an OpenGL 3.3 core context: the graphics driver offers less "
