@@ -31,6 +31,7 @@ if(SLERPVIZ_SANITIZE)
 endif()
 
 find_package(glm REQUIRED)
+include(GNUInstallDirs) # before src/io: the data folder is found relative to the installed executable
 
 add_subdirectory(src/io)
 add_subdirectory(src/core)
@@ -52,3 +53,5 @@ if(SLERPVIZ_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+include(cmake/Install.cmake)

@@ -5,9 +5,11 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
+  dpkg-dev file
   libglm-dev libglfw3-dev libimgui-dev python3-glad
   libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
-  libstb-dev libdeflate-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev fonts-dejavu-core
+  libstb-dev libdeflate-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
+  libfontconfig-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev
   xvfb xauth ffmpeg
   libx11-dev libxtst-dev

@@ -17,13 +17,14 @@
 #include "headless/imgui_overlay.hpp"
 #include "headless/offscreen.hpp"
 #include "headless/png.hpp"
+#include "render/font_lookup.hpp"
 #include "render/renderer.hpp"
-#include "render/shader.hpp"
 #include "scene/deck.hpp"
 #include "scene/scene_io.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include "io/data_dir.hpp"
 #include "io/files.hpp"
 #include "io/quote.hpp"
 #include "scene/scene_rules.hpp"
@@ -393,6 +394,7 @@ int runRenderCommand(int argc, char** argv) {
     if (!model.ok) return fail(kCmd, model.failure == ModelFailure::Missing ? kExitNoInput : kExitDataErr, model.error);
 
     setActivity("setting up the renderer");
+    if (const FontChoice& font = defaultFont(); font.path.empty()) return fail(kCmd, kExitUnavailable, font.problem);
     Session s;
     ContextResult ctx = createHeadlessContext(*backend);
     if (!ctx.context) return fail(kCmd, kExitUnavailable, "no headless GL 3.3 context: " + ctx.error);
@@ -406,7 +408,7 @@ int runRenderCommand(int argc, char** argv) {
         if (!app.count("--msaa")) msaa = frames > 0 && isSoftwareRasterizer() ? 0 : 4;
         s.target = std::make_unique<OffscreenTarget>(width, height, msaa);
         if (std::getenv("SLERPVIZ_VERBOSE")) std::fprintf(stderr, "slerpviz render: %dx%d, %d samples\n", width, height, s.target->samples());
-        if (scene.showUi) s.ui = std::make_unique<HeadlessUi>(*s.context, scene, defaultShaderDir());
+        if (scene.showUi) s.ui = std::make_unique<HeadlessUi>(*s.context, scene, shaderDir());
         s.frames.emplace(*s.renderer, *s.target, s.ui.get());
         if (s.ui && !tabName.empty() && !deck)
             s.ui->showReadouts(int(*readoutsTabNamed(tabName)), false);

@@ -16,6 +16,7 @@
 #include "headless/imgui_diff.hpp"
 #include "headless/offscreen.hpp"
 #include "headless/png.hpp"
+#include "render/font_lookup.hpp"
 #include "render/frame.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_io.hpp"
@@ -351,6 +352,7 @@ int runWindowCommand(int argc, char** argv) {
                     "no display (DISPLAY and WAYLAND_DISPLAY are not set). To draw without a display "
                     "use `slerpviz render --out FILE.png` (it takes --scene, --p, --q, --h and --method too), "
                     "or run under xvfb-run.");
+    if (const FontChoice& font = defaultFont(); font.path.empty()) return fail(kCmd, kExitUnavailable, font.problem);
     glfwSetErrorCallback(glfwErrorCallback);
     pinGlLibraries(); // before GLFW can dlclose libGL (see library_pin.hpp)
     if (!glfwInit())

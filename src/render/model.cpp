@@ -3,6 +3,7 @@
 
 #include "frame.hpp"
 
+#include "io/data_dir.hpp"
 #include "io/files.hpp"
 
 #include <tiny_obj_loader.h>
@@ -10,14 +11,9 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <sstream>
-
-#ifndef SLERPVIZ_ASSET_DIR
-#error "SLERPVIZ_ASSET_DIR must be defined by the build (path of assets/)"
-#endif
 
 namespace slerpviz {
 
@@ -52,8 +48,7 @@ private:
 } // namespace
 
 std::string defaultModelPath() {
-    if (const char* env = std::getenv("SLERPVIZ_ASSET_DIR"); env && *env) return std::string(env) + "/airplane.obj";
-    return std::string(SLERPVIZ_ASSET_DIR) + "/airplane.obj";
+    return assetDir() + "/airplane.obj";
 }
 
 ModelLoad loadObjModel(const std::string& path) {

@@ -30,7 +30,7 @@ struct ModelLoad {
     std::string error; // when !ok: names the file and the problem
 };
 
-// $SLERPVIZ_ASSET_DIR/airplane.obj if set, else the source tree's assets/airplane.obj.
+// airplane.obj in the asset folder (io/data_dir.hpp's assetDir()).
 std::string defaultModelPath();
 ModelLoad loadObjModel(const std::string& path);
 

@@ -2,8 +2,11 @@
 // streamed each frame through one dynamic buffer.
 #include "renderer.hpp"
 
+#include "font_lookup.hpp"
 #include "line_mesh.hpp"
 #include "shader.hpp"
+
+#include "io/data_dir.hpp"
 
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -96,8 +99,8 @@ template <class V> void streamVertices(GLuint vao, GLuint vbo, const std::vector
 } // namespace
 
 Renderer::Renderer(const RendererConfig& config, const MeshData& model)
-    : fontPath_(config.fontPath.empty() ? defaultFontPath() : config.fontPath) {
-    const std::string dir = config.shaderDir.empty() ? defaultShaderDir() : config.shaderDir;
+    : fontPath_(config.fontPath.empty() ? defaultFont().path : config.fontPath) {
+    const std::string dir = config.shaderDir.empty() ? shaderDir() : config.shaderDir;
     meshProgram_ = buildProgram(dir, "mesh");
     glassProgram_ = buildProgram(dir, "glass");
     flatProgram_ = buildProgram(dir, "flat");

@@ -19,8 +19,8 @@
 namespace slerpviz {
 
 struct RendererConfig {
-    std::string shaderDir; // empty: defaultShaderDir()
-    std::string fontPath;  // empty: defaultFontPath()
+    std::string shaderDir; // empty: shaderDir() (io/data_dir.hpp)
+    std::string fontPath;  // empty: defaultFont().path (font_lookup.hpp)
 };
 
 // What a caller draws over the scene (the panels; the renderer knows nothing of them), for

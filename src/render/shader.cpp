@@ -1,14 +1,9 @@
 // Loading, compiling and linking shader files, with errors that name file, stage and log.
 #include "shader.hpp"
 
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <vector>
-
-#ifndef SLERPVIZ_SHADER_DIR
-#error "SLERPVIZ_SHADER_DIR must be defined by the build (path of shaders/)"
-#endif
 
 namespace slerpviz {
 namespace {
@@ -45,11 +40,6 @@ GlObject compile(GLenum stage, const char* stageName, const std::string& path) {
 }
 
 } // namespace
-
-std::string defaultShaderDir() {
-    if (const char* env = std::getenv("SLERPVIZ_SHADER_DIR"); env && *env) return env;
-    return SLERPVIZ_SHADER_DIR;
-}
 
 GlObject buildProgram(const std::string& dir, const std::string& name, bool withGeometry) {
     const std::string base = dir + "/" + name;

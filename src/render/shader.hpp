@@ -1,4 +1,4 @@
-// Shader programs built from files in the shader directory (shaders/ of the source tree by
+// Shader programs built from files in the shader directory (io/data_dir.hpp's shaderDir() by
 // default), so that they can be edited without a rebuild and a test can point at a broken one.
 #pragma once
 
@@ -7,10 +7,6 @@
 #include <string>
 
 namespace slerpviz {
-
-// The directory used when no explicit one is given: $SLERPVIZ_SHADER_DIR if set, else the
-// compile-time default (the source tree's shaders/).
-std::string defaultShaderDir();
 
 // Compiles dir/name.vert, dir/name.geom (when withGeometry) and dir/name.frag and links them.
 // Throws RenderError naming the file, the stage and the GL info log; never returns a broken

@@ -3,7 +3,6 @@
 
 #include <stb_truetype.h>
 
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -47,11 +46,6 @@ unsigned nextCodePoint(const std::string& s, size_t& i) {
 }
 
 } // namespace
-
-std::string defaultFontPath() {
-    if (const char* env = std::getenv("SLERPVIZ_FONT"); env && *env) return env;
-    return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-}
 
 FontAtlas bakeFont(const std::string& ttfPath, float pixelSize) {
     std::ifstream in(ttfPath, std::ios::binary);

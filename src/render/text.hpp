@@ -1,15 +1,12 @@
 // Text for the graph's labels and legend, without ImGui (so --no-ui images have labels too):
-// DejaVu Sans baked by stb_truetype into an 8-bit atlas per pixel size. GL-free: the renderer
-// uploads the atlas and draws the quads.
+// the program's font (font_lookup.hpp: DejaVu Sans through fontconfig) baked by stb_truetype into
+// an 8-bit atlas per pixel size. GL-free: the renderer uploads the atlas and draws the quads.
 #pragma once
 
 #include <string>
 #include <vector>
 
 namespace slerpviz {
-
-// $SLERPVIZ_FONT if set, else DejaVu Sans from fonts-dejavu-core.
-std::string defaultFontPath();
 
 struct GlyphQuad {
     float x0, y0, x1, y1; // pixels, y down

@@ -1,14 +1,15 @@
-// Fonts and colours of the panels: DejaVu Sans rasterised at the scaled size (crisp on a
-// projector at any UI scale, never a stretched bitmap), and a style per theme: dark, light (dark
-// text on near-white, for slides and bright rooms) and high contrast.
+// Fonts and colours of the panels: the program's font (render/font_lookup.hpp: DejaVu Sans through
+// fontconfig) rasterised at the scaled size (crisp on a projector at any UI scale, never a
+// stretched bitmap), and a style per theme: dark, light (dark text on near-white, for slides and
+// bright rooms) and high contrast.
 #include "panels.hpp"
 
+#include "render/font_lookup.hpp"
 #include "render/layout.hpp"
 #include "render/palette.hpp"
 
 #include <imgui.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <new>
 
@@ -16,7 +17,6 @@ namespace slerpviz {
 
 namespace {
 
-constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 // 16 px at scale 1: DejaVu's x-height makes this read like 11 pt at a desktop's 96 dpi.
 constexpr float kBaseFontPx = kPanelFontPx;
 
@@ -40,12 +40,11 @@ bool loadFonts(float scale) {
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
     const float px = kBaseFontPx * (scale > 0.0f ? scale : 1.0f);
-    if (std::FILE* f = std::fopen(kFontPath, "rb")) {
-        std::fclose(f);
+    if (const std::string& font = defaultFont().path; !font.empty()) {
         ImFontConfig cfg;
         cfg.OversampleH = 2;
         cfg.OversampleV = 1;
-        if (io.Fonts->AddFontFromFileTTF(kFontPath, px, &cfg, kGlyphRanges)) return true;
+        if (io.Fonts->AddFontFromFileTTF(font.c_str(), px, &cfg, kGlyphRanges)) return true;
     }
     ImFontConfig cfg;
     cfg.SizePixels = 13.0f * (scale > 0.0f ? scale : 1.0f);

@@ -64,6 +64,7 @@ protected:
         std::ofstream(dir / "duration.json") << sceneWith(kTwoKeys, R"(, "duration_s": 5e-324)");
         std::ofstream(dir / "fifo_mtl.obj") << "mtllib fifo.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
         ::mkfifo((dir / "fifo.mtl").c_str(), 0600);
+        std::ofstream(dir / "nofonts.conf") << "<?xml version=\"1.0\"?>\n<fontconfig></fontconfig>\n";
         std::ofstream(dir / "zero_mtl.obj") << "mtllib ../../../../../../../../dev/zero\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
     }
     void TearDown() override { fs::remove_all(dir); }
@@ -78,7 +79,10 @@ TEST_P(CliBadInput, ExitCodeMessageAndNoHalfWrittenFile) {
         if (const size_t at = a.find("@DIR"); at != std::string::npos) a.replace(at, 4, dir.string());
         argv.push_back(a);
     }
-    const auto r = runProcess(argv, c.env);
+    std::vector<std::string> env = c.env;
+    for (std::string& e : env)
+        if (const size_t at = e.find("@DIR"); at != std::string::npos) e.replace(at, 4, dir.string());
+    const auto r = runProcess(argv, env);
     EXPECT_EQ(r.signal, 0) << "crashed with signal " << r.signal << "\n" << r.err;
     EXPECT_EQ(r.exitCode, c.exitCode) << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos)
@@ -181,6 +185,12 @@ const BadInput kRenderCases[] = {
     {"render_mtllib_fifo", {"render", "--model", "@DIR/fifo_mtl.obj", "--out", "@DIR/precious.png"}, 65, "is a FIFO"},
     {"render_model_fifo", {"render", "--model", "@DIR/fifo.mtl", "--out", "@DIR/precious.png"}, 66, "is a FIFO"},
     {"render_mtllib_dev_zero", {"render", "--model", "@DIR/zero_mtl.obj", "--out", "@DIR/precious.png"}, 65, "is a character device"},
+    // No usable font: 69 before any context is made, for render and for the window (the font is
+    // looked for before the display is opened, so any DISPLAY will do).
+    {"render_font_missing", {"render", "--out", "@DIR/precious.png"}, 69, "no usable font (SLERPVIZ_FONT): /nonexistent/x.ttf: cannot open", {"SLERPVIZ_FONT=/nonexistent/x.ttf"}},
+    {"render_font_not_truetype", {"render", "--out", "@DIR/precious.png"}, 69, "l.json: not a TrueType font", {"SLERPVIZ_FONT=@DIR/l.json"}},
+    {"render_no_font_at_all", {"render", "--out", "@DIR/precious.png"}, 69, "no usable font: fontconfig has no DejaVu Sans (it finds no font at all); install fonts-dejavu-core", {"FONTCONFIG_FILE=@DIR/nofonts.conf"}},
+    {"window_no_font", {"--frames", "1", "--screenshot", "@DIR/precious.png"}, 69, "slerpviz window: no usable font: fontconfig has no DejaVu Sans", {"FONTCONFIG_FILE=@DIR/nofonts.conf", "DISPLAY=:9999"}},
     // Mesa's OSMesa crashes inside itself here; the probe in a child turns that into 69.
     {"osmesa_missing_gallium_driver", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "@DIR/precious.png"}, 69, "GALLIUM_DRIVER=zink", {"GALLIUM_DRIVER=zink"}},
     {"osmesa_unknown_gallium_driver", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "@DIR/a.png"}, 69, "crashed", {"GALLIUM_DRIVER=nonexistent"}},

@@ -38,3 +38,9 @@ target_compile_definitions(theme_render_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FIL
   SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(theme_render_tests slerpviz)
 gtest_discover_tests(theme_render_tests PROPERTIES LABELS gl TIMEOUT 120)
+
+# The font: DejaVu Sans through fontconfig, its fallbacks and refusals (no GL). Label install: what
+# a copy on another machine needs to find.
+add_executable(font_lookup_tests font_lookup_test.cpp)
+target_link_libraries(font_lookup_tests PRIVATE slerpviz_render GTest::gtest_main slerpviz_warnings)
+gtest_discover_tests(font_lookup_tests PROPERTIES LABELS install TIMEOUT 60 DISCOVERY_TIMEOUT 30)

@@ -2,6 +2,7 @@
 // log; a frame draws at any size; the graph panel and its labels are in the image.
 #include "gl_env.hpp"
 
+#include "io/data_dir.hpp"
 #include "render/shader.hpp"
 
 #include <filesystem>
@@ -14,7 +15,7 @@ std::filesystem::path copyShadersWithBrokenFragment() {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "slerpviz-broken-shaders";
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
-    for (const auto& e : std::filesystem::directory_iterator(defaultShaderDir()))
+    for (const auto& e : std::filesystem::directory_iterator(shaderDir()))
         std::filesystem::copy_file(e.path(), dir / e.path().filename());
     std::ofstream(dir / "mesh.frag") << "#version 330 core\nout vec4 c;\nvoid main() { c = undefinedThing; }\n";
     return dir;
