@@ -10,7 +10,7 @@ packages=(
   libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
   libstb-dev libdeflate-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
   libfontconfig-dev fonts-dejavu-core
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev python3 python3-jsonschema
   xvfb xauth ffmpeg
   libx11-dev libxtst-dev
 )

@@ -222,9 +222,8 @@ int renderVideo(Session& s, SceneState& scene, int width, int height, int frames
 } // namespace
 
 int runRenderCommand(int argc, char** argv) {
-    CLI::App app{"Render the visualizer's view with no display (EGL or OSMesa) into a PNG, a numbered "
-                 "image sequence, or a .gif/.mp4 (needs ffmpeg).\nRotations: \"w,x,y,z\" (normalised if "
-                 "not unit) or \"ax,ay,az@deg\", e.g. 0,0,1@90.",
+    CLI::App app{std::string("Render the visualizer's view with no display (EGL or OSMesa) into a PNG, a "
+                             "numbered image sequence, or a .gif/.mp4 (needs ffmpeg).\n") + kRotationFormsHelp,
                  "slerpviz render"};
     std::string pText, qText, out, scenePath, sizeText = "1280x720", backendName = "auto", modelPath;
     std::vector<std::string> methodNames;

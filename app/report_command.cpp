@@ -131,7 +131,8 @@ std::string reportText(const ReadoutNumbers& n) {
     }
     t += "\n";
     for (const MethodNumbers& m : n.methods) {
-        std::string v = q4(m.q) + fmt("  |q| %.6f  omega %.6f", m.norm, m.omega);
+        std::string v = q4(m.q) + fmt("  |q| %.6f  omega %.6f ", m.norm, m.omega) +
+                        (n.twoKey ? "rad per unit h" : "rad/s");
         if (n.twoKey) {
             if (!m.omegaMaxOverMin) v += "  max/min (at rest)";
             else if (std::isinf(*m.omegaMaxOverMin)) v += "  max/min inf";
@@ -172,9 +173,9 @@ std::string reportText(const ReadoutNumbers& n) {
 } // namespace
 
 int runReportCommand(int argc, char** argv) {
-    CLI::App app{"Print every number the Readouts panel shows (Live, Equivalence, Homework) for two keys p, q "
-                 "at h, as aligned text or JSON (--json).\nRotations: \"w,x,y,z\" (normalised if not unit) or "
-                 "\"ax,ay,az@deg\", e.g. 0,0,1@90.",
+    CLI::App app{std::string("Print every number the Readouts panel shows (Live, Equivalence, Homework) for "
+                             "two keys p, q at h, as aligned text or JSON (--json); omega in rad per unit h "
+                             "(rad/s for a sequence).\n") + kRotationFormsHelp,
                  "slerpviz report"};
     std::string pText = "1,0,0,0", qText = "0,0,1@90", scenePath, out = "-";
     std::vector<std::string> methodNames;

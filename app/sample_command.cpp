@@ -15,9 +15,9 @@
 namespace slerpviz {
 
 int runSampleCommand(int argc, char** argv) {
-    CLI::App app{"Sample interpolation curves as CSV: h, method, w, x, y, z, angle from p (rad), "
-                 "omega (rad per unit h).\nRotations: \"w,x,y,z\" (normalised if not unit) or "
-                 "\"ax,ay,az@deg\", e.g. 0,0,1@90.",
+    CLI::App app{std::string("Sample interpolation curves as CSV: h, method, w, x, y, z, angle from p (rad), "
+                             "omega (rad per unit h); for a sequence time (s), ..., angle from the first "
+                             "key (rad), omega (rad/s).\n") + kRotationFormsHelp,
                  "slerpviz sample"};
     std::string pText = "1,0,0,0", qText = "0,0,1@90", out, scenePath;
     std::vector<std::string> methodNames;

@@ -272,7 +272,7 @@ int runWindowCommand(int argc, char** argv) {
                  "slerpviz"};
     WindowOptions o;
     cli.add_option("--scene", o.scenePath, "scene file (JSON) to open");
-    cli.add_option("--p", o.pText, "start rotation p: \"w,x,y,z\" or \"ax,ay,az@deg\"");
+    cli.add_option("--p", o.pText, std::string("start rotation p. ") + kRotationFormsHelp);
     cli.add_option("--q", o.qText, "end rotation q");
     cli.add_option("--h", o.h, "parameter h (time for sequences)");
     cli.add_option("--method", o.methodNames,

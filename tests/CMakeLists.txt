@@ -1,9 +1,10 @@
-# Tests: GoogleTest under CTest. Labels: core (pure math, always runs), cli, gl (needs a headless
-# context), golden, ui, app (needs Xvfb), fuzz. `ctest -L core` runs the core alone.
+# Tests: GoogleTest under CTest. Labels: core (pure math, always runs), schema (the JSON Schemas,
+# python3), cli, gl (needs a headless context), golden, ui, app (needs Xvfb), fuzz. `ctest -L core`
+# runs the core alone.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(test_dirs support io core cli)
+set(test_dirs support io core cli schema)
 if(SLERPVIZ_WITH_GL)
   list(APPEND test_dirs hardening)
 endif()

@@ -1,6 +1,6 @@
 // Conversions between unit quaternions and the forms people type or read: axis-angle (degrees or
 // radians), Euler angles with an explicit axis order, rotation matrices, and the text forms the
-// CLI and scene files take: "w,x,y,z" and "ax,ay,az@deg".
+// CLI takes (parseRotation; README's "Rotations as text" lists them with examples).
 #pragma once
 
 #include "quat.hpp"
@@ -36,6 +36,11 @@ const char* eulerOrderName(EulerOrder order);
 std::optional<EulerOrder> parseEulerOrder(std::string_view name);
 
 Quatd fromEuler(const Vec3d& anglesRad, EulerOrder order);
+// The same composition for any axes (0 = x, 1 = y, 2 = z), each unlike the one before:
+// R = R_axes[0](a0) * R_axes[1](a1) * R_axes[2](a2). The six EulerOrders are the Tait-Bryan
+// cases (three different axes); proper Euler orders such as ZXZ (first = last) exist only here,
+// for the text form "euler:ZXZ:a,b,c" (toEuler and the euler method take EulerOrder alone).
+Quatd fromEulerAxes(const std::array<int, 3>& axes, const Vec3d& anglesRad);
 // Inverse of fromEuler: a0, a2 in (-pi, pi], a1 in [-pi/2, pi/2]. At gimbal lock (|a1| = pi/2)
 // a2 is set to 0 and a0 absorbs the remaining rotation.
 Vec3d toEuler(const Quatd& q, EulerOrder order);
@@ -50,14 +55,32 @@ struct ParsedRotation {
     bool ok = false;
     std::string error;       // when !ok: names the problem, e.g. "zero-length quaternion"
     bool normalised = false; // input quaternion was not unit and was normalised
-    double inputNorm = 1.0;  // |input| for the w,x,y,z form (1 for axis-angle)
+    double inputNorm = 1.0;  // |input| for the quaternion forms (1 for axis-angle and Euler)
     std::string note;        // when normalised: a human-readable notice
 };
 
-// Accepts "w,x,y,z" (four finite numbers, not all zero; normalised if |q| differs from 1 by more
-// than 1e-9) and "ax,ay,az@deg" (finite non-zero axis, finite angle in degrees). White space
-// around numbers is allowed. Anything else is an error with a message, never a NaN.
+// The text forms, a closed grammar (no expression evaluator):
+//   rotation := QUAT | "wxyz:" QUAT | "xyzw:" x,y,z,w | AXIS "@" ANGLE
+//             | "euler:" ORDER ":" ANGLE "," ANGLE "," ANGLE
+//   QUAT     := w,x,y,z: four finite numbers, not all zero; normalised (with a note) if |q|
+//               differs from 1 by more than 1e-9
+//   AXIS     := ax,ay,az (finite, non-zero, any length) | [+|-] x | y | z (either case)
+//   ANGLE    := NUMBER [deg | ° | rad]  (a bare number is in degrees)
+//             | [+|-][NUMBER[*]] (pi | π) [/ NUMBER] [rad]     e.g. pi/2, -pi/4, 2pi/3, pi
+//   ORDER    := three of X Y Z in capitals, each unlike the one before, intrinsic, as
+//               fromEulerAxes: the six Tait-Bryan orders (EulerOrder's) and the six proper
+//               Euler orders (XYX, XZX, YXY, YZY, ZXZ, ZYZ). Lower case is refused: SciPy reads
+//               it as extrinsic. The three angles may not mix degrees and radians (a zero is
+//               either).
+// The form names (euler, xyzw, wxyz) are case-blind. White space around items is allowed.
+// Anything else is an error with a message naming the problem, never a NaN.
 ParsedRotation parseRotation(std::string_view text);
+// The forms in one paragraph, for every command's --help (README's table is the reference).
+inline constexpr const char* kRotationFormsHelp =
+    "Rotations: w,x,y,z (normalised if not unit); xyzw:x,y,z,w (scalar last: SciPy, glTF, Unity); "
+    "ax,ay,az@ANGLE or z@ANGLE, ANGLE in degrees (90, 90deg), radians (1.5708rad) or pi (pi/2, "
+    "-pi/4); euler:XYZ:a,b,c (intrinsic, any order of X, Y, Z, degrees unless said). See README, "
+    "Rotations as text.";
 
 // Normalise with a check: returns nullopt for zero-length or non-finite input.
 std::optional<Quatd> safeNormalize(const Quatd& q);

@@ -56,7 +56,7 @@ ReadoutNumbers readoutNumbers(const SceneState& s, int equivalenceSteps) {
                 lo = std::min(lo, smp.omega);
                 hi = std::max(hi, smp.omega);
             }
-            // Below 1e-9 rad/h the keys coincide (or the speed vanishes): no meaningful ratio.
+            // Below 1e-9 rad per unit h the keys coincide (or the speed vanishes): no ratio.
             if (hi >= 1e-9)
                 n.omegaMaxOverMin = lo < 1e-9 * hi ? std::numeric_limits<double>::infinity() : hi / lo;
         } else {

@@ -27,8 +27,8 @@ std::vector<Method> shownMethods(const SceneState& s) {
 
 SpeedUnit speedUnit(const SceneState& s) {
     constexpr double kDeg = 180.0 / M_PI;
-    if (!s.isTwoKey()) return {kDeg, "deg/s", "deg/s"};
-    if (s.durationSec > 0.0) return {kDeg / s.durationSec, "deg/s", "deg/s"};
+    if (!s.isTwoKey()) return {kDeg, "deg/s"};
+    if (s.durationSec > 0.0) return {kDeg / s.durationSec, "deg/s"};
     return {};
 }
 

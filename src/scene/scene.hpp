@@ -105,8 +105,8 @@ std::vector<Method> shownMethods(const SceneState& s);
 // when h runs over a duration (two keys) or for a sequence (its key times are seconds).
 struct SpeedUnit {
     double perRad = 1.0;              // shown value = omega (rad per unit h, or rad/s) * perRad
+    // Never "rad/h", which reads as per hour; no short form: a narrow place names the unit apart.
     const char* name = "rad per unit h";
-    const char* shortName = "rad/h"; // for narrow places (a table header)
 };
 SpeedUnit speedUnit(const SceneState& s);
 

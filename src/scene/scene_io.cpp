@@ -141,6 +141,10 @@ Quatd readKeyRotation(const json& k, const std::string& where) {
     if (hasQuat == hasAxis)
         fail(where, "give exactly one of \"quat\" [w,x,y,z] or \"axis\" with \"angle_deg\"/\"angle_rad\"");
     if (hasQuat) {
+        // An angle beside a quaternion would be silently ignored: refused, as the schema does.
+        for (const char* angle : {"angle_deg", "angle_rad"})
+            if (k.contains(angle))
+                fail(where + "." + angle, "goes with \"axis\", not with \"quat\"");
         const auto v = numbers(k["quat"], 4, where + ".quat");
         const auto unit = safeNormalize(Quatd(v[0], v[1], v[2], v[3]));
         if (!unit) fail(where + ".quat", "zero-length quaternion");

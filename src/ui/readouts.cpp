@@ -122,8 +122,8 @@ void fittedTable(const char* id, const std::vector<std::string>& headers, const 
 void methodsTable(const ReadoutNumbers& n, const SceneState& s) {
     const bool two = s.isTwoKey();
     const bool squad = !two && s.sequenceKind == SequenceMethod::Squad;
-    char omegaHeader[48];
-    std::snprintf(omegaHeader, sizeof omegaHeader, OMEGA_LC "(h) %s", speedUnit(s).shortName);
+    // The unit goes on a line of its own below: "rad per unit h" would widen the column.
+    const char* omegaHeader = OMEGA_LC "(h)";
     // Headers: omega's max/min and the curvature kappa of the path on S^3.
     const std::vector<std::string> headers = two
         ? std::vector<std::string>{"method", "q(h) = (w, x, y, z)", "|q|", omegaHeader, "max/min", "\xCE\xBA"}
@@ -154,6 +154,7 @@ void methodsTable(const ReadoutNumbers& n, const SceneState& s) {
     }
     fittedTable("methods", headers, rows);
     if (two) {
+        ImGui::TextDisabled(OMEGA_LC " in %s", speedUnit(s).name);
         const auto has = [&](Method m) {
             return std::any_of(n.methods.begin(), n.methods.end(), [m](const MethodNumbers& x) { return x.method == m; });
         };

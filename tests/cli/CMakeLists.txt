@@ -2,6 +2,6 @@
 add_executable(slerpviz_cli_tests sample_command_test.cpp report_command_test.cpp)
 target_link_libraries(slerpviz_cli_tests PRIVATE slerpviz_test_support slerpviz_scene GTest::gtest_main slerpviz_warnings)
 target_compile_definitions(slerpviz_cli_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
-  SLERPVIZ_TEST_WITH_GL=$<BOOL:${SLERPVIZ_WITH_GL}>)
+  SLERPVIZ_TEST_WITH_GL=$<BOOL:${SLERPVIZ_WITH_GL}> SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(slerpviz_cli_tests slerpviz)
 gtest_discover_tests(slerpviz_cli_tests PROPERTIES LABELS cli TIMEOUT 60)

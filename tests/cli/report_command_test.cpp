@@ -108,4 +108,24 @@ TEST(ReportCommand, TextAndBadInput) {
     EXPECT_EQ(h.exitCode, 65) << h.err;
 }
 
+// The text names the unit of omega: rad per unit h (never "rad/h", which reads as per hour);
+// a sequence's omega is per second. Help texts say the same.
+TEST(ReportCommand, TextNamesOmegasUnit) {
+    auto r = runProcess({SLERPVIZ_EXE, "report", "--p", "x@90", "--q", "y@90", "--method", "slerp"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("omega 2.094395 rad per unit h"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("rad/h"), std::string::npos) << r.out;
+    r = runProcess({SLERPVIZ_EXE, "report", "--scene", SLERPVIZ_SOURCE_DIR "/assets/lessons/squad_sequence.json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find(" rad/s"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("per unit h"), std::string::npos) << r.out;
+    for (const char* command : {"report", "sample", "render"}) {
+        if (!SLERPVIZ_TEST_WITH_GL && std::string(command) == "render") continue;
+        r = runProcess({SLERPVIZ_EXE, command, "--help"});
+        EXPECT_EQ(r.exitCode, 0) << command;
+        EXPECT_EQ(r.out.find("rad/h"), std::string::npos) << command;
+        EXPECT_NE(r.out.find("euler:XYZ"), std::string::npos) << command << " --help names the forms";
+    }
+}
+
 } // namespace

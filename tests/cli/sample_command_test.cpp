@@ -186,6 +186,35 @@ struct Failure {
     const char* message; // substring of stderr
 };
 
+// The forms students write (README's "Rotations as text") reach the CSV: h = 0 is p and h = 1 is
+// q, each written w,x,y,z whatever form was typed (values worked out here, not by the core).
+TEST(SampleCommand, RotationFormsAsStudentsWriteThem) {
+    const double h = std::sqrt(0.5);
+    struct Case {
+        const char* p;
+        const char* q;
+        double pw, px, py, pz, qw, qx, qy, qz;
+    };
+    const Case cases[] = {
+        {"z@90", "x@-pi/2", h, 0, 0, h, h, -h, 0, 0},
+        {"xyzw:0,0,0.7071067811865476,0.7071067811865476", "1,1,0@180deg", h, 0, 0, h, 0, h, h, 0},
+        {"euler:ZYX:90,0,0", "euler:XYZ:0,pi/2,0", h, 0, 0, h, h, 0, h, 0},
+        {"0,0,1@1.5707963267948966rad", "-y@2pi/3", h, 0, 0, h, 0.5, 0, -std::sqrt(0.75), 0},
+    };
+    for (const Case& c : cases) {
+        const Result r = sample(std::string("--p '") + c.p + "' --q '" + c.q + "' --as-given --steps 1 --out -");
+        ASSERT_EQ(r.code, 0) << c.p << " " << c.q << ": " << r.err;
+        const auto ls = lines(r.out);
+        ASSERT_EQ(ls.size(), 3u);
+        const double want[2][4] = {{c.pw, c.px, c.py, c.pz}, {c.qw, c.qx, c.qy, c.qz}};
+        for (int row = 0; row < 2; ++row) {
+            const auto f = fields(ls[size_t(row) + 1]);
+            for (int k = 0; k < 4; ++k) // the CSV has 12 significant digits
+                EXPECT_NEAR(std::stod(f[size_t(k) + 2]), want[row][k], 1e-11) << c.p << " " << c.q << " row " << row;
+        }
+    }
+}
+
 TEST(SampleCommand, ExitCodesForBadInput) {
     const Failure cases[] = {
         {"--bogus --out -", 64, "--bogus"},
@@ -199,6 +228,9 @@ TEST(SampleCommand, ExitCodesForBadInput) {
         {"--q nan,0,0,0 --out -", 65, "--q 'nan,0,0,0': not a finite number"},
         {"--p garbage --out -", 65, "--p 'garbage'"},
         {"--q 0,0,0@90 --out -", 65, "zero-length rotation axis"},
+        {"--q w@90 --out -", 65, "--q 'w@90': unknown axis 'w' in 'w@90'"},
+        {"--p euler:XYY:1,2,3 --out -", 65, "--p 'euler:XYY:1,2,3': Euler order 'XYY'"},
+        {"--q z@90degx --out -", 65, "unknown angle unit 'degx'"},
         {"--scene /nonexistent/scene.json --out -", 66, "/nonexistent/scene.json: cannot open"},
         {"--out /dev/null/x.csv", 73, "/dev/null/x.csv"},
         {"--out /tmp", 73, "/tmp"}, // a directory

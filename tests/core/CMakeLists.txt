@@ -6,14 +6,18 @@ add_executable(slerpviz_core_tests
   measures_test.cpp
   quat_functions_test.cpp
   rotation_test.cpp
+  readme_rotations_test.cpp
+  schema_agreement_test.cpp
   sequence_test.cpp
   scene_io_test.cpp
   deck_test.cpp
   presets_test.cpp)
 target_link_libraries(slerpviz_core_tests PRIVATE slerpviz_core slerpviz_scene GTest::gtest_main
                       slerpviz_warnings)
-# The presets test loads every lesson in assets/lessons.
-target_compile_definitions(slerpviz_core_tests PRIVATE SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The presets test loads every lesson in assets/lessons; the README test reads the rotation forms'
+# table ("Rotations as text").
+target_compile_definitions(slerpviz_core_tests PRIVATE SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SLERPVIZ_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
 gtest_discover_tests(slerpviz_core_tests
   PROPERTIES LABELS core TIMEOUT 60
   DISCOVERY_TIMEOUT 30)

@@ -1,5 +1,5 @@
 // Conversions (axis-angle, Euler angles in all six orders, matrices), safeNormalize and the text
-// parser the CLI and scene files use.
+// parser the CLI uses (its README table is checked by readme_rotations_test.cpp).
 #include "test_support.hpp"
 
 #include <glm/mat3x3.hpp>
@@ -216,7 +216,51 @@ TEST(ParseRotation, ErrorsNameTheProblem) {
         {"1,2,3@", "angle: empty number"},
         {"@90", "axis: empty number"},
         {"1,2@90", "axis needs 3 numbers"},
+        {"w@90", "unknown axis 'w' in 'w@90'"},
+        {"xy@90", "unknown axis 'xy'"},
+        {"inf@90", "unknown axis 'inf'"},
+        {"z@90degx", "unknown angle unit 'degx' in '90degx'"},
+        {"z@90 grad", "unknown angle unit 'grad'"},
+        {"z@", "angle: empty number"},
+        {"z@90,0", "angle needs 1 number"},
+        {"z@pi/0", "division by zero in 'pi/0'"},
+        {"z@pi/-4", "expected a number after '/'"},
+        {"z@pi/2deg", "an angle in pi is in radians"},
+        {"z@pi/2x", "unexpected 'x' after pi"},
+        {"z@1e308pi", "angle out of range"},
+        {"z@pi/1e-308", "angle out of range"},
+        {"z@2**pi", "before pi: not a number"},
+        {"z@pi/1e999", "after '/': number out of range"},
+        {"z@nan rad", "angle: not a finite number"},
+        {"-@90", "axis: not a number: '-'"},
+        {"0,0,0@pi", "zero-length rotation axis"},
+        {"euler:XYY:1,2,3", "Euler order 'XYY': an axis repeats the one before it"},
+        {"euler:ZZX:1,2,3", "an axis repeats"},
+        {"euler:XY:1,2,3", "Euler order 'XY': needs 3 axis letters, got 2"},
+        {"euler:XYZX:1,2,3", "needs 3 axis letters, got 4"},
+        {"euler:XYW:1,2,3", "Euler order 'XYW': 'W' is no axis"},
+        {"euler:xyz:1,2,3", "write it in capitals (intrinsic)"},
+        {"euler:Xyz:1,2,3", "write it in capitals"},
+        {"euler:XYZ", "expected euler:ORDER:a,b,c"},
+        {"euler:XYZ:1,2", "needs 3 angles a,b,c, got 2"},
+        {"euler:XYZ:1,2,3,4", "got 4"},
+        {"euler:XYZ:1,,3", "Euler angle 2: empty number"},
+        {"euler:XYZ:1,2,nan", "Euler angle 3: not a finite number"},
+        {"euler:XYZ:30,40,50x", "Euler angle 3: unknown angle unit 'x'"},
+        {"euler:XYZ:30,40,50:", "unknown angle unit ':'"},
+        {"euler:XYZ:0.1,0.2,0.3rad", "mix degrees and radians: '0.1' is in degrees, '0.3rad'"},
+        {"euler:ZXZ:pi/2,30,0", "mix degrees and radians"},
+        {"eulr:XYZ:1,2,3", "unknown form 'eulr:'"},
+        {"quat:1,0,0,0", "unknown form 'quat:'"},
+        {"xyzw:0,0,0.7", "xyzw: needs 4 numbers x,y,z,w, got 3"},
+        {"xyzw:0,0,0,0", "zero-length quaternion"},
+        {"xyzw:0,0,nan,1", "xyzw: not a finite number"},
+        {"xyzw:0,0,0,1 junk", "xyzw: not a number: '1 junk'"},
+        {"wxyz:1,0,0", "wxyz: needs 4 numbers w,x,y,z, got 3"},
+        {"1,0,0,0 junk", "not a number: '0 junk'"},
+        {"0,0,1@90 junk", "unknown angle unit 'junk'"},
         {"1,2,3,4@90", "axis needs 3 numbers"},
+        {"1,2,3@90deg@4", "angle: unknown angle unit 'deg@4'"},
         {"1,2,3@90,1", "angle needs 1 number"},
         {"1,2,3@nan", "angle: not a finite number"},
         {"1,2,3@1e999", "angle: number out of range"},
@@ -230,6 +274,155 @@ TEST(ParseRotation, ErrorsNameTheProblem) {
         EXPECT_NE(r.error.find(b.message), std::string::npos)
             << "\"" << b.text << "\" gave \"" << r.error << "\", expected \"" << b.message << "\"";
         EXPECT_TRUE(isFinite(r.q)); // never a NaN, even on failure
+    }
+}
+
+// The forms as students write them, each against a quaternion worked out by hand (README's table
+// is a second, data-driven check of the same forms).
+TEST(ParseRotation, StudentForms) {
+    const double h = std::sqrt(0.5);
+    const double c22 = std::cos(M_PI / 8), s22 = std::sin(M_PI / 8); // half of 45 degrees
+    struct Case {
+        const char* text;
+        Quatd q;
+    };
+    const Case cases[] = {
+        {"z@90", {h, 0, 0, h}},
+        {"Z@90", {h, 0, 0, h}},
+        {"-z@90", {h, 0, 0, -h}},
+        {"+y@90", {h, 0, h, 0}},
+        {" x @ -45 ", {c22, -s22, 0, 0}},
+        {"1,1,0@90deg", {h, 0.5, 0.5, 0}},
+        {"1,1,0@90 deg", {h, 0.5, 0.5, 0}},
+        {"z@90\xC2\xB0", {h, 0, 0, h}}, // 90°
+        {"0,0,1@1.5707963267948966rad", {h, 0, 0, h}},
+        {"0,0,1@pi/2", {h, 0, 0, h}},
+        {"0,0,1@pi/2 rad", {h, 0, 0, h}},
+        {"0,0,1@\xCF\x80/2", {h, 0, 0, h}}, // π/2
+        {"x@-pi/4", {c22, -s22, 0, 0}},
+        {"x@ - pi / 4", {c22, -s22, 0, 0}},
+        {"z@2pi/3", {0.5, 0, 0, std::sqrt(0.75)}},
+        {"z@2*pi/3", {0.5, 0, 0, std::sqrt(0.75)}},
+        {"z@pi", {0, 0, 0, 1}},
+        {"z@+pi", {0, 0, 0, 1}},
+        {"z@0.5pi", {h, 0, 0, h}},
+        {"z@pi/0.5", {-1, 0, 0, 0}},
+        {"xyzw:0,0,0.7071067811865476,0.7071067811865476", {h, 0, 0, h}},
+        {"XYZW: 1, 0, 0, 0", {0, 1, 0, 0}},
+        {"wxyz:0.7071067811865476,0,0,0.7071067811865476", {h, 0, 0, h}},
+        {"euler:ZYX:90,0,0", {h, 0, 0, h}},
+        {"euler:XYZ:0,pi/2,0", {h, 0, h, 0}},
+        {"euler:XYZ:0,90deg,0rad", {h, 0, h, 0}}, // a zero is either unit
+        {"Euler:ZXZ:90,0,90", {0, 0, 0, 1}},
+    };
+    for (const Case& c : cases) {
+        const ParsedRotation r = parseRotation(c.text);
+        ASSERT_TRUE(r.ok) << c.text << ": " << r.error;
+        EXPECT_LT(rotationAngleBetween(r.q, c.q), 1e-15) << c.text;
+        EXPECT_NEAR(norm4(r.q), 1.0, 1e-15) << c.text;
+    }
+    // A bare angle is in degrees, exactly as before ("0,0,1@90" keeps its bits).
+    EXPECT_EQ(parseRotation("0,0,1@90").q, fromAxisAngleDeg({0, 0, 1}, 90));
+    EXPECT_EQ(parseRotation("z@90").q, parseRotation("0,0,1@90deg").q);
+    // Scalar last: xyzw's fourth number is w, and a non-unit one is normalised with a note.
+    ParsedRotation r = parseRotation("xyzw:0,0,0.707,0.707");
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_LE(maxComponentDiff(r.q, Quatd(h, 0, 0, h)), 1e-15);
+    EXPECT_TRUE(r.normalised);
+    EXPECT_NEAR(r.inputNorm, 0.707 * std::sqrt(2.0), 1e-15);
+    EXPECT_NE(r.note.find("(w,x,y,z)"), std::string::npos) << r.note;
+    // Overflow and underflow: scaled before normalising, in every form.
+    for (const char* t : {"1e-300,0,0@30", "1e300,0,0@30", "4.9e-324,0,0@30deg"}) {
+        r = parseRotation(t);
+        ASSERT_TRUE(r.ok) << t << ": " << r.error;
+        EXPECT_LE(maxComponentDiff(r.q, fromAxisAngleDeg({1, 0, 0}, 30)), 1e-16) << t;
+    }
+    r = parseRotation("xyzw:0,0,1e300,1e300");
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_LE(maxComponentDiff(r.q, Quatd(h, 0, 0, h)), 2e-16);
+    EXPECT_NEAR(r.inputNorm, 1e300 * std::sqrt(2.0), 1e286); // finite, not inf
+    r = parseRotation("1e200,0,0,0");
+    ASSERT_TRUE(r.ok);
+    EXPECT_DOUBLE_EQ(r.inputNorm, 1e200);
+}
+
+// Elementary rotations composed by hand in long double, independent of the core: R(axis, a) for
+// column vectors, multiplied in the order named (intrinsic: body axes).
+using MatLd = std::array<std::array<Ld, 3>, 3>; // [row][col]
+
+MatLd elementaryLd(int axis, Ld a) {
+    MatLd m{};
+    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    m[size_t(axis)][size_t(axis)] = 1;
+    m[size_t(i)][size_t(i)] = std::cos(a);
+    m[size_t(i)][size_t(j)] = -std::sin(a);
+    m[size_t(j)][size_t(i)] = std::sin(a);
+    m[size_t(j)][size_t(j)] = std::cos(a);
+    return m;
+}
+
+MatLd mul(const MatLd& a, const MatLd& b) {
+    MatLd m{};
+    for (size_t r = 0; r < 3; ++r)
+        for (size_t c = 0; c < 3; ++c)
+            for (size_t k = 0; k < 3; ++k) m[r][c] += a[r][k] * b[k][c];
+    return m;
+}
+
+TEST(ParseRotation, EulerTextMatchesLongDoubleCompositionInAllTwelveOrders) {
+    const char* orders[] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX",
+                            "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"};
+    std::mt19937_64 rng = makeRng(45);
+    std::uniform_real_distribution<double> deg(-360.0, 360.0);
+    for (const char* order : orders) {
+        for (int i = 0; i < 200; ++i) {
+            const double a[3] = {deg(rng), deg(rng), deg(rng)};
+            char text[160];
+            std::snprintf(text, sizeof text, "euler:%s:%.17g,%.17g,%.17g", order, a[0], a[1], a[2]);
+            const ParsedRotation r = parseRotation(text);
+            ASSERT_TRUE(r.ok) << text << ": " << r.error;
+            MatLd ref = elementaryLd(order[0] - 'X', Ld(a[0]) * Ld(M_PI) / 180);
+            ref = mul(ref, elementaryLd(order[1] - 'X', Ld(a[1]) * Ld(M_PI) / 180));
+            ref = mul(ref, elementaryLd(order[2] - 'X', Ld(a[2]) * Ld(M_PI) / 180));
+            const glm::dmat3 m = toMatrix(r.q); // m[col][row]
+            double d = 0;
+            for (int row = 0; row < 3; ++row)
+                for (int col = 0; col < 3; ++col)
+                    d = std::max(d, double(std::abs(Ld(m[col][row]) - ref[size_t(row)][size_t(col)])));
+            EXPECT_LT(d, 2e-15) << text;
+            // The Tait-Bryan orders are the core's EulerOrder, bit for bit: one convention.
+            if (const auto o = parseEulerOrder(order); o && order[0] != order[2]) {
+                const double k = M_PI / 180.0;
+                EXPECT_EQ(r.q, fromEuler(Vec3d(a[0] * k, a[1] * k, a[2] * k), *o)) << text;
+            }
+        }
+    }
+}
+
+// SciPy 1.10.1, Rotation.from_euler(seq, angles, degrees=True).as_quat() (scalar last, printed
+// here as w,x,y,z): SciPy's capitals are intrinsic, as ours. Lower case (extrinsic) xyz by 30,40,50
+// is intrinsic ZYX by 50,40,30, the hint the parser gives for lower case.
+TEST(ParseRotation, EulerTextAgreesWithScipy) {
+    struct Case {
+        const char* text;
+        Quatd q;
+    };
+    const Case cases[] = {
+        {"euler:XYZ:30,40,50", {0.785220715094, 0.360042173698, 0.196628225529, 0.463826910250}},
+        {"euler:XZY:30,40,50", {0.860042173698, 0.080804688691, 0.303371774471, 0.402198493534}},
+        {"euler:YXZ:30,40,50", {0.860042173698, 0.402198493534, 0.080804688691, 0.303371774471}},
+        {"euler:YZX:30,40,50", {0.785220715094, 0.463826910250, 0.360042173698, 0.196628225529}},
+        {"euler:ZXY:30,40,50", {0.785220715094, 0.196628225529, 0.463826910250, 0.360042173698}},
+        {"euler:ZYX:30,40,50", {0.860042173698, 0.303371774471, 0.402198493534, 0.080804688691}},
+        {"euler:ZXZ:30,40,50", {0.719846310393, 0.336824088833, -0.059391174614, 0.604022773555}},
+        {"euler:XYX:10,-70,200", {-0.212012149897, 0.791240115236, 0.049990480333, 0.571393804843}},
+        {"euler:ZYX:50,40,30", {0.860042173698, 0.080804688691, 0.402198493534, 0.303371774471}},
+    };
+    for (const Case& c : cases) {
+        const ParsedRotation r = parseRotation(c.text);
+        ASSERT_TRUE(r.ok) << c.text << ": " << r.error;
+        const Quatd q = dot4(r.q, c.q) < 0 ? -r.q : r.q; // q and -q are one rotation
+        EXPECT_LE(maxComponentDiff(q, c.q), 1e-12) << c.text; // SciPy's printed 12 decimals
     }
 }
 

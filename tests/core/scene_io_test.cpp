@@ -193,6 +193,7 @@ TEST(SceneFile, EachBadDocumentGetsItsOwnMessage) {
         {"zero quaternion", [](json& d) { d["keys"][0]["quat"] = {0, 0, 0, 0}; }, {"keys[0].quat: zero-length quaternion"}},
         {"quat and axis", [](json& d) { d["keys"][0]["axis"] = {1, 0, 0}; }, {"keys[0]: give exactly one of"}},
         {"no rotation", [](json& d) { d["keys"][0].erase("quat"); }, {"keys[0]: give exactly one of"}},
+        {"angle beside quat", [](json& d) { d["keys"][0]["angle_deg"] = 5; }, {"keys[0].angle_deg: goes with \"axis\", not with \"quat\""}},
         {"zero axis", [](json& d) { d["keys"][1]["axis"] = {0, 0, 0}; }, {"keys[1].axis: zero-length axis"}},
         {"axis without angle", [](json& d) { d["keys"][1].erase("angle_deg"); }, {"keys[1]: axis needs exactly one of"}},
         {"two angles", [](json& d) { d["keys"][1]["angle_rad"] = 1; }, {"keys[1]: axis needs exactly one of"}},
