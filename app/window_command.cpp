@@ -321,7 +321,7 @@ int runWindowCommand(int argc, char** argv) {
     app.configDir = configDir();
     if (auto w = loadWindowSettings(app.configDir)) {
         app.geometry = *w;
-        ui.editMode = KeyEditMode(w->editMode);
+        if (w->editMode < kKeyEditModes) ui.editMode = KeyEditMode(w->editMode);
     }
     // Room settings (README): the flags, else what the scene file sets explicitly, else the saved
     // ones, else the defaults.

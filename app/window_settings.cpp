@@ -45,7 +45,7 @@ std::optional<WindowSettings> loadWindowSettings(const std::string& dir) {
     getInt("y", w.y, -100000, 100000);
     getInt("width", w.width, kMinWindowWidth, kMaxWindowSide);
     getInt("height", w.height, kMinWindowHeight, kMaxWindowSide);
-    getInt("edit_mode", w.editMode, 0, 2);
+    getInt("edit_mode", w.editMode, 0, 1000); // a KeyEditMode: the window takes only those it has
     if (j.contains("ui_scale") && j["ui_scale"].is_number()) {
         const double s = j["ui_scale"].get<double>();
         if (s >= 0.5 && s <= 4.0) w.uiScale = s;

@@ -1,4 +1,5 @@
-// The editor of one key (axis-angle, Euler angles or raw w,x,y,z): p and q use it, and so does
+// The editor of one key (axis-angle, Euler angles, raw w,x,y,z or typed text in the command
+// line's forms): p and q use it, and so does
 // the selected key of a sequence. The arcball drag of the object (app/window_command.cpp) edits
 // the same key, s.selectedKey. Typed text lives in a KeyEditBuffer, so a half-typed entry never
 // puts a NaN in the scene.
@@ -27,6 +28,9 @@ void fillBuffer(KeyEditBuffer& b, int key, const Quatd& q, EulerOrder order) {
     b.raw[1] = clean(q.x);
     b.raw[2] = clean(q.y);
     b.raw[3] = clean(q.z);
+    // The text form shows the key as axis@angle, itself a form the field takes.
+    std::snprintf(b.text, sizeof b.text, "%.4g,%.4g,%.4g@%.4g", clean(aa.axis.x), clean(aa.axis.y),
+                  clean(aa.axis.z), clean(aa.angleRad * kRadToDeg));
     b.error.clear();
     b.synced = q;
     b.syncedOrder = order;
@@ -119,6 +123,22 @@ bool keyEditor(const char* label, const char* name, SceneState& s, UiState& ui, 
             ImGui::TextColored(warnColor(), "|input| = %.4f, used normalised", n);
         else if (n > 0.0)
             ImGui::TextDisabled("|input| = 1");
+        break;
+    }
+    case KeyEditMode::Text: {
+        fitField("text", 12.0f);
+        const bool entered = ImGui::InputTextWithHint("text", "z@90, euler:XYZ:30,40,50, xyzw:...",
+                                                      b.text, sizeof b.text,
+                                                      ImGuiInputTextFlags_EnterReturnsTrue);
+        noteRect(ui, std::string(name) + " text");
+        // Applied on Enter, not as typed: "z@9" on the way to "z@90" is no rotation to show.
+        if (entered) {
+            const ParsedRotation r = parseRotation(b.text);
+            if (r.ok)
+                next = r.q;
+            else
+                b.error = r.error + " (key unchanged)";
+        }
         break;
     }
     }

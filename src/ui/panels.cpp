@@ -43,7 +43,11 @@ void keysSection(SceneState& s, UiState& ui) {
     ImGui::RadioButton("Euler", &mode, int(KeyEditMode::Euler));
     sameLineIfFits(checkboxWidth("w,x,y,z"));
     ImGui::RadioButton("w,x,y,z", &mode, int(KeyEditMode::Raw));
+    sameLineIfFits(checkboxWidth("text"));
+    ImGui::RadioButton("text", &mode, int(KeyEditMode::Text));
     ui.editMode = KeyEditMode(mode);
+    if (ui.editMode == KeyEditMode::Text)
+        ImGui::TextDisabled("as --p takes it (z@90, euler:XYZ:30,40,50); Enter applies");
     if (ui.editMode == KeyEditMode::Euler) {
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
         if (ImGui::BeginCombo("order (intrinsic)", eulerOrderName(ui.editEulerOrder))) {

@@ -21,7 +21,10 @@
 namespace slerpviz {
 
 // How a key (p, q, or the selected sequence key) is typed in.
-enum class KeyEditMode { AxisAngle, Euler, Raw };
+// How a key is edited: number fields (axis-angle, Euler, w,x,y,z) or a typed rotation in any of
+// the text forms (parseRotation: z@90, euler:XYZ:30,40,50, xyzw:..., as on the command line).
+enum class KeyEditMode { AxisAngle, Euler, Raw, Text };
+inline constexpr int kKeyEditModes = 4;
 
 // Keyboard shortcuts. The values are GLFW's key codes; the window checks that they agree with
 // GLFW_KEY_* at compile time. Shortcuts are read from UiState::pendingKeys (below), never from
@@ -76,6 +79,7 @@ struct KeyEditBuffer {
     double angleDeg = 0.0;
     double eulerDeg[3] = {0, 0, 0};
     double raw[4] = {1, 0, 0, 0};  // w, x, y, z
+    char text[160] = "";           // the text form, applied on Enter
     std::string error;             // e.g. "zero-length quaternion: not applied"
     Quatd synced{0, 0, 0, 0};      // the key's value when the buffer was last filled or applied
     EulerOrder syncedOrder = EulerOrder::XYZ;

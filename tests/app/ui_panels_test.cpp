@@ -318,6 +318,39 @@ TEST_F(PanelsTest, ZeroRawQuaternionIsAnErrorNotANaN) {
     EXPECT_DOUBLE_EQ(scene.p().w, 1.0);
 }
 
+// The text mode takes the command line's forms: typed, applied on Enter, a bad one refused with
+// the parser's message and the key unchanged.
+TEST_F(PanelsTest, TextEntryTakesTheCommandLinesForms) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.KeyMap[ImGuiKey_Enter] = 257; // GLFW_KEY_ENTER, as the window's backend maps it
+    applyPreset(scene, ui, 0);
+    ui.editMode = KeyEditMode::Text;
+    frame();
+    EXPECT_STREQ(ui.edit[1].text, "0,0,1@90"); // the key shown in a form the field takes
+    auto enter = [&](const char* text) {
+        ui.edit[1].text[0] = '\0';
+        clickWidget("q text");
+        typeText(text);
+        pressKey(257);
+        frame();
+    };
+    enter("euler:ZYX:0,0,90");
+    EXPECT_TRUE(ui.edit[1].error.empty()) << ui.edit[1].error;
+    EXPECT_LT(rotationAngleBetween(scene.q(), Quatd(std::sqrt(0.5), std::sqrt(0.5), 0, 0)), 1e-15);
+    const Quatd before = scene.q();
+    enter("w@90");
+    EXPECT_NE(ui.edit[1].error.find("unknown axis 'w' in 'w@90'"), std::string::npos) << ui.edit[1].error;
+    EXPECT_EQ(scene.q(), before);
+    enter("xyzw:0,1,0,1"); // scalar last, not unit: used normalised
+    EXPECT_TRUE(ui.edit[1].error.empty()) << ui.edit[1].error;
+    EXPECT_LT(rotationAngleBetween(scene.q(), Quatd(std::sqrt(0.5), 0, std::sqrt(0.5), 0)), 1e-15);
+    // Typed but not entered: nothing applied yet.
+    ui.edit[1].text[0] = '\0';
+    clickWidget("q text");
+    typeText("z@45");
+    EXPECT_LT(rotationAngleBetween(scene.q(), Quatd(std::sqrt(0.5), 0, std::sqrt(0.5), 0)), 1e-15);
+}
+
 TEST_F(PanelsTest, RawNonUnitEntryIsNormalisedByTheButton) {
     applyPreset(scene, ui, 0);
     ui.editMode = KeyEditMode::Raw;
