@@ -1,7 +1,8 @@
 # The slerpviz executable: subcommands sample (core only), render (headless) and the window.
 find_package(CLI11 REQUIRED)
 
-add_library(slerpviz_cli STATIC cli_common.cpp sample_command.cpp report_command.cpp)
+add_library(slerpviz_cli STATIC cli_common.cpp scene_flags.cpp sample_command.cpp
+            report_command.cpp)
 target_include_directories(slerpviz_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(slerpviz_cli PUBLIC SLERPVIZ_VERSION="${PROJECT_VERSION}")
 target_link_libraries(slerpviz_cli PUBLIC slerpviz_core slerpviz_scene CLI11::CLI11
@@ -11,7 +12,8 @@ add_executable(slerpviz main.cpp)
 target_link_libraries(slerpviz PRIVATE slerpviz_cli slerpviz_warnings)
 
 if(SLERPVIZ_WITH_GL)
-  target_sources(slerpviz PRIVATE program_pipe.cpp render_command.cpp window_command.cpp window_settings.cpp)
+  target_sources(slerpviz PRIVATE frame_pattern.cpp output_format.cpp program_pipe.cpp progress.cpp
+                 render_command.cpp window_command.cpp window_settings.cpp)
   target_link_libraries(slerpviz PRIVATE slerpviz_render slerpviz_headless slerpviz_ui glfw)
 else()
   target_sources(slerpviz PRIVATE no_gl_commands.cpp)

@@ -9,8 +9,25 @@
 
 namespace slerpviz {
 
+namespace {
+const char* activity = "starting";
+bool quietNotes = false;
+bool progressLineOpen = false;
+
+void endProgressLine() {
+    if (progressLineOpen) std::fputc('\n', stderr);
+    progressLineOpen = false;
+}
+} // namespace
+
+void setProgressLineOpen(bool open) {
+    progressLineOpen = open;
+}
+
 int parseCli(CLI::App& app, int argc, char** argv) {
     app.set_version_flag("--version", std::string("slerpviz ") + SLERPVIZ_VERSION);
+    app.add_flag("--quiet", quietNotes,
+                 "no notes on stderr (a normalised rotation, a setting not saved)");
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
@@ -29,12 +46,36 @@ int parseCli(CLI::App& app, int argc, char** argv) {
     return -1;
 }
 
-namespace {
-const char* activity = "starting";
-} // namespace
+void setActivity(const char* what) {
+    activity = what;
+}
+const char* currentActivity() {
+    return activity;
+}
 
-void setActivity(const char* what) { activity = what; }
-const char* currentActivity() { return activity; }
+int fail(const char* command, int code, const std::string& message) {
+    endProgressLine();
+    std::fprintf(stderr, "slerpviz %s: %s\n", command, message.c_str());
+    return code;
+}
+
+void note(const char* command, const std::string& message) {
+    if (quietNotes) return;
+    endProgressLine();
+    std::fprintf(stderr, "slerpviz %s: note: %s\n", command, message.c_str());
+}
+bool quiet() {
+    return quietNotes;
+}
+
+std::string orList(const std::vector<std::string>& items) {
+    std::string out;
+    for (size_t i = 0; i < items.size(); ++i) {
+        if (i > 0) out += i + 1 == items.size() ? " or " : ", ";
+        out += items[i];
+    }
+    return out;
+}
 
 std::string parseThemeFlag(const std::string& text, Theme& out) {
     const std::optional<Theme> t = parseTheme(text);
@@ -43,22 +84,26 @@ std::string parseThemeFlag(const std::string& text, Theme& out) {
     return {};
 }
 
-std::string parseSizeFlag(const std::string& text, int minW, int minH, int maxSide, int& w, int& h) {
+std::string sizeFlagHelp(const SizeRule& r) {
+    return std::string(r.what) + " size WxH, " + std::to_string(r.minW) + "x" +
+           std::to_string(r.minH) + " to " + std::to_string(r.maxSide) + "x" +
+           std::to_string(r.maxSide) + " (default " + std::to_string(r.defaultW) + "x" +
+           std::to_string(r.defaultH) + r.defaultNote + ")";
+}
+
+std::string parseSizeFlag(const std::string& text, const SizeRule& r, int& w, int& h) {
     static const std::regex re(R"(^\s*(\d{1,5})\s*[xX]\s*(\d{1,5})\s*$)");
     std::smatch m;
-    if (!std::regex_match(text, m, re)) return "--size " + quotedValue(text) + ": expected WxH, e.g. 1280x720";
+    if (!std::regex_match(text, m, re))
+        return "--size " + quotedValue(text) + ": expected WxH, e.g. 1280x720";
     const int a = std::stoi(m[1]), b = std::stoi(m[2]); // at most 5 digits: no overflow
-    if (a < minW || b < minH || a > maxSide || b > maxSide)
-        return "--size " + quotedValue(text) + ": must be " + std::to_string(minW) + "x" + std::to_string(minH) +
-               " to " + std::to_string(maxSide) + "x" + std::to_string(maxSide);
+    if (a < r.minW || b < r.minH || a > r.maxSide || b > r.maxSide)
+        return "--size " + quotedValue(text) + ": must be " + std::to_string(r.minW) + "x" +
+               std::to_string(r.minH) + " to " + std::to_string(r.maxSide) + "x" +
+               std::to_string(r.maxSide);
     w = a;
     h = b;
     return {};
-}
-
-int fail(const char* command, int code, const std::string& message) {
-    std::fprintf(stderr, "slerpviz %s: %s\n", command, message.c_str());
-    return code;
 }
 
 bool parseRotationFlag(const char* command, const char* flag, const std::string& text, Quatd& out,
@@ -68,9 +113,16 @@ bool parseRotationFlag(const char* command, const char* flag, const std::string&
         error = std::string(flag) + " " + quotedValue(text) + ": " + r.error;
         return false;
     }
-    if (r.normalised) std::fprintf(stderr, "slerpviz %s: note: %s %s\n", command, flag, r.note.c_str());
+    if (r.normalised) note(command, std::string(flag) + " " + r.note);
     out = r.q;
     return true;
+}
+
+std::string methodNameList() {
+    std::vector<std::string> names;
+    for (Method m : kMethods)
+        names.emplace_back(methodName(m));
+    return orList(names);
 }
 
 bool parseMethodFlags(const std::vector<std::string>& names, std::vector<Method>& out,
@@ -79,7 +131,8 @@ bool parseMethodFlags(const std::vector<std::string>& names, std::vector<Method>
     for (const std::string& n : names) {
         const auto m = parseMethod(n);
         if (!m) {
-            error = "--method: unknown method " + quotedValue(n) + " (see --help)";
+            error = "--method: unknown method " + quotedValue(n) + " (expected " +
+                    methodNameList() + ")";
             return false;
         }
         // Named twice is shown once (5,000 --method slerp: one curve, not 5,000).

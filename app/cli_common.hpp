@@ -1,5 +1,5 @@
-// Small helpers every subcommand shares: CLI11 parsing with our exit codes, one-line errors, and
-// rotation flags parsed with their notice.
+// Small helpers every subcommand shares: CLI11 parsing with our exit codes (and the --version and
+// --quiet every command takes), one-line errors and notes, and the parsers of single flags.
 #pragma once
 
 #include "exit_codes.hpp"
@@ -15,7 +15,8 @@
 
 namespace slerpviz {
 
-// Parses; returns -1 to go on, or the exit code to return now (0 after --help, 64 on bad flags).
+// Declares --version and --quiet, then parses; returns -1 to go on, or the exit code to return
+// now (0 after --help or --version, 64 on bad flags).
 int parseCli(CLI::App& app, int argc, char** argv);
 
 // What the command is doing now ("drawing frame 3 of 60"), for the message main prints when
@@ -27,10 +28,26 @@ const char* currentActivity();
 // Prints "slerpviz <command>: <message>" on stderr and returns code.
 int fail(const char* command, int code, const std::string& message);
 
-// --size for every command: "WxH" (x or X, spaces allowed around the numbers) with each side in
-// [minW, maxSide] x [minH, maxSide]. Returns an error message ("--size 'big': expected WxH, e.g.
-// 1280x720", "--size 10x10: each side must be in 16..8192"), empty on success.
-std::string parseSizeFlag(const std::string& text, int minW, int minH, int maxSide, int& w, int& h);
+// Prints "slerpviz <command>: note: <message>" on stderr, unless --quiet was given.
+void note(const char* command, const std::string& message);
+bool quiet();
+// A progress line is being rewritten in place on the terminal (progress.hpp): fail() and note()
+// end it first, so that their message has a line of its own.
+void setProgressLineOpen(bool open);
+
+// A command's --size: its range (a window and an image differ) and default, said once as data;
+// its help and its messages quote them.
+struct SizeRule {
+    const char* what; // "image", "window"
+    int minW, minH, maxSide;
+    int defaultW, defaultH;
+    const char* defaultNote; // after the default in the help ("" or ", or the size it last had")
+};
+// "--size 'big': expected WxH, e.g. 1280x720", "--size '10x10': must be 16x16 to 8192x8192";
+// empty on success ("WxH": x or X, spaces allowed around the numbers).
+std::string parseSizeFlag(const std::string& text, const SizeRule& rule, int& w, int& h);
+// "image size WxH, 16x16 to 8192x8192 (default 1280x720)"
+std::string sizeFlagHelp(const SizeRule& rule);
 
 // --theme for the window and render: a name from kThemeNames. Returns an error message
 // ("--theme 'purple': expected dark, light or high-contrast"), empty on success.
@@ -40,9 +57,14 @@ std::string parseThemeFlag(const std::string& text, Theme& out);
 bool parseRotationFlag(const char* command, const char* flag, const std::string& text, Quatd& out,
                        std::string& error);
 
+// "lerp, nlerp, slerp, ... or nlerp-retimed": every method's name, from kMethods.
+std::string methodNameList();
 // Parses repeated --method names into out (cleared first); on an unknown name returns false with
-// error "--method: unknown method 'x' (see --help)" (a usage error, 64).
+// error "--method: unknown method 'x' (expected lerp, nlerp, ...)" (a usage error, 64).
 bool parseMethodFlags(const std::vector<std::string>& names, std::vector<Method>& out,
                       std::string& error);
+
+// "a, b or c"
+std::string orList(const std::vector<std::string>& items);
 
 } // namespace slerpviz

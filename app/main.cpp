@@ -1,8 +1,8 @@
 // slerpviz: the interactive visualizer of SLERP vs LERP, its headless renderer and its sampler.
 // `slerpviz` alone opens the window; `slerpviz render ...` and `slerpviz sample ...` never need a
 // display.
-#include "commands.hpp"
 #include "cli_common.hpp"
+#include "commands.hpp"
 #include "exit_codes.hpp"
 
 #include "io/files.hpp"
@@ -15,24 +15,50 @@
 
 namespace {
 
-void printUsage(std::FILE* out) {
-    std::fputs("usage: slerpviz [window] [options]   open the interactive visualizer (the default command)\n"
-               "       slerpviz render [options]     render frames, a GIF or an MP4 with no display\n"
-               "       slerpviz sample [options]     write sampled curves as CSV\n"
-               "       slerpviz report [options]     every number the Readouts panel shows, as text or JSON\n"
-               "       slerpviz help [COMMAND]       this list, or the options of one command\n"
-               "       slerpviz --version            the version\n"
-               "Run 'slerpviz help COMMAND' or 'slerpviz COMMAND --help' for a command's options.\n",
-               out);
+// The commands, what each does (a line of --help) and what runs it; "window" is the default
+// when the first word is a flag. Every list of commands in a message comes from here.
+struct Command {
+    const char* name;
+    const char* usage;
+    const char* summary;
+    int (*run)(int, char**);
+};
+constexpr Command kCommands[] = {
+    {"window", "[window] [options]", "open the interactive visualizer (the default command)",
+     slerpviz::runWindowCommand},
+    {"render", "render [options]", "draw an image, numbered frames or a video with no display",
+     slerpviz::runRenderCommand},
+    {"sample", "sample [options]", "write sampled curves as CSV", slerpviz::runSampleCommand},
+    {"report", "report [options]", "every number the Readouts panel shows, as text or JSON",
+     slerpviz::runReportCommand},
+};
+
+std::string commandList(const char* andAlso = nullptr) {
+    std::vector<std::string> names;
+    for (const Command& c : kCommands)
+        names.emplace_back(c.name);
+    if (andAlso) names.emplace_back(andAlso);
+    return slerpviz::orList(names);
 }
 
-// The commands and what runs them; "window" is the default when the first word is a flag.
-using Command = int (*)(int, char**);
-Command commandNamed(const char* name) {
-    if (std::strcmp(name, "window") == 0) return slerpviz::runWindowCommand;
-    if (std::strcmp(name, "render") == 0) return slerpviz::runRenderCommand;
-    if (std::strcmp(name, "sample") == 0) return slerpviz::runSampleCommand;
-    if (std::strcmp(name, "report") == 0) return slerpviz::runReportCommand;
+void printUsage(std::FILE* out) {
+    auto line = [&](const char* first, const char* usage, const char* what) {
+        std::fprintf(out, "%s slerpviz %-19s %s\n", first, usage, what);
+    };
+    const char* first = "usage:";
+    for (const Command& c : kCommands) {
+        line(first, c.usage, c.summary);
+        first = "      ";
+    }
+    line(first, "help [COMMAND]", "this list, or the options of one command");
+    line(first, "--version", "the version (also after a command)");
+    std::fputs(
+        "Run 'slerpviz help COMMAND' or 'slerpviz COMMAND --help' for a command's options.\n", out);
+}
+
+const Command* commandNamed(const char* name) {
+    for (const Command& c : kCommands)
+        if (std::strcmp(name, c.name) == 0) return &c;
     return nullptr;
 }
 
@@ -50,28 +76,21 @@ int run(int argc, char** argv) {
             printUsage(stdout);
             return slerpviz::kExitOk;
         }
-        const Command c = commandNamed(argv[2]);
+        const Command* c = commandNamed(argv[2]);
         if (!c) {
-            std::fprintf(stderr, "slerpviz help: unknown command %s (commands: window, render, sample, report)\n",
-                         slerpviz::quotedValue(argv[2]).c_str());
+            std::fprintf(stderr, "slerpviz help: unknown command %s (commands: %s)\n",
+                         slerpviz::quotedValue(argv[2]).c_str(), commandList().c_str());
             return slerpviz::kExitUsage;
         }
         char help[] = "--help";
         char* args[] = {argv[2], help, nullptr};
-        return c(2, args);
+        return c->run(2, args);
     }
     if (argc >= 2 && argv[1][0] != '-') {
-        if (const Command c = commandNamed(argv[1])) return c(argc - 1, argv + 1);
-    }
-    if (argc >= 2) {
-        const char* cmd = argv[1];
-        if (cmd[0] != '-') {
-            std::fprintf(stderr,
-                         "slerpviz: unknown command %s (commands: window, render, sample, report, help; "
-                         "see 'slerpviz help')\n",
-                         slerpviz::quotedValue(cmd).c_str());
-            return slerpviz::kExitUsage;
-        }
+        if (const Command* c = commandNamed(argv[1])) return c->run(argc - 1, argv + 1);
+        std::fprintf(stderr, "slerpviz: unknown command %s (commands: %s; see 'slerpviz help')\n",
+                     slerpviz::quotedValue(argv[1]).c_str(), commandList("help").c_str());
+        return slerpviz::kExitUsage;
     }
     // No command (or only flags): the window, which takes the flags.
     argv[0] = const_cast<char*>("slerpviz");
@@ -87,12 +106,13 @@ int main(int argc, char** argv) {
     try {
         return run(argc, argv);
     } catch (const std::bad_alloc&) {
-        std::fprintf(stderr, "slerpviz %s: out of memory while %s\n", slerpviz::clipped(command).c_str(),
-                     slerpviz::currentActivity());
+        std::fprintf(stderr, "slerpviz %s: out of memory while %s\n",
+                     slerpviz::clipped(command).c_str(), slerpviz::currentActivity());
         return slerpviz::kExitSoftware;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "slerpviz %s: internal error while %s: %s\n", slerpviz::clipped(command).c_str(),
-                     slerpviz::currentActivity(), slerpviz::clipped(e.what()).c_str());
+        std::fprintf(stderr, "slerpviz %s: internal error while %s: %s\n",
+                     slerpviz::clipped(command).c_str(), slerpviz::currentActivity(),
+                     slerpviz::clipped(e.what()).c_str());
         return slerpviz::kExitSoftware;
     }
 }

@@ -1,22 +1,28 @@
-// `slerpviz render`: the scene drawn with no display (EGL, or OSMesa) into a PNG, an image
-// sequence, or a GIF/MP4 through ffmpeg. The same SceneState, renderer and panels as the window.
+// `slerpviz render`: the scene drawn with no display (EGL, or OSMesa) into a PNG or JPEG, an
+// image sequence, or a GIF/MP4/WebM through ffmpeg. The same SceneState, renderer and panels as
+// the window.
 //
-// Exit codes: 0 ok; 64 bad flags (unknown method, bad --size, --frames without a {04} placeholder);
-// 65 bad rotation, h, scene or model content; 66 scene or model file missing; 69 no GL context,
-// or ffmpeg not on the PATH for .gif/.mp4 (a service the command needs is unavailable);
+// Exit codes: 0 ok; 64 bad flags (unknown method, bad --size, an extension that is no format,
+// --frames without a numbered name); 65 bad rotation, h, scene or model content; 66 scene or
+// model file missing; 69 no GL context, or no ffmpeg on the PATH for a video (or none with a
+// WebM encoder for .webm: a service the command needs is unavailable);
 // 70 a shader failed to build or another renderer error; 73 cannot write the output (or ffmpeg
 // failed to encode it).
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "frame_pattern.hpp"
+#include "output_format.hpp"
 #include "program_pipe.hpp"
+#include "progress.hpp"
+#include "scene_flags.hpp"
 
 #include "headless/context.hpp"
 #include "headless/frame_sequence.hpp"
 #include "headless/frame_writer.hpp"
+#include "headless/image_file.hpp"
 #include "headless/imgui_overlay.hpp"
 #include "headless/offscreen.hpp"
-#include "headless/png.hpp"
 #include "render/font_lookup.hpp"
 #include "render/renderer.hpp"
 #include "scene/deck.hpp"
@@ -51,34 +57,11 @@ namespace slerpviz {
 namespace {
 
 constexpr const char* kCmd = "render";
-constexpr int kMinSize = 16, kMaxSize = 8192;
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// "frame_{04}.png" -> "frame_0007.png" for i = 7; "{}" is the plain index. nullopt: no placeholder.
-// The width is at most kMaxNumberWidth digits (checked by numberWidthOk; larger is clamped here).
-constexpr int kMaxNumberWidth = 9;
-const std::regex& placeholder() {
-    static const std::regex re(R"(\{(0?\d*)\})");
-    return re;
-}
-bool numberWidthOk(const std::string& pattern) {
-    std::smatch m;
-    if (!std::regex_search(pattern, m, placeholder())) return true;
-    const std::string spec = m[1];
-    return spec.size() <= 2 && (spec.empty() || std::stoi(spec) <= kMaxNumberWidth);
-}
-std::optional<std::string> numbered(const std::string& pattern, int i) {
-    std::smatch m;
-    if (!std::regex_search(pattern, m, placeholder())) return std::nullopt;
-    const std::string spec = m[1];
-    const int width = spec.empty() || spec.size() > 2 ? 0 : std::min(kMaxNumberWidth, std::stoi(spec));
-    std::string num = std::to_string(i);
-    if (int(num.size()) < width) num.insert(0, size_t(width) - num.size(), '0');
-    return std::string(m.prefix()) + num + std::string(m.suffix());
-}
+// An image's --size: 16x16 to 8192x8192 (268 MB a frame in memory).
+constexpr SizeRule kImageSize{"image", 16, 16, 8192, 1280, 720, ""};
+// Multisample counts a context offers (llvmpipe: 4; GPUs 2, 4, 8); 0 is off.
+constexpr int kMsaaChoices[] = {0, 2, 4, 8};
+constexpr const char* kMsaaList = "0 (off), 2, 4 or 8";
 
 bool onPath(const std::string& program) {
     const char* path = std::getenv("PATH");
@@ -152,19 +135,51 @@ long long probeFrameCount(const std::string& absPath) {
     return end == r.out.c_str() ? -1 : n;
 }
 
-// .gif/.mp4: the frames go to ffmpeg raw, through a pipe (GL's bottom-up rows: ffmpeg flips
+// The WebM encoder this ffmpeg has: VP9's (libvpx-vp9), else VP8's (libvpx); empty for none.
+std::string webmEncoder() {
+    const ProgramRun r = runProgram({"ffmpeg", "-hide_banner", "-nostdin", "-encoders"});
+    if (r.exitCode != 0) return {};
+    std::string found;
+    std::istringstream lines(r.out);
+    // Lines such as " V....D libvpx-vp9   libvpx VP9 (codec vp9)": flags, name, description.
+    for (std::string line; std::getline(lines, line);) {
+        std::istringstream words(line);
+        std::string flags, name;
+        words >> flags >> name;
+        if (flags.size() == 6 && flags[0] == 'V' && name == "libvpx-vp9") return name;
+        if (flags.size() == 6 && flags[0] == 'V' && name == "libvpx") found = name;
+    }
+    return found;
+}
+
+// Before any frame is drawn: the programs a video needs. The exit code (message printed), -1 when
+// all are there; *webm gets the WebM encoder's name.
+int checkVideoTools(OutputFormat format, const std::string& out, std::string* webm) {
+    for (const char* tool : {"ffmpeg", "ffprobe"})
+        if (!onPath(tool))
+            return fail(kCmd, kExitUnavailable,
+                        "writing " + quotedValue(out) + " needs " + tool +
+                            " on the PATH (Debian: ffmpeg), or render numbered frames with "
+                            "--out frame_{04}.png");
+    if (format == OutputFormat::Webm) {
+        *webm = webmEncoder();
+        if (webm->empty())
+            return fail(kCmd, kExitUnavailable,
+                        "writing " + quotedValue(out) + " needs an ffmpeg with a VP9 or VP8 encoder " +
+                            "(libvpx); this one has neither: use .mp4 or .gif");
+    }
+    return -1;
+}
+
+// Videos: the frames go to ffmpeg raw, through a pipe (GL's bottom-up rows: ffmpeg flips
 // them; rgb0: the fourth byte ignored). ffmpeg writes the OutputFile's temporary (by an absolute
 // "file:" name, so that neither a leading '-' nor a "proto:" prefix in the user's name is read as
 // an option or a protocol); only when ffmpeg exited 0, reported no error and ffprobe counts every
 // frame in the result does it replace the target. A device or FIFO target gets the checked video
 // copied into it from a scratch file. Returns the exit code (messages printed).
 int renderVideo(Session& s, SceneState& scene, int width, int height, int frames,
-                const std::function<double(int)>& hAt, const std::string& out, Timing& timing) {
-    for (const char* tool : {"ffmpeg", "ffprobe"})
-        if (!onPath(tool))
-            return fail(kCmd, kExitUnavailable, "writing " + quotedValue(out) + " needs " + tool +
-                                                    " on the PATH (Debian: ffmpeg), or render PNG frames with --out frame_{04}.png");
-    const bool gif = endsWith(out, ".gif");
+                const std::function<double(int)>& hAt, const std::string& out, OutputFormat format,
+                const std::string& webm, Progress& progress, Timing& timing) {
     OutputFile file(out);
     if (!file.ok()) return fail(kCmd, kExitCantCreate, file.error());
     std::optional<OutputFile> scratch; // for a device or FIFO target: ffmpeg needs a seekable file
@@ -177,8 +192,16 @@ int renderVideo(Session& s, SceneState& scene, int width, int height, int frames
     const std::string encoded = std::filesystem::absolute(into.tempPath()).string();
     std::vector<std::string> args{"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb0",
                                   "-s", std::to_string(width) + "x" + std::to_string(height), "-framerate", "30", "-i", "pipe:0"};
-    if (gif) args.insert(args.end(), {"-vf", "vflip,split[a][b];[a]palettegen[p];[b][p]paletteuse", "-f", "gif"});
-    else args.insert(args.end(), {"-vf", "vflip,pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", "-f", "mp4"});
+    const char* even = "vflip,pad=ceil(iw/2)*2:ceil(ih/2)*2"; // yuv420p: even sides
+    if (format == OutputFormat::Gif)
+        args.insert(args.end(),
+                    {"-vf", "vflip,split[a][b];[a]palettegen[p];[b][p]paletteuse", "-f", "gif"});
+    else if (format == OutputFormat::Mp4)
+        args.insert(args.end(), {"-vf", even, "-pix_fmt", "yuv420p", "-f", "mp4"});
+    else // WebM: constant quality; "realtime" and cpu-used 8, or VP9 takes seconds a frame
+        args.insert(args.end(), {"-vf", even, "-pix_fmt", "yuv420p", "-c:v", webm, "-deadline",
+                                 "realtime", "-cpu-used", "8", "-b:v",
+                                 webm == "libvpx" ? "4M" : "0", "-crf", "20", "-f", "webm"});
     // The temporary by its descriptor, not its name: if a signal removes the name while ffmpeg
     // starts, ffmpeg cannot create it again (and "file:" keeps any name from being a protocol).
     args.push_back("file:/proc/self/fd/3");
@@ -193,6 +216,7 @@ int renderVideo(Session& s, SceneState& scene, int width, int height, int frames
         const double w0 = now();
         fed = ffmpeg.write(img.rgba.data(), img.rgba.size());
         timing.write += now() - w0;
+        progress.frameDone();
     }
     const int rc = ffmpeg.finish();
     const std::string said = firstErrorLine(ffmpeg.errorOutput());
@@ -222,89 +246,103 @@ int renderVideo(Session& s, SceneState& scene, int width, int height, int frames
 } // namespace
 
 int runRenderCommand(int argc, char** argv) {
-    CLI::App app{std::string("Render the visualizer's view with no display (EGL or OSMesa) into a PNG, a "
-                             "numbered image sequence, or a .gif/.mp4 (needs ffmpeg).\n") + kRotationFormsHelp,
-                 "slerpviz render"};
-    std::string pText, qText, out, scenePath, sizeText = "1280x720", backendName = "auto", modelPath;
-    std::vector<std::string> methodNames;
-    double h = 0.0, duration = 0.0;
+    CLI::App app{
+        "Render the visualizer's view with no display (EGL or OSMesa) into an image (" +
+            outputFormatList(false) +
+            "), a numbered image sequence, or a video (.gif, .mp4 or .webm; needs ffmpeg).\n" +
+            kRotationFormsHelp,
+        "slerpviz render"};
+    SceneFlags f;
+    addSceneFlags(app, f, {.h = true, .size = &kImageSize});
+    std::string out, backendName = "auto", modelPath, deckPath, graphName;
+    double duration = 0.0, yaw = 0, pitch = 0, distance = 0;
     int frames = 0, ticks = 20, msaa = 4, encodeThreads = 0;
-    bool shortest = false, asGiven = false, noUi = false;
-    double yaw = 0, pitch = 0, distance = 0;
-    app.add_option("--p", pText, "start rotation p (default: the scene's, or identity)");
-    app.add_option("--q", qText, "end rotation q (default: the scene's, or 0.3,0.2,1@170)");
-    app.add_option("--h", h, "interpolation parameter (time for sequences)");
-    app.add_option("--method", methodNames,
-                   "method shown, repeatable, the first drives the object: lerp (raw), nlerp, slerp, "
-                   "euler, form1..form5 (default: slerp nlerp)");
-    auto* sh = app.add_flag("--shortest", shortest, "short arc: flip q when p.q < 0 (default)");
-    app.add_flag("--as-given", asGiven, "use q as given (long way round when p.q < 0)")->excludes(sh);
-    app.add_option("--ticks", ticks, "equal-h tick marks on each trace (1..1000)");
+    bool noUi = false, showProgress = false;
+    app.add_option(
+           "--out", out,
+           "output: an image (" + outputFormatList(false) +
+               "), a numbered image pattern with "
+               "--frames or --deck (frame_{04}.png, frame_%04d.png), a video (.gif, .mp4, .webm), "
+               "or - (one PNG on standard output); the format follows the extension")
+        ->required();
+    app.add_option("--frames", frames,
+                   "render N frames (1 to 100000) over the whole h range into a numbered --out "
+                   "or a video (default for a video: 60)");
+    app.add_flag("--progress", showProgress,
+                 "frames done, frames a second and the time left on stderr, also when "
+                 "it is not a terminal (on a terminal they are shown unless --quiet)");
+    app.add_option("--ticks", ticks, "equal-h tick marks on each trace (1 to 1000)");
     app.add_option("--duration", duration, "seconds for h from 0 to 1: graph in deg/s (0: rad per unit h)");
     app.add_option("--yaw", yaw, "camera yaw about +z, degrees");
     app.add_option("--pitch", pitch, "camera pitch, degrees");
     app.add_option("--distance", distance, "camera distance from the origin");
-    app.add_option("--size", sizeText, "image size WxH, each 16..8192 (default 1280x720)");
-    app.add_option("--scene", scenePath, "scene file (JSON); flags given explicitly override it");
-    app.add_option("--frames", frames, "render N frames over the whole h range; --out needs {04}-style "
-                                       "numbering (frame_{04}.png), or ends in .gif/.mp4 (default 60)");
-    app.add_option("--out", out, "output file: .png (or numbered pattern), .gif, .mp4")->required();
     app.add_flag("--no-ui", noUi, "leave out the ImGui panels (the graph and its labels stay)");
-    std::string graphName;
-    int strip = 0;
-    app.add_option("--strip", strip, "copies of the object below the sphere: 1 one per method side by side at h, "
-                                     "N >= 2 a strip of N copies at equal h per method (0..12)");
     app.add_option("--graph", graphName, "what the graph plots: omega (angular speed), progress (the angle from p "
                                          "as a share of the whole; two keys) or both side by side")
         ->check(CLI::IsMember({"omega", "progress", "both"}));
-    std::string themeName;
-    app.add_option("--theme", themeName, "colours: " + themeNameList() + " (default: the scene's, else dark)");
-    app.add_option("--msaa", msaa, "multisample antialiasing: samples a pixel, 0 (off), 2, 4 or 8; the "
-                                   "context may offer fewer (llvmpipe: 4). Default 4, but 0 for --frames "
-                                   "on a software rasteriser such as llvmpipe (lines, dots and text are "
-                                   "smooth without it; 4 samples make each frame ~2.5x as slow there)");
-    app.add_option("--encode-threads", encodeThreads, "--frames with PNG output: threads encoding frames while the next is "
-                                                      "drawn, 1..64 (default: the cores less one, at least 1)");
+    app.add_option("--msaa", msaa,
+                   std::string("multisample antialiasing, samples a pixel: ") + kMsaaList +
+                       "; the context may offer fewer (llvmpipe: 4). Default 4, but 0 for --frames "
+                       "on a software rasteriser such as llvmpipe (lines, dots and text are smooth "
+                       "without it; 4 samples make each frame ~2.5x as slow there)");
+    app.add_option("--encode-threads", encodeThreads,
+                   "--frames with image output: threads encoding frames while the "
+                   "next is drawn, 1 to 64 (default: the cores less one, at least 1)");
     app.add_option("--backend", backendName, "headless context: auto (EGL, then OSMesa), egl, osmesa");
     app.add_option("--model", modelPath, "OBJ model to rotate instead of the default airplane");
-    std::string deckPath, tabName;
-    double uiScale = 1.0;
-    app.add_option("--deck", deckPath, "lesson deck (JSON): one image per step and reveal stage, as the window "
-                                       "shows them; --out numbered from 1 (slides/step_{02}.png)");
-    app.add_option("--tab", tabName, "readouts tab shown: live, equivalence or homework (default: the "
-                                     "scene's Live, or the deck step's)")
-        ->check(CLI::IsMember({"live", "equivalence", "homework"}));
-    app.add_option("--ui-scale", uiScale, "size of every text, relative to a 720 px high image (0.5..4)");
+    app.add_option("--deck", deckPath,
+                   "lesson deck (JSON): one image per step and reveal stage, as the window "
+                   "shows them; --out numbered from 1 (slides/step_{02}.png)");
 
     if (int rc = parseCli(app, argc, argv); rc >= 0) return rc;
 
     // Flags that need no GL first: every usage and data error before a context is made.
-    int width = 0, height = 0;
-    if (std::string e = parseSizeFlag(sizeText, kMinSize, kMinSize, kMaxSize, width, height); !e.empty())
-        return fail(kCmd, kExitUsage, e);
+    if (int rc = checkSceneFlags(kCmd, app, f); rc >= 0) return rc;
+    const int width = f.width, height = f.height;
     const auto backend = parseHeadlessBackend(backendName);
-    if (!backend) return fail(kCmd, kExitUsage, "--backend '" + backendName + "': expected auto, egl or osmesa");
-    const bool video = endsWith(out, ".gif") || endsWith(out, ".mp4");
-    if (!numberWidthOk(out))
-        return fail(kCmd, kExitUsage, "--out " + quotedValue(out) + ": the number's width must be at most 9 digits ({09})");
+    if (!backend)
+        return fail(kCmd, kExitUsage,
+                    "--backend " + quotedValue(backendName) + ": expected auto, egl or osmesa");
+    OutputFormat format{};
+    if (std::string e = outputFormatOf("--out", out, true, format); !e.empty())
+        return fail(kCmd, kExitUsage, e);
+    const bool video = isVideo(format);
+    std::string patternError;
+    const std::optional<FramePattern> pattern =
+        video ? std::nullopt : parseFramePattern(out, patternError);
+    if (!patternError.empty())
+        return fail(kCmd, kExitUsage, "--out " + quotedValue(out) + ": " + patternError);
     if (out == "-" && app.count("--frames"))
-        return fail(kCmd, kExitUsage, "--out - (standard output) takes one PNG; --frames needs a numbered --out or .gif/.mp4");
+        return fail(
+            kCmd, kExitUsage,
+            "--out - (standard output) takes one PNG; --frames needs a numbered --out or a video");
     if (app.count("--frames") && (frames < 1 || frames > 100000)) return fail(kCmd, kExitUsage, "--frames must be in 1..100000");
-    if (app.count("--frames") && !video && !numbered(out, 0))
-        return fail(kCmd, kExitUsage, "--frames needs a numbered --out such as frame_{04}.png (or .gif/.mp4)");
+    if (app.count("--frames") && !video && !pattern)
+        return fail(kCmd, kExitUsage,
+                    "--frames needs a numbered --out such as frame_{04}.png or frame_%04d.png "
+                    "(or a .gif, .mp4 or .webm)");
     if (video && !app.count("--frames")) frames = 60;
-    if (msaa != 0 && msaa != 1 && msaa != 2 && msaa != 4 && msaa != 8) return fail(kCmd, kExitUsage, "--msaa must be 0, 1, 2, 4 or 8");
+    if (std::find(std::begin(kMsaaChoices), std::end(kMsaaChoices), msaa) == std::end(kMsaaChoices))
+        return fail(kCmd, kExitUsage, "--msaa " + std::to_string(msaa) + ": expected " + kMsaaList);
     if (app.count("--encode-threads") && (encodeThreads < 1 || encodeThreads > 64))
         return fail(kCmd, kExitUsage, "--encode-threads must be in 1..64");
-    if (app.count("--ticks") && (ticks < 1 || ticks > 1000)) return fail(kCmd, kExitUsage, "--ticks must be in 1..1000");
-    if (app.count("--ui-scale"))
-        if (std::string e = checkUiScale(uiScale); !e.empty()) return fail(kCmd, kExitUsage, "--ui-scale " + e);
+    if (app.count("--ticks") && (ticks < 1 || ticks > 1000))
+        return fail(kCmd, kExitUsage, "--ticks must be in 1..1000");
     if (!deckPath.empty()) {
         // A deck is its own lesson: the flags that would edit one scene do not apply to it.
-        for (const char* flag : {"--scene", "--frames", "--p", "--q", "--h", "--method", "--strip", "--graph"})
-            if (app.count(flag)) return fail(kCmd, kExitUsage, std::string("--deck and ") + flag + " do not go together");
-        if (video || !numbered(out, 1))
-            return fail(kCmd, kExitUsage, "--deck needs a numbered --out such as slides/step_{02}.png (one PNG a step and stage)");
+        const char* lesson = lessonFlagGiven(app);
+        if (!lesson)
+            lesson = app.count("--frames")  ? "--frames"
+                     : app.count("--graph") ? "--graph"
+                                            : nullptr;
+        if (lesson)
+            return fail(kCmd, kExitUsage,
+                        std::string("--deck and ") + lesson + " do not go together");
+        if (!pattern)
+            return fail(
+                kCmd, kExitUsage,
+                "--deck needs a numbered --out such as slides/step_{02}.png (one image a step "
+                "and stage)");
     }
 
     std::optional<Deck> deck;
@@ -315,23 +353,7 @@ int runRenderCommand(int argc, char** argv) {
         deck = std::move(load.deck);
     }
     SceneState scene;
-    setActivity("reading the scene");
-    if (!scenePath.empty()) {
-        SceneLoad load = loadSceneFile(scenePath);
-        if (!load.ok) return fail(kCmd, load.exitCode, load.error);
-        scene = load.state;
-    }
-    std::string err;
-    if (app.count("--p") && !parseRotationFlag(kCmd, "--p", pText, scene.sequence.keys.front().q, err)) return fail(kCmd, kExitDataErr, err);
-    if (app.count("--q") && !parseRotationFlag(kCmd, "--q", qText, scene.sequence.keys.back().q, err)) return fail(kCmd, kExitDataErr, err);
-    if (app.count("--h")) {
-        if (!std::isfinite(h)) return fail(kCmd, kExitDataErr, "--h must be a finite number");
-        scene.h = h;
-    }
-    if (!methodNames.empty() && !parseMethodFlags(methodNames, scene.methods, err))
-        return fail(kCmd, kExitUsage, err);
-    if (asGiven) scene.path = Path::AsGiven;
-    if (shortest) scene.path = Path::Shortest;
+    if (int rc = buildScene(kCmd, app, f, scene); rc >= 0) return rc;
     if (app.count("--ticks")) scene.ticks = ticks;
     // The scene file's rules (scene_rules.hpp), under the flags' names.
     const std::pair<const char*, std::string> checks[] = {
@@ -346,16 +368,9 @@ int runRenderCommand(int argc, char** argv) {
     if (app.count("--pitch")) scene.camera.pitchDeg = pitch;
     if (app.count("--distance")) scene.camera.distance = distance;
     if (noUi) scene.showUi = false;
-    if (app.count("--strip")) {
-        if (std::string e = checkStrip(strip); !e.empty()) return fail(kCmd, kExitUsage, "--strip " + e);
-        scene.strip = strip;
-    }
-    if (!themeName.empty())
-        if (std::string e = parseThemeFlag(themeName, scene.theme); !e.empty()) return fail(kCmd, kExitUsage, e);
     if (!graphName.empty())
         scene.graphMode = graphName == "progress" ? GraphMode::Progress : graphName == "both" ? GraphMode::Both : GraphMode::Omega;
     if (!modelPath.empty()) scene.modelPath = modelPath;
-    if (app.count("--ui-scale")) scene.uiScale = uiScale;
     // The deck's images, each the step's scene at its stage with the room's flags applied.
     std::vector<SceneState> slides;
     std::vector<DeckView> slideViews;
@@ -364,12 +379,11 @@ int runRenderCommand(int argc, char** argv) {
             DeckView v = deckViewAt(*deck, c);
             SceneState& sc = v.scene;
             sc.slide = slideText(v);
-            if (app.count("--ui-scale")) sc.uiScale = uiScale;
-            if (!themeName.empty()) sc.theme = scene.theme;
+            applyRoomFlags(f, sc);
             if (noUi) sc.showUi = false;
             if (app.count("--ticks")) sc.ticks = ticks;
             if (!modelPath.empty()) sc.modelPath = modelPath;
-            if (!tabName.empty()) v.tab = *readoutsTabNamed(tabName);
+            if (f.tab) v.tab = *f.tab;
             slides.push_back(sc);
             slideViews.push_back(std::move(v));
         }
@@ -378,19 +392,36 @@ int runRenderCommand(int argc, char** argv) {
         frames = int(slides.size());
     }
 
-    // No output may be an input: checked for every frame's name before anything is drawn.
-    std::vector<std::string> inputs{scenePath, scene.modelPath, deckPath};
+    // No output may be an input: checked for every frame's name before anything is drawn. A
+    // numbered pattern's folders are made (README's frames/f_{04}.png needs no mkdir first).
+    std::vector<std::string> inputs{f.scenePath, scene.modelPath, deckPath};
     for (const DeckStep& step : deck ? deck->steps : std::vector<DeckStep>{}) inputs.push_back(step.scenePath);
     const int firstNumber = deck ? 1 : 0; // slides count from 1, as the deck's "1 / 14" does
-    for (int i = 0; i < std::max(frames, 1); ++i) {
-        const std::string name = frames > 0 && !video ? *numbered(out, i + firstNumber) : out;
+    const bool numberedFrames = frames > 0 && !video;
+    auto frameName = [&](int i) { return numberedFrames ? pattern->at(i + firstNumber) : out; };
+    std::vector<std::filesystem::path> folders;
+    for (int i = 0; i < (numberedFrames ? frames : 1); ++i) {
+        const std::string name = frameName(i);
         if (std::string e = outputClobbersInput(name, inputs); !e.empty()) return fail(kCmd, kExitUsage, e);
-        if (frames == 0 || video) break;
+        const std::filesystem::path folder = std::filesystem::path(name).parent_path();
+        if (numberedFrames && !folder.empty() && (folders.empty() || folders.back() != folder))
+            folders.push_back(folder);
     }
+    std::string webm;
+    if (video)
+        if (int rc = checkVideoTools(format, out, &webm); rc >= 0) return rc;
 
     setActivity("reading the model");
     const ModelLoad model = loadObjModel(scene.modelPath.empty() ? defaultModelPath() : scene.modelPath);
     if (!model.ok) return fail(kCmd, model.failure == ModelFailure::Missing ? kExitNoInput : kExitDataErr, model.error);
+    for (const std::filesystem::path& folder : folders) {
+        std::error_code ec;
+        std::filesystem::create_directories(folder, ec);
+        if (ec)
+            return fail(kCmd, kExitCantCreate,
+                        "cannot create the folder " + quotedValue(folder.string()) + ": " +
+                            ec.message());
+    }
 
     setActivity("setting up the renderer");
     if (const FontChoice& font = defaultFont(); font.path.empty()) return fail(kCmd, kExitUnavailable, font.problem);
@@ -409,8 +440,7 @@ int runRenderCommand(int argc, char** argv) {
         if (std::getenv("SLERPVIZ_VERBOSE")) std::fprintf(stderr, "slerpviz render: %dx%d, %d samples\n", width, height, s.target->samples());
         if (scene.showUi) s.ui = std::make_unique<HeadlessUi>(*s.context, scene, shaderDir());
         s.frames.emplace(*s.renderer, *s.target, s.ui.get());
-        if (s.ui && !tabName.empty() && !deck)
-            s.ui->showReadouts(int(*readoutsTabNamed(tabName)), false);
+        if (s.ui && f.tab && !deck) s.ui->showReadouts(int(*f.tab), false);
 
         Timing timing;
         const double wall0 = now();
@@ -419,10 +449,12 @@ int runRenderCommand(int argc, char** argv) {
             Image img;
             s.frames->renderInto(scene, img);
             const double t0 = now();
-            PngEncoder encoder;
-            const std::vector<std::uint8_t>& bytes = encoder.encode(img);
+            ImageEncoder encoder;
+            const std::vector<std::uint8_t>& bytes = encoder.encode(img, imageFormat(format));
             const double t1 = now();
-            if (bytes.empty()) return fail(kCmd, kExitCantCreate, "cannot encode " + out + " as PNG");
+            if (bytes.empty())
+                return fail(kCmd, kExitCantCreate,
+                            "cannot encode " + out + " as " + imageFormatName(imageFormat(format)));
             if (std::string e = writeFileAtomic(out, bytes); !e.empty()) return fail(kCmd, kExitCantCreate, e);
             timing.encode = t1 - t0;
             timing.write = now() - t1;
@@ -430,17 +462,23 @@ int runRenderCommand(int argc, char** argv) {
             return kExitOk;
         }
 
+        Progress progress(kCmd, frames, progressShown(showProgress));
         const double t0 = scene.isTwoKey() ? 0.0 : scene.tMin(), t1 = scene.isTwoKey() ? 1.0 : scene.tMax();
         auto hAt = [&](int i) { return frames == 1 ? scene.h : t0 + (t1 - t0) * double(i) / double(frames - 1); };
         if (video) {
-            const int rc = renderVideo(s, scene, width, height, frames, hAt, out, timing);
-            if (rc == kExitOk) printTiming(s, timing, now() - wall0);
+            const int rc = renderVideo(s, scene, width, height, frames, hAt, out, format, webm,
+                                       progress, timing);
+            if (rc != kExitOk) return rc;
+            progress.finish();
+            printTiming(s, timing, now() - wall0);
             return rc;
         }
         {
             // Frame i is encoded and written on a worker while frame i + 1 is drawn. A failed
             // write stops the drawing; the lowest-numbered failure is the one reported.
-            FrameWriter writer(app.count("--encode-threads") ? encodeThreads : defaultEncodeThreads());
+            FrameWriter writer(app.count("--encode-threads") ? encodeThreads
+                                                             : defaultEncodeThreads(),
+                               imageFormat(format));
             for (int i = 0; i < frames; ++i) {
                 if (deck) {
                     scene = slides[size_t(i)];
@@ -450,7 +488,8 @@ int runRenderCommand(int argc, char** argv) {
                 }
                 Image img = writer.takeImage();
                 s.frames->renderInto(scene, img);
-                if (!writer.submit(i, *numbered(out, i + firstNumber), std::move(img))) break;
+                if (!writer.submit(i, frameName(i), std::move(img))) break;
+                progress.frameDone();
             }
             const std::string e = writer.finish();
             timing.encode = writer.encodeSeconds();
@@ -458,6 +497,7 @@ int runRenderCommand(int argc, char** argv) {
             timing.wait = writer.waitSeconds();
             if (!e.empty()) return fail(kCmd, writer.outOfMemory() ? kExitSoftware : kExitCantCreate, e);
         }
+        progress.finish();
         printTiming(s, timing, now() - wall0);
         return kExitOk;
     } catch (const RenderError& e) {

@@ -4,6 +4,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "scene_flags.hpp"
 
 #include "io/files.hpp"
 #include "io/output_file.hpp"
@@ -173,50 +174,28 @@ std::string reportText(const ReadoutNumbers& n) {
 } // namespace
 
 int runReportCommand(int argc, char** argv) {
-    CLI::App app{std::string("Print every number the Readouts panel shows (Live, Equivalence, Homework) for "
-                             "two keys p, q at h, as aligned text or JSON (--json); omega in rad per unit h "
-                             "(rad/s for a sequence).\n") + kRotationFormsHelp,
-                 "slerpviz report"};
-    std::string pText = "1,0,0,0", qText = "0,0,1@90", scenePath, out = "-";
-    std::vector<std::string> methodNames;
-    double h = 0.5;
-    bool shortest = false, asGiven = false, asJson = false;
-    app.add_option("--p", pText, "start rotation p (default 1,0,0,0)");
-    app.add_option("--q", qText, "end rotation q (default 0,0,1@90)");
-    app.add_option("--h", h, "interpolation parameter (default 0.5; time for a sequence scene)");
-    app.add_option("--method", methodNames, "method, repeatable (default: all ten)");
-    auto* sh = app.add_flag("--shortest", shortest, "short arc: flip q when p.q < 0 (default)");
-    app.add_flag("--as-given", asGiven, "use q as given (long way round when p.q < 0)")->excludes(sh);
-    app.add_option("--scene", scenePath, "take keys, methods, path and h from a scene file (flags override)");
+    CLI::App app{
+        std::string(
+            "Print every number the Readouts panel shows (Live, Equivalence, Homework) for the "
+            "keys at h, as aligned text or JSON (--json); omega in rad per unit h (rad/s for a "
+            "sequence).\n") +
+            kRotationFormsHelp,
+        "slerpviz report"};
+    SceneFlags f;
+    addSceneFlags(app, f, {});
+    std::string out = "-";
+    bool asJson = false;
     app.add_flag("--json", asJson, "JSON (format slerpviz-report, version 1) instead of text");
     app.add_option("--out", out, "output file, or - for standard output (default)");
     if (int rc = parseCli(app, argc, argv); rc >= 0) return rc;
+    if (int rc = checkSceneFlags(kCmd, app, f); rc >= 0) return rc;
 
-    setActivity("reading the scene");
     SceneState scene;
+    // Every method, unless the scene file or --method says which: the report is all the numbers.
     scene.methods.assign(kMethods.begin(), kMethods.end());
-    if (!scenePath.empty()) {
-        SceneLoad load = loadSceneFile(scenePath);
-        if (!load.ok) return fail(kCmd, load.exitCode, load.error);
-        scene = load.state;
-    }
-    std::string err;
-    if (scenePath.empty() || app.count("--p") || app.count("--q")) {
-        Quatd p = scene.p(), q = scene.q();
-        if (scenePath.empty() || app.count("--p"))
-            if (!parseRotationFlag(kCmd, "--p", pText, p, err)) return fail(kCmd, kExitDataErr, err);
-        if (scenePath.empty() || app.count("--q"))
-            if (!parseRotationFlag(kCmd, "--q", qText, q, err)) return fail(kCmd, kExitDataErr, err);
-        scene.sequence.keys = {{0.0, p}, {1.0, q}};
-    }
-    if (!methodNames.empty() && !parseMethodFlags(methodNames, scene.methods, err)) return fail(kCmd, kExitUsage, err);
-    if (asGiven) scene.path = Path::AsGiven;
-    if (shortest) scene.path = Path::Shortest;
-    if (scenePath.empty() || app.count("--h")) {
-        if (!std::isfinite(h)) return fail(kCmd, kExitDataErr, "--h must be a finite number");
-        scene.h = h;
-    }
-    if (std::string e = outputClobbersInput(out, {scenePath}); !e.empty()) return fail(kCmd, kExitUsage, e);
+    if (int rc = buildScene(kCmd, app, f, scene); rc >= 0) return rc;
+    if (std::string e = outputClobbersInput(out, {f.scenePath}); !e.empty())
+        return fail(kCmd, kExitUsage, e);
 
     setActivity("computing the report");
     const ReadoutNumbers n = readoutNumbers(scene);

@@ -4,8 +4,10 @@
 // `slerpviz render` uses; this file only adds the window, the mouse and the screenshot.
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "headless/library_pin.hpp"
 #include "exit_codes.hpp"
+#include "headless/library_pin.hpp"
+#include "output_format.hpp"
+#include "scene_flags.hpp"
 #include "window_settings.hpp"
 
 #include "scene/deck.hpp"
@@ -13,9 +15,9 @@
 
 #include "io/files.hpp"
 
+#include "headless/image_file.hpp"
 #include "headless/imgui_diff.hpp"
 #include "headless/offscreen.hpp"
-#include "headless/png.hpp"
 #include "render/font_lookup.hpp"
 #include "render/frame.hpp"
 #include "render/renderer.hpp"
@@ -59,18 +61,23 @@ static_assert(kModShift == GLFW_MOD_SHIFT && kModCtrl == GLFW_MOD_CONTROL && kMo
 namespace {
 
 constexpr const char* kCmd = "window";
+constexpr SizeRule kWindowSize{"window",
+                               kMinWindowWidth,
+                               kMinWindowHeight,
+                               kMaxWindowSide,
+                               kDefaultWindowWidth,
+                               kDefaultWindowHeight,
+                               ", or the size it last had"};
 
 struct WindowOptions {
-    std::string scenePath, screenshotPath, size, pText, qText, theme;
-    std::vector<std::string> methodNames;
-    std::optional<double> h, uiScale;
-    std::optional<int> strip;
-    std::string tab;
+    SceneFlags scene; // --scene, --p, --q, ..., --size, --theme (scene_flags.hpp)
+    std::string screenshotPath;
+    OutputFormat screenshotFormat = OutputFormat::Png;
     std::string deckPath;       // a lesson deck: the clicker walks its steps
     double autoSeconds = 0.0;   // > 0: the unattended mode, a step every so many seconds
     int step = 1;               // the deck's step to open at
     int frames = 0; // 0: run until closed
-    bool fullscreen = false, windowed = false, asGiven = false, shortest = false;
+    bool fullscreen = false, windowed = false;
 };
 
 void glfwErrorCallback(int code, const char* description) {
@@ -148,51 +155,6 @@ Image readBackBuffer(int width, int height) {
     return img;
 }
 
-// The scene from --scene and the flags (as `slerpviz render` takes them), over s, which holds
-// the room's settings (window.json): the file's lesson replaces s, its UI scale and theme only
-// where it sets them (room: which), and the flags beat both. Returns an exit code on error, -1
-// to go on.
-int buildScene(const WindowOptions& o, SceneState& s, RoomFields& room) {
-    if (!o.scenePath.empty()) {
-        SceneLoad load = loadSceneFile(o.scenePath);
-        if (!load.ok) return fail(kCmd, load.exitCode, load.error);
-        takeLesson(load, s);
-        room = load.room;
-    }
-    std::string err;
-    if (!o.pText.empty() || !o.qText.empty()) {
-        Quatd p = s.p(), q = s.q();
-        if (!o.pText.empty() && !parseRotationFlag(kCmd, "--p", o.pText, p, err)) return fail(kCmd, kExitDataErr, err);
-        if (!o.qText.empty() && !parseRotationFlag(kCmd, "--q", o.qText, q, err)) return fail(kCmd, kExitDataErr, err);
-        s.sequence.keys = {{0.0, p}, {1.0, q}};
-    }
-    if (!o.methodNames.empty() && !parseMethodFlags(o.methodNames, s.methods, err))
-        return fail(kCmd, kExitUsage, err);
-    if (o.asGiven) s.path = Path::AsGiven;
-    if (o.shortest) s.path = Path::Shortest;
-    if (o.h) {
-        if (!std::isfinite(*o.h)) return fail(kCmd, kExitDataErr, "--h must be a finite number");
-        s.h = *o.h;
-    }
-    if (o.strip) {
-        if (std::string e = checkStrip(*o.strip); !e.empty()) return fail(kCmd, kExitUsage, "--strip " + e);
-        s.strip = *o.strip;
-    }
-    if (o.uiScale) {
-        if (!(*o.uiScale >= 0.5 && *o.uiScale <= 4.0)) return fail(kCmd, kExitUsage, "--ui-scale must be in 0.5..4");
-        s.uiScale = *o.uiScale;
-    }
-    if (!o.theme.empty())
-        if (std::string e = parseThemeFlag(o.theme, s.theme); !e.empty()) return fail(kCmd, kExitUsage, e);
-    double lo, hi;
-    hRange(s, lo, hi);
-    if (!(s.h >= lo && s.h <= hi)) {
-        if (s.isTwoKey() && s.h >= -0.5 && s.h <= 1.5) s.extrapolate = true;
-        else return fail(kCmd, kExitUsage, "--h is outside the range of the scene");
-    }
-    return -1;
-}
-
 // Rebuilds the font atlas at the panels' scale for this framebuffer and re-uploads it (ImGui's
 // GL3 backend keeps one texture), and restyles.
 void rebuildFonts(const SceneState& s, UiState& ui, int fbW, int fbH) {
@@ -256,8 +218,8 @@ void handleViewMouse(App& app, SceneState& s, UiState& ui, int fbW, int fbH) {
     v.last = mouse;
 }
 
-std::string saveScreenshot(const std::string& path, int fbW, int fbH) {
-    return writePngAtomic(path, readBackBuffer(fbW, fbH));
+std::string saveScreenshot(const std::string& path, ImageFormat format, int fbW, int fbH) {
+    return writeImageAtomic(path, readBackBuffer(fbW, fbH), format);
 }
 
 } // namespace
@@ -268,48 +230,47 @@ int runWindowCommand(int argc, char** argv) {
                  "Mouse: drag to orbit, drag the object to rotate the selected key, wheel to zoom.\n"
                  "Keys: 1-9 presets, arrows and PageUp/PageDown step h, Home/End first/last key, "
                  "space play/pause, H panels, R view, S screenshot, F11 fullscreen, Esc leave it.\n"
-                 "With no display use `slerpviz render` instead.",
+                 "With no display use `slerpviz render` instead.\n" +
+                     std::string(kRotationFormsHelp),
                  "slerpviz"};
     WindowOptions o;
-    cli.add_option("--scene", o.scenePath, "scene file (JSON) to open");
-    cli.add_option("--p", o.pText, std::string("start rotation p. ") + kRotationFormsHelp);
-    cli.add_option("--q", o.qText, "end rotation q");
-    cli.add_option("--h", o.h, "parameter h (time for sequences)");
-    cli.add_option("--method", o.methodNames,
-                   "method, repeatable: lerp, nlerp, slerp, euler, form1..form5");
-    auto* sh = cli.add_flag("--shortest", o.shortest, "take the short arc (flip q if p.q < 0)");
-    cli.add_flag("--as-given", o.asGiven, "use q as given (long way round when p.q < 0)")->excludes(sh);
-    cli.add_option("--size", o.size, "window size WxH, e.g. 1600x900");
+    addSceneFlags(cli, o.scene, {.h = true, .size = &kWindowSize});
     auto* fs = cli.add_flag("--fullscreen", o.fullscreen, "start fullscreen on the primary monitor");
-    cli.add_flag("--windowed", o.windowed, "start in a window (when the saved settings say fullscreen)")->excludes(fs);
-    cli.add_option("--theme", o.theme, "colours: " + themeNameList() + " (default: the saved one, else dark)");
-    cli.add_option("--strip", o.strip, "copies of the object below the sphere: 1 side by side, N a strip (0..12)");
-    cli.add_option("--ui-scale", o.uiScale, "size of the panels' text and widgets (0.5..4)");
-    cli.add_option("--tab", o.tab, "readouts tab shown first: live, equivalence or homework")
-        ->check(CLI::IsMember({"live", "equivalence", "homework"}));
+    cli.add_flag("--windowed", o.windowed,
+                 "start in a window (when the saved settings say fullscreen)")
+        ->excludes(fs);
     cli.add_option("--frames", o.frames, "run this many frames, then exit (0: until closed)")
         ->check(CLI::NonNegativeNumber);
     cli.add_option("--screenshot", o.screenshotPath,
-                   "with --frames: write the last frame (window and panels) to this PNG");
+                   "with --frames: write the last frame (window and panels) to this image, " +
+                       outputFormatList(false) + " by its extension");
     cli.add_option("--deck", o.deckPath, "lesson deck (JSON) to present: PageDown/space/Right reveal or go on, "
                                          "PageUp/Left back, Home/End, a number then Enter jumps");
     cli.add_option("--auto", o.autoSeconds, "with --deck: the unattended mode, a step every SECONDS (1..3600), "
                                             "playing, looping, the title large");
     cli.add_option("--step", o.step, "with --deck: the step to open at (1 = the first)");
     if (int rc = parseCli(cli, argc, argv); rc >= 0) return rc;
+    if (int rc = checkSceneFlags(kCmd, cli, o.scene); rc >= 0) return rc;
     if (o.deckPath.empty()) {
         for (const char* flag : {"--auto", "--step"})
             if (cli.count(flag)) return fail(kCmd, kExitUsage, std::string(flag) + " needs --deck FILE");
     } else {
         // A deck is its own lesson: the flags that would make one scene do not apply to it.
-        for (const char* flag : {"--scene", "--p", "--q", "--h", "--method", "--strip", "--shortest", "--as-given"})
-            if (cli.count(flag)) return fail(kCmd, kExitUsage, std::string("--deck and ") + flag + " do not go together");
+        if (const char* flag = lessonFlagGiven(cli))
+            return fail(kCmd, kExitUsage,
+                        std::string("--deck and ") + flag + " do not go together");
         if (cli.count("--auto") && !(o.autoSeconds >= 1.0 && o.autoSeconds <= 3600.0))
             return fail(kCmd, kExitUsage, "--auto must be in 1..3600 seconds");
     }
     if (!o.screenshotPath.empty() && o.frames <= 0)
         return fail(kCmd, kExitUsage, "--screenshot needs --frames N (N >= 1)");
-    if (std::string e = outputClobbersInput(o.screenshotPath, {o.scenePath, o.deckPath}); !e.empty())
+    if (!o.screenshotPath.empty())
+        if (std::string e =
+                outputFormatOf("--screenshot", o.screenshotPath, false, o.screenshotFormat);
+            !e.empty())
+            return fail(kCmd, kExitUsage, e);
+    if (std::string e = outputClobbersInput(o.screenshotPath, {o.scene.scenePath, o.deckPath});
+        !e.empty())
         return fail(kCmd, kExitUsage, "--screenshot: " + e);
     // A scripted run (--frames N: tests, screenshots) reads the saved settings but never writes
     // them, so that its --size is not every later window's size.
@@ -327,7 +288,7 @@ int runWindowCommand(int argc, char** argv) {
     // ones, else the defaults.
     scene.uiScale = app.geometry.uiScale;
     scene.theme = app.geometry.theme;
-    if (int rc = buildScene(o, scene, ui.sceneRoom); rc >= 0) return rc;
+    if (int rc = buildScene(kCmd, cli, o.scene, scene, &ui.sceneRoom); rc >= 0) return rc;
     std::optional<DeckPresenter> presenter;
     if (!o.deckPath.empty()) {
         DeckLoad load = loadDeckFile(o.deckPath);
@@ -335,12 +296,10 @@ int runWindowCommand(int argc, char** argv) {
         presenter.emplace(std::move(load.deck), o.autoSeconds);
         presenter->start(scene, ui, o.step);
     }
-    if (!o.tab.empty()) ui.selectTab = int(*readoutsTabNamed(o.tab));
-    if (!o.size.empty()) {
-        if (std::string e = parseSizeFlag(o.size, kMinWindowWidth, kMinWindowHeight, kMaxWindowSide,
-                                          app.geometry.width, app.geometry.height);
-            !e.empty())
-            return fail(kCmd, kExitUsage, e);
+    if (o.scene.tab) ui.selectTab = int(*o.scene.tab);
+    if (cli.count("--size")) {
+        app.geometry.width = o.scene.width;
+        app.geometry.height = o.scene.height;
         app.geometry.x = app.geometry.y = -1;
     }
 
@@ -350,9 +309,10 @@ int runWindowCommand(int argc, char** argv) {
     if ((!display || !*display) && (!wayland || !*wayland))
         return fail(kCmd, kExitUnavailable,
                     "no display (DISPLAY and WAYLAND_DISPLAY are not set). To draw without a display "
-                    "use `slerpviz render --out FILE.png` (it takes --scene, --p, --q, --h and --method too), "
-                    "or run under xvfb-run.");
-    if (const FontChoice& font = defaultFont(); font.path.empty()) return fail(kCmd, kExitUnavailable, font.problem);
+                    "use `slerpviz render --out FILE.png` (it takes the same scene flags: --scene, "
+                    "--p, --q, --h, --method, --size, --theme, --deck ...), or run under xvfb-run.");
+    if (const FontChoice& font = defaultFont(); font.path.empty())
+        return fail(kCmd, kExitUnavailable, font.problem);
     glfwSetErrorCallback(glfwErrorCallback);
     pinGlLibraries(); // before GLFW can dlclose libGL (see library_pin.hpp)
     if (!glfwInit())
@@ -417,7 +377,7 @@ int runWindowCommand(int argc, char** argv) {
         const InputFile ini = readInputFile(app.iniPath, kMaxSettingsBytes);
         if (ini.ok) ImGui::LoadIniSettingsFromMemory(ini.bytes.data(), ini.bytes.size());
         else if (ini.exitCode != 66 || ::access(app.iniPath.c_str(), F_OK) == 0)
-            std::fprintf(stderr, "slerpviz: note: %s (ignored)\n", ini.error.c_str());
+            note(kCmd, ini.error + " (ignored)");
     }
     ImGui_ImplGlfw_InitForOpenGL(app.window, true);
     glfwSetWindowUserPointer(app.window, &ui);
@@ -492,11 +452,25 @@ int runWindowCommand(int argc, char** argv) {
 
         const bool lastFrame = o.frames > 0 && frame >= o.frames;
         if (ui.requestScreenshot || (lastFrame && !o.screenshotPath.empty())) {
-            const std::string path = lastFrame && !o.screenshotPath.empty() ? o.screenshotPath : timestampedScreenshotName();
-            const std::string err = saveScreenshot(path, fbW, fbH);
+            // --screenshot: that file; the S key: a new name in the pictures folder (created).
+            const bool scriptedShot = lastFrame && !o.screenshotPath.empty();
+            std::string path = o.screenshotPath, err;
+            if (!scriptedShot) {
+                const std::string folder = screenshotFolder();
+                std::error_code ec;
+                std::filesystem::create_directories(folder, ec);
+                if (ec) err = "cannot create the folder " + folder + ": " + ec.message();
+                path = timestampedScreenshotName(folder);
+            }
+            if (err.empty())
+                err = saveScreenshot(
+                    path, scriptedShot ? imageFormat(o.screenshotFormat) : ImageFormat::Png, fbW,
+                    fbH);
             const std::string where = std::filesystem::absolute(path).string();
             ui.status = err.empty() ? "screenshot saved: " + where : "screenshot failed: " + err;
             ui.statusIsError = !err.empty();
+            // Shown over the scene for a few seconds, where the eyes are when S is pressed.
+            showToast(ui, ui.status, ui.statusIsError);
             // A screenshot to standard output ("-") keeps stdout for the PNG alone.
             std::fprintf(err.empty() && path != "-" ? stdout : stderr, "slerpviz: %s\n", ui.status.c_str());
             if (!err.empty() && lastFrame) exitCode = kExitCantCreate;
@@ -527,11 +501,11 @@ int runWindowCommand(int argc, char** argv) {
     app.geometry.editMode = int(ui.editMode);
     if (!app.configDir.empty() && !scripted) {
         if (std::string err = saveWindowSettings(app.configDir, app.geometry); !err.empty())
-            std::fprintf(stderr, "slerpviz: note: window settings not saved: %s\n", err.c_str());
+            note(kCmd, "window settings not saved: " + err);
         size_t iniSize = 0;
         const char* ini = ImGui::SaveIniSettingsToMemory(&iniSize);
         if (std::string err = writeFileAtomic(app.iniPath, std::string_view(ini, iniSize)); !err.empty())
-            std::fprintf(stderr, "slerpviz: note: panel layout not saved: %s\n", err.c_str());
+            note(kCmd, "panel layout not saved: " + err);
     }
     // A hidden hook for the app tests (tests/app/app_window_test.cpp): the scene as the window
     // closes, e.g. h after keys sent through XTest. An environment variable, not a flag: no user

@@ -72,15 +72,61 @@ std::string saveWindowSettings(const std::string& dir, const WindowSettings& w) 
     return writeFileAtomic((std::filesystem::path(dir) / "window.json").string(), j.dump(2) + "\n");
 }
 
-std::string timestampedScreenshotName() {
+namespace {
+
+// The value of XDG_PICTURES_DIR in user-dirs.dirs: a line XDG_PICTURES_DIR="$HOME/Pictures" or
+// ="/abs/path" (the two forms xdg-user-dirs writes; "$HOME" is the only variable it expands).
+std::string picturesDirFromUserDirs() {
+    std::filesystem::path file;
+    const char* home = std::getenv("HOME");
+    if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x)
+        file = std::filesystem::path(x) / "user-dirs.dirs";
+    else if (home && *home)
+        file = std::filesystem::path(home) / ".config" / "user-dirs.dirs";
+    else
+        return {};
+    const InputFile in = readInputFile(file.string(), kMaxSettingsBytes);
+    if (!in.ok) return {};
+    std::istringstream lines(in.bytes);
+    const std::string key = "XDG_PICTURES_DIR=\"";
+    for (std::string line; std::getline(lines, line);) {
+        const size_t start = line.find_first_not_of(" \t");
+        if (start == std::string::npos || line.compare(start, key.size(), key) != 0) continue;
+        const size_t end = line.rfind('"');
+        if (end <= start + key.size() - 1) continue;
+        std::string value = line.substr(start + key.size(), end - start - key.size());
+        if (value.rfind("$HOME", 0) == 0) {
+            if (!home || !*home) return {};
+            value = home + value.substr(5);
+        }
+        if (!value.empty() && value[0] == '/') return value;
+    }
+    return {};
+}
+
+} // namespace
+
+std::string screenshotFolder() {
+    std::string pictures;
+    if (const char* x = std::getenv("XDG_PICTURES_DIR"); x && *x)
+        pictures = x;
+    else
+        pictures = picturesDirFromUserDirs();
+    if (pictures.empty()) return ".";
+    return (std::filesystem::path(pictures) / "slerpviz").string();
+}
+
+std::string timestampedScreenshotName(const std::string& folder) {
     const std::time_t now = std::time(nullptr);
     std::tm tm{};
     localtime_r(&now, &tm);
     char stamp[32];
     std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
-    std::string name = std::string("slerpviz-") + stamp + ".png";
+    const std::filesystem::path dir(folder);
+    std::string name = (dir / (std::string("slerpviz-") + stamp + ".png")).string();
     for (int i = 2; std::filesystem::exists(name) && i < 1000; ++i)
-        name = std::string("slerpviz-") + stamp + "-" + std::to_string(i) + ".png";
+        name =
+            (dir / (std::string("slerpviz-") + stamp + "-" + std::to_string(i) + ".png")).string();
     return name;
 }
 

@@ -1,7 +1,7 @@
-// FrameWriter: a bounded queue, N threads each with its own PngEncoder.
+// FrameWriter: a bounded queue, N threads each with its own ImageEncoder.
 #include "frame_writer.hpp"
 
-#include "png.hpp"
+#include "image_file.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -20,7 +20,8 @@ int defaultEncodeThreads() {
     return std::max(1, cores - 1);
 }
 
-FrameWriter::FrameWriter(int threads) : capacity_(size_t(std::max(1, threads)) + 1), oneEncoder_(threads <= 1) {
+FrameWriter::FrameWriter(int threads, ImageFormat format)
+    : capacity_(size_t(std::max(1, threads)) + 1), format_(format), oneEncoder_(threads <= 1) {
     for (int i = 0; i < std::max(1, threads); ++i) threads_.emplace_back([this] { work(); });
 }
 
@@ -61,7 +62,7 @@ std::string FrameWriter::finish() {
 }
 
 void FrameWriter::work() {
-    PngEncoder encoder;
+    ImageEncoder encoder;
     std::unique_lock lock(mutex_);
     for (;;) {
         changed_.wait(lock, [&] { return stop_ || !queue_.empty(); });
@@ -82,10 +83,11 @@ void FrameWriter::work() {
         double encodeSec = 0, writeSec = 0;
         try {
             const double t0 = now();
-            const std::vector<std::uint8_t>& bytes = encoder.encode(job.img);
+            const std::vector<std::uint8_t>& bytes = encoder.encode(job.img, format_);
             const double t1 = now();
             encodeSec = t1 - t0;
-            err = bytes.empty() ? "cannot encode " + job.path + " as PNG" : writeFileAtomic(job.path, bytes);
+            err = bytes.empty() ? "cannot encode " + job.path + " as " + imageFormatName(format_)
+                                : writeFileAtomic(job.path, bytes);
             writeSec = now() - t1;
         } catch (const std::bad_alloc&) {
             err = "out of memory while encoding " + job.path;

@@ -1,10 +1,11 @@
-// The PNG frames of a sequence encoded and written on worker threads while the caller draws the
-// next frame. Memory stays bounded: at most threads + 1 frames wait or are being encoded, and
+// The PNG or JPEG frames of a sequence encoded and written on worker threads while the caller draws
+// the next frame. Memory stays bounded: at most threads + 1 frames wait or are being encoded, and
 // their images are recycled (takeImage) so that a long sequence reuses the same few buffers.
 // With one thread, frames reach its encoder in order, and what an Image says changed since the
 // frame before (changedSincePrevious) lets it redo only that; with more, they encode whole.
 #pragma once
 
+#include "image_file.hpp"
 #include "offscreen.hpp"
 
 #include <condition_variable>
@@ -18,8 +19,8 @@ namespace slerpviz {
 
 class FrameWriter {
 public:
-    // threads: encoding threads, at least 1.
-    explicit FrameWriter(int threads);
+    // threads: encoding threads, at least 1; every frame is written in `format`.
+    explicit FrameWriter(int threads, ImageFormat format = ImageFormat::Png);
     ~FrameWriter(); // finish(), then joins
     FrameWriter(const FrameWriter&) = delete;
     FrameWriter& operator=(const FrameWriter&) = delete;
@@ -27,7 +28,7 @@ public:
     // An image to read the next frame into: one whose frame has been written (storage kept), or
     // an empty one.
     Image takeImage();
-    // Queues frame `index` for writing to `path` (PNG, atomically). Blocks while the queue is
+    // Queues frame `index` for writing to `path` (atomically). Blocks while the queue is
     // full. Returns false once some frame has failed: the caller should stop drawing.
     bool submit(int index, std::string path, Image img);
     // Waits until every queued frame is written (frames queued after a failure are dropped).
@@ -51,6 +52,7 @@ private:
     void work();
 
     size_t capacity_;
+    ImageFormat format_;
     bool oneEncoder_; // frames reach one encoder in order: it may reuse the previous one's work
     std::mutex mutex_;
     std::condition_variable changed_;

@@ -322,7 +322,7 @@ std::vector<DeckCursor> allCursors(const Deck& d) {
 }
 
 std::optional<ReadoutsTab> readoutsTabNamed(const std::string& name) {
-    for (ReadoutsTab t : {ReadoutsTab::Live, ReadoutsTab::Equivalence, ReadoutsTab::Homework})
+    for (ReadoutsTab t : kReadoutsTabs)
         if (name == readoutsTabName(t)) return t;
     return std::nullopt;
 }

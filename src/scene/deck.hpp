@@ -8,6 +8,7 @@
 #include "scene.hpp"
 #include "scene_io.hpp"
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,8 @@ inline constexpr int kMaxCaptionLines = 2; // a caption sits under the title on 
 
 // The readouts panel's tabs, in the panel's order (ReadoutsTab::Live is tab 0).
 enum class ReadoutsTab { Live, Equivalence, Homework };
+inline constexpr std::array<ReadoutsTab, 3> kReadoutsTabs{
+    ReadoutsTab::Live, ReadoutsTab::Equivalence, ReadoutsTab::Homework};
 
 // What one reveal stage changes, on top of the step and the stages before it. Every field that is
 // not set (an empty list, nullopt) leaves that part alone.

@@ -2,14 +2,17 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace slerpviz {
 
 namespace {
 
+// The value as typed where 15 digits give it back ("0.1", not "0.10000000000000001"), else all 17.
 std::string num(double v) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
+    std::snprintf(buf, sizeof buf, "%.15g", v);
+    if (std::strtod(buf, nullptr) != v) std::snprintf(buf, sizeof buf, "%.17g", v);
     return buf;
 }
 

@@ -525,6 +525,45 @@ void advancePlayback(SceneState& s, UiState& ui, double dtSec) {
     s.h = std::clamp(h, lo, hi);
 }
 
+void showToast(UiState& ui, std::string text, bool isError) {
+    ui.toast = std::move(text);
+    ui.toastIsError = isError;
+    ui.toastSeconds = kToastSeconds;
+}
+
+namespace {
+
+void drawToast(UiState& ui, const FrameLayout& lay) {
+    if (ui.toastSeconds <= 0.0f || ui.toast.empty()) return;
+    ui.toastSeconds -= ImGui::GetIO().DeltaTime;
+    if (ui.requestScreenshot) return;
+    // Top centre of the scene's room, below a slide's title band, at most 90 % of its width; its
+    // size from the text's, so that it is in place on its first frame too.
+    const RectPx& room = lay.scene;
+    const ImVec2 pad = ImGui::GetStyle().WindowPadding;
+    const float maxTextW = std::max(0.9f * room.width() - 2.0f * pad.x, 1.0f);
+    const ImVec2 text = ImGui::CalcTextSize(ui.toast.c_str(), nullptr, false, maxTextW);
+    const ImVec2 size(text.x + 2.0f * pad.x, text.y + 2.0f * pad.y);
+    const float top =
+        std::max(room.y0, lay.slide.empty() ? room.y0 : lay.slide.y1) + 8.0f * lay.pxScale;
+    ImGui::SetNextWindowPos(ImVec2(0.5f * (room.x0 + room.x1 - size.x), top));
+    ImGui::SetNextWindowSize(size);
+    ImGui::SetNextWindowBgAlpha(0.9f);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
+                                   ImGuiWindowFlags_NoSavedSettings |
+                                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
+    if (ImGui::Begin("##toast", nullptr, flags)) {
+        ImGui::PushTextWrapPos(pad.x + maxTextW);
+        ImGui::TextColored(ui.toastIsError ? errorColor() : ImGui::GetStyleColorVec4(ImGuiCol_Text),
+                           "%s", ui.toast.c_str());
+        ImGui::PopTextWrapPos();
+        noteRect(ui, "toast");
+    }
+    ImGui::End();
+}
+
+} // namespace
+
 void drawPanels(SceneState& s, UiState& ui) {
     setPanelTheme(s.theme);
     handleShortcuts(s, ui); // empties ui.pendingKeys, also with shortcuts off
@@ -572,6 +611,7 @@ void drawPanels(SceneState& s, UiState& ui) {
         ImGui::End();
     }
     drawReadoutsWindow(s, ui, lay.readouts);
+    drawToast(ui, lay);
 }
 
 } // namespace slerpviz

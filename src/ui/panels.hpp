@@ -160,6 +160,11 @@ struct UiState {
     // One status line (saved screenshot, loaded file, errors).
     std::string status;
     bool statusIsError = false;
+    // A message over the scene, top centre, for toastSeconds more (counted down by drawPanels):
+    // where the eyes are when S is pressed, and shown with the panels hidden too. Set by showToast.
+    std::string toast;
+    bool toastIsError = false;
+    float toastSeconds = 0.0f;
 
     // Readouts tab to bring to the front on the next frame (0 Live, 1 Equivalence, 2 Homework;
     // -1: leave as the user chose). Reset to -1 once applied.
@@ -195,8 +200,13 @@ bool uiFontsOutOfDate(const SceneState& s, const UiState& ui, int displayW, int 
 // Returns loadFonts()'s result (false: the TTF is missing, ImGui's own font is used).
 bool buildUiFonts(const SceneState& s, UiState& ui, int displayW, int displayH);
 
-// All the panels for one frame, between ImGui::NewFrame() and ImGui::Render().
+// All the panels for one frame, between ImGui::NewFrame() and ImGui::Render(); and the toast, if
+// any (not in a frame that asks for a screenshot: the picture is the scene, not the message).
 void drawPanels(SceneState& s, UiState& ui);
+
+// Shows text over the scene for kToastSeconds (the screenshot's path after S).
+inline constexpr float kToastSeconds = 4.0f;
+void showToast(UiState& ui, std::string text, bool isError);
 
 // Playback: advances h by dtSec (PlayMode once/loop/ping-pong, playSpeed, durationSec; a
 // duration of 0 means 2 s per unit h). Does nothing unless s.playing.

@@ -26,3 +26,10 @@ add_dependencies(slerpviz_app_tests slerpviz)
 # the shared 2-core machines and keeps the timings of the other tests honest.
 gtest_discover_tests(slerpviz_app_tests PROPERTIES LABELS app TIMEOUT 120 RUN_SERIAL TRUE
                      DISCOVERY_TIMEOUT 30)
+
+# Where the window's S key saves (app/window_settings.cpp, GLFW-free): XDG's pictures folder.
+add_executable(window_settings_tests window_settings_test.cpp
+               ${PROJECT_SOURCE_DIR}/app/window_settings.cpp)
+target_include_directories(window_settings_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(window_settings_tests PRIVATE slerpviz_scene GTest::gtest_main slerpviz_warnings)
+gtest_discover_tests(window_settings_tests PROPERTIES LABELS ui TIMEOUT 30 DISCOVERY_TIMEOUT 30)

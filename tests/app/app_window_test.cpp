@@ -1,10 +1,11 @@
 // The real window under Xvfb: `slerpviz --frames N --screenshot FILE` must start, draw the scene
 // and the panels, write the PNG and exit 0; and the failure paths must exit with their codes.
 // Label "app". Each test runs the executable through xvfb-run -a (its own server).
+#include "core/rotation.hpp"
 #include "render/frame.hpp"
 #include "run_process.hpp"
-#include "scene/presets.hpp"
 #include "scene/deck.hpp"
+#include "scene/presets.hpp"
 #include "scene/scene_io.hpp"
 
 #include <stb_image.h>
@@ -551,6 +552,78 @@ TEST_F(WindowTest, DeckStepsInTheWindowAreRenderDecksImages) {
         }
         previous = a;
     }
+}
+
+// The scene flags' rules in the window (app/scene_flags.hpp) are render's: --p on a sequence sets
+// its first key, the keys between stay. And --screenshot's format follows its extension.
+TEST_F(WindowTest, POnASequenceSetsTheFirstKeyAndTheScreenshotIsAJpeg) {
+    REQUIRE_XVFB();
+    const std::string squad = SLERPVIZ_SOURCE_DIR "/assets/lessons/squad_sequence.json";
+    const SceneLoad file = loadSceneFile(squad);
+    ASSERT_TRUE(file.ok);
+    const RunResult r = window("--scene " + quote(squad) +
+                                   " --p 0,1,0@40 --frames 2 --size 640x400 --screenshot shot.JPG",
+                               "SLERPVIZ_TEST_FINAL_SCENE=" + quote((dir / "final.json").string()));
+    ASSERT_EQ(r.rc, 0) << r.out;
+    const SceneLoad closed = loadSceneFile((dir / "final.json").string());
+    ASSERT_TRUE(closed.ok) << closed.error;
+    const auto& keys = closed.state.sequence.keys;
+    ASSERT_EQ(keys.size(), file.state.sequence.keys.size()) << "the sequence was replaced";
+    const Quatd p = parseRotation("0,1,0@40").q;
+    EXPECT_NEAR(keys[0].q.y, p.y, 1e-12);
+    EXPECT_NEAR(keys[0].q.w, p.w, 1e-12);
+    for (size_t i = 1; i < keys.size(); ++i) {
+        EXPECT_EQ(keys[i].time, file.state.sequence.keys[i].time);
+        EXPECT_NEAR(keys[i].q.x, file.state.sequence.keys[i].q.x, 1e-12) << "key " << i;
+    }
+    const std::string shot = readText(dir / "shot.JPG");
+    EXPECT_EQ(shot.rfind("\xff\xd8\xff", 0), 0u) << "not a JPEG";
+    int w = 0, h = 0, n = 0;
+    unsigned char* px = stbi_load((dir / "shot.JPG").c_str(), &w, &h, &n, 3);
+    EXPECT_TRUE(px);
+    stbi_image_free(px);
+    EXPECT_EQ(w, 640);
+    EXPECT_EQ(h, 400);
+}
+
+// The S key: a PNG in $XDG_PICTURES_DIR/slerpviz (made when missing), its path said on stdout and
+// in the toast (PanelsTest.TheToastShowsOverTheScene).
+TEST_F(WindowTest, SKeySavesIntoThePicturesFolder) {
+    REQUIRE_XVFB();
+    const fs::path pictures = dir / "Pictures";
+    ::setenv("XDG_PICTURES_DIR", pictures.c_str(), 1);
+    const std::string display = startWindowInBackground(dir, "--size 800x500");
+    ::unsetenv("XDG_PICTURES_DIR");
+    ASSERT_FALSE(display.empty()) << "xvfb-run did not start: " << readText(dir / "out.txt");
+    ::setenv("XAUTHORITY", (dir / "Xauthority").c_str(), 1);
+    fs::path saved;
+    {
+        XClient x(display);
+        ASSERT_TRUE(x.open()) << "cannot open " << display;
+        const Window w = x.waitForWindow("slerpviz: SLERP vs LERP", 60);
+        ASSERT_NE(w, Window(0)) << "no window appeared: " << readText(dir / "out.txt");
+        x.focus(w);
+        x.tap(XK_s, 1, 30, 30);
+        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+        while (saved.empty() && std::chrono::steady_clock::now() < until) {
+            std::error_code ec;
+            for (const auto& e : fs::directory_iterator(pictures / "slerpviz", ec))
+                if (e.path().extension() == ".png") saved = e.path();
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+        x.close(w);
+    }
+    ASSERT_EQ(waitForLine(dir / "rc.txt", 60), "0") << readText(dir / "out.txt");
+    ASSERT_FALSE(saved.empty()) << "no screenshot in " << pictures / "slerpviz"
+                                << ": " << readText(dir / "out.txt");
+    EXPECT_EQ(saved.filename().string().rfind("slerpviz-", 0), 0u) << saved;
+    EXPECT_EQ(readPng(saved).w, 800);
+    EXPECT_NE(readText(dir / "out.txt").find("slerpviz: screenshot saved: " + saved.string()),
+              std::string::npos)
+        << readText(dir / "out.txt");
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_NE(e.path().extension(), ".png")
+            << "a screenshot in the working directory: " << e.path();
 }
 
 } // namespace

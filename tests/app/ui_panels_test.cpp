@@ -4,6 +4,7 @@
 #include "core/measures.hpp"
 #include "render/camera.hpp"
 #include "render/frame.hpp"
+#include "render/layout.hpp"
 #include "scene/presets.hpp"
 #include "scene/scene_io.hpp"
 #include "ui/arcball.hpp"
@@ -487,6 +488,38 @@ TEST(Arcball, TheDiscIsTheDrawnSphere) {
             EXPECT_NEAR(d.radiusPx, std::abs(projectToPixel(m, rim).x - c.x), 0.05f * d.radiusPx + 1.0f)
                 << "ui " << ui << " strip " << strip;
         }
+}
+
+// The toast: over the scene's room, top centre, where the eyes are when S is pressed; with the
+// panels hidden too; never in the frame a screenshot is taken of; gone after kToastSeconds.
+TEST_F(PanelsTest, TheToastShowsOverTheScene) {
+    showToast(ui, "screenshot saved: /home/teacher/Pictures/slerpviz/slerpviz-20261214-162049.png",
+              false);
+    frame();
+    const FrameLayout lay = frameLayout(scene, 1600, 900);
+    const PanelsRect t = rect("toast");
+    EXPECT_GE(t.x0, lay.scene.x0);
+    EXPECT_LE(t.x1, lay.scene.x1);
+    EXPECT_GE(t.y0, lay.scene.y0);
+    EXPECT_LT(t.y1, lay.scene.y0 + 0.25f * lay.scene.height()) << "not at the top of the scene";
+    EXPECT_NEAR(0.5f * (t.x0 + t.x1), 0.5f * (lay.scene.x0 + lay.scene.x1), 2.0f);
+    scene.showUi = false;
+    ui.widgetRects.clear();
+    frame();
+    EXPECT_TRUE(ui.widgetRects.count("toast")) << "hidden with the panels";
+    scene.showUi = true;
+    ui.widgetRects.clear();
+    ui.pendingKeys.push_back({kKeyS, false, 0});
+    frame();
+    EXPECT_TRUE(ui.requestScreenshot);
+    EXPECT_FALSE(ui.widgetRects.count("toast")) << "drawn into the screenshot";
+    ui.requestScreenshot = false;
+    frame(int(kToastSeconds * 60.0f) - 8); // 1/60 s a frame; 3 frames drawn so far
+    EXPECT_TRUE(ui.widgetRects.count("toast"));
+    frame(8);
+    ui.widgetRects.clear();
+    frame();
+    EXPECT_FALSE(ui.widgetRects.count("toast")) << "still there after " << kToastSeconds << " s";
 }
 
 } // namespace

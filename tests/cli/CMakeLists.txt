@@ -1,5 +1,6 @@
 # Tests of `slerpviz sample` and `slerpviz report` as a user runs them: the built executable, its CSV, exit codes, stderr.
-add_executable(slerpviz_cli_tests sample_command_test.cpp report_command_test.cpp)
+add_executable(slerpviz_cli_tests sample_command_test.cpp report_command_test.cpp
+               cli_front_test.cpp)
 target_link_libraries(slerpviz_cli_tests PRIVATE slerpviz_test_support slerpviz_scene GTest::gtest_main slerpviz_warnings)
 target_compile_definitions(slerpviz_cli_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
   SLERPVIZ_TEST_WITH_GL=$<BOOL:${SLERPVIZ_WITH_GL}> SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -57,10 +57,11 @@ TEST(SampleCommand, HeaderAndOneRowPerMethodAndStep) {
     EXPECT_EQ(fields(ls[12])[1], "nlerp");
     EXPECT_EQ(fields(ls[23])[1], "lerp");
     for (size_t i = 1; i < ls.size(); ++i) EXPECT_EQ(fields(ls[i]).size(), 8u) << ls[i];
-    // Default method is slerp, default steps 100.
+    // The default scene's methods (slerp, nlerp), default steps 100.
     const Result d = sample("--out -");
     ASSERT_EQ(d.code, 0) << d.err;
-    EXPECT_EQ(lines(d.out).size(), 1u + 101u);
+    EXPECT_EQ(lines(d.out).size(), 1u + 2u * 101u);
+    EXPECT_EQ(fields(lines(d.out)[102])[1], "nlerp");
     EXPECT_TRUE(d.err.empty()) << d.err;
 }
 
@@ -174,7 +175,7 @@ TEST(SampleCommand, OutFileHasTheSameContentAsStdout) {
 }
 
 TEST(SampleCommand, NormalisationNoteOnStderr) {
-    const Result r = sample("--p 2,0,0,0 --steps 1 --out -");
+    const Result r = sample("--p 2,0,0,0 --method slerp --steps 1 --out -");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("note: --p quaternion had norm 2 and was normalised"), std::string::npos) << r.err;
     EXPECT_EQ(lines(r.out).size(), 3u);
@@ -202,7 +203,8 @@ TEST(SampleCommand, RotationFormsAsStudentsWriteThem) {
         {"0,0,1@1.5707963267948966rad", "-y@2pi/3", h, 0, 0, h, 0.5, 0, -std::sqrt(0.75), 0},
     };
     for (const Case& c : cases) {
-        const Result r = sample(std::string("--p '") + c.p + "' --q '" + c.q + "' --as-given --steps 1 --out -");
+        const Result r = sample(std::string("--p '") + c.p + "' --q '" + c.q +
+                                "' --method slerp --as-given --steps 1 --out -");
         ASSERT_EQ(r.code, 0) << c.p << " " << c.q << ": " << r.err;
         const auto ls = lines(r.out);
         ASSERT_EQ(ls.size(), 3u);

@@ -42,6 +42,7 @@ protected:
         dir = fs::temp_directory_path() / ("slerpviz_bad_" + std::to_string(::getpid()) + "_" +
                                            std::to_string(counter++));
         fs::create_directories(dir / "adir");
+        fs::create_directories(dir / "adir.png"); // a directory named as an image
         std::ofstream(dir / "precious.csv") << "precious\n";
         std::ofstream(dir / "precious.png") << "precious\n";
         std::ofstream(dir / "truncated.json") << "{\"format\": \"slerpviz-scene\", \"version\": 1, \"keys\": [";
@@ -50,6 +51,7 @@ protected:
         std::ofstream(dir / "bad.obj") << "v 1 2\nf 1 2 99\n";
         std::ofstream(dir / "l.json") << sceneWith(kTwoKeys);
         std::ofstream(dir / "1.json") << sceneWith(kTwoKeys);
+        std::ofstream(dir / "1.png") << sceneWith(kTwoKeys); // a scene file named as a frame
         ::mkfifo((dir / "fifo.json").c_str(), 0600);
         // 64 MiB + 1 byte, sparse: refused by its size before it is read.
         std::ofstream(dir / "huge.json").close();
@@ -91,6 +93,7 @@ TEST_P(CliBadInput, ExitCodeMessageAndNoHalfWrittenFile) {
     EXPECT_LE(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err.substr(0, 2000);
     EXPECT_LE(r.err.size(), c.maxErrBytes) << "a value was echoed whole: " << r.err.substr(0, 300);
     EXPECT_EQ(readFile(dir / "l.json"), sceneWith(kTwoKeys)) << "an input was overwritten";
+    EXPECT_EQ(readFile(dir / "1.png"), sceneWith(kTwoKeys)) << "an input was overwritten";
     EXPECT_EQ(readFile(dir / "precious.csv"), "precious\n");
     EXPECT_EQ(readFile(dir / "precious.png"), "precious\n");
     for (const auto& e : fs::recursive_directory_iterator(dir))
@@ -149,7 +152,7 @@ const BadInput kSampleCases[] = {
     // Output equal to an input (also through a symbolic link): refused, the input kept.
     {"sample_out_is_scene", {"sample", "--scene", "@DIR/l.json", "--out", "@DIR/l.json"}, 64, "is the input file"},
     {"sample_out_is_scene_via_dot", {"sample", "--scene", "@DIR/l.json", "--out", "@DIR/./l.json"}, 64, "is the input file"},
-    {"window_screenshot_is_scene", {"--scene", "@DIR/l.json", "--frames", "1", "--screenshot", "@DIR/l.json"}, 64, "is the input file"},
+    {"window_screenshot_is_scene", {"--scene", "@DIR/1.png", "--frames", "1", "--screenshot", "@DIR/1.png"}, 64, "is the input file"},
 };
 
 const BadInput kRenderCases[] = {
@@ -170,9 +173,11 @@ const BadInput kRenderCases[] = {
     {"render_no_egl", {"render", "--backend", "egl", "--out", "@DIR/a.png"}, 69, "egl", kNoEgl},
     {"render_no_gl_at_all", {"render", "--out", "@DIR/precious.png"}, 69, "osmesa", kNoGl},
     {"render_out_under_file", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "/dev/null/x.png"}, 73, "/dev/null/x.png"},
-    {"render_out_is_directory", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "@DIR/adir"}, 73, "adir"},
-    {"render_out_is_scene", {"render", "--scene", "@DIR/l.json", "--out", "@DIR/l.json"}, 64, "is the input file"},
-    {"render_frame_is_scene", {"render", "--scene", "@DIR/1.json", "--frames", "2", "--out", "@DIR/{}.json"}, 64, "is the input file"},
+    {"render_out_is_directory", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "@DIR/adir.png"}, 73, "adir.png"},
+    {"render_out_no_format", {"render", "--out", "@DIR/adir"}, 64, "no extension (the format follows the extension: .png"},
+    {"render_out_unknown_format", {"render", "--out", "@DIR/a.json"}, 64, "unknown extension '.json'"},
+    {"render_out_is_scene", {"render", "--scene", "@DIR/1.png", "--out", "@DIR/1.png"}, 64, "is the input file"},
+    {"render_frame_is_scene", {"render", "--scene", "@DIR/1.png", "--frames", "2", "--out", "@DIR/{}.png"}, 64, "is the input file"},
     {"render_width_overflow", {"render", "--frames", "2", "--out", "@DIR/f_{99999999999}.png"}, 64, "at most 9 digits"},
     {"render_dash_with_frames", {"render", "--frames", "2", "--out", "-"}, 64, "standard output"},
     {"render_duration_denormal", {"render", "--duration", "5e-324", "--out", "@DIR/a.png"}, 65, "--duration must be in"},

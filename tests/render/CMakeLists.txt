@@ -18,8 +18,9 @@ foreach(backend egl osmesa)
     ENVIRONMENT "SLERPVIZ_TEST_BACKEND=${backend}" LABELS "gl;golden" TIMEOUT 300)
 endforeach()
 
-add_executable(render_cli_tests render_cli_test.cpp)
-target_link_libraries(render_cli_tests PRIVATE slerpviz_test_support GTest::gtest_main slerpviz_warnings)
+add_executable(render_cli_tests render_cli_test.cpp render_output_test.cpp)
+target_link_libraries(render_cli_tests PRIVATE slerpviz_test_support slerpviz_core GTest::gtest_main PkgConfig::TSTB
+                      slerpviz_warnings)
 target_compile_definitions(render_cli_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
   SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(render_cli_tests slerpviz)
@@ -44,3 +45,11 @@ gtest_discover_tests(theme_render_tests PROPERTIES LABELS gl TIMEOUT 120)
 add_executable(font_lookup_tests font_lookup_test.cpp)
 target_link_libraries(font_lookup_tests PRIVATE slerpviz_render GTest::gtest_main slerpviz_warnings)
 gtest_discover_tests(font_lookup_tests PROPERTIES LABELS install TIMEOUT 60 DISCOVERY_TIMEOUT 30)
+
+# README's command-line examples run as written (label gl: render needs a context).
+add_executable(readme_examples_tests readme_examples_test.cpp)
+target_link_libraries(readme_examples_tests PRIVATE slerpviz_test_support GTest::gtest_main slerpviz_warnings)
+target_compile_definitions(readme_examples_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
+  SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(readme_examples_tests slerpviz)
+gtest_discover_tests(readme_examples_tests PROPERTIES LABELS "gl;cli" TIMEOUT 120)

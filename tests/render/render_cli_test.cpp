@@ -120,12 +120,14 @@ TEST_F(RenderCli, NoContext69NamesEachBackend) {
 TEST_F(RenderCli, CannotWrite73LeavesNoFile) {
     requireGl();
     // Root may write anywhere chmod allows, so unwritable means: under a regular file, or a directory.
-    for (const std::string& target : {std::string("/dev/null/x.png"), dir.string()}) {
+    fs::create_directories(dir / "adir.png");
+    for (const std::string& target : {std::string("/dev/null/x.png"), (dir / "adir.png").string()}) {
         const CliRun r = render("--no-ui --size 32x32 --out '" + target + "'");
         EXPECT_EQ(r.code, 73) << target << ": " << r.err;
         expectOneLine(r);
     }
     EXPECT_EQ(render("--no-ui --size 32x32 --frames 2 --out '/dev/null/f_{04}.png'").code, 73);
+    fs::remove(dir / "adir.png");
     for (const auto& e : fs::directory_iterator(dir)) ADD_FAILURE() << "left behind: " << e.path();
 }
 
