@@ -239,8 +239,7 @@ int runWindowCommand(int argc, char** argv) {
     cli.add_flag("--windowed", o.windowed,
                  "start in a window (when the saved settings say fullscreen)")
         ->excludes(fs);
-    cli.add_option("--frames", o.frames, "run this many frames, then exit (0: until closed)")
-        ->check(CLI::NonNegativeNumber);
+    cli.add_option("--frames", o.frames, "run this many frames, then exit (0, the default: until closed)");
     cli.add_option("--screenshot", o.screenshotPath,
                    "with --frames: write the last frame (window and panels) to this image, " +
                        outputFormatList(false) + " by its extension");
@@ -251,6 +250,7 @@ int runWindowCommand(int argc, char** argv) {
     cli.add_option("--step", o.step, "with --deck: the step to open at (1 = the first)");
     if (int rc = parseCli(cli, argc, argv); rc >= 0) return rc;
     if (int rc = checkSceneFlags(kCmd, cli, o.scene); rc >= 0) return rc;
+    if (o.frames < 0) return fail(kCmd, kExitUsage, "--frames must be 0 (until closed) or more");
     if (o.deckPath.empty()) {
         for (const char* flag : {"--auto", "--step"})
             if (cli.count(flag)) return fail(kCmd, kExitUsage, std::string(flag) + " needs --deck FILE");
