@@ -141,4 +141,12 @@ bool parseMethodFlags(const std::vector<std::string>& names, std::vector<Method>
     return true;
 }
 
+std::string parseViewsFlag(const std::string& text, ViewSet& views) {
+    std::string error;
+    const std::optional<ViewSet> v = viewsFromList(text, views, error);
+    if (!v) return "--views '" + text + "': " + error;
+    views = *v;
+    return "";
+}
+
 } // namespace slerpviz

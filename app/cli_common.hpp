@@ -6,6 +6,7 @@
 
 #include "core/interpolate.hpp"
 #include "core/rotation.hpp"
+#include "scene/scene.hpp"
 #include "scene/theme.hpp"
 
 #include <CLI/CLI.hpp>
@@ -52,6 +53,11 @@ std::string sizeFlagHelp(const SizeRule& rule);
 // --theme for the window and render: a name from kThemeNames. Returns an error message
 // ("--theme 'purple': expected dark, light or high-contrast"), empty on success.
 std::string parseThemeFlag(const std::string& text, Theme& out);
+
+// --views for the window and render: a comma-separated list of viewNames() without the panels
+// ("scene,s3,graph"); exactly those views shown, the panels kept. Returns an error message
+// ("--views 'scene,foo': unknown view 'foo' (expected scene, object, ...)"), empty on success.
+std::string parseViewsFlag(const std::string& text, ViewSet& views);
 
 // Parses a rotation flag; on success prints the normalisation notice (if any) on stderr.
 bool parseRotationFlag(const char* command, const char* flag, const std::string& text, Quatd& out,

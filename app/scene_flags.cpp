@@ -33,8 +33,8 @@ std::vector<std::string> tabNames() {
     return names;
 }
 
-constexpr const char* kLessonFlags[] = {"--scene",  "--p",        "--q",        "--h",
-                                        "--method", "--shortest", "--as-given", "--strip"};
+constexpr const char* kLessonFlags[] = {"--scene",    "--p",        "--q",     "--h",    "--method",
+                                        "--shortest", "--as-given", "--strip", "--views"};
 
 // The range h may take in s: [0, 1] for two keys, with [-0.5, 1.5] allowed (extrapolating), the
 // key times for a sequence.
@@ -92,6 +92,8 @@ void addSceneFlags(CLI::App& app, SceneFlags& f, const SceneFlagSet& set) {
     app.add_option("--strip", f.strip,
                    "copies of the object below the sphere: 1 one per method side by side, "
                    "N (2 to 12) a strip of N at equal h per method, 0 none");
+    app.add_option("--views", f.viewsText,
+                   "views shown, comma-separated: " + viewNameList(false) + " (default: the scene's, else scene,graph)");
 }
 
 int checkSceneFlags(const char* cmd, const CLI::App& app, SceneFlags& f) {
@@ -123,6 +125,11 @@ int checkSceneFlags(const char* cmd, const CLI::App& app, SceneFlags& f) {
     if (f.strip)
         if (std::string e = checkStrip(*f.strip); !e.empty())
             return fail(cmd, kExitUsage, "--strip " + e);
+    if (app.count("--views")) {
+        ViewSet v; // the views only: buildScene keeps the scene's panels
+        if (std::string e = parseViewsFlag(f.viewsText, v); !e.empty()) return fail(cmd, kExitUsage, e);
+        f.views = v;
+    }
     return -1;
 }
 
@@ -153,6 +160,9 @@ int buildScene(const char* cmd, const CLI::App& app, const SceneFlags& f, SceneS
         s.h = *f.h;
     }
     if (f.strip) s.strip = *f.strip;
+    if (f.views)
+        for (const ViewName& n : viewNames())
+            if (!n.panel()) s.views.*n.member = (*f.views).*n.member;
     applyRoomFlags(f, s);
     return -1;
 }

@@ -9,7 +9,8 @@
 // replaces the scene's methods; --shortest / --as-given set the path.
 //
 // The display flags, which the window and `render` share: --size (a range per command, see
-// SizeRule), --theme, --ui-scale, --tab, --strip. A flag both commands take goes here, once.
+// SizeRule), --theme, --ui-scale, --tab, --strip, --views. A flag both commands take goes here,
+// once.
 #pragma once
 
 #include "cli_common.hpp"
@@ -41,18 +42,20 @@ struct SceneFlags {
     std::string sizeText, themeName, tabName;
     std::optional<double> uiScale;
     std::optional<int> strip;
+    std::string viewsText;
     const SizeRule* sizeRule = nullptr; // the display flags were declared, with this --size rule
     // Checked (by checkSceneFlags).
     std::vector<Method> methods; // empty: not given
     int width = 0, height = 0;   // --size, else the rule's default
     std::optional<Theme> theme;
     std::optional<ReadoutsTab> tab;
+    std::optional<ViewSet> views; // --views: the views shown, the panels left as they are
 };
 
 // Declares the flags of `set` on app, filling f.
 void addSceneFlags(CLI::App& app, SceneFlags& f, const SceneFlagSet& set);
 
-// The checks that need no file (--size, --theme, --tab, --ui-scale, --strip, --method, a finite
+// The checks that need no file (--size, --theme, --tab, --ui-scale, --strip, --views, --method, a finite
 // --h), right after parsing: -1 to go on, else the exit code (the message printed).
 int checkSceneFlags(const char* cmd, const CLI::App& app, SceneFlags& f);
 
@@ -65,7 +68,7 @@ int buildScene(const char* cmd, const CLI::App& app, const SceneFlags& f, SceneS
 void applyRoomFlags(const SceneFlags& f, SceneState& s);
 
 // The first flag given that makes one scene (--scene, --p, --q, --h, --method, --shortest,
-// --as-given, --strip), or nullptr: a deck is its own lesson, and these do not go with --deck.
+// --as-given, --strip, --views), or nullptr: a deck is its own lesson, and these do not go with --deck.
 const char* lessonFlagGiven(const CLI::App& app);
 
 } // namespace slerpviz

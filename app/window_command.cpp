@@ -96,7 +96,7 @@ void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods
 }
 
 // Mouse state of the 3D view: what the current left/right drag does.
-enum class Drag { None, Orbit, Arcball };
+enum class Drag { None, Orbit, Arcball, S3Turn, S3Orbit };
 struct ViewInput {
     Drag drag = Drag::None;
     ImVec2 last{0, 0};
@@ -188,7 +188,14 @@ void handleViewMouse(App& app, SceneState& s, UiState& ui, int fbW, int fbH) {
     const float sy = io.DisplaySize.y > 0 ? float(fbH) / io.DisplaySize.y : 1.0f;
     const ImVec2 mouse(io.MousePos.x * sx, io.MousePos.y * sy);
     ViewInput& v = app.view;
-    if (v.drag == Drag::None && !io.WantCaptureMouse) {
+    const RectPx s3Room = frameLayout(s, fbW, fbH).s3;
+    if (v.drag == Drag::None && !io.WantCaptureMouse && s3Room.contains(glm::vec2(mouse.x, mouse.y))) {
+        // The S^3 view: a left drag turns it in 4D, a right drag orbits its camera, the wheel zooms.
+        if (io.MouseClicked[0]) v.drag = Drag::S3Turn;
+        else if (io.MouseClicked[1]) v.drag = Drag::S3Orbit;
+        if (io.MouseWheel != 0.0f) zoomCamera(s.s3View.camera, io.MouseWheel);
+        v.last = mouse;
+    } else if (v.drag == Drag::None && !io.WantCaptureMouse) {
         const ObjectDisc disc = objectDisc(s, fbW, fbH);
         if (io.MouseClicked[0]) {
             const bool onObject = ui.arcballEnabled && disc.contains({mouse.x, mouse.y});
@@ -206,7 +213,12 @@ void handleViewMouse(App& app, SceneState& s, UiState& ui, int fbW, int fbH) {
         if (io.MouseWheel != 0.0f) zoomCamera(s.camera, io.MouseWheel);
     }
     if (v.drag != Drag::None && !io.MouseDown[0] && !io.MouseDown[1]) v.drag = Drag::None;
-    if (v.drag == Drag::Orbit) {
+    if (v.drag == Drag::S3Turn) {
+        s.s3View.rotation = normalisedRotation(
+            s.s3View.rotation.then(s3DragRotation(s, mouse.x - v.last.x, mouse.y - v.last.y, s3Room.height())));
+    } else if (v.drag == Drag::S3Orbit) {
+        orbitCamera(s.s3View.camera, mouse.x - v.last.x, mouse.y - v.last.y, float(fbH));
+    } else if (v.drag == Drag::Orbit) {
         orbitCamera(s.camera, mouse.x - v.last.x, mouse.y - v.last.y, float(fbH));
     } else if (v.drag == Drag::Arcball) {
         const ObjectDisc disc = objectDisc(s, fbW, fbH);
@@ -227,7 +239,8 @@ std::string saveScreenshot(const std::string& path, ImageFormat format, int fbW,
 int runWindowCommand(int argc, char** argv) {
     // ---- flags ---------------------------------------------------------------------------------
     CLI::App cli{"The interactive visualizer of SLERP vs LERP.\n"
-                 "Mouse: drag to orbit, drag the object to rotate the selected key, wheel to zoom.\n"
+                 "Mouse: drag to orbit, drag the object to rotate the selected key, wheel to zoom;\n"
+                 "in the S3 view a drag turns it in 4D, a right drag orbits, the wheel zooms.\n"
                  "Keys: 1-9 presets, arrows and PageUp/PageDown step h, Home/End first/last key, "
                  "space play/pause, H panels, R view, S screenshot, F11 fullscreen, Esc leave it.\n"
                  "With no display use `slerpviz render` instead.\n" +
@@ -478,6 +491,7 @@ int runWindowCommand(int argc, char** argv) {
         }
         if (ui.requestResetView) {
             scene.camera = CameraState{};
+            scene.s3View = S3ViewState{}; // its camera and its turn in 4D
             ui.requestResetView = false;
         }
         if (ui.requestFullscreenToggle) {

@@ -126,6 +126,7 @@ template <class T> struct Rotation4 {
     Rotation4 then(const Rotation4& after) const { return {after.left * left, right * after.right}; }
     // The inverse: x -> conj(l) x conj(r).
     Rotation4 inverse() const { return {glm::conjugate(left), glm::conjugate(right)}; }
+    bool operator==(const Rotation4&) const = default;
 };
 
 // The rotation by angle phi in the plane of the orthonormal a and b (a towards b), fixing the

@@ -26,6 +26,7 @@ struct CameraMatrices {
     glm::vec3 eye{0.0f};
     int width = 1;
     int height = 1;
+    bool operator==(const CameraMatrices&) const = default;
 };
 
 inline glm::vec3 cameraEye(const CameraState& c) {

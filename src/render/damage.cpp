@@ -227,6 +227,11 @@ std::optional<std::vector<PixelRect>> damagedRects(const FrameData& a, const Fra
     c.compare(a.ghosts, b.ghosts, model);
     c.compare(a.lines3d, b.lines3d, line3d);
     c.compare(a.markers3d, b.markers3d, marker3d);
+    // The S^3 view is drawn in its room only (scissored): any change there redraws the room.
+    if (!(a.s3 == b.s3)) {
+        for (const S3Drawing* v : {&a.s3, &b.s3})
+            if (v->visible) c.add(footprint(FilledRect{v->room, {}}));
+    }
     c.compare(a.overlay.rects, b.overlay.rects, rect);
     c.compare(a.overlay.lines, b.overlay.lines, line2d);
     c.compare(a.overlay.markers, b.overlay.markers, marker2d);

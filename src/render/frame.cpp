@@ -3,6 +3,7 @@
 
 #include "core/measures.hpp"
 #include "core/sequence.hpp"
+#include "core/stereographic.hpp"
 #include "palette.hpp"
 
 #include <algorithm>
@@ -55,6 +56,10 @@ std::string formatNumber(double v, double step) {
 struct Curve {
     std::vector<double> x, omega, closedForm; // closedForm empty when the method has none
 };
+
+// Seconds per unit h on a graph's x axis: the duration for two keys that have one, else 1 (h,
+// or a sequence's times, already seconds).
+double xScaleOf(const SceneState& s) { return (s.isTwoKey() && s.durationSec > 0.0) ? s.durationSec : 1.0; }
 
 std::vector<double> hValues(double h0, double h1, int steps) {
     std::vector<double> v(size_t(steps) + 1);
@@ -230,6 +235,44 @@ void addPanelFills(Overlay2D& o, const RectPx& panel, const glm::vec4& panelColo
     o.rects.push_back({box, glm::vec4(rgb, alpha)});
 }
 
+// The plot box inside a graph panel and its x range: h, or seconds when h runs over a duration
+// (two keys) or for sequences (key times). Returns whether x is in seconds.
+bool placePlot(GraphLayout& g, const SceneState& s, const RectPx& panel, float font) {
+    g.panel = panel;
+    g.plot = {panel.x0 + 3.4f * font, panel.y0 + 2.1f * font, panel.x1 - 1.0f * font, panel.y1 - 2.4f * font};
+    double h0 = 0, h1 = 1;
+    hRange(s, h0, h1);
+    const double xScale = xScaleOf(s);
+    g.xMin = h0 * xScale;
+    g.xMax = h1 * xScale;
+    return !s.isTwoKey() || s.durationSec > 0.0;
+}
+
+// The x axis under a plot: quarters of h; for sequences (any key times) a nice step of at most
+// a fifth, so that the labels stay short. Labels ("0.25", "12.5") need ~3 em between their
+// centres: fewer, coarser steps where the plot is narrow. With a grid colour, a vertical line
+// at each step.
+void addXAxis(Overlay2D& o, const GraphLayout& g, const SceneState& s, bool seconds, float font, float small,
+              const ThemePalette& pal, const glm::vec4* grid, float pxScale) {
+    const RectPx& p = g.plot;
+    auto xPx = [&](double x) { return float(p.x0 + (x - g.xMin) / (g.xMax - g.xMin) * p.width()); };
+    const bool roomy = p.width() >= 4.0f * 3.0f * small;
+    const double xStep = s.isTwoKey() ? (g.xMax - g.xMin) / (roomy ? 4.0 : 2.0)
+                                      : niceCeil((g.xMax - g.xMin) / (roomy ? 5.0 : 2.5));
+    // Integer steps: no "-0.0" from ceil(-tiny), no drift from adding up.
+    // At most kMaxAxisLabels whatever the numbers (a degenerate range must not loop forever).
+    const double firstK = std::ceil(g.xMin / xStep - 1e-9);
+    const bool xLabelsOk = std::isfinite(firstK) && std::isfinite(g.xMax / xStep) && xStep > 0.0 &&
+                           g.xMax / xStep - firstK < double(kMaxAxisLabels);
+    const long firstStep = xLabelsOk ? std::lround(firstK) : 0;
+    for (long k = firstStep; xLabelsOk && double(k) * xStep <= g.xMax + 1e-9 * xStep; ++k) {
+        const double x = double(k) * xStep;
+        if (grid) o.lines.push_back({{glm::vec3(xPx(x), p.y1, 0.0f), glm::vec3(xPx(x), p.y0, 0.0f)}, *grid, 1.0f * pxScale});
+        o.texts.push_back({formatNumber(x, xStep), {xPx(x), p.y1 + 0.75f * font}, pal.dimText, small, TextAlign::Center});
+    }
+    o.texts.push_back({seconds ? "t [s]" : "h", {0.5f * (p.x0 + p.x1), p.y1 + 1.75f * font}, pal.text, font, TextAlign::Center});
+}
+
 // One plot in `panel`: omega against h, or (progressPlot, two keys) the progress. g receives its
 // geometry (FrameData::graph for the main plot).
 void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progressPlot, GraphLayout& g) {
@@ -239,17 +282,10 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
     // (~15 em) runs out of the panel.
     const float font = std::min({15.0f * f.textScale, panel.height() / 9.0f, panel.width() / 15.5f});
     const float small = font * (13.0f / 15.0f);
-    g.panel = panel;
-    g.plot = {g.panel.x0 + 3.4f * font, g.panel.y0 + 2.1f * font, g.panel.x1 - 1.0f * font,
-              g.panel.y1 - 2.4f * font};
-
+    const bool seconds = placePlot(g, s, panel, font);
     double h0 = 0, h1 = 1;
     hRange(s, h0, h1);
-    // Seconds on the x axis when h runs over a duration (two keys) or for sequences (key times).
-    const bool seconds = !s.isTwoKey() || s.durationSec > 0.0;
-    const double xScale = (s.isTwoKey() && s.durationSec > 0.0) ? s.durationSec : 1.0;
-    g.xMin = h0 * xScale;
-    g.xMax = h1 * xScale;
+    const double xScale = xScaleOf(s);
     // Progress (two keys): a share of the whole angle, whatever the duration.
     const bool progress = progressPlot && s.isTwoKey();
     const SpeedUnit unit = speedUnit(s);
@@ -306,25 +342,7 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
         o.lines.push_back({{toPx(g.xMin, y), toPx(g.xMax, y)}, gridColor, 1.0f * f.pxScale});
         o.texts.push_back({formatNumber(y, yStep), {p.x0 - 0.4f * font, toPx(g.xMin, y).y}, dimText, small, TextAlign::Right});
     }
-    // x grid: quarters of h; for sequences (any key times) a nice step of at most a fifth, so
-    // that the labels stay short.
-    // Labels ("0.25", "12.5") need ~3 em between their centres: fewer, coarser steps where the
-    // plot is narrow.
-    const bool roomy = g.plot.width() >= 4.0f * 3.0f * small;
-    const double xStep = s.isTwoKey() ? (g.xMax - g.xMin) / (roomy ? 4.0 : 2.0)
-                                      : niceCeil((g.xMax - g.xMin) / (roomy ? 5.0 : 2.5));
-    // Integer steps: no "-0.0" from ceil(-tiny), no drift from adding up.
-    // At most kMaxAxisLabels whatever the numbers (a degenerate range must not loop forever).
-    const double firstK = std::ceil(g.xMin / xStep - 1e-9);
-    const bool xLabelsOk = std::isfinite(firstK) && std::isfinite(g.xMax / xStep) && xStep > 0.0 &&
-                           g.xMax / xStep - firstK < double(kMaxAxisLabels);
-    const long firstStep = xLabelsOk ? std::lround(firstK) : 0;
-    for (long k = firstStep; xLabelsOk && double(k) * xStep <= g.xMax + 1e-9 * xStep; ++k) {
-        const double x = double(k) * xStep;
-        o.lines.push_back({{toPx(x, 0.0), toPx(x, g.yMax)}, gridColor, 1.0f * f.pxScale});
-        o.texts.push_back({formatNumber(x, xStep), {toPx(x, 0).x, p.y1 + 0.75f * font}, dimText, small, TextAlign::Center});
-    }
-    o.texts.push_back({seconds ? "t [s]" : "h", {0.5f * (p.x0 + p.x1), p.y1 + 1.75f * font}, textColor, font, TextAlign::Center});
+    addXAxis(o, g, s, seconds, font, small, pal, &gridColor, f.pxScale);
     // Key markers: a dashed vertical line at each key's time, its number above the plot.
     if (!s.isTwoKey()) {
         const glm::vec4 keyLine = pal.keyLine;
@@ -448,6 +466,269 @@ void addStrip(FrameData& f, const SceneState& s, const FrameLayout& lay) {
             f.overlay.texts.push_back({curveLabel(s, methods[size_t(r)]), {band.x0, band.y0 + top + (float(r) + 0.5f) * cellH}, curveColor(s, methods[size_t(r)]), font, TextAlign::Left});
 }
 
+// The component curves: w, x, y and z of each shown method's q(h) against h (time for
+// sequences), four rows on one x axis, the methods in their colours, the cursor and key lines
+// as in the graph. Raw LERP's components are straight lines: it mixes p and q linearly.
+void addComponents(FrameData& f, const SceneState& s, const RectPx& panel, GraphLayout& g) {
+    g.visible = panel.width() > 40.0f && panel.height() > 60.0f;
+    if (!g.visible) return;
+    const float font = std::min({15.0f * f.textScale, panel.height() / 11.0f, panel.width() / 15.5f});
+    const float small = font * (13.0f / 15.0f);
+    const bool seconds = placePlot(g, s, panel, font);
+    if (!(g.plot.width() > 8.0f && g.plot.height() > 16.0f)) {
+        g.visible = false;
+        return;
+    }
+    double h0 = 0, h1 = 1;
+    hRange(s, h0, h1);
+    const double xScale = xScaleOf(s);
+
+    const std::vector<Method> shown = shownMethods(s);
+    const std::vector<double> hs = hValues(h0, h1, s.isTwoKey() ? kGraphSteps : std::max(kGraphSteps, 8 * int(s.sequence.keys.size())));
+    std::vector<std::vector<Quatd>> values;
+    double maxAbs = 1.0;
+    for (Method m : shown) {
+        const PreparedOrientation at(s, m);
+        values.emplace_back();
+        for (double h : hs) {
+            const Quatd q = at.at(h);
+            values.back().push_back(q);
+            for (double c : {q.w, q.x, q.y, q.z}) if (std::isfinite(c)) maxAbs = std::max(maxAbs, std::abs(c));
+        }
+    }
+    g.yMax = maxAbs > 1.0 + 1e-9 ? niceCeil(maxAbs) : 1.0; // past 1 only for raw LERP extrapolated
+
+    Overlay2D& o = f.overlay;
+    const ThemePalette& pal = themePalette(s.theme);
+    addPanelFills(o, panel, pal.graphPanel, g.plot, pal.graphBox);
+    const float rowH = g.plot.height() / 4.0f;
+    auto toPx = [&](double x, int row, double y) {
+        const double tx = (x - g.xMin) / (g.xMax - g.xMin);
+        const double ty = std::clamp(y / g.yMax, -1.02, 1.02);
+        const float mid = g.plot.y0 + (float(row) + 0.5f) * rowH;
+        return glm::vec3(float(g.plot.x0 + tx * g.plot.width()), float(mid - ty * 0.42 * rowH), 0.0f);
+    };
+    const char* names[4] = {"w", "x", "y", "z"};
+    for (int r = 0; r < 4; ++r) {
+        // Each row: its zero line, +-yMax as faint lines, its name and range on the left.
+        o.lines.push_back({{toPx(g.xMin, r, 0.0), toPx(g.xMax, r, 0.0)}, pal.graphGrid, 1.0f * f.pxScale});
+        if (r > 0) {
+            const float y = g.plot.y0 + float(r) * rowH;
+            o.lines.push_back({{glm::vec3(g.plot.x0, y, 0), glm::vec3(g.plot.x1, y, 0)}, pal.graphGrid, 1.0f * f.pxScale});
+        }
+        o.texts.push_back({names[r], {g.plot.x0 - 1.6f * font, toPx(g.xMin, r, 0.0).y}, pal.text, font, TextAlign::Center});
+        if (r == 0 && rowH > 2.6f * small) { // the rows share one scale: said once
+            o.texts.push_back({formatNumber(g.yMax, g.yMax), {g.plot.x0 - 0.3f * font, toPx(g.xMin, r, g.yMax).y}, pal.dimText, 0.8f * small, TextAlign::Right});
+            o.texts.push_back({formatNumber(-g.yMax, g.yMax), {g.plot.x0 - 0.3f * font, toPx(g.xMin, r, -g.yMax).y}, pal.dimText, 0.8f * small, TextAlign::Right});
+        }
+    }
+    addXAxis(o, g, s, seconds, font, small, pal, nullptr, f.pxScale);
+    o.texts.push_back({"components of q(h)", {panel.x0 + 0.7f * font, panel.y0 + 0.95f * font}, pal.text, font, TextAlign::Left});
+    // The methods' names in their colours, right-aligned in the title row (the graph may be hidden).
+    float lx = g.plot.x1;
+    for (size_t k = shown.size(); k-- > 0;) {
+        const std::string name = curveLabel(s, shown[k]);
+        o.texts.push_back({name, {lx, panel.y0 + 0.95f * font}, curveColor(s, shown[k]), small, TextAlign::Right});
+        lx -= (0.62f * float(name.size()) + 1.0f) * small;
+    }
+    if (!s.isTwoKey())
+        for (size_t i : decoratedKeys(s)) {
+            const double kt = s.sequence.keys[i].time;
+            g.keyMarkers.push_back(kt);
+            const Polyline l{{toPx(kt, 0, 1.19 * g.yMax), toPx(kt, 3, -1.19 * g.yMax)}, pal.keyLine, 1.2f * f.pxScale};
+            for (Polyline& d : dashed(l, 5.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
+        }
+    for (size_t k = 0; k < shown.size(); ++k)
+        for (int r = 0; r < 4; ++r) {
+            Polyline line{{}, curveColor(s, shown[k]), 2.0f * f.pxScale};
+            for (size_t i = 0; i < hs.size(); ++i) {
+                const Quatd& q = values[k][i];
+                line.points.push_back(toPx(hs[i] * xScale, r, r == 0 ? q.w : r == 1 ? q.x : r == 2 ? q.y : q.z));
+            }
+            o.lines.push_back(std::move(line));
+        }
+    // The cursor through all four rows, a dot on each curve.
+    const double hNow = s.h * (s.isTwoKey() ? xScale : 1.0);
+    o.lines.push_back({{glm::vec3(toPx(hNow, 0, 0).x, g.plot.y0, 0), glm::vec3(toPx(hNow, 0, 0).x, g.plot.y1, 0)}, pal.cursor, 1.5f * f.pxScale});
+    for (Method m : shown) {
+        const Quatd q = orientationAt(s, m, s.h);
+        for (int r = 0; r < 4; ++r) {
+            const double c = r == 0 ? q.w : r == 1 ? q.x : r == 2 ? q.y : q.z;
+            if (std::isfinite(c)) o.markers.push_back({toPx(hNow, r, c), curveColor(s, m), 6.0f * f.pxScale, true});
+        }
+    }
+}
+
+// --- The S^3 view ------------------------------------------------------------------------
+
+// Points of R^4 into the S^3 view: the frame chosen for the keys, turned by the view's rotation;
+// points past the far radius (near the pole) are left out.
+struct S3Projector {
+    S3Frame<double> frame;
+    double far = kS3FarRadius;
+    std::optional<glm::vec3> at(const Quatd& x) const {
+        if (!(1.0 - dot4(x, frame.pole) > 1e-12)) return std::nullopt;
+        const Vec3d y = stereographic(frame, x);
+        if (!(glm::length(y) <= far)) return std::nullopt;
+        return toVec3f(y);
+    }
+    // The polyline through the points, split where one is left out (a circle through the pole
+    // is a line through infinity: two pieces).
+    void addPath(std::vector<Polyline>& out, const std::vector<Quatd>& xs, const Polyline& style) const {
+        Polyline piece = style;
+        auto flush = [&] {
+            if (piece.points.size() >= 2) out.push_back(piece);
+            piece.points.clear();
+        };
+        for (const Quatd& x : xs) {
+            if (const auto y = at(x)) piece.points.push_back(*y);
+            else flush();
+        }
+        flush();
+    }
+};
+
+// q(h) of method m over the scene's h range: kTraceSteps a segment as the S^2 trace, raw
+// (LERP's is not unit: the central projection draws its chord).
+std::vector<Quatd> pathOf(const SceneState& s, Method m) {
+    const PreparedOrientation at(s, m);
+    double h0 = 0, h1 = 1;
+    hRange(s, h0, h1);
+    const int steps = int(std::min<size_t>(size_t(kTraceSteps) * (s.sequence.keys.size() - 1), kMaxTraceSteps));
+    std::vector<Quatd> xs;
+    for (double h : hValues(h0, h1, steps)) xs.push_back(at.at(h));
+    return xs;
+}
+
+void addS3View(FrameData& f, const SceneState& s, const FrameLayout& lay) {
+    S3Drawing& v = f.s3;
+    v.visible = !lay.s3.empty() && lay.s3.width() > 8.0f && lay.s3.height() > 8.0f;
+    if (!v.visible) return;
+    v.room = lay.s3;
+    v.camera = cameraMatrices(s.s3View.camera, lay.width, lay.height, lay.s3CenterPx, lay.s3Zoom);
+    const ThemePalette& pal = themePalette(s.theme);
+    std::vector<Quatd> keys;
+    for (const Keyframe& k : s.sequence.keys) keys.push_back(k.q);
+    const S3Frame<double> home = s3FrameFor(keys);
+    S3Projector proj{rotatedFrame(home, normalisedRotation(s.s3View.rotation)),
+                     std::min(double(kS3FarRadius), 0.8 * s.s3View.camera.distance)};
+
+    // The reference: the unit sphere, image of the great 2-sphere orthogonal to the pole.
+    FrameData grid;
+    grid.pxScale = f.pxScale;
+    addSphereGrid(grid, pal);
+    v.grid = std::move(grid.sphereGrid);
+    // The great circle through the first two keys (through p, q, -p and -q).
+    std::vector<Quatd> circle;
+    for (int i = 0; i <= 360; ++i) {
+        const double t = 2.0 * M_PI * i / 360.0;
+        circle.push_back(home.axes[0] * std::cos(t) + home.axes[1] * std::sin(t));
+    }
+    proj.addPath(v.lines, circle, {{}, towardsWhite(pal.sphereEquator, 0.2f), 1.4f * f.pxScale, 0.45f});
+    if (const std::optional<SceneState> ref = referenceScene(s, nullptr)) {
+        glm::vec4 c = methodColor(Method::Slerp, s.theme);
+        c.a = 0.45f;
+        proj.addPath(v.lines, pathOf(*ref, Method::Slerp), {{}, c, 1.2f * f.pxScale, 0.35f});
+    }
+    const std::vector<Method> shown = shownMethods(s);
+    std::vector<Marker> current;
+    for (Method m : shown) {
+        const glm::vec4 c = curveColor(s, m);
+        proj.addPath(v.lines, pathOf(s, m), {{}, c, 2.6f * f.pxScale, 0.35f});
+        const PreparedOrientation at(s, m);
+        double h0 = 0, h1 = 1;
+        hRange(s, h0, h1);
+        const double t0 = s.isTwoKey() ? 0.0 : h0, t1 = s.isTwoKey() ? 1.0 : h1;
+        v.ticks.emplace_back();
+        for (double h : hValues(t0, t1, std::clamp(s.ticks, 1, 1000)))
+            if (const auto y = proj.at(at.at(h))) {
+                v.markers.push_back({*y, c, kTickSizePx * f.pxScale, false});
+                v.ticks.back().push_back(*y);
+            }
+        if (const auto y = proj.at(at.at(s.h))) current.push_back({*y, c, 14.0f * f.pxScale, true});
+    }
+
+    // Labelled points: the keys and their negatives, then the basis 1, i, j, k (dim, small).
+    auto label = [&](const glm::vec3& at, const std::string& text, const glm::vec4& color, float px) {
+        const float r = glm::length(at);
+        const glm::vec3 out = r > 1e-3f ? at * (1.0f + 0.13f / r) : at + glm::vec3(0, 0, 0.13f);
+        const glm::vec3 pix = projectToPixel(v.camera, out);
+        if (lay.s3.contains(glm::vec2(pix.x, pix.y))) f.overlay.texts.push_back({text, {pix.x, pix.y}, color, px, TextAlign::Center});
+    };
+    const float keyPx = 15.0f * f.textScale, dimPx = 12.0f * f.textScale;
+    const std::vector<std::pair<Quatd, const char*>> basis{{Quatd(1, 0, 0, 0), "1"}, {Quatd(0, 1, 0, 0), "i"},
+                                                           {Quatd(0, 0, 1, 0), "j"}, {Quatd(0, 0, 0, 1), "k"}};
+    auto isKey = [&](const Quatd& x) { // a key or its negative is there: its label wins
+        for (size_t i : decoratedKeys(s))
+            if (std::abs(dot4(x, s.sequence.keys[i].q)) > 0.9995) return true;
+        return false;
+    };
+    for (const auto& [b, name] : basis)
+        for (double sign : {1.0, -1.0})
+            if (const auto y = isKey(b) ? std::nullopt : proj.at(b * sign)) {
+                v.markers.push_back({*y, pal.dimText, 5.0f * f.pxScale, false});
+                label(*y, std::string(sign < 0 ? "\xE2\x88\x92" : "") + name, pal.dimText, dimPx); // U+2212 minus
+            }
+    if (s.isTwoKey())
+        // q and -q (p and -p) are inverse points on opposite sides: the segment between them
+        // passes through the origin, however the view is turned.
+        for (const Quatd& k : {s.p(), s.q()})
+            if (const auto a = proj.at(k), b = proj.at(-k); a && b) {
+                const Polyline l{{*a, *b}, glm::vec4(glm::vec3(pal.keyLabel), 0.30f), 1.0f * f.pxScale, 1.0f};
+                for (Polyline& d : dashed(l, 0.05f, 0.04f)) v.lines.push_back(std::move(d));
+            }
+    for (size_t i : decoratedKeys(s)) {
+        const std::string name = s.isTwoKey() ? (i == 0 ? "p" : "q") : std::to_string(i + 1);
+        const Quatd& k = s.sequence.keys[i].q;
+        if (const auto y = proj.at(k)) {
+            v.markers.push_back({*y, pal.keyLabel, 9.0f * f.pxScale, true});
+            label(*y, name, pal.keyLabel, keyPx);
+        }
+        if (const auto y = proj.at(-k)) {
+            v.markers.push_back({*y, pal.keyLabel, 7.0f * f.pxScale, false});
+            if (s.sequence.keys.size() <= 8) label(*y, "\xE2\x88\x92" + name, pal.keyLabel, keyPx);
+        }
+    }
+    v.markers.insert(v.markers.end(), current.begin(), current.end()); // on top of the ticks
+
+    // What the view shows, in words, at the room's top-left; what leaves S^3 at its foot. Each
+    // line as large as the room's width lets it be.
+    const float m = 8.0f * f.pxScale, font = kS3NotePx * f.textScale, roomW = lay.s3.width() - 2.0f * m;
+    // Lines shrink to three quarters of their size to fit, then wrap; `down` false stacks them
+    // upwards from y (the foot).
+    auto line = [&](const std::string& text, float px, float& y, const glm::vec4& color, bool down) {
+        const float size = std::max(fittedTextPx(px, text, roomW), 0.75f * px);
+        std::vector<std::string> lines = wrappedLines(text, size, roomW);
+        if (!down) std::reverse(lines.begin(), lines.end());
+        for (const std::string& l : lines) {
+            f.overlay.texts.push_back({l, {lay.s3.x0 + m, y}, color, size, TextAlign::Left});
+            y += (down ? 1.25f : -1.25f) * size;
+        }
+    };
+    const bool turned = !(s.s3View.rotation == Rotation4<double>{});
+    float topY = lay.s3.y0 + m + 0.6f * font;
+    line(turned ? "S\xC2\xB3, stereographic, turned in 4D (R resets)" : "S\xC2\xB3, stereographic", font, topY, pal.text, true);
+    float footY = lay.s3.y1 - m - 0.6f * font;
+    if (s.isTwoKey() && std::find(shown.begin(), shown.end(), Method::Lerp) != shown.end()) {
+        const double mid = norm4(interpolate(Method::Lerp, s.p(), s.q(), 0.5, s.interpOptions()));
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "raw LERP leaves S\xC2\xB3: |q(0.5)| = %.2f (a chord)", mid);
+        line(buf, 0.9f * font, footY, curveColor(s, Method::Lerp), false);
+    }
+    if (s.isTwoKey() && std::find(shown.begin(), shown.end(), Method::Form5) != shown.end()) {
+        double off = 0.0; // form 5's largest distance from the great circle of p and q, in S^3
+        for (const Quatd& x : pathOf(s, Method::Form5)) {
+            const double a = dot4(x, home.axes[0]), b = dot4(x, home.axes[1]);
+            off = std::max(off, std::sqrt(std::max(0.0, 1.0 - a * a - b * b)));
+        }
+        if (off > 1e-6) {
+            char buf[128];
+            std::snprintf(buf, sizeof buf, "form 5 leaves the circle by up to %.3f", off);
+            line(buf, 0.9f * font, footY, curveColor(s, Method::Form5), false);
+        }
+    }
+}
+
 } // namespace
 
 Quatd displayedOrientation(const SceneState& s) {
@@ -539,6 +820,7 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
         }
     }
     addStrip(f, s, lay);
+    addS3View(f, s, lay);
     if (!lay.slide.empty()) {
         // The step's band: title on the left, "3 / 14" on the right, the caption below.
         const float m = 8.0f * f.pxScale;
@@ -563,6 +845,7 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
     } else {
         addGraph(f, s, lay.graph, s.graphMode == GraphMode::Progress, f.graph);
     }
+    addComponents(f, s, lay.components, f.components);
     return f;
 }
 

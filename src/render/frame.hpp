@@ -102,6 +102,26 @@ struct GraphLayout {
     std::vector<double> keyMarkers;
 };
 
+// The S^3 view (FrameLayout::s3): unit quaternions stereographically projected into R^3 from a
+// pole chosen for the keys (s3FrameFor), turned by the view's rotation of R^4, drawn by its own
+// camera inside its own room, after the scene and over it. World units are those of R^3.
+struct S3Drawing {
+    bool visible = false;
+    RectPx room;
+    CameraMatrices camera;
+    std::vector<Polyline> grid;   // the reference great 2-sphere (orthogonal to the pole): the unit sphere
+    std::vector<Polyline> lines;  // the great circle through the first two keys, the reference, each method's path
+    std::vector<Marker> markers;  // ticks, current-h dots, the keys and their negatives, +-1, +-i, +-j, +-k
+    // Per shown method (shownMethods order): its equal-h ticks as projected (those in view).
+    std::vector<std::vector<glm::vec3>> ticks;
+    float sphereAlpha = 0.07f;
+    bool operator==(const S3Drawing&) const = default;
+};
+// Points of the S^3 view farther than this from the origin (near the pole, whose image is at
+// infinity) are left out, and a path through there is split: at most 6 radii of the framed
+// sphere, and always in front of the eye.
+inline constexpr float kS3FarRadius = 6.0f;
+
 struct FrameData {
     int width = 1, height = 1;
     float pxScale = 1.0f;   // line widths and markers scale with the image height (1 at 720 px)
@@ -121,6 +141,8 @@ struct FrameData {
     std::vector<Marker> markers3d;     // ticks, current-h markers, key tips
     std::vector<MethodTrace> traces;   // one per visible method, in SceneState::methods order
     GraphLayout graph;
+    GraphLayout components; // the component curves (FrameLayout::components); yMax: the |component| range
+    S3Drawing s3;
     Overlay2D overlay;
 };
 

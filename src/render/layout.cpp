@@ -38,8 +38,8 @@ float sanitisedUiScale(double s) { return std::isfinite(s) ? float(std::clamp(s,
 // The lens zoom that makes a sphere of radius r at the origin fill `fraction` of the room's
 // smaller side, seen from kFitDistance through the scene's field of view. The silhouette of a
 // sphere seen from distance d spans the angle asin(r / d) off the view axis.
-float fittedZoom(const SceneState& s, const RectPx& room, int height, float r, float fraction) {
-    const double fov = std::clamp(s.camera.fovYDeg, 5.0, 120.0) * M_PI / 180.0;
+float fittedZoom(const CameraState& cam, const RectPx& room, int height, float r, float fraction) {
+    const double fov = std::clamp(cam.fovYDeg, 5.0, 120.0) * M_PI / 180.0;
     const double a = std::asin(std::min(double(r) / kFitDistance, 0.95));
     const double radiusAtZoom1 = 0.5 * double(height) * std::tan(a) / std::tan(0.5 * fov);
     const double want = 0.5 * fraction * std::min(room.width(), room.height());
@@ -85,6 +85,35 @@ float sceneRadius(const SceneState& s) {
     return std::sqrt(kGhostOut * kGhostOut + kGhostAside * kGhostAside) + kGhostScale * kModelRadius;
 }
 
+float fittedTextPx(float px, const std::string& text, float widthPx) {
+    size_t codepoints = 0;
+    for (unsigned char c : text) codepoints += (c & 0xc0) != 0x80;
+    return std::min(px, std::max(widthPx, 0.0f) / (0.55f * float(std::max<size_t>(codepoints, 12))));
+}
+
+std::vector<std::string> wrappedLines(const std::string& text, float px, float widthPx) {
+    auto width = [&](const std::string& t) {
+        size_t codepoints = 0;
+        for (unsigned char c : t) codepoints += (c & 0xc0) != 0x80;
+        return 0.55f * px * float(codepoints);
+    };
+    std::vector<std::string> lines;
+    std::string cur;
+    for (size_t a = 0; a < text.size();) {
+        const size_t b = std::min(text.find(' ', a), text.size());
+        const std::string word = text.substr(a, b - a);
+        if (!cur.empty() && width(cur + " " + word) > widthPx) {
+            lines.push_back(cur);
+            cur = word;
+        } else {
+            cur += (cur.empty() ? "" : " ") + word;
+        }
+        a = b + 1;
+    }
+    if (!cur.empty()) lines.push_back(cur);
+    return lines;
+}
+
 std::vector<std::string> slideCaptionLines(const SlideText& t) {
     std::vector<std::string> lines;
     for (size_t a = 0; !t.caption.empty() && a <= t.caption.size();) {
@@ -112,7 +141,8 @@ FrameLayout frameLayout(const SceneState& s, int width, int height) {
     const bool editable = s.sequence.keys.size() >= 2;
     const bool controls = s.showUi && s.views.controls && editable;
     const bool readouts = s.showUi && s.views.readouts && editable;
-    const bool graph = s.views.graph;
+    const bool graph = s.views.graph, components = s.views.components;
+    const bool plots = graph || components;
     const bool landscape = w >= 1.15f * h;
 
     // The columns: landscape, the controls on the left and a right column of 0.38 w with the
@@ -132,10 +162,7 @@ FrameLayout frameLayout(const SceneState& s, int width, int height) {
     // each line at most as large as fits the width (~0.55 em a character of DejaVu Sans).
     float top = 0.0f;
     if (!s.slide.title.empty()) {
-        auto fit = [&](float px, const std::string& text) {
-            const float chars = float(std::max<size_t>(text.size(), 12));
-            return std::min(px, (w - 2.0f * m) / (0.55f * chars));
-        };
+        auto fit = [&](float px, const std::string& text) { return fittedTextPx(px, text, w - 2.0f * m); };
         const std::vector<std::string> lines = slideCaptionLines(s.slide);
         l.slideTitlePx = fit((s.slide.large ? 40.0f : 24.0f) * l.textScale, s.slide.title + "    " + s.slide.counter);
         float caption = 17.0f * l.textScale;
@@ -146,16 +173,29 @@ FrameLayout frameLayout(const SceneState& s, int width, int height) {
     }
 
     const float graphTop = top + (landscape ? 0.5f : 0.64f) * (h - top);
-    if (graph) l.graph = landscape ? RectPx{w - rightW, graphTop, w - m, h - m} : RectPx{m, graphTop, w - m, h - m};
+    // The plots' place: the angular-velocity graph and the component curves share it, stacked in
+    // the landscape column, side by side across the portrait foot.
+    if (plots) {
+        const RectPx place = landscape ? RectPx{w - rightW, graphTop, w - m, h - m} : RectPx{m, graphTop, w - m, h - m};
+        if (graph && components) {
+            const float midY = 0.5f * (place.y0 + place.y1), midX = 0.5f * (place.x0 + place.x1);
+            l.graph = landscape ? RectPx{place.x0, place.y0, place.x1, midY - 0.5f * m}
+                                : RectPx{place.x0, place.y0, midX - 0.5f * m, place.y1};
+            l.components = landscape ? RectPx{place.x0, midY + 0.5f * m, place.x1, place.y1}
+                                     : RectPx{midX + 0.5f * m, place.y0, place.x1, place.y1};
+        } else {
+            (graph ? l.graph : l.components) = place;
+        }
+    }
     if (controls) l.controls = {m, top + m, m + controlsW, landscape ? h - m : graphTop - m};
-    const float panelsBottom = landscape && !graph ? h - m : graphTop - m;
+    const float panelsBottom = landscape && !plots ? h - m : graphTop - m;
     if (readouts) l.readouts = {w - rightW, top + m, w - m, panelsBottom};
 
     // The scene's room: between the panels (and beside the graph's column in landscape).
     l.scene.x0 = controls ? l.controls.x1 + m : 0.0f;
-    l.scene.x1 = landscape ? (graph || readouts ? w - rightW - m : w) : (readouts ? l.readouts.x0 - m : w);
+    l.scene.x1 = landscape ? (plots || readouts ? w - rightW - m : w) : (readouts ? l.readouts.x0 - m : w);
     l.scene.y0 = top;
-    l.scene.y1 = landscape || !graph ? h : graphTop - m;
+    l.scene.y1 = landscape || !plots ? h : graphTop - m;
     // The strip's band: 0.12 h a row (one row alone 0.17 h), at most 0.36 h, at the room's foot.
     const int rows = stripRows(s);
     if (rows > 0) {
@@ -165,14 +205,36 @@ FrameLayout frameLayout(const SceneState& s, int width, int height) {
     }
     l.scene.x1 = std::max(l.scene.x1, l.scene.x0);
     l.scene.y1 = std::max(l.scene.y1, l.scene.y0);
+    if (s.views.s3) {
+        // Beside the S^2 scene along the room's longer side, or the whole room without it.
+        const RectPx room = l.scene;
+        if (s.views.object || s.views.sphere) {
+            const bool sideBySide = room.width() >= room.height();
+            const float midX = 0.5f * (room.x0 + room.x1), midY = 0.5f * (room.y0 + room.y1);
+            l.scene = sideBySide ? RectPx{room.x0, room.y0, midX, room.y1} : RectPx{room.x0, room.y0, room.x1, midY};
+            l.s3 = sideBySide ? RectPx{midX, room.y0, room.x1, room.y1} : RectPx{room.x0, midY, room.x1, room.y1};
+        } else {
+            l.s3 = room;
+        }
+        // Framed between a note's band at the top and at the foot (when the room is tall enough).
+        const float band = std::min(1.6f * kS3NotePx * l.textScale, 0.15f * l.s3.height());
+        const RectPx framed{l.s3.x0, l.s3.y0 + band, l.s3.x1, l.s3.y1 - band};
+        l.s3CenterPx = {0.5f * (framed.x0 + framed.x1), 0.5f * (framed.y0 + framed.y1)};
+        l.s3Zoom = fittedZoom(s.s3View.camera, framed, l.height, kS3Radius, 0.96f);
+    }
     l.sceneCenterPx = {0.5f * (l.scene.x0 + l.scene.x1), 0.5f * (l.scene.y0 + l.scene.y1)};
-    l.sceneZoom = fittedZoom(s, l.scene, l.height, sceneRadius(s), 0.96f);
+    l.sceneZoom = fittedZoom(s.camera, l.scene, l.height, sceneRadius(s), 0.96f);
     return l;
 }
 
 CameraMatrices sceneCamera(const SceneState& s, int width, int height) {
     const FrameLayout lay = frameLayout(s, width, height);
     return cameraMatrices(s.camera, lay.width, lay.height, lay.sceneCenterPx, lay.sceneZoom);
+}
+
+CameraMatrices s3Camera(const SceneState& s, int width, int height) {
+    const FrameLayout lay = frameLayout(s, width, height);
+    return cameraMatrices(s.s3View.camera, lay.width, lay.height, lay.s3CenterPx, lay.s3Zoom);
 }
 
 } // namespace slerpviz

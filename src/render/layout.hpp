@@ -58,17 +58,36 @@ struct FrameLayout {
     RectPx controls;         // the controls panel (empty: hidden)
     RectPx readouts;         // the readouts panel (empty: hidden)
     RectPx graph;            // the graph panel (empty: hidden)
+    RectPx components;       // the component curves' panel (empty: hidden); shares the graph's place
     RectPx strip;            // the band of object copies below the sphere (empty: none)
     RectPx scene;            // the free room: the sphere, ghosts and labels are framed inside it
     RectPx slide;            // a lesson step's title band across the top (empty: no step)
     float slideTitlePx = 0, slideCaptionPx = 0; // its fonts
     glm::vec2 sceneCenterPx{0.0f};
     float sceneZoom = 1.0f;  // the lens zoom that frames sceneRadius() at the default distance
+    // The S^3 view's room (empty: hidden): beside the scene's (the room split in two along its
+    // longer side), or all of it when the object and the sphere are hidden.
+    RectPx s3;
+    glm::vec2 s3CenterPx{0.0f};
+    float s3Zoom = 1.0f;     // frames kS3Radius at the default distance
 };
+
+// The radius the S^3 view is framed to: the unit sphere (the great 2-sphere orthogonal to the
+// pole, where the keys and their negatives lie by default) and the labels just outside it.
+inline constexpr float kS3Radius = 1.25f;
+// Its notes' font at textScale 1: a line at its top (what it shows) and at its foot (what leaves
+// S^3), in bands the sphere is framed between.
+inline constexpr float kS3NotePx = 13.0f;
 
 // The layout of s at that size: its UI scale, its panels (showUi and views), its graph, its
 // strip (SceneState::strip). Precondition: none (sizes below 1 count as 1).
 FrameLayout frameLayout(const SceneState& s, int width, int height);
+// The size, at most px, at which one line of text fits widthPx: DejaVu Sans averages ~0.55 em a
+// character (lines under 12 characters count as 12).
+float fittedTextPx(float px, const std::string& text, float widthPx);
+// text broken at spaces into lines that fit widthPx at px (same estimate); a word longer than
+// the width gets a line of its own.
+std::vector<std::string> wrappedLines(const std::string& text, float px, float widthPx);
 // The caption's lines (split at '\n'; none when empty).
 std::vector<std::string> slideCaptionLines(const SlideText& t);
 // Rows of the strip: 1 side by side (strip 1), else one per shown method up to kMaxStripRows.
@@ -76,6 +95,8 @@ int stripRows(const SceneState& s);
 // The camera buildFrame() uses for s at that size: use it to hit-test or project in the same
 // pixels as the image.
 CameraMatrices sceneCamera(const SceneState& s, int width, int height);
+// The S^3 view's camera (s.s3View.camera, framed in FrameLayout::s3).
+CameraMatrices s3Camera(const SceneState& s, int width, int height);
 
 // A key's mark on the sphere: the traced axis tip, its label ("p", "q", "1, 3") and the
 // translucent copies of the object beside it (keys whose tips coincide share one mark, their

@@ -85,8 +85,8 @@ glm::mat4 modelMatrix(const ModelInstance& m) {
 GLint uniform(const GlObject& prog, const char* name) { return glGetUniformLocation(prog.id(), name); }
 
 // Key light from above, behind the camera's left shoulder (world space, unit).
-glm::vec3 keyLight(const FrameData& f) {
-    return glm::normalize(glm::vec3(glm::inverse(f.camera.view) * glm::vec4(-0.4f, 0.8f, 0.6f, 0.0f)));
+glm::vec3 keyLight(const CameraMatrices& cam) {
+    return glm::normalize(glm::vec3(glm::inverse(cam.view) * glm::vec4(-0.4f, 0.8f, 0.6f, 0.0f)));
 }
 
 template <class V> void streamVertices(GLuint vao, GLuint vbo, const std::vector<V>& v) {
@@ -165,7 +165,7 @@ const Renderer::Atlas& Renderer::atlasFor(float pixelSize) {
 void Renderer::drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& f, float alpha) {
     glUseProgram(meshProgram_.id());
     const glm::mat4 vp = f.camera.proj * f.camera.view;
-    const glm::vec3 light = keyLight(f);
+    const glm::vec3 light = keyLight(f.camera);
     glUniformMatrix4fv(uniform(meshProgram_, "uModel"), 1, GL_FALSE, glm::value_ptr(model));
     glUniformMatrix4fv(uniform(meshProgram_, "uViewProj"), 1, GL_FALSE, glm::value_ptr(vp));
     glUniform3fv(uniform(meshProgram_, "uEye"), 1, glm::value_ptr(f.camera.eye));
@@ -177,9 +177,10 @@ void Renderer::drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& 
     SLERPVIZ_GL_CHECK();
 }
 
-void Renderer::drawLines(const std::vector<Polyline>& lines, const glm::mat4& mvp, const FrameData& f) {
+void Renderer::drawLines(const std::vector<Polyline>& lines, const glm::mat4& mvp, const FrameData& f,
+                         const glm::vec3& eye) {
     const glm::vec2 viewport(float(f.width), float(f.height));
-    for (const Polyline& l : lines) appendLine(flat_, l, mvp, f.camera.eye, viewport, within_ ? &withinPx_ : nullptr);
+    for (const Polyline& l : lines) appendLine(flat_, l, mvp, eye, viewport, within_ ? &withinPx_ : nullptr);
     drawFlat();
 }
 
@@ -196,21 +197,21 @@ void Renderer::drawFlat() {
     SLERPVIZ_GL_CHECK();
 }
 
-void Renderer::drawGlassSphere(const FrameData& f) {
-    const float dist = glm::length(f.camera.eye);
+void Renderer::drawGlassSphere(const FrameData& f, const CameraMatrices& cam, float alpha) {
+    const float dist = glm::length(cam.eye);
     if (!(dist > 1.0001f)) return; // the eye on or inside the sphere: no outside to see
     // The cap's frame: w towards the eye, u and v across it (u x v = w).
-    const glm::vec3 w = f.camera.eye / dist;
+    const glm::vec3 w = cam.eye / dist;
     const glm::vec3 u = glm::normalize(std::fabs(w.z) < 0.9f ? glm::cross(glm::vec3(0, 0, 1), w) : glm::cross(glm::vec3(1, 0, 0), w));
     const glm::mat3 frame(u, glm::cross(w, u), w);
     glUseProgram(glassProgram_.id());
-    const glm::mat4 vp = f.camera.proj * f.camera.view;
+    const glm::mat4 vp = cam.proj * cam.view;
     glUniformMatrix4fv(uniform(glassProgram_, "uViewProj"), 1, GL_FALSE, glm::value_ptr(vp));
     glUniformMatrix3fv(uniform(glassProgram_, "uCapFrame"), 1, GL_FALSE, glm::value_ptr(frame));
     glUniform1f(uniform(glassProgram_, "uThetaMax"), std::acos(1.0f / dist)); // where x . eye = 1
-    glUniform3fv(uniform(glassProgram_, "uEye"), 1, glm::value_ptr(f.camera.eye));
-    glUniform3fv(uniform(glassProgram_, "uLightDir"), 1, glm::value_ptr(keyLight(f)));
-    glUniform1f(uniform(glassProgram_, "uAlpha"), f.sphereAlpha);
+    glUniform3fv(uniform(glassProgram_, "uEye"), 1, glm::value_ptr(cam.eye));
+    glUniform3fv(uniform(glassProgram_, "uLightDir"), 1, glm::value_ptr(keyLight(cam)));
+    glUniform1f(uniform(glassProgram_, "uAlpha"), alpha);
     glUniform1f(uniform(glassProgram_, "uRim"), 0.35f);
     glUniform3fv(uniform(glassProgram_, "uGlass"), 1, glm::value_ptr(f.sphereGlass));
     glUniform3fv(uniform(glassProgram_, "uRimColor"), 1, glm::value_ptr(f.sphereRim));
@@ -219,12 +220,15 @@ void Renderer::drawGlassSphere(const FrameData& f) {
     SLERPVIZ_GL_CHECK();
 }
 
-void Renderer::drawMarkers(const std::vector<Marker>& markers, const glm::mat4& mvp, const FrameData& f, bool onSphere) {
+void Renderer::drawMarkers(const std::vector<Marker>& markers, const glm::mat4& mvp, const FrameData& f, bool onSphere,
+                           const CameraMatrices* other) {
     if (markers.empty()) return;
     std::vector<MarkerVertex> v;
     v.reserve(markers.size());
+    // Culled by their footprint in the scene's camera; another camera's (the S^3 view's) are
+    // clipped by its room's scissor instead.
     for (const Marker& m : markers)
-        if (touches(footprint(m, /*is3d=*/onSphere, f))) v.push_back({m.pos, m.color, m.sizePx, m.outlined ? 1.0f : 0.0f});
+        if (other || touches(footprint(m, /*is3d=*/onSphere, f))) v.push_back({m.pos, m.color, m.sizePx, m.outlined ? 1.0f : 0.0f});
     if (v.empty()) return;
     streamVertices(dynVao_.id(), dynVbo_.id(), v);
     floatAttrib(0, 3, sizeof(MarkerVertex), offsetof(MarkerVertex, pos));
@@ -234,7 +238,8 @@ void Renderer::drawMarkers(const std::vector<Marker>& markers, const glm::mat4& 
     glUseProgram(markerProgram_.id());
     glUniformMatrix4fv(uniform(markerProgram_, "uMvp"), 1, GL_FALSE, glm::value_ptr(mvp));
     // Markers on the sphere fade on its far side; 2D ones (eye at 0) never do.
-    glUniform3fv(uniform(markerProgram_, "uEye"), 1, glm::value_ptr(onSphere ? f.camera.eye : glm::vec3(0.0f)));
+    const glm::vec3 eye = other ? other->eye : f.camera.eye;
+    glUniform3fv(uniform(markerProgram_, "uEye"), 1, glm::value_ptr(onSphere ? eye : glm::vec3(0.0f)));
     glUniform1f(uniform(markerProgram_, "uBackFade"), onSphere ? 0.45f : 1.0f);
     glDrawArrays(GL_POINTS, 0, GLsizei(v.size()));
     SLERPVIZ_GL_CHECK();
@@ -267,7 +272,7 @@ void Renderer::drawOverlay(const FrameData& f) {
     for (const FilledRect& r : f.overlay.rects)
         if (touches(footprint(r))) appendRect(flat_, r.rect, r.color, ortho);
     drawFlat();
-    drawLines(f.overlay.lines, ortho, f);
+    drawLines(f.overlay.lines, ortho, f, f.camera.eye);
     drawMarkers(f.overlay.markers, ortho, f, /*onSphere=*/false);
 
     // Text, one batch per font size.
@@ -291,6 +296,30 @@ void Renderer::drawOverlay(const FrameData& f) {
         }
         drawQuads(a.texture.id());
     }
+}
+
+void Renderer::drawS3View(const FrameData& f) {
+    const S3Drawing& v = f.s3;
+    if (!v.visible) return;
+    // Its room, within the pass's rectangle: cleared (the scene's ghosts may reach into it), then
+    // drawn as the sphere is, glass, grid, paths, markers.
+    PixelRect room{int(std::floor(v.room.x0)), int(std::floor(v.room.y0)), int(std::ceil(v.room.x1)), int(std::ceil(v.room.y1))};
+    if (within_) room = {std::max(room.x0, within_->x0), std::max(room.y0, within_->y0), std::min(room.x1, within_->x1),
+                         std::min(room.y1, within_->y1)};
+    if (room.empty()) return;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(room.x0, f.height - room.y1, room.x1 - room.x0, room.y1 - room.y0);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDepthMask(GL_FALSE);
+    const glm::mat4 vp = v.camera.proj * v.camera.view;
+    drawGlassSphere(f, v.camera, v.sphereAlpha);
+    // Lines are culled against the pass's rectangle in pixels, which holds for any camera.
+    drawLines(v.grid, vp, f, v.camera.eye);
+    drawLines(v.lines, vp, f, v.camera.eye);
+    drawMarkers(v.markers, vp, f, /*onSphere=*/true, &v.camera);
+    if (within_) glScissor(within_->x0, f.height - within_->y1, within_->x1 - within_->x0, within_->y1 - within_->y0);
+    else glDisable(GL_SCISSOR_TEST);
 }
 
 void Renderer::draw(const FrameData& f) { drawPass(f, nullptr); }
@@ -352,16 +381,16 @@ void Renderer::drawPass(const FrameData& f, const PixelRect* within) {
     // 1. Opaque: the object and its axis triad.
     if (f.showObject) {
         if (touches(footprint(f.object, f, modelHull_))) drawMesh(model_, modelMatrix(f.object), f, 1.0f);
-        drawLines(f.axes, vp, f);
+        drawLines(f.axes, vp, f, f.camera.eye);
     }
 
     // 2. The glass sphere (the cap the eye sees, no depth write), its grid, the traces and ticks.
     glDepthMask(GL_FALSE);
     if (f.showSphere) {
-        if (touches(ballFootprint(glm::vec3(0.0f), 1.0f, f))) drawGlassSphere(f);
-        drawLines(f.sphereGrid, vp, f);
+        if (touches(ballFootprint(glm::vec3(0.0f), 1.0f, f))) drawGlassSphere(f, f.camera, f.sphereAlpha);
+        drawLines(f.sphereGrid, vp, f, f.camera.eye);
     }
-    drawLines(f.lines3d, vp, f);
+    drawLines(f.lines3d, vp, f, f.camera.eye);
     drawMarkers(f.markers3d, vp, f, /*onSphere=*/true);
 
     // 3. Ghosts: a depth-only pass first so that only each ghost's nearest surface is blended.
@@ -376,7 +405,10 @@ void Renderer::drawPass(const FrameData& f, const PixelRect* within) {
         drawMesh(model_, m, f, g.alpha);
     }
 
-    // 4. The 2D layer: graph panel and labels.
+    // 4. The S^3 view, in its own room with its own camera.
+    drawS3View(f);
+
+    // 5. The 2D layer: graph panel and labels.
     glDisable(GL_DEPTH_TEST);
     drawOverlay(f);
     glDepthMask(GL_TRUE);

@@ -71,10 +71,13 @@ private:
     Mesh uploadMesh(const std::vector<MeshVertex>& v, const std::vector<GLuint>& indices = {});
     const Atlas& atlasFor(float pixelSize);
     void drawMesh(const Mesh& m, const glm::mat4& model, const FrameData& f, float alpha);
-    void drawGlassSphere(const FrameData& f);
-    void drawLines(const std::vector<Polyline>& lines, const glm::mat4& mvp, const FrameData& f);
+    void drawGlassSphere(const FrameData& f, const CameraMatrices& cam, float alpha);
+    void drawLines(const std::vector<Polyline>& lines, const glm::mat4& mvp, const FrameData& f, const glm::vec3& eye);
     void drawFlat(); // flat_, then clears it
-    void drawMarkers(const std::vector<Marker>& markers, const glm::mat4& mvp, const FrameData& f, bool onSphere);
+    // other: markers seen by another camera than the scene's (the S^3 view's).
+    void drawMarkers(const std::vector<Marker>& markers, const glm::mat4& mvp, const FrameData& f, bool onSphere,
+                     const CameraMatrices* other = nullptr);
+    void drawS3View(const FrameData& f);
     void drawOverlay(const FrameData& f);
 
     std::string fontPath_;

@@ -17,34 +17,19 @@ using namespace strict;
 
 namespace {
 
-constexpr std::array<std::pair<const char*, bool ViewSet::*>, 5> kViews{{
-    {"object", &ViewSet::object},
-    {"sphere", &ViewSet::sphere},
-    {"graph", &ViewSet::graph},
-    {"controls", &ViewSet::controls},
-    {"readouts", &ViewSet::readouts},
-}};
-constexpr const char* kViewNames = "object, sphere, graph, controls, readouts";
 constexpr const char* kStageFields = "show, methods, tab, homework_answer, caption, play";
 
-// A list of view names: a ViewSet with those views on and the others off.
+// A list of view names (viewNames(), panels too): a ViewSet with those views on and the others off.
 ViewSet viewList(const json& j, const std::string& where) {
     if (!j.is_array())
-        fail(where, std::string("expected an array of view names (") + kViewNames + ")");
-    ViewSet v{false, false, false, false, false};
+        fail(where, "expected an array of view names (" + viewNameList(true) + ")");
+    ViewSet v{false, false, false, false, false, false, false};
     for (size_t i = 0; i < j.size(); ++i) {
         const std::string name = string(j[i], where + "[" + std::to_string(i) + "]");
-        const auto it = std::find_if(kViews.begin(), kViews.end(),
-                                     [&](const auto& e) { return name == e.first; });
-        if (it == kViews.end())
-            fail(where, "unknown view " + jsonString(name) + " (" + kViewNames + ")");
-        v.*(it->second) = true;
+        if (!turnOnView(v, name, true))
+            fail(where, "unknown view " + jsonString(name) + " (" + viewNameList(true) + ")");
     }
     return v;
-}
-
-bool anyView(const ViewSet& v) {
-    return std::any_of(kViews.begin(), kViews.end(), [&](const auto& e) { return v.*(e.second); });
 }
 
 std::string oneLine(const json& j, const std::string& where) {
@@ -281,8 +266,7 @@ bool jumpTo(const Deck& d, DeckCursor& c, int stepNumber) {
 }
 
 void applyStage(const RevealStage& r, DeckView& v) {
-    for (const auto& [name, member] : kViews)
-        if (r.show.*member) v.scene.views.*member = true;
+    addViews(v.scene.views, r.show);
     for (Method m : r.methods)
         if (std::find(v.scene.methods.begin(), v.scene.methods.end(), m) == v.scene.methods.end())
             v.scene.methods.push_back(m);

@@ -3,6 +3,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace slerpviz {
@@ -72,6 +73,99 @@ PreparedOrientation::PreparedOrientation(const SceneState& s, Method m)
 Quatd PreparedOrientation::at(double h) const {
     if (sequence_) return sequence_->evaluate(h);
     return twoKeyAt(method_, p_, q_, t0_, t1_, h, interp_);
+}
+
+} // namespace slerpviz
+
+namespace slerpviz {
+
+const std::vector<ViewName>& viewNames() {
+    static const std::vector<ViewName> names{
+        {"scene", &ViewSet::object, &ViewSet::sphere, ViewName::Main},
+        {"object", &ViewSet::object, nullptr, ViewName::Part},
+        {"sphere", &ViewSet::sphere, nullptr, ViewName::Part},
+        {"s3", &ViewSet::s3, nullptr, ViewName::Main},
+        {"graph", &ViewSet::graph, nullptr, ViewName::Main},
+        {"components", &ViewSet::components, nullptr, ViewName::Main},
+        {"controls", &ViewSet::controls, nullptr, ViewName::Panel},
+        {"readouts", &ViewSet::readouts, nullptr, ViewName::Panel},
+    };
+    return names;
+}
+
+std::string viewNameList(bool withPanels) {
+    std::string out;
+    for (const ViewName& n : viewNames())
+        if (withPanels || !n.panel()) out += (out.empty() ? "" : ", ") + std::string(n.name);
+    return out;
+}
+
+bool turnOnView(ViewSet& v, const std::string& name, bool withPanels) {
+    for (const ViewName& n : viewNames()) {
+        if (name != n.name || (n.panel() && !withPanels)) continue;
+        v.*n.member = true;
+        if (n.alsoMember) v.*n.alsoMember = true;
+        return true;
+    }
+    return false;
+}
+
+void addViews(ViewSet& into, const ViewSet& more) {
+    for (const ViewName& n : viewNames())
+        if (more.*n.member) into.*n.member = true;
+}
+
+bool anyView(const ViewSet& v) {
+    for (const ViewName& n : viewNames())
+        if (v.*n.member) return true;
+    return false;
+}
+
+std::vector<std::string> shownViewNames(const ViewSet& v) {
+    std::vector<std::string> out;
+    for (const ViewName& n : viewNames()) {
+        if (n.panel() || !(v.*n.member) || (n.alsoMember && !(v.*n.alsoMember))) continue;
+        // "object" and "sphere" only when "scene" did not already say both.
+        if (n.kind == ViewName::Part && v.object && v.sphere) continue;
+        out.push_back(n.name);
+    }
+    return out;
+}
+
+std::optional<ViewSet> viewsFromNames(const std::vector<std::string>& names, const ViewSet& base,
+                                      std::string& error) {
+    ViewSet v = base;
+    for (const ViewName& n : viewNames())
+        if (!n.panel()) v.*n.member = false;
+    for (const std::string& name : names) {
+        if (!turnOnView(v, name, false)) {
+            error = "unknown view '" + name + "' (expected " + viewNameList(false) + ")";
+            return std::nullopt;
+        }
+    }
+    if (names.empty()) {
+        error = "no view named (expected a list of " + viewNameList(false) + ")";
+        return std::nullopt;
+    }
+    return v;
+}
+
+std::optional<ViewSet> viewsFromList(const std::string& commaList, const ViewSet& base, std::string& error) {
+    std::vector<std::string> names;
+    for (size_t a = 0; a <= commaList.size();) {
+        const size_t b = std::min(commaList.find(',', a), commaList.size());
+        std::string name = commaList.substr(a, b - a);
+        const size_t first = name.find_first_not_of(" \t"), last = name.find_last_not_of(" \t");
+        name = first == std::string::npos ? "" : name.substr(first, last - first + 1);
+        if (name.empty()) {
+            error = "empty view name in '" + commaList + "' (expected a comma-separated list of " +
+                    viewNameList(false) + ")";
+            return std::nullopt;
+        }
+        names.push_back(name);
+        a = b + 1;
+    }
+    return viewsFromNames(names, base, error);
 }
 
 } // namespace slerpviz

@@ -5,6 +5,7 @@
 
 #include "core/interpolate.hpp"
 #include "core/sequence.hpp"
+#include "core/stereographic.hpp"
 #include "theme.hpp"
 
 #include <optional>
@@ -24,6 +25,7 @@ struct CameraState {
     double pitchDeg = 20.0;  // elevation above the xy plane, degrees
     double distance = 6.0;   // eye distance from the origin, world units
     double fovYDeg = 35.0;
+    bool operator==(const CameraState&) const = default;
 };
 
 // Which views and panels a frame shows. A lesson step hides some of them until a reveal stage
@@ -34,7 +36,45 @@ struct ViewSet {
     bool graph = true;    // the angular-velocity (or progress) graph
     bool controls = true; // the controls panel (left)
     bool readouts = true; // the readouts panel (Live, Equivalence, Homework)
+    bool s3 = false;      // the quaternion sphere S^3, stereographically projected (README: The S3 view)
+    bool components = false; // w, x, y, z of each method's q(h) against h
     bool operator==(const ViewSet&) const = default;
+};
+
+// The names views go by in --views, a scene file's view.views and a deck's show lists: "scene"
+// is the object and the unit sphere together; "controls" and "readouts" (the panels) only in
+// decks. One table, so that flags, files, messages and README say the same.
+struct ViewName {
+    enum Kind { Main, Part, Panel }; // Main: a checkbox in the panels; Part: of "scene"
+    const char* name;
+    bool ViewSet::*member;
+    bool ViewSet::*alsoMember; // null for a single view
+    Kind kind;
+    bool panel() const { return kind == Panel; }
+};
+const std::vector<ViewName>& viewNames();
+// "scene, object, sphere, s3, graph, components" (and ", controls, readouts" withPanels).
+std::string viewNameList(bool withPanels);
+// Turns on the views `name` stands for; false when there is no such name (or a panel where
+// panels are not allowed).
+bool turnOnView(ViewSet& v, const std::string& name, bool withPanels);
+// Every view on in `more` turned on in `into`.
+void addViews(ViewSet& into, const ViewSet& more);
+bool anyView(const ViewSet& v);
+// The views (not panels) that are on, by name, shortest first ("scene" for object and sphere).
+std::vector<std::string> shownViewNames(const ViewSet& v);
+// --views "scene,s3" or a file's list: exactly these views on, the others off, the panels as in
+// `base`. An unknown or empty list gives nullopt and says why in error.
+std::optional<ViewSet> viewsFromNames(const std::vector<std::string>& names, const ViewSet& base,
+                                      std::string& error);
+std::optional<ViewSet> viewsFromList(const std::string& commaList, const ViewSet& base, std::string& error);
+
+// The S^3 view's own state: the rotation of R^4 a drag applies before projecting (identity: the
+// default frame, s3FrameFor the keys) and its camera (orbit and zoom as in the S^2 view).
+struct S3ViewState {
+    Rotation4<double> rotation;
+    CameraState camera;
+    bool operator==(const S3ViewState&) const = default;
 };
 
 // A lesson step's words (window --deck and render --deck): drawn in a band across the top of the
@@ -78,6 +118,7 @@ struct SceneState {
     // the last, one row per method (at most kMaxStripRows), for slides and handouts.
     int strip = 0;
     CameraState camera;
+    S3ViewState s3View;
     std::string modelPath;     // empty: the default model in assets/
     int selectedKey = 0;       // key edited in the panels (UI only, not saved)
     SlideText slide;           // a lesson step's title band (not saved)

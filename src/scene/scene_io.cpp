@@ -159,6 +159,26 @@ Quatd readKeyRotation(const json& k, const std::string& where) {
                : fromAxisAngleRad(axis, number(k["angle_rad"], where + ".angle_rad"));
 }
 
+void readCamera(const json& j, const std::string& where, CameraState& cam) {
+    const json& c = object(j, where);
+    rejectUnknown(c, {"yaw_deg", "pitch_deg", "distance", "fov_y_deg"}, where);
+    auto field = [&](const char* name, double& out, std::string (*rule)(double)) {
+        if (!c.contains(name)) return;
+        out = number(c[name], where + "." + name);
+        check(where + "." + name, rule(out));
+    };
+    field("yaw_deg", cam.yawDeg, checkYaw);
+    field("pitch_deg", cam.pitchDeg, checkPitch);
+    field("distance", cam.distance, checkDistance);
+    field("fov_y_deg", cam.fovYDeg, checkFov);
+}
+
+json quatJson(const Quatd& q) { return {q.w, q.x, q.y, q.z}; }
+
+json cameraJson(const CameraState& c) {
+    return {{"yaw_deg", c.yawDeg}, {"pitch_deg", c.pitchDeg}, {"distance", c.distance}, {"fov_y_deg", c.fovYDeg}};
+}
+
 const char* pathName(Path p) { return p == Path::Shortest ? "shortest" : "as-given"; }
 const char* playModeName(PlayMode m) {
     return m == PlayMode::Once ? "once" : m == PlayMode::Loop ? "loop" : "pingpong";
@@ -172,7 +192,7 @@ SceneState strict::readScene(const json& root, RoomFields* room) {
     rejectUnknown(root,
                   {"format", "version", "keys", "methods", "sequence", "sign_align", "path",
                    "euler_order", "h", "extrapolate", "ticks", "trace_axis", "duration_s", "play",
-                   "view", "camera", "model"},
+                   "view", "camera", "s3", "model"},
                   "");
     checkFormat(root, kSceneFormat, kSceneVersion);
 
@@ -247,7 +267,18 @@ SceneState strict::readScene(const json& root, RoomFields* room) {
     }
     if (root.contains("view")) {
         const json& v = object(root["view"], "view");
-        rejectUnknown(v, {"show_ui", "ui_scale", "theme", "high_contrast", "graph", "strip"}, "view");
+        rejectUnknown(v, {"show_ui", "ui_scale", "theme", "high_contrast", "graph", "strip", "views"}, "view");
+        if (v.contains("views")) {
+            const json& list = v["views"];
+            if (!list.is_array()) fail("view.views", "expected an array of view names (" + viewNameList(false) + ")");
+            std::vector<std::string> names;
+            for (size_t i = 0; i < list.size(); ++i)
+                names.push_back(string(list[i], "view.views[" + std::to_string(i) + "]"));
+            std::string error;
+            const std::optional<ViewSet> views = viewsFromNames(names, s.views, error);
+            if (!views) fail("view.views", error);
+            s.views = *views;
+        }
         if (v.contains("strip")) {
             if (!v["strip"].is_number_integer()) fail("view.strip", "expected an integer from 0 to 12");
             check("view.strip", checkStrip(v["strip"].get<long long>()));
@@ -276,25 +307,22 @@ SceneState strict::readScene(const json& root, RoomFields* room) {
             set.uiScale = s.uiScale;
         }
     }
-    if (root.contains("camera")) {
-        const json& c = object(root["camera"], "camera");
-        rejectUnknown(c, {"yaw_deg", "pitch_deg", "distance", "fov_y_deg"}, "camera");
-        if (c.contains("yaw_deg")) {
-            s.camera.yawDeg = number(c["yaw_deg"], "camera.yaw_deg");
-            check("camera.yaw_deg", checkYaw(s.camera.yawDeg));
-        }
-        if (c.contains("pitch_deg")) {
-            s.camera.pitchDeg = number(c["pitch_deg"], "camera.pitch_deg");
-            check("camera.pitch_deg", checkPitch(s.camera.pitchDeg));
-        }
-        if (c.contains("distance")) {
-            s.camera.distance = number(c["distance"], "camera.distance");
-            check("camera.distance", checkDistance(s.camera.distance));
-        }
-        if (c.contains("fov_y_deg")) {
-            s.camera.fovYDeg = number(c["fov_y_deg"], "camera.fov_y_deg");
-            check("camera.fov_y_deg", checkFov(s.camera.fovYDeg));
-        }
+    if (root.contains("camera")) readCamera(root["camera"], "camera", s.camera);
+    if (root.contains("s3")) {
+        const json& v = object(root["s3"], "s3");
+        rejectUnknown(v, {"left", "right", "camera"}, "s3");
+        // The view's rotation of R^4, x -> left x right: two non-zero quaternions, normalised.
+        auto unitQuat = [&](const char* name, Quatd& out) {
+            if (!v.contains(name)) return;
+            const std::string where = std::string("s3.") + name;
+            const auto q = numbers(v[name], 4, where);
+            const auto unit = safeNormalize(Quatd(q[0], q[1], q[2], q[3]));
+            if (!unit) fail(where, "zero-length quaternion");
+            out = *unit;
+        };
+        unitQuat("left", s.s3View.rotation.left);
+        unitQuat("right", s.s3View.rotation.right);
+        if (v.contains("camera")) readCamera(v["camera"], "s3.camera", s.s3View.camera);
     }
     if (root.contains("model")) s.modelPath = string(root["model"], "model");
     if (room) *room = set;
@@ -441,7 +469,7 @@ std::string sceneToJson(const SceneState& s, RoomFields room) {
     root["version"] = kSceneVersion;
     json keys = json::array();
     for (const Keyframe& k : s.sequence.keys)
-        keys.push_back({{"time", k.time}, {"quat", {k.q.w, k.q.x, k.q.y, k.q.z}}});
+        keys.push_back({{"time", k.time}, {"quat", quatJson(k.q)}});
     root["keys"] = keys;
     json ms = json::array();
     for (Method m : s.methods) ms.push_back(methodName(m));
@@ -458,13 +486,14 @@ std::string sceneToJson(const SceneState& s, RoomFields room) {
     root["play"] = {{"playing", s.playing}, {"mode", playModeName(s.playMode)}, {"speed", s.playSpeed}};
     root["view"] = {{"show_ui", s.showUi},
                     {"graph", s.graphMode == GraphMode::Progress ? "progress" : s.graphMode == GraphMode::Both ? "both" : "omega"},
-                    {"strip", s.strip}};
+                    {"strip", s.strip},
+                    {"views", shownViewNames(s.views)}};
     if (room.uiScale) root["view"]["ui_scale"] = s.uiScale;
     if (room.theme) root["view"]["theme"] = themeName(s.theme);
-    root["camera"] = {{"yaw_deg", s.camera.yawDeg},
-                      {"pitch_deg", s.camera.pitchDeg},
-                      {"distance", s.camera.distance},
-                      {"fov_y_deg", s.camera.fovYDeg}};
+    root["camera"] = cameraJson(s.camera);
+    root["s3"] = {{"left", quatJson(s.s3View.rotation.left)},
+                  {"right", quatJson(s.s3View.rotation.right)},
+                  {"camera", cameraJson(s.s3View.camera)}};
     root["model"] = s.modelPath;
     return root.dump(2) + "\n";
 }

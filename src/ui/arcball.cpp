@@ -76,6 +76,22 @@ void orbitCamera(CameraState& cam, float dxPx, float dyPx, float imageHeightPx) 
     cam.pitchDeg = std::clamp(cam.pitchDeg + k * dyPx, -89.0, 89.0);
 }
 
+Rotation4<double> s3DragRotation(const SceneState& s, float dxPx, float dyPx, float roomHeightPx) {
+    std::vector<Quatd> keys;
+    for (const Keyframe& k : s.sequence.keys) keys.push_back(k.q);
+    const S3Frame<double> f = s3FrameFor(keys); // the rotation is applied before projecting in it
+    glm::dvec3 right, up, back;
+    cameraBasis(s.s3View.camera, right, up, back);
+    auto inR4 = [&](const glm::dvec3& d) {
+        return f.axes[0] * d.x + f.axes[1] * d.y + f.axes[2] * d.z;
+    };
+    // Rotating by phi in the plane (pole, a) moves the image of -pole (the centre) to
+    // -tan(phi / 2) a: so phi = -k dx along right, and +k dy along up (screen y grows down).
+    const double k = M_PI / std::max(double(roomHeightPx), 1.0);
+    const Rotation4<double> h = planeRotation(f.pole, inR4(right), -k * double(dxPx));
+    return h.then(planeRotation(f.pole, inR4(up), k * double(dyPx)));
+}
+
 void zoomCamera(CameraState& cam, float wheelSteps) {
     cam.distance = std::clamp(cam.distance * std::pow(0.9, double(wheelSteps)), 2.5, 30.0);
 }

@@ -27,6 +27,11 @@ Quatd arcballDelta(const CameraState& cam, const ObjectDisc& disc, glm::vec2 fro
 // a half turn) and zoom by wheel steps (10 % per step); pitch kept in [-89, 89] deg and the
 // distance in [2.5, 30] world units (2.5 keeps the unit sphere in front of the near plane).
 void orbitCamera(CameraState& cam, float dxPx, float dyPx, float imageHeightPx);
+// The S^3 view's turn in 4D for a drag of (dx, dy) pixels in its room: a rotation of R^4 in the
+// planes of the pole and the screen's right and up directions (mapped back into R^4 through the
+// view's frame), half a turn (pi) per room height; what sits at the centre moves with the mouse.
+// The view's rotation r becomes r.then(this).
+Rotation4<double> s3DragRotation(const SceneState& s, float dxPx, float dyPx, float roomHeightPx);
 void zoomCamera(CameraState& cam, float wheelSteps);
 
 } // namespace slerpviz

@@ -286,6 +286,26 @@ void classroomSection(SceneState& s, UiState& ui) {
         ImGui::SetTooltip("The angle from p as a share of the whole: SLERP's is h itself (a straight\n"
                           "line), NLERP's an S-curve. Two keys only.");
     s.graphMode = GraphMode(graph);
+    // The views, a checkbox each (viewNames()'s main ones, the --views names).
+    ImGui::TextUnformatted("views:");
+    for (const ViewName& n : viewNames()) {
+        if (n.kind != ViewName::Main) continue;
+        bool on = s.views.*n.member && (!n.alsoMember || s.views.*n.alsoMember);
+        const std::string label = std::string(n.name) + "##view";
+        sameLineIfFits(checkboxWidth(n.name));
+        if (ImGui::Checkbox(label.c_str(), &on)) {
+            s.views.*n.member = on;
+            if (n.alsoMember) s.views.*n.alsoMember = on;
+        }
+        noteRect(ui, std::string("view ") + n.name);
+        if (ImGui::IsItemHovered() && n.member == &ViewSet::s3)
+            ImGui::SetTooltip("The quaternion sphere S3 in stereographic projection: q and -q, the great\n"
+                              "circle through p and q, each method's path. Drag it to turn it in 4D.");
+    }
+    if (s.views.s3 && !(s.s3View.rotation == Rotation4<double>{})) {
+        if (ImGui::Button("reset the 4D turn")) s.s3View.rotation = {};
+        noteRect(ui, "reset s3");
+    }
     ImGui::Checkbox("teacher: show answers", &ui.teacherMode);
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
     ImGui::SliderInt("object strip", &s.strip, 0, kMaxStrip);

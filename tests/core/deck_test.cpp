@@ -174,8 +174,8 @@ TEST(Deck, EachBadDeckGetsItsOwnMessage) {
         {"unknown view",
          [](json& d) { d["steps"][0]["reveal"][0]["show"] = {"grahp"}; },
          65,
-         {"deck.json: step 1 (\"first\"): reveal[0].show: unknown view \"grahp\" (object, sphere, "
-          "graph, controls, readouts)"}},
+         {"deck.json: step 1 (\"first\"): reveal[0].show: unknown view \"grahp\" (scene, object, "
+          "sphere, s3, graph, components, controls, readouts)"}},
         {"unknown step view",
          [](json& d) {
              d["steps"][2]["show"] = {"sphere", "panel"};

@@ -199,6 +199,14 @@ TEST(SceneFile, EachBadDocumentGetsItsOwnMessage) {
         {"two angles", [](json& d) { d["keys"][1]["angle_rad"] = 1; }, {"keys[1]: axis needs exactly one of"}},
         {"angle type", [](json& d) { d["keys"][1]["angle_deg"] = true; }, {"keys[1].angle_deg: expected a number, got boolean"}},
         {"unknown key field", [](json& d) { d["keys"][0]["weight"] = 1; }, {"keys[0].weight: unknown field"}},
+        {"views type", [](json& d) { d["view"]["views"] = "s3"; }, {"view.views: expected an array of view names (scene, object"}},
+        {"unknown view", [](json& d) { d["view"]["views"] = {"scene", "s4"}; }, {"view.views: unknown view 's4' (expected scene"}},
+        {"a panel as a view", [](json& d) { d["view"]["views"] = {"controls"}; }, {"view.views: unknown view 'controls'"}},
+        {"no views", [](json& d) { d["view"]["views"] = json::array(); }, {"view.views: no view named"}},
+        {"s3 zero left", [](json& d) { d["s3"] = {{"left", {0, 0, 0, 0}}}; }, {"s3.left: zero-length quaternion"}},
+        {"s3 right size", [](json& d) { d["s3"] = {{"right", {1, 0, 0}}}; }, {"s3.right: expected an array of 4 numbers"}},
+        {"s3 unknown field", [](json& d) { d["s3"] = {{"pole", {1, 0, 0, 0}}}; }, {"s3.pole: unknown field"}},
+        {"s3 camera distance", [](json& d) { d["s3"] = {{"camera", {{"distance", 0}}}}; }, {"s3.camera.distance"}},
         {"unknown method", [](json& d) { d["methods"] = {"slerp", "squad"}; }, {"methods[1]: unknown method \"squad\""}},
         {"empty methods", [](json& d) { d["methods"] = json::array(); }, {"methods: expected a non-empty array"}},
         {"method type", [](json& d) { d["methods"] = {1}; }, {"methods[0]: expected a string, got number"}},
@@ -403,6 +411,58 @@ TEST(SceneFile, HugeOrDeepValuesGiveShortMessages) {
     EXPECT_FALSE(k.ok);
     EXPECT_NE(k.error.find("unknown field"), std::string::npos);
     EXPECT_LT(k.error.size(), 200u);
+}
+
+TEST(SceneFile, ViewsAndTheS3ViewRoundTrip) {
+    SceneState s;
+    s.views.s3 = true;
+    s.views.components = true;
+    s.views.sphere = false; // the object alone: "object", not "scene"
+    s.views.controls = false; // a panel: not part of scene files
+    s.s3View.rotation = normalisedRotation(planeRotation(Quatd(1, 0, 0, 0), Quatd(0, 0, 1, 0), 0.7));
+    s.s3View.camera = {10.0, -30.0, 8.0, 40.0};
+    const std::string text = sceneToJson(s);
+    EXPECT_NE(text.find("\"object\""), std::string::npos) << text;
+    const SceneLoad l = parseScene(text);
+    ASSERT_TRUE(l.ok) << l.error;
+    EXPECT_TRUE(l.state.views.s3);
+    EXPECT_TRUE(l.state.views.components);
+    EXPECT_TRUE(l.state.views.object);
+    EXPECT_FALSE(l.state.views.sphere);
+    EXPECT_TRUE(l.state.views.graph);
+    EXPECT_TRUE(l.state.views.controls); // not saved: the default
+    EXPECT_LE(diffNorm(l.state.s3View.rotation.left, s.s3View.rotation.left), 1e-15);
+    EXPECT_LE(diffNorm(l.state.s3View.rotation.right, s.s3View.rotation.right), 1e-15);
+    EXPECT_EQ(l.state.s3View.camera, s.s3View.camera);
+    // Defaults: the scene and the graph, no S^3 view, no turn.
+    const SceneLoad d = parseScene(sceneToJson(SceneState{}));
+    ASSERT_TRUE(d.ok) << d.error;
+    EXPECT_EQ(d.state.views, ViewSet{});
+    EXPECT_EQ(d.state.s3View, S3ViewState{});
+    EXPECT_EQ(shownViewNames(ViewSet{}), (std::vector<std::string>{"scene", "graph"}));
+}
+
+TEST(ViewNames, ParseAsTheFlagSaysAndKeepThePanels) {
+    std::string error;
+    ViewSet base;
+    base.readouts = false;
+    const std::optional<ViewSet> v = viewsFromList("s3, components", base, error);
+    ASSERT_TRUE(v) << error;
+    EXPECT_TRUE(v->s3 && v->components);
+    EXPECT_FALSE(v->object || v->sphere || v->graph);
+    EXPECT_TRUE(v->controls);
+    EXPECT_FALSE(v->readouts); // the panels as in base
+    EXPECT_FALSE(viewsFromList("scene,,graph", base, error));
+    EXPECT_NE(error.find("empty view name"), std::string::npos) << error;
+    EXPECT_FALSE(viewsFromList("scene,readouts", base, error));
+    EXPECT_NE(error.find("unknown view 'readouts'"), std::string::npos) << error;
+    // Every name's own list round trips through shownViewNames.
+    for (const ViewName& n : viewNames()) {
+        if (n.panel()) continue;
+        const std::optional<ViewSet> one = viewsFromNames({n.name}, ViewSet{}, error);
+        ASSERT_TRUE(one) << n.name << ": " << error;
+        EXPECT_EQ(viewsFromNames(shownViewNames(*one), ViewSet{}, error), one) << n.name;
+    }
 }
 
 TEST(SceneFile, GraphModeRoundTrips) {

@@ -37,6 +37,7 @@ constexpr double kMeanChannelTolerance = 0.05;
 struct GoldenCase {
     std::string name;
     SceneState scene;
+    int width = 320, height = 240;
 };
 
 SceneState base() {
@@ -84,6 +85,25 @@ std::vector<GoldenCase> cases() {
                              std::to_string(at.step + 1) + "_stage" + std::to_string(at.stage + 1),
                          step});
         }
+    // The S^3 view: SLERP, NLERP and raw LERP's chord; q vs -q beside the S^2 scene, both arcs;
+    // form 5 leaving the great circle for keys that do not commute, with the component curves.
+    SceneState s3 = base();
+    s3.views.object = s3.views.sphere = s3.views.graph = false;
+    s3.views.s3 = true;
+    s3.methods = {Method::Slerp, Method::Nlerp, Method::Lerp};
+    c.push_back({"s3_slerp_nlerp_lerp", s3, 480, 360});
+    SceneState qVsMinusQ = base();
+    qVsMinusQ.views.graph = false;
+    qVsMinusQ.views.s3 = true;
+    qVsMinusQ.methods = {Method::Slerp};
+    qVsMinusQ.path = Path::AsGiven;
+    qVsMinusQ.sequence.keys = {{0.0, Quatd(1, 0, 0, 0)}, {1.0, fromAxisAngleDeg({0, 0, 1}, 300.0)}};
+    c.push_back({"s3_q_vs_minus_q", qVsMinusQ, 640, 360});
+    SceneState form5 = s3;
+    form5.views.components = true;
+    form5.methods = {Method::Slerp, Method::Form5};
+    form5.sequence.keys = {{0.0, fromAxisAngleDeg({1, 0, 0}, 90)}, {1.0, fromAxisAngleDeg({0, 1, 0}, 150)}};
+    c.push_back({"s3_form5_departs", form5, 640, 360});
     return c;
 }
 
@@ -101,7 +121,7 @@ TEST(RenderGolden, MatchesGoldenImages) {
     const bool bless = std::getenv("SLERPVIZ_BLESS") && std::string(std::getenv("SLERPVIZ_BLESS")) == "1";
     const std::string backend = headlessBackendName(testBackend());
     for (const GoldenCase& gc : cases()) {
-        const Image img = renderScene(gc.scene, 320, 240);
+        const Image img = renderScene(gc.scene, gc.width, gc.height);
         const std::string golden = std::string(SLERPVIZ_GOLDEN_DIR) + "/" + gc.name + ".png";
         if (bless) {
             ASSERT_EQ(writePngAtomic(golden, img), "");

@@ -1,0 +1,165 @@
+// The S^3 view: what buildFrame puts in it (GL-free: ticks on the circle, LERP's chord, form 5
+// leaving it), where its markers land in the image (the core's projection through the view's
+// camera), and partial redraws that keep it exact.
+#include "gl_env.hpp"
+
+#include "core/stereographic.hpp"
+#include "render/palette.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
+namespace slerpviz::test {
+namespace {
+
+SceneState s3Scene(std::vector<Method> methods) {
+    SceneState s;
+    s.views = {};
+    s.views.object = s.views.sphere = s.views.graph = false;
+    s.views.s3 = true;
+    s.methods = std::move(methods);
+    s.showUi = false;
+    s.h = 0.5;
+    return s;
+}
+
+S3Frame<double> viewFrame(const SceneState& s) {
+    std::vector<Quatd> keys;
+    for (const Keyframe& k : s.sequence.keys) keys.push_back(k.q);
+    return rotatedFrame(s3FrameFor(keys), s.s3View.rotation);
+}
+
+TEST(S3View, SlerpAndNlerpTicksShareTheUnitCircleAndOnlyNlerpsBunch) {
+    const SceneState s = s3Scene({Method::Slerp, Method::Nlerp});
+    const FrameData f = buildFrame(s, 1280, 720);
+    ASSERT_TRUE(f.s3.visible);
+    ASSERT_EQ(f.s3.ticks.size(), 2u);
+    std::vector<double> gaps[2];
+    for (size_t m = 0; m < 2; ++m) {
+        const auto& t = f.s3.ticks[m];
+        ASSERT_EQ(t.size(), size_t(s.ticks) + 1);
+        for (size_t i = 0; i < t.size(); ++i) {
+            EXPECT_NEAR(glm::length(t[i]), 1.0f, 1e-5f); // on the unit circle of the xy plane
+            EXPECT_NEAR(t[i].z, 0.0f, 1e-5f);
+            if (i) gaps[m].push_back(glm::length(t[i] - t[i - 1]));
+        }
+    }
+    const auto [sMin, sMax] = std::minmax_element(gaps[0].begin(), gaps[0].end());
+    const auto [nMin, nMax] = std::minmax_element(gaps[1].begin(), gaps[1].end());
+    EXPECT_LT(*sMax - *sMin, 1e-5) << "SLERP's ticks are equally spaced";
+    // NLERP at 170 degrees: its middle steps are ~1.6x its end steps (bunched at the ends).
+    EXPECT_GT(*nMax / *nMin, 1.5);
+    // Both start at p = (1, 0, 0) and end at the same q.
+    EXPECT_LT(glm::length(f.s3.ticks[0].front() - glm::vec3(1, 0, 0)), 1e-5f);
+    EXPECT_LT(glm::length(f.s3.ticks[0].back() - f.s3.ticks[1].back()), 1e-5f);
+}
+
+TEST(S3View, RawLerpIsTheChordInsideAndSaysSo) {
+    const SceneState s = s3Scene({Method::Lerp});
+    const FrameData f = buildFrame(s, 1280, 720);
+    const auto& t = f.s3.ticks.at(0);
+    const glm::vec3 a = t.front(), b = t.back();
+    for (size_t i = 1; i + 1 < t.size(); ++i) {
+        EXPECT_LT(glm::length(t[i]), 1.0f - 1e-3f) << "inside the unit sphere";
+        const glm::vec3 d = glm::normalize(b - a);
+        EXPECT_LT(glm::length((t[i] - a) - d * glm::dot(t[i] - a, d)), 1e-5f) << "on the chord";
+    }
+    bool said = false;
+    for (const TextItem& x : f.overlay.texts) said |= x.text.rfind("LERP leaves S", 0) == 0;
+    EXPECT_TRUE(said);
+}
+
+TEST(S3View, Form5LeavesTheCircleOnlyWhenTheKeysDoNotCommute) {
+    SceneState s = s3Scene({Method::Form5});
+    auto offCircle = [](const FrameData& f) {
+        double worst = 0.0;
+        for (const glm::vec3& y : f.s3.ticks.at(0)) worst = std::max(worst, double(std::abs(y.z)) + std::abs(glm::length(y) - 1.0));
+        return worst;
+    };
+    s.sequence.keys = {{0.0, fromAxisAngleDeg({1, 0, 0}, 90)}, {1.0, fromAxisAngleDeg({0, 1, 0}, 90)}};
+    EXPECT_GT(offCircle(buildFrame(s, 1280, 720)), 0.05);
+    s.sequence.keys = {{0.0, fromAxisAngleDeg({0, 0, 1}, 20)}, {1.0, fromAxisAngleDeg({0, 0, 1}, 150)}};
+    EXPECT_LT(offCircle(buildFrame(s, 1280, 720)), 1e-5);
+}
+
+TEST(S3View, ItsRoomSitsBesideTheSceneAndNeverMeetsIt) {
+    SceneState s = s3Scene({Method::Slerp});
+    s.views.object = s.views.sphere = s.views.graph = true;
+    s.showUi = true;
+    for (auto [w, h] : {std::pair{1920, 1080}, std::pair{1024, 768}, std::pair{1280, 720}}) {
+        const FrameLayout l = frameLayout(s, w, h);
+        EXPECT_FALSE(l.s3.empty());
+        EXPECT_FALSE(l.s3.meets(l.scene)) << w << "x" << h;
+        for (const RectPx& r : {l.controls, l.readouts, l.graph}) EXPECT_FALSE(l.s3.meets(r)) << w << "x" << h;
+        // The framed unit sphere's outline fits the room (kS3Radius with labels).
+        for (const glm::vec2& p : sphereOutlinePx(s3Camera(s, w, h), glm::vec3(0.0f), 1.0f))
+            EXPECT_TRUE(l.s3.contains(p)) << w << "x" << h;
+    }
+}
+
+// The keys and their negatives land where the core's projection and the view's camera say.
+TEST(S3View, KeyMarkersLandAtThePredictedPixels) {
+    SLERPVIZ_REQUIRE_GL();
+    SceneState s = s3Scene({Method::Slerp});
+    s.ticks = 4; // ticks only at h = 0, 1/4, ... (p and q hidden under their own markers)
+    for (int turned = 0; turned < 2; ++turned) {
+        if (turned) {
+            const S3Frame<double> home = viewFrame(s);
+            s.s3View.rotation = planeRotation(home.pole, home.axes[2], 0.5).then(planeRotation(home.pole, home.axes[1], -0.3));
+        }
+        const FrameData f = buildFrame(s, 1280, 720);
+        const Image img = drawFrame(f);
+        const S3Frame<double> frame = viewFrame(s);
+        const glm::vec4 keyColor = themePalette(s.theme).keyLabel;
+        int checked = 0;
+        for (const Quatd& k : {s.p(), s.q(), Quatd(-s.p()), Quatd(-s.q())}) {
+            const Vec3d y = stereographic(frame, k);
+            const glm::vec3 at(float(y.x), float(y.y), float(y.z));
+            if (glm::dot(at, f.s3.camera.eye) < glm::dot(at, at)) continue; // far side: faded on purpose
+            const glm::vec3 px = projectToPixel(f.s3.camera, at);
+            ASSERT_TRUE(f.s3.room.contains(glm::vec2(px.x, px.y)));
+            EXPECT_LT(colorDistance(pixel(img, int(px.x), int(px.y)), keyColor), 40)
+                << (turned ? "turned " : "") << "key at " << px.x << ", " << px.y;
+            ++checked;
+        }
+        EXPECT_GE(checked, 2);
+        // And 3 px beside the marker's 7-9 px disc, it is not the key's colour (the test can fail).
+        const Vec3d y = stereographic(frame, Quatd(-s.q()));
+        const glm::vec3 px = projectToPixel(f.s3.camera, glm::vec3(float(y.x), float(y.y), float(y.z)));
+        EXPECT_GT(colorDistance(pixel(img, int(px.x) + 12, int(px.y) + 12), keyColor), 60);
+    }
+}
+
+TEST(S3View, PartialRedrawsGiveTheWholeDrawsBytes) {
+    SLERPVIZ_REQUIRE_GL();
+    Renderer& r = *sharedRenderer();
+    SceneState s = s3Scene({Method::Slerp, Method::Nlerp, Method::Lerp});
+    s.views.object = s.views.sphere = s.views.graph = true;
+    s.sequence.keys = {{0.0, fromAxisAngleDeg({0, 0, 1}, 0)}, {1.0, fromAxisAngleDeg({0, 1, 0}, 90)},
+                       {2.0, fromAxisAngleDeg({1, 0, 1}, 150)}};
+    const int w = 960, h = 540;
+    OffscreenTarget over(w, h, 0), whole(w, h, 0);
+    s.h = 0.0;
+    FrameData previous = buildFrame(s, w, h);
+    over.bind();
+    r.draw(previous);
+    int partial = 0;
+    for (int i = 1; i <= 8; ++i) {
+        s.h = 2.0 * i / 8.0;
+        FrameData next = buildFrame(s, w, h);
+        over.bind();
+        const auto redrawn = r.drawOver(&previous, next);
+        partial += redrawn.has_value();
+        const Image got = over.readback();
+        whole.bind();
+        r.draw(next);
+        const Image want = whole.readback();
+        ASSERT_TRUE(got.rgba == want.rgba) << "h " << s.h << ": max channel difference " << compareImages(got, want).maxChannel;
+        previous = std::move(next);
+    }
+    EXPECT_GE(partial, 6) << "a step of h redraws the S3 room and the moving parts, not the whole";
+}
+
+} // namespace
+} // namespace slerpviz::test
