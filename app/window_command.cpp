@@ -215,7 +215,7 @@ void handleViewMouse(App& app, SceneState& s, UiState& ui, int fbW, int fbH) {
     if (v.drag != Drag::None && !io.MouseDown[0] && !io.MouseDown[1]) v.drag = Drag::None;
     if (v.drag == Drag::S3Turn) {
         s.s3View.rotation = normalisedRotation(
-            s.s3View.rotation.then(s3DragRotation(s, mouse.x - v.last.x, mouse.y - v.last.y, s3Room.height())));
+            s.s3View.rotation.then(s3DragRotation(s, fbW, fbH, mouse.x - v.last.x, mouse.y - v.last.y)));
     } else if (v.drag == Drag::S3Orbit) {
         orbitCamera(s.s3View.camera, mouse.x - v.last.x, mouse.y - v.last.y, float(fbH));
     } else if (v.drag == Drag::Orbit) {

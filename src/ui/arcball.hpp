@@ -29,9 +29,9 @@ Quatd arcballDelta(const CameraState& cam, const ObjectDisc& disc, glm::vec2 fro
 void orbitCamera(CameraState& cam, float dxPx, float dyPx, float imageHeightPx);
 // The S^3 view's turn in 4D for a drag of (dx, dy) pixels in its room: a rotation of R^4 in the
 // planes of the pole and the screen's right and up directions (mapped back into R^4 through the
-// view's frame), half a turn (pi) per room height; what sits at the centre moves with the mouse.
+// view's frame), so that what sits at the centre follows the mouse, for a width x height window.
 // The view's rotation r becomes r.then(this).
-Rotation4<double> s3DragRotation(const SceneState& s, float dxPx, float dyPx, float roomHeightPx);
+Rotation4<double> s3DragRotation(const SceneState& s, int width, int height, float dxPx, float dyPx);
 void zoomCamera(CameraState& cam, float wheelSteps);
 
 } // namespace slerpviz

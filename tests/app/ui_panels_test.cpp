@@ -465,6 +465,30 @@ TEST(Arcball, DragAcrossTheDiscTurnsTheFrontPointTowardsTheMouse) {
     EXPECT_NEAR(glm::dot(moved, right), 0.5, 1e-6);
 }
 
+// A drag in the S^3 view turns it in 4D: what is drawn at the centre (the image of -pole) moves
+// with the mouse, right for a drag right and up for a drag up; q and -q stay inverse points.
+TEST(S3Drag, TheCentreMovesWithTheMouse) {
+    SceneState s;
+    s.views.s3 = true;
+    const FrameLayout lay = frameLayout(s, 1600, 900);
+    ASSERT_FALSE(lay.s3.empty());
+    std::vector<Quatd> keys{s.p(), s.q()};
+    const S3Frame<double> home = s3FrameFor(keys);
+    const CameraMatrices cam = s3Camera(s, 1600, 900);
+    const glm::vec3 centre = projectToPixel(cam, glm::vec3(0.0f));
+    for (auto [dx, dy] : {std::pair{60.0f, 0.0f}, std::pair{0.0f, -60.0f}, std::pair{-40.0f, 25.0f}}) {
+        const Rotation4<double> r = s3DragRotation(s, 1600, 900, dx, dy);
+        const Vec3d y = stereographic(rotatedFrame(home, r), Quatd(-home.pole));
+        const glm::vec3 px = projectToPixel(cam, glm::vec3(float(y.x), float(y.y), float(y.z)));
+        EXPECT_GT(glm::dot(glm::vec2(px - centre), glm::vec2(dx, dy)), 0.0f) << dx << ", " << dy;
+        // It follows the mouse: as far as the drag, to first order (within 5 % for these).
+        const float moved = glm::length(glm::vec2(px - centre)), asked = glm::length(glm::vec2(dx, dy));
+        EXPECT_NEAR(moved / asked, 1.0f, 0.05f) << dx << ", " << dy;
+        const Vec3d a = stereographic(rotatedFrame(home, r), s.q()), b = stereographic(rotatedFrame(home, r), Quatd(-s.q()));
+        EXPECT_NEAR(glm::length(a) * glm::length(b), 1.0, 1e-9);
+    }
+}
+
 // The arcball's disc is the drawn sphere's, whatever the layout (panels or not, a strip or not):
 // the unit sphere's silhouette projected with the frame's own camera, within 1 px.
 TEST(Arcball, TheDiscIsTheDrawnSphere) {
