@@ -77,7 +77,6 @@ void orbitCamera(CameraState& cam, float dxPx, float dyPx, float imageHeightPx) 
 }
 
 Rotation4<double> s3DragRotation(const SceneState& s, int width, int height, float dxPx, float dyPx) {
-    const float roomHeightPx = frameLayout(s, width, height).s3.height();
     std::vector<Quatd> keys;
     for (const Keyframe& k : s.sequence.keys) keys.push_back(k.q);
     const S3Frame<double> f = s3FrameFor(keys); // the rotation is applied before projecting in it
@@ -89,12 +88,12 @@ Rotation4<double> s3DragRotation(const SceneState& s, int width, int height, flo
     // Rotating by phi in the plane (pole, a) moves the image of -pole (the centre) to
     // -tan(phi / 2) a: so phi = -k dx along right, and +k dy along up (screen y grows down),
     // with k = 2 / (pixels a world unit at the origin): the centre follows the mouse (to first
-    // order), whatever the zoom. Capped at half a turn per room height for a far zoom.
+    // order), whatever the zoom.
     const CameraMatrices cam = s3Camera(s, width, height);
     const glm::vec3 o = projectToPixel(cam, glm::vec3(0.0f));
     const glm::vec3 r = projectToPixel(cam, glm::vec3(float(right.x), float(right.y), float(right.z)));
     const double perUnit = std::max(double(glm::length(glm::vec2(r - o))), 1.0);
-    const double k = std::min(2.0 / perUnit, M_PI / std::max(double(roomHeightPx), 1.0));
+    const double k = 2.0 / perUnit;
     const Rotation4<double> h = planeRotation(f.pole, inR4(right), -k * double(dxPx));
     return h.then(planeRotation(f.pole, inR4(up), k * double(dyPx)));
 }

@@ -481,9 +481,10 @@ TEST(S3Drag, TheCentreMovesWithTheMouse) {
         const Vec3d y = stereographic(rotatedFrame(home, r), Quatd(-home.pole));
         const glm::vec3 px = projectToPixel(cam, glm::vec3(float(y.x), float(y.y), float(y.z)));
         EXPECT_GT(glm::dot(glm::vec2(px - centre), glm::vec2(dx, dy)), 0.0f) << dx << ", " << dy;
-        // It follows the mouse: as far as the drag, to first order (within 5 % for these).
+        // It follows the mouse: as far as the drag, to first order (tan(phi/2) ~ phi/2 and the
+        // perspective: within 10 % for these).
         const float moved = glm::length(glm::vec2(px - centre)), asked = glm::length(glm::vec2(dx, dy));
-        EXPECT_NEAR(moved / asked, 1.0f, 0.05f) << dx << ", " << dy;
+        EXPECT_NEAR(moved / asked, 1.0f, 0.1f) << dx << ", " << dy;
         const Vec3d a = stereographic(rotatedFrame(home, r), s.q()), b = stereographic(rotatedFrame(home, r), Quatd(-s.q()));
         EXPECT_NEAR(glm::length(a) * glm::length(b), 1.0, 1e-9);
     }

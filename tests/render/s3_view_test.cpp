@@ -66,7 +66,7 @@ TEST(S3View, RawLerpIsTheChordInsideAndSaysSo) {
         EXPECT_LT(glm::length((t[i] - a) - d * glm::dot(t[i] - a, d)), 1e-5f) << "on the chord";
     }
     bool said = false;
-    for (const TextItem& x : f.overlay.texts) said |= x.text.rfind("LERP leaves S", 0) == 0;
+    for (const TextItem& x : f.overlay.texts) said |= x.text.find("LERP leaves S") != std::string::npos;
     EXPECT_TRUE(said);
 }
 

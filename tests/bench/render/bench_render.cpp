@@ -68,12 +68,16 @@ Setup& setup() {
 }
 
 // One frame: build, draw, resolve, read back (readRawInto waits for the GL to finish). `edit` takes layers out of the frame.
-void frame(benchmark::State& state, const std::function<void(FrameData&)>& edit) {
+// views: a --views list instead of the default scene's.
+void frame(benchmark::State& state, const std::function<void(FrameData&)>& edit, const char* views = nullptr) {
     Setup& s = setup();
+    SceneState scene = s.scene;
+    std::string error;
+    if (views) scene.views = viewsFromList(views, scene.views, error).value();
     int i = 0;
     for (auto _ : state) {
-        s.scene.h = double(i++ % 60) / 59.0; // a --frames sequence's h values
-        FrameData f = buildFrame(s.scene, s.width, s.height);
+        scene.h = double(i++ % 60) / 59.0; // a --frames sequence's h values
+        FrameData f = buildFrame(scene, s.width, s.height);
         edit(f);
         s.target->bind();
         s.renderer->draw(f);
@@ -118,6 +122,9 @@ void noGraph(FrameData& f) {
 }
 
 void full(benchmark::State& st) { frame(st, [](FrameData&) {}); }
+// The S^3 view beside the scene, and the component curves too (--views).
+void withS3View(benchmark::State& st) { frame(st, [](FrameData&) {}, "scene,s3,graph"); }
+void withS3AndComponents(benchmark::State& st) { frame(st, [](FrameData&) {}, "scene,s3,graph,components"); }
 void withoutGraphPanel(benchmark::State& st) { frame(st, [](FrameData& f) { noGraph(f); }); }
 void withoutPanelFills(benchmark::State& st) { frame(st, [](FrameData& f) { f.overlay.rects.clear(); }); }
 void withoutPanelLines(benchmark::State& st) { frame(st, [](FrameData& f) { f.overlay.lines.clear(); }); }
@@ -204,6 +211,8 @@ double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(
 
 BENCHMARK(sequenceFrame)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK(full)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(withS3View)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
+BENCHMARK(withS3AndComponents)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK(withoutGraphPanel)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK(withoutPanelFills)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
 BENCHMARK(withoutPanelLines)->Unit(benchmark::kMillisecond)->UseRealTime()->ComputeStatistics("min", minimum);
