@@ -20,6 +20,8 @@ install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 if(SLERPVIZ_WITH_GL)
   install(DIRECTORY shaders/ DESTINATION ${SLERPVIZ_DATA_INSTALL_DIR}/shaders)
   install(DIRECTORY assets/lessons/ DESTINATION ${SLERPVIZ_DATA_INSTALL_DIR}/lessons)
+  # The JSON Schemas of the scene and deck formats, for editors and course scripts.
+  install(DIRECTORY assets/schema/ DESTINATION ${SLERPVIZ_DATA_INSTALL_DIR}/schema)
   install(FILES assets/airplane.obj assets/airplane.mtl DESTINATION ${SLERPVIZ_DATA_INSTALL_DIR})
   install(FILES assets/slerpviz.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
   install(FILES assets/slerpviz.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)

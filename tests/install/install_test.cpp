@@ -91,6 +91,7 @@ TEST_F(InstalledCopy, PutsEachFileWhereGnuInstallDirsSays) {
          {"bin/slerpviz", "share/slerpviz/shaders/mesh.vert", "share/slerpviz/shaders/imgui.frag",
           "share/slerpviz/airplane.obj", "share/slerpviz/airplane.mtl",
           "share/slerpviz/lessons/default.json", "share/slerpviz/lessons/lecture.json",
+          "share/slerpviz/schema/scene.schema.json", "share/slerpviz/schema/deck.schema.json",
           "share/applications/slerpviz.desktop", "share/icons/hicolor/scalable/apps/slerpviz.svg",
           "share/icons/hicolor/256x256/apps/slerpviz.png", "share/man/man1/slerpviz.1.gz",
           "share/doc/slerpviz/README.md"})
@@ -198,6 +199,7 @@ TEST_F(Package, TheDebHoldsTheProgramItsDataAndItsDependencies) {
     for (const char* f :
          {"./usr/bin/slerpviz", "./usr/share/slerpviz/shaders/mesh.vert",
           "./usr/share/slerpviz/lessons/default.json", "./usr/share/slerpviz/airplane.obj",
+          "./usr/share/slerpviz/schema/scene.schema.json",
           "./usr/share/applications/slerpviz.desktop",
           "./usr/share/icons/hicolor/scalable/apps/slerpviz.svg",
           "./usr/share/icons/hicolor/256x256/apps/slerpviz.png",
