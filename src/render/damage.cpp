@@ -227,10 +227,29 @@ std::optional<std::vector<PixelRect>> damagedRects(const FrameData& a, const Fra
     c.compare(a.ghosts, b.ghosts, model);
     c.compare(a.lines3d, b.lines3d, line3d);
     c.compare(a.markers3d, b.markers3d, marker3d);
-    // The S^3 view is drawn in its room only (scissored): any change there redraws the room.
+    // The S^3 view is drawn in its room only (scissored), by its own camera: with the same room,
+    // camera and reference, its lines and markers are compared as the scene's are (footprints
+    // through its camera: a step of h moves only its current-h dots); else the room is redrawn.
     if (!(a.s3 == b.s3)) {
-        for (const S3Drawing* v : {&a.s3, &b.s3})
-            if (v->visible) c.add(footprint(FilledRect{v->room, {}}));
+        const S3Drawing &va = a.s3, &vb = b.s3;
+        if (va.visible && vb.visible && va.room == vb.room && va.camera == vb.camera && va.grid == vb.grid &&
+            va.sphereAlpha == vb.sphereAlpha) {
+            FrameData seen; // what the footprints read: the size and the S^3 view's camera
+            seen.width = b.width;
+            seen.height = b.height;
+            seen.camera = vb.camera;
+            Collector inRoom{seen, seen, {}};
+            inRoom.compare(va.lines, vb.lines, line3d);
+            inRoom.compare(va.markers, vb.markers, marker3d);
+            const PixelRect room = footprint(FilledRect{vb.room, {}});
+            for (const PixelRect& r : inRoom.rects) // clipped to the room: nothing is drawn outside it
+                c.rects.push_back({std::max(r.x0, room.x0), std::max(r.y0, room.y0), std::min(r.x1, room.x1),
+                                   std::min(r.y1, room.y1)});
+            if (!inRoom.known) c.add(room);
+        } else {
+            for (const S3Drawing* v : {&va, &vb})
+                if (v->visible) c.add(footprint(FilledRect{v->room, {}}));
+        }
     }
     c.compare(a.overlay.rects, b.overlay.rects, rect);
     c.compare(a.overlay.lines, b.overlay.lines, line2d);

@@ -151,6 +151,17 @@ TEST(S3View, PartialRedrawsGiveTheWholeDrawsBytes) {
         over.bind();
         const auto redrawn = r.drawOver(&previous, next);
         partial += redrawn.has_value();
+        if (redrawn) {
+            // Inside the S3 room only what moved is redrawn (its current-h dots), not the room.
+            const RectPx& room = next.s3.room;
+            double inRoom = 0.0;
+            for (const PixelRect& d : *redrawn) {
+                const double dw = std::min<double>(d.x1, room.x1) - std::max<double>(d.x0, room.x0);
+                const double dh = std::min<double>(d.y1, room.y1) - std::max<double>(d.y0, room.y0);
+                if (dw > 0 && dh > 0) inRoom += dw * dh;
+            }
+            EXPECT_LT(inRoom, 0.25 * room.width() * room.height()) << "h " << s.h;
+        }
         const Image got = over.readback();
         whole.bind();
         r.draw(next);
