@@ -1,0 +1,74 @@
+// The window's frame drawn straight or through the redraw canvas, and read back
+// (window_canvas.hpp).
+#include "window_canvas.hpp"
+
+#include "render/renderer.hpp"
+
+#include <backends/imgui_impl_opengl3.h>
+#include <glad/gl.h>
+#include <imgui.h>
+
+#include <cstdlib>
+
+namespace slerpviz {
+
+namespace {
+
+// Draws f and the panels into the canvas, only where they changed, and copies it to the window.
+void drawChanges(RedrawCanvas& c, Renderer& renderer, FrameData&& f, int width, int height) {
+    if (!c.target || c.target->width() != width || c.target->height() != height) {
+        c.target = std::make_unique<OffscreenTarget>(width, height, 0);
+        c.drawn.reset();
+    }
+    c.target->bind();
+    ImDrawData* panels = ImGui::GetDrawData();
+    const SceneOverlay imgui{[&] { return c.panelsDrawn.changedSince(panels); },
+                             [&](const PixelRect* r) {
+                                 if (r)
+                                     renderImGuiWithin(panels, *r,
+                                                       ImGui_ImplOpenGL3_RenderDrawData);
+                                 else
+                                     ImGui_ImplOpenGL3_RenderDrawData(panels);
+                             }};
+    renderer.drawOver(c.drawn && !c.wholeFrames ? &*c.drawn : nullptr, f, &imgui);
+    c.panelsDrawn.remember(panels);
+    c.drawn = std::move(f);
+    c.target->blitTo(0);
+}
+
+// Reads the back buffer (the finished frame, ImGui included) as GL has it: bottom-up rows,
+// which the PNG encoder flips (and writes as opaque RGB).
+Image readBackBuffer(int width, int height) {
+    Image img;
+    img.width = width;
+    img.height = height;
+    img.bottomUp = true;
+    img.rgba.resize(size_t(width) * size_t(height) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_BACK);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+    return img;
+}
+
+} // namespace
+
+void setUpRedrawCanvas(RedrawCanvas& canvas, bool changesOnly) {
+    canvas.changesOnly = changesOnly;
+    canvas.wholeFrames = std::getenv("SLERPVIZ_WHOLE_FRAMES") != nullptr;
+}
+
+void drawWindowFrame(RedrawCanvas& canvas, Renderer& renderer, FrameData&& f, int width,
+                     int height) {
+    if (canvas.changesOnly) {
+        drawChanges(canvas, renderer, std::move(f), width, height);
+    } else {
+        renderer.draw(f);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    }
+}
+
+std::string saveBackBuffer(const std::string& path, ImageFormat format, int width, int height) {
+    return writeImageAtomic(path, readBackBuffer(width, height), format);
+}
+
+} // namespace slerpviz

@@ -1,0 +1,40 @@
+// The window's drawing of one frame, the scene and then the panels over it. On a CPU rasteriser
+// the frame is kept in an offscreen canvas, and each frame redraws only what changed since the
+// one before (the scene's items and the panels' triangles, as `render --frames` does), then is
+// copied to the window: playing h at 1080p costs a part of a frame instead of all of it.
+#pragma once
+
+#include "headless/image_file.hpp"
+#include "headless/imgui_diff.hpp"
+#include "headless/offscreen.hpp"
+#include "render/frame.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace slerpviz {
+
+class Renderer;
+
+struct RedrawCanvas {
+    bool changesOnly = false; // draw through the canvas, only what changed (else straight, whole)
+    bool wholeFrames = false; // SLERPVIZ_WHOLE_FRAMES=1: through the canvas but whole (to compare)
+    std::unique_ptr<OffscreenTarget> target;
+    std::optional<FrameData> drawn; // what the target holds
+    ImGuiDrawDiff panelsDrawn;      // the panels the target holds
+};
+
+// Sets changesOnly as given and wholeFrames from the environment.
+void setUpRedrawCanvas(RedrawCanvas& canvas, bool changesOnly);
+
+// Draws f and then ImGui's draw data (ImGui::Render() done) into the window's framebuffer:
+// straight, or through the canvas where either changed. width x height: the framebuffer.
+void drawWindowFrame(RedrawCanvas& canvas, Renderer& renderer, FrameData&& f, int width,
+                     int height);
+
+// The window's last frame (the back buffer, panels included) written to path in format.
+// Returns an error message, empty on success.
+std::string saveBackBuffer(const std::string& path, ImageFormat format, int width, int height);
+
+} // namespace slerpviz
