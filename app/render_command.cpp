@@ -438,7 +438,7 @@ int runRenderCommand(int argc, char** argv) {
         if (!app.count("--msaa")) msaa = frames > 0 && isSoftwareRasterizer() ? 0 : 4;
         s.target = std::make_unique<OffscreenTarget>(width, height, msaa);
         if (std::getenv("SLERPVIZ_VERBOSE")) std::fprintf(stderr, "slerpviz render: %dx%d, %d samples\n", width, height, s.target->samples());
-        if (scene.showUi) s.ui = std::make_unique<HeadlessUi>(*s.context, scene, shaderDir());
+        if (scene.showUi) s.ui = std::make_unique<HeadlessUi>(scene, shaderDir());
         s.frames.emplace(*s.renderer, *s.target, s.ui.get());
         if (s.ui && f.tab && !deck) s.ui->showReadouts(int(*f.tab), false);
 

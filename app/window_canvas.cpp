@@ -2,9 +2,9 @@
 // (window_canvas.hpp).
 #include "window_canvas.hpp"
 
+#include "headless/imgui_draw_gl.hpp"
 #include "render/renderer.hpp"
 
-#include <backends/imgui_impl_opengl3.h>
 #include <glad/gl.h>
 #include <imgui.h>
 
@@ -15,7 +15,8 @@ namespace slerpviz {
 namespace {
 
 // Draws f and the panels into the canvas, only where they changed, and copies it to the window.
-void drawChanges(RedrawCanvas& c, Renderer& renderer, FrameData&& f, int width, int height) {
+void drawChanges(RedrawCanvas& c, Renderer& renderer, ImGuiDrawGl& gl, FrameData&& f, int width,
+                 int height) {
     if (!c.target || c.target->width() != width || c.target->height() != height) {
         c.target = std::make_unique<OffscreenTarget>(width, height, 0);
         c.drawn.reset();
@@ -24,11 +25,9 @@ void drawChanges(RedrawCanvas& c, Renderer& renderer, FrameData&& f, int width, 
     ImDrawData* panels = ImGui::GetDrawData();
     const SceneOverlay imgui{[&] { return c.panelsDrawn.changedSince(panels); },
                              [&](const PixelRect* r) {
-                                 if (r)
-                                     renderImGuiWithin(panels, *r,
-                                                       ImGui_ImplOpenGL3_RenderDrawData);
-                                 else
-                                     ImGui_ImplOpenGL3_RenderDrawData(panels);
+                                 auto render = [&](ImDrawData* d) { gl.render(d); };
+                                 if (r) renderImGuiWithin(panels, *r, render);
+                                 else render(panels);
                              }};
     renderer.drawOver(c.drawn && !c.wholeFrames ? &*c.drawn : nullptr, f, &imgui);
     c.panelsDrawn.remember(panels);
@@ -57,13 +56,13 @@ void setUpRedrawCanvas(RedrawCanvas& canvas, bool changesOnly) {
     canvas.wholeFrames = std::getenv("SLERPVIZ_WHOLE_FRAMES") != nullptr;
 }
 
-void drawWindowFrame(RedrawCanvas& canvas, Renderer& renderer, FrameData&& f, int width,
-                     int height) {
+void drawWindowFrame(RedrawCanvas& canvas, Renderer& renderer, ImGuiDrawGl& panels, FrameData&& f,
+                     int width, int height) {
     if (canvas.changesOnly) {
-        drawChanges(canvas, renderer, std::move(f), width, height);
+        drawChanges(canvas, renderer, panels, std::move(f), width, height);
     } else {
         renderer.draw(f);
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        panels.render(ImGui::GetDrawData());
     }
 }
 

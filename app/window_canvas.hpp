@@ -16,6 +16,7 @@
 namespace slerpviz {
 
 class Renderer;
+struct ImGuiDrawGl;
 
 struct RedrawCanvas {
     bool changesOnly = false; // draw through the canvas, only what changed (else straight, whole)
@@ -28,10 +29,11 @@ struct RedrawCanvas {
 // Sets changesOnly as given and wholeFrames from the environment.
 void setUpRedrawCanvas(RedrawCanvas& canvas, bool changesOnly);
 
-// Draws f and then ImGui's draw data (ImGui::Render() done) into the window's framebuffer:
-// straight, or through the canvas where either changed. width x height: the framebuffer.
-void drawWindowFrame(RedrawCanvas& canvas, Renderer& renderer, FrameData&& f, int width,
-                     int height);
+// Draws f and then ImGui's draw data (ImGui::Render() done, drawn by panels) into the window's
+// framebuffer: straight, or through the canvas where either changed. width x height: the
+// framebuffer.
+void drawWindowFrame(RedrawCanvas& canvas, Renderer& renderer, ImGuiDrawGl& panels, FrameData&& f,
+                     int width, int height);
 
 // The window's last frame (the back buffer, panels included) written to path in format.
 // Returns an error message, empty on success.

@@ -4,6 +4,7 @@
 #include "cli_common.hpp"
 #include "exit_codes.hpp"
 
+#include "headless/imgui_draw_gl.hpp"
 #include "headless/library_pin.hpp"
 #include "io/files.hpp"
 #include "render/font_lookup.hpp"
@@ -13,7 +14,6 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
-#include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
 #include <unistd.h>
@@ -33,12 +33,11 @@ void glfwErrorCallback(int code, const char* description) {
     std::fprintf(stderr, "slerpviz: GLFW error %d: %s\n", code, description);
 }
 
-// Rebuilds the font atlas at the panels' scale for this framebuffer and re-uploads it (ImGui's
-// GL3 backend keeps one texture), and restyles.
-void rebuildFonts(const SceneState& s, UiState& ui, int fbW, int fbH) {
-    buildUiFonts(s, ui, fbW, fbH);
-    ImGui_ImplOpenGL3_DestroyFontsTexture();
-    ImGui_ImplOpenGL3_CreateFontsTexture();
+// Rebuilds the font atlas at the panels' scale for this framebuffer and re-uploads it, and
+// restyles.
+void rebuildFonts(WindowApp& app, int fbW, int fbH) {
+    buildUiFonts(app.scene, app.ui, fbW, fbH);
+    app.panelsGl->uploadFonts();
 }
 
 void toggleFullscreen(WindowApp& app) {
@@ -139,7 +138,7 @@ int openGlWindow(WindowApp& app) {
     return -1;
 }
 
-// ImGui's context, its saved layout, its GLFW and OpenGL3 backends, and the fonts.
+// ImGui's context, its saved layout and its GLFW backend (its renderer: startRenderer).
 void startImGui(WindowApp& app) {
     IMGUI_CHECKVERSION();
     useThrowingImGuiAllocator();
@@ -157,15 +156,16 @@ void startImGui(WindowApp& app) {
     }
     ImGui_ImplGlfw_InitForOpenGL(app.window, true);
     installKeyCallback(app.window, app.ui);
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-    int fbW = 1, fbH = 1;
-    glfwGetFramebufferSize(app.window, &fbW, &fbH);
-    rebuildFonts(app.scene, app.ui, fbW, fbH);
 }
 
-// The renderer and its model. Returns an exit code, kExitOk when it is set up.
+// The renderers (the panels' with their fonts, the scene's with its model). Returns an exit
+// code, kExitOk when they are set up.
 int startRenderer(WindowApp& app) {
     try {
+        app.panelsGl = std::make_unique<ImGuiDrawGl>();
+        int fbW = 1, fbH = 1;
+        glfwGetFramebufferSize(app.window, &fbW, &fbH);
+        rebuildFonts(app, fbW, fbH);
         const std::string& path = app.scene.modelPath;
         const ModelLoad model = loadObjModel(path.empty() ? defaultModelPath() : path);
         if (!model.ok) throw RenderError(model.error);
@@ -191,7 +191,6 @@ double advanceClock(WindowApp& app) {
 // ImGui's frame: the panels, the mouse over the view, the deck's presenter; ends in
 // ImGui::Render().
 void runUi(WindowApp& app, double dt, int fbW, int fbH) {
-    ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     app.ui.fullscreen = app.fullscreen;
@@ -210,7 +209,7 @@ void runUi(WindowApp& app, double dt, int fbW, int fbH) {
 bool drawFrame(WindowApp& app, int fbW, int fbH) {
     try {
         const int w = std::max(fbW, 1), h = std::max(fbH, 1);
-        drawWindowFrame(app.canvas, *app.renderer, buildFrame(app.scene, w, h), w, h);
+        drawWindowFrame(app.canvas, *app.renderer, *app.panelsGl, buildFrame(app.scene, w, h), w, h);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "slerpviz window: drawing failed: %s\n", e.what());
         app.exitCode = kExitSoftware;
@@ -318,7 +317,7 @@ bool stepWindowFrame(WindowApp& app) {
     int fbW = 1, fbH = 1;
     glfwGetFramebufferSize(app.window, &fbW, &fbH);
     if (uiFontsOutOfDate(app.scene, app.ui, fbW, fbH)) {
-        rebuildFonts(app.scene, app.ui, fbW, fbH);
+        rebuildFonts(app, fbW, fbH);
         app.canvas.drawn.reset(); // new glyphs may sit at the old ones' places: draw it whole
     }
     const double dt = advanceClock(app);
@@ -343,7 +342,7 @@ int shutdownWindowApp(WindowApp& app) {
             std::fprintf(stderr, "slerpviz: final scene not saved: %s\n", err.c_str());
     app.canvas.target.reset(); // GL objects: before the context goes
     app.renderer.reset();
-    ImGui_ImplOpenGL3_Shutdown();
+    app.panelsGl.reset();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
     glfwDestroyWindow(app.window);

@@ -11,6 +11,7 @@
 #include "window_input.hpp"
 #include "window_settings.hpp"
 
+#include "headless/imgui_draw_gl.hpp"
 #include "render/renderer.hpp"
 #include "ui/panels.hpp"
 #include "ui/presenter.hpp"
@@ -50,6 +51,7 @@ struct WindowApp {
     GLFWwindow* window = nullptr;
     std::string iniPath; // the panels' layout (imgui.ini), read and written by us
     std::unique_ptr<Renderer> renderer;
+    std::unique_ptr<ImGuiDrawGl> panelsGl; // the panels' renderer (the headless images' too)
     RedrawCanvas canvas;
     bool fullscreen = false;
     ViewInput view;

@@ -31,7 +31,7 @@ private:
 };
 
 // Calls render(d) with every command's clip rectangle narrowed to `within` (an empty one is
-// skipped by ImGui's OpenGL3 backend and by ours), then puts them back.
+// skipped by imgui_draw_gl.hpp, as by ImGui's OpenGL3 backend), then puts them back.
 void renderImGuiWithin(ImDrawData* d, const PixelRect& within, const std::function<void(ImDrawData*)>& render);
 
 } // namespace slerpviz

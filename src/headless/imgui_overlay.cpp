@@ -6,7 +6,6 @@
 #include "render/gl_util.hpp"
 #include "ui/panels.hpp"
 
-#include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
 #include <cfloat>
@@ -21,7 +20,7 @@ struct HeadlessUi::State {
 };
 
 
-HeadlessUi::HeadlessUi(const HeadlessContext& context, const SceneState& s, const std::string& shaderDir)
+HeadlessUi::HeadlessUi(const SceneState& s, const std::string& shaderDir)
     : state_(std::make_unique<State>()) {
     IMGUI_CHECKVERSION();
     useThrowingImGuiAllocator();
@@ -32,12 +31,7 @@ HeadlessUi::HeadlessUi(const HeadlessContext& context, const SceneState& s, cons
     // The fonts are built in build(), at the scale of the image's size.
     state_->ui.keyboardShortcuts = false;
     (void)s;
-    if (context.backend() == HeadlessBackend::Egl) {
-        official_ = ImGui_ImplOpenGL3_Init("#version 330 core");
-        if (!official_) throw RenderError("ImGui's OpenGL3 backend could not start on the EGL context");
-    } else {
-        own_ = std::make_unique<ImGuiDrawGl>(shaderDir);
-    }
+    gl_ = std::make_unique<ImGuiDrawGl>(shaderDir);
 }
 
 void HeadlessUi::showReadouts(int tab, bool homeworkAnswer) {
@@ -46,8 +40,7 @@ void HeadlessUi::showReadouts(int tab, bool homeworkAnswer) {
 }
 
 HeadlessUi::~HeadlessUi() {
-    if (official_) ImGui_ImplOpenGL3_Shutdown();
-    own_.reset();
+    gl_.reset();
     ImGui::DestroyContext(state_->context);
 }
 
@@ -66,17 +59,11 @@ void HeadlessUi::build(SceneState& s, int width, int height) {
     io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
     if (uiFontsOutOfDate(s, state_->ui, width, height)) {
         buildUiFonts(s, state_->ui, width, height);
-        if (official_) {
-            ImGui_ImplOpenGL3_DestroyFontsTexture();
-            ImGui_ImplOpenGL3_CreateFontsTexture();
-        } else {
-            own_->uploadFonts();
-        }
+        gl_->uploadFonts();
         state_->built = false; // new glyphs: nothing drawn before can be kept
     }
     // Auto-sized windows take their size on the second frame; the third is the one drawn.
     for (int i = 0; i < 3; ++i) {
-        if (official_) ImGui_ImplOpenGL3_NewFrame();
         ImGui::NewFrame();
         drawPanels(s, state_->ui);
         ImGui::Render();
@@ -94,10 +81,7 @@ void HeadlessUi::render(const PixelRect* within) {
     ImGui::SetCurrentContext(state_->context);
     ImDrawData* d = ImGui::GetDrawData();
     if (!d) return;
-    auto renderData = [&](ImDrawData* data) {
-        if (official_) ImGui_ImplOpenGL3_RenderDrawData(data);
-        else own_->render(data);
-    };
+    auto renderData = [&](ImDrawData* data) { gl_->render(data); };
     if (within) renderImGuiWithin(d, *within, renderData);
     else renderData(d);
     SLERPVIZ_GL_CHECK();

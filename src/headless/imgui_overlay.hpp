@@ -1,12 +1,8 @@
 // The app's ImGui panels drawn into a headless frame, so that an image shows what the window
-// shows. No platform backend: display size and time step are set by hand. The renderer backend
-// is ImGui's OpenGL3 backend where it can reach the context (EGL: GLVND's libGL.so.1 dispatches
-// to it), and imgui_draw_gl.hpp's small renderer through glad where it cannot (OSMesa: the
-// backend's loader only knows libGL.so.1 + glXGetProcAddressARB, whose stubs do not reach an
-// OSMesa context, so ImGui_ImplOpenGL3_Init fails there).
+// shows. No platform backend: display size and time step are set by hand. The renderer is the
+// window's, imgui_draw_gl.hpp, on every context.
 #pragma once
 
-#include "context.hpp"
 #include "render/damage.hpp"
 #include "scene/scene.hpp"
 
@@ -22,7 +18,7 @@ struct ImGuiDrawGl; // imgui_draw_gl.hpp
 class HeadlessUi {
 public:
     // Creates the ImGui context, fonts (src/ui loadFonts) and style. Throws RenderError.
-    HeadlessUi(const HeadlessContext& context, const SceneState& s, const std::string& shaderDir);
+    HeadlessUi(const SceneState& s, const std::string& shaderDir);
     ~HeadlessUi();
     HeadlessUi(const HeadlessUi&) = delete;
     HeadlessUi& operator=(const HeadlessUi&) = delete;
@@ -40,7 +36,6 @@ public:
     std::optional<std::vector<PixelRect>> changedSinceRendered() const;
     void render(const PixelRect* within = nullptr);
     void rendered();
-    bool usesOfficialBackend() const { return official_; }
     // The readouts tab shown from the next build() on (0 Live, 1 Equivalence, 2 Homework), and
     // whether the homework's answer is shown: what a lesson step or --tab asks for.
     void showReadouts(int tab, bool homeworkAnswer);
@@ -48,8 +43,7 @@ public:
 private:
     struct State;
     std::unique_ptr<State> state_;
-    std::unique_ptr<ImGuiDrawGl> own_;
-    bool official_ = false;
+    std::unique_ptr<ImGuiDrawGl> gl_;
 };
 
 } // namespace slerpviz

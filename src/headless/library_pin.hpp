@@ -1,7 +1,7 @@
 // Keeps the GL libraries and drivers loaded until the process exits.
 //
 // Mesa dlcloses its DRI driver (swrast_dri.so, llvmpipe) at eglTerminate; GLFW (glfwTerminate)
-// and ImGui's OpenGL3 loader (shutdown) dlclose libGL.so.1. What those allocated then belongs to
+// dlcloses libGL.so.1. What those allocated then belongs to
 // an unloaded, nameless module, so LeakSanitizer can neither symbolise it nor match it against the
 // drivers' suppressions (tests/sanitizer/lsan.supp), and reports it as a leak of ours. One extra
 // reference to each, never released, keeps the modules mapped and named. Call it before the

@@ -186,7 +186,7 @@ void useThrowingImGuiAllocator();
 
 // Builds the font atlas: DejaVu Sans at 16 px * scale (rasterised at that size, not stretched).
 // Clears io.Fonts first. Falls back to ImGui's built-in font (at its size) and returns false when
-// the TTF is missing. The caller re-uploads the atlas texture (ImGui_ImplOpenGL3_*FontsTexture).
+// the TTF is missing. The caller re-uploads the atlas texture (ImGuiDrawGl::uploadFonts).
 bool loadFonts(float scale);
 // The theme's style (dark, light or high contrast; colours from render/palette.hpp), sizes scaled
 // by scale. Resets the style first.

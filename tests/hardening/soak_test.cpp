@@ -63,7 +63,7 @@ protected:
 TEST_F(Soak, TwoThousandFramesWithoutGrowthOrGlError) {
     OffscreenTarget target(kW, kH, 4);
     SceneState scene = presetScene(1);
-    HeadlessUi ui(*ctx.context, scene, "");
+    HeadlessUi ui(scene, "");
 
     long afterWarmup = 0, peak = 0;
     for (int i = 0; i < kFrames; ++i) {
@@ -110,7 +110,7 @@ TEST_F(Soak, TwoThousandFramesWithoutGrowthOrGlError) {
 TEST_F(Soak, TwoThousandSequenceFramesThroughTheFrameWriter) {
     OffscreenTarget target(kW, kH, 0);
     SceneState scene = presetScene(1);
-    HeadlessUi ui(*ctx.context, scene, "");
+    HeadlessUi ui(scene, "");
     FrameSequence frames(*renderer, target, &ui);
     char tmpl[] = "/tmp/slerpviz_soak_XXXXXX";
     ASSERT_NE(mkdtemp(tmpl), nullptr);

@@ -177,8 +177,7 @@ TEST_F(RenderCli, SequencesOnACpuRasteriserGoWithoutMultisampling) {
 // A sequence draws each frame over the one before, only where they differ, and one encoder
 // thread redoes only that part of the PNG: its PNGs are the single images of the same h, byte
 // for byte (no multisampling on either side); so are those of two encoder threads (whole PNGs),
-// and those with the panels (redrawn where they or the scene changed), through ImGui's OpenGL3
-// backend (EGL) and the project's own ImGui renderer (OSMesa).
+// and those with the panels (redrawn where they or the scene changed), on EGL and on OSMesa.
 TEST_F(RenderCli, SequenceFramesAreTheSingleImagesOfTheirH) {
     requireGl();
     struct Case {
