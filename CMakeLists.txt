@@ -1,8 +1,10 @@
 cmake_minimum_required(VERSION 3.25)
 project(slerpviz VERSION 0.1.0 LANGUAGES C CXX)
 
-# Layers, arrows pointing one way: io (files, messages) and core (math) <- scene (state + files) <- render (GL) <- ui (ImGui)
-# <- app (window, CLI). headless (EGL/OSMesa contexts) sits beside the window code.
+# Layers, arrows pointing one way: io (files, messages) and core (math) <- scene (state + files)
+# <- render (frame: what is drawn, no GL; render: GL) <- ui (ImGui panels) <- context (headless GL
+# contexts), output (image files, videos) and headless (the panels over a headless frame) <- app
+# (window, CLI).
 option(SLERPVIZ_WITH_GL "Build renderer, headless renderer and app (off: core and its tests only)" ON)
 option(SLERPVIZ_BUILD_TESTS "Build the tests" ON)
 option(SLERPVIZ_BUILD_BENCHMARKS "Build the benchmarks" ON)
@@ -44,6 +46,8 @@ if(SLERPVIZ_WITH_GL)
   include(cmake/Glad.cmake)
   add_subdirectory(src/render)
   add_subdirectory(src/ui)
+  add_subdirectory(src/context)
+  add_subdirectory(src/output)
   add_subdirectory(src/headless)
 endif()
 

@@ -12,10 +12,11 @@ add_executable(slerpviz main.cpp)
 target_link_libraries(slerpviz PRIVATE slerpviz_cli slerpviz_warnings)
 
 if(SLERPVIZ_WITH_GL)
-  target_sources(slerpviz PRIVATE frame_pattern.cpp output_format.cpp program_pipe.cpp progress.cpp
+  target_sources(slerpviz PRIVATE frame_pattern.cpp output_format.cpp progress.cpp
                  render_command.cpp window_command.cpp window_loop.cpp window_input.cpp
                  window_canvas.cpp window_settings.cpp)
-  target_link_libraries(slerpviz PRIVATE slerpviz_render slerpviz_headless slerpviz_ui glfw)
+  target_link_libraries(slerpviz PRIVATE slerpviz_render slerpviz_headless slerpviz_ui
+                        slerpviz_context slerpviz_output glfw)
 else()
   target_sources(slerpviz PRIVATE no_gl_commands.cpp)
 endif()

@@ -4,7 +4,7 @@
 // window's --screenshot.
 #pragma once
 
-#include "headless/image_file.hpp"
+#include "output/image_file.hpp"
 
 #include <string>
 

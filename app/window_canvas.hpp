@@ -4,9 +4,9 @@
 // copied to the window: playing h at 1080p costs a part of a frame instead of all of it.
 #pragma once
 
-#include "headless/image_file.hpp"
-#include "headless/imgui_diff.hpp"
-#include "headless/offscreen.hpp"
+#include "output/image_file.hpp"
+#include "render/imgui_diff.hpp"
+#include "render/offscreen.hpp"
 #include "render/frame.hpp"
 
 #include <memory>

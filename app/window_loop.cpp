@@ -4,8 +4,8 @@
 #include "cli_common.hpp"
 #include "exit_codes.hpp"
 
+#include "context/library_pin.hpp"
 #include "headless/imgui_draw_gl.hpp"
-#include "headless/library_pin.hpp"
 #include "io/files.hpp"
 #include "render/font_lookup.hpp"
 #include "scene/scene_io.hpp"

@@ -29,7 +29,7 @@ if(SLERPVIZ_WITH_GL)
 endif()
 
 # The Debian package. Depends: what dpkg-shlibdeps finds the executable linked against, plus what
-# it opens at run time: libEGL and libOSMesa are dlopened (src/headless/backends.cpp), Mesa's
+# it opens at run time: libEGL and libOSMesa are dlopened (src/context/backends.cpp), Mesa's
 # software rasteriser draws where there is no GPU driver, DejaVu Sans is the font asked for.
 set(CPACK_PACKAGE_NAME slerpviz)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})

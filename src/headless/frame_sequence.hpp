@@ -5,7 +5,7 @@
 #pragma once
 
 #include "imgui_overlay.hpp"
-#include "offscreen.hpp"
+#include "render/offscreen.hpp"
 
 #include "render/frame.hpp"
 #include "render/renderer.hpp"

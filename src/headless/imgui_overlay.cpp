@@ -1,7 +1,7 @@
 // HeadlessUi: ImGui frames with no platform backend.
 #include "imgui_overlay.hpp"
 
-#include "imgui_diff.hpp"
+#include "render/imgui_diff.hpp"
 #include "imgui_draw_gl.hpp"
 #include "render/gl_util.hpp"
 #include "ui/panels.hpp"

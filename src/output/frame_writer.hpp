@@ -6,7 +6,7 @@
 #pragma once
 
 #include "image_file.hpp"
-#include "offscreen.hpp"
+#include "render/image.hpp"
 
 #include <condition_variable>
 #include <deque>

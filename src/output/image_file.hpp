@@ -3,7 +3,7 @@
 // file is written atomically (writeFileAtomic).
 #pragma once
 
-#include "offscreen.hpp"
+#include "render/image.hpp"
 #include "png.hpp"
 
 #include <cstdint>

@@ -1,7 +1,7 @@
 // PNG encoding (RowDeflater for the deflate stream, libdeflate's CRC) + mkstemp + rename.
 #include "png.hpp"
 
-#include "scene/scene_io.hpp"
+#include "io/output_file.hpp"
 
 #include <libdeflate.h>
 
@@ -138,8 +138,8 @@ const std::vector<std::uint8_t>& PngEncoder::encode(const Image& img) {
 }
 
 std::string writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-    // The project's one atomic writer (scene_io), without fsync: a sequence writes many frames,
-    // and the rename alone keeps anyone from seeing a half-written image.
+    // The project's one atomic writer (io/output_file.hpp), without fsync: a sequence writes many
+    // frames, and the rename alone keeps anyone from seeing a half-written image.
     return writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
                            /*sync=*/false);
 }

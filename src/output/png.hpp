@@ -2,7 +2,7 @@
 // failed or interrupted write never leaves a partial image under the target name.
 #pragma once
 
-#include "offscreen.hpp"
+#include "render/image.hpp"
 #include "row_deflate.hpp"
 
 #include <cstdint>

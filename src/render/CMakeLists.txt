@@ -1,10 +1,12 @@
-# The scene renderer: GL 3.3 core through glad. Draws into the bound framebuffer; no context,
-# window or ImGui here. frame/camera/palette/model/text/line_mesh/damage are GL-free (tests use them directly).
+# The scene renderer, in two targets.
+# slerpviz_frame: what a frame shows, computed without GL: the layout, the camera, the palette, the
+# frame's items (frame.cpp), damage, line meshes, the model, text layout and the font, the image
+# read back. The panels (src/ui) and the GL-free tests use it alone: they do not link glad.
 find_package(tinyobjloader REQUIRED)
 find_package(Fontconfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-add_library(slerpviz_render STATIC
+add_library(slerpviz_frame STATIC
   frame.cpp
   layout.cpp
   damage.cpp
@@ -12,10 +14,25 @@ add_library(slerpviz_render STATIC
   model.cpp
   text.cpp
   font_lookup.cpp
+  image.cpp)
+target_include_directories(slerpviz_frame PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(slerpviz_frame
+  PUBLIC slerpviz_scene slerpviz_core
+  PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB Fontconfig::Fontconfig slerpviz_warnings)
+
+# slerpviz_render: GL 3.3 core through glad. Draws a frame into the bound framebuffer, or into an
+# offscreen target; no context or window here. The ImGui draw diff needs ImGui's types, not GL:
+# it sits here as the renderer's partner in redrawing only what changed.
+add_library(slerpviz_render STATIC
   gl_util.cpp
   shader.cpp
-  renderer.cpp)
+  renderer.cpp
+  offscreen.cpp
+  imgui_diff.cpp)
 target_include_directories(slerpviz_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# ImGui's headers are third-party: SYSTEM keeps our warning flags off them.
+get_target_property(_render_imgui_inc PkgConfig::IMGUI INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(slerpviz_render SYSTEM PRIVATE ${_render_imgui_inc})
 target_link_libraries(slerpviz_render
-  PUBLIC slerpviz_scene slerpviz_core glad_gl
-  PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB Fontconfig::Fontconfig slerpviz_warnings)
+  PUBLIC slerpviz_frame glad_gl
+  PRIVATE PkgConfig::IMGUI slerpviz_warnings)

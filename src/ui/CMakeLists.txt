@@ -6,5 +6,5 @@ target_include_directories(slerpviz_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # ImGui's headers are third-party: SYSTEM keeps our warning flags off them.
 get_target_property(_imgui_inc PkgConfig::IMGUI INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(slerpviz_ui SYSTEM PUBLIC ${_imgui_inc})
-target_link_libraries(slerpviz_ui PUBLIC PkgConfig::IMGUI slerpviz_scene slerpviz_core slerpviz_render
+target_link_libraries(slerpviz_ui PUBLIC PkgConfig::IMGUI slerpviz_scene slerpviz_core slerpviz_frame
                       PRIVATE slerpviz_warnings)

@@ -1,12 +1,12 @@
 // Soak: one process draws 2,000 headless frames (scene and ImGui panels) while h and the visible
 // methods change every frame. Resident memory must not grow past a small bound after warm-up, and
 // GL must raise no error. What a teacher's hour-long session in front of a class does, compressed.
-#include "headless/context.hpp"
+#include "context/context.hpp"
 #include "headless/frame_sequence.hpp"
-#include "headless/frame_writer.hpp"
-#include "headless/png.hpp"
+#include "output/frame_writer.hpp"
+#include "output/png.hpp"
 #include "headless/imgui_overlay.hpp"
-#include "headless/offscreen.hpp"
+#include "render/offscreen.hpp"
 #include "render/frame.hpp"
 #include "render/model.hpp"
 #include "render/renderer.hpp"

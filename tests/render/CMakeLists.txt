@@ -6,7 +6,7 @@ pkg_check_modules(TDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 add_executable(render_gl_tests gl_env.cpp damage_test.cpp geometry_test.cpp golden_test.cpp imgui_draw_gl_test.cpp line_mesh_test.cpp renderer_test.cpp s3_view_test.cpp
                sequence_render_test.cpp)
-target_link_libraries(render_gl_tests PRIVATE slerpviz_headless slerpviz_render slerpviz_scene GTest::gtest_main
+target_link_libraries(render_gl_tests PRIVATE slerpviz_headless slerpviz_output slerpviz_render slerpviz_scene GTest::gtest_main
                       PkgConfig::TSTB PkgConfig::TDEFLATE slerpviz_warnings)
 target_compile_definitions(render_gl_tests PRIVATE
   SLERPVIZ_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
@@ -28,7 +28,7 @@ gtest_discover_tests(render_cli_tests PROPERTIES LABELS gl TIMEOUT 120)
 
 # The PNG encoder's deflater (no GL): decoded by stb_image's and libdeflate's inflate.
 add_executable(row_deflate_tests row_deflate_test.cpp)
-target_link_libraries(row_deflate_tests PRIVATE slerpviz_headless GTest::gtest_main PkgConfig::TSTB PkgConfig::TDEFLATE
+target_link_libraries(row_deflate_tests PRIVATE slerpviz_output GTest::gtest_main PkgConfig::TSTB PkgConfig::TDEFLATE
                       slerpviz_warnings)
 gtest_discover_tests(row_deflate_tests PROPERTIES TIMEOUT 120)
 
@@ -43,7 +43,7 @@ gtest_discover_tests(theme_render_tests PROPERTIES LABELS gl TIMEOUT 120)
 # The font: DejaVu Sans through fontconfig, its fallbacks and refusals (no GL). Label install: what
 # a copy on another machine needs to find.
 add_executable(font_lookup_tests font_lookup_test.cpp)
-target_link_libraries(font_lookup_tests PRIVATE slerpviz_render GTest::gtest_main slerpviz_warnings)
+target_link_libraries(font_lookup_tests PRIVATE slerpviz_frame GTest::gtest_main slerpviz_warnings)
 gtest_discover_tests(font_lookup_tests PROPERTIES LABELS install TIMEOUT 60 DISCOVERY_TIMEOUT 30)
 
 # README's command-line examples run as written (label gl: render needs a context).

@@ -3,8 +3,8 @@
 // missing context fails the test; elsewhere it skips it.
 #pragma once
 
-#include "headless/context.hpp"
-#include "headless/offscreen.hpp"
+#include "context/context.hpp"
+#include "render/offscreen.hpp"
 #include "render/renderer.hpp"
 
 #include <gtest/gtest.h>

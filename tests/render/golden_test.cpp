@@ -6,7 +6,7 @@
 // On failure the rendered image and a diff image (|a - b| x 8) are written to the build directory.
 #include "gl_env.hpp"
 
-#include "headless/png.hpp"
+#include "output/png.hpp"
 #include "scene/deck.hpp"
 
 #include <cstdlib>

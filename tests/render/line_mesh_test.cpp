@@ -2,7 +2,7 @@
 // the eye, and the coverage rule, both as computed here and as the shader draws it.
 #include "gl_env.hpp"
 
-#include "headless/png.hpp"
+#include "output/png.hpp"
 #include "render/line_mesh.hpp"
 
 #include <glm/ext/matrix_clip_space.hpp>

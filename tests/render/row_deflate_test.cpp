@@ -1,7 +1,7 @@
 // RowDeflater against two independent decoders (stb_image's inflate and libdeflate's), on inputs
 // that take each of its paths: matches from the row above and the pixel to the left, literals,
 // stored blocks, many blocks, Huffman codes that must be length-limited, and the edge sizes.
-#include "headless/row_deflate.hpp"
+#include "output/row_deflate.hpp"
 
 #include <gtest/gtest.h>
 #include <libdeflate.h>

@@ -1,6 +1,6 @@
 # Render benchmarks (programs, not tests). Add with: if(SLERPVIZ_WITH_GL) add_subdirectory(render)
 add_executable(bench_minimal_egl bench_minimal_egl.cpp)
-target_link_libraries(bench_minimal_egl PRIVATE slerpviz_headless slerpviz_warnings)
+target_link_libraries(bench_minimal_egl PRIVATE slerpviz_context slerpviz_output slerpviz_render slerpviz_warnings)
 
 # Per-frame cost of a --frames sequence (1920x1080, 60 frames, 5 runs; see frames_bench.sh for
 # SIZE, FRAMES, RUNS). Not part of `all`, never run by ctest.
@@ -15,5 +15,5 @@ add_custom_target(bench_frames
 find_package(benchmark REQUIRED)
 add_executable(bench_render bench_render.cpp)
 pkg_check_modules(BDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
-target_link_libraries(bench_render PRIVATE slerpviz_headless slerpviz_render benchmark::benchmark PkgConfig::BDEFLATE
+target_link_libraries(bench_render PRIVATE slerpviz_headless slerpviz_output slerpviz_render benchmark::benchmark PkgConfig::BDEFLATE
                       slerpviz_warnings)

@@ -1,9 +1,9 @@
 // Yardstick for `slerpviz render`: the same EGL context and offscreen target, one clear, readback
 // and PNG of 1280x720, nothing drawn. A cold render minus this is the cost of the scene itself.
 // Usage: bench_minimal_egl OUT.png
-#include "headless/context.hpp"
-#include "headless/offscreen.hpp"
-#include "headless/png.hpp"
+#include "context/context.hpp"
+#include "render/offscreen.hpp"
+#include "output/png.hpp"
 
 #include <cstdio>
 

@@ -9,10 +9,10 @@
 //       --benchmark_report_aggregates_only=true (--benchmark_filter=full: the whole frame only)
 // env: SLERPVIZ_BENCH_SIZE (1920x1080), SLERPVIZ_BENCH_MSAA (0), SLERPVIZ_BENCH_BACKEND (auto,
 // egl or osmesa).
-#include "headless/context.hpp"
-#include "headless/offscreen.hpp"
-#include "headless/png.hpp"
-#include "headless/row_deflate.hpp"
+#include "context/context.hpp"
+#include "render/offscreen.hpp"
+#include "output/png.hpp"
+#include "output/row_deflate.hpp"
 #include "render/frame.hpp"
 #include "render/renderer.hpp"
 

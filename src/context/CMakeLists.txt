@@ -1,0 +1,6 @@
+# Headless GL contexts: EGL (a GPU, or Mesa's llvmpipe through the surfaceless platform) and
+# OSMesa, both dlopened, never GLFW; and the pin that keeps the GL libraries loaded.
+add_library(slerpviz_context STATIC context.cpp backends.cpp)
+target_include_directories(slerpviz_context PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(slerpviz_context
+  PRIVATE glad_egl glad_gl slerpviz_warnings ${CMAKE_DL_LIBS})
