@@ -2,7 +2,7 @@
 // (window_canvas.hpp).
 #include "window_canvas.hpp"
 
-#include "headless/imgui_draw_gl.hpp"
+#include "render/imgui_draw_gl.hpp"
 #include "render/renderer.hpp"
 
 #include <glad/gl.h>

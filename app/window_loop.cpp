@@ -5,7 +5,7 @@
 #include "exit_codes.hpp"
 
 #include "context/library_pin.hpp"
-#include "headless/imgui_draw_gl.hpp"
+#include "render/imgui_draw_gl.hpp"
 #include "io/files.hpp"
 #include "render/font_lookup.hpp"
 #include "scene/scene_io.hpp"

@@ -11,7 +11,7 @@
 #include "window_input.hpp"
 #include "window_settings.hpp"
 
-#include "headless/imgui_draw_gl.hpp"
+#include "render/imgui_draw_gl.hpp"
 #include "render/renderer.hpp"
 #include "ui/panels.hpp"
 #include "ui/presenter.hpp"

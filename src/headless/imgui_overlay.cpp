@@ -2,7 +2,7 @@
 #include "imgui_overlay.hpp"
 
 #include "render/imgui_diff.hpp"
-#include "imgui_draw_gl.hpp"
+#include "render/imgui_draw_gl.hpp"
 #include "render/gl_util.hpp"
 #include "ui/panels.hpp"
 

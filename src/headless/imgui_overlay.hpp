@@ -1,6 +1,6 @@
 // The app's ImGui panels drawn into a headless frame, so that an image shows what the window
 // shows. No platform backend: display size and time step are set by hand. The renderer is the
-// window's, imgui_draw_gl.hpp, on every context.
+// window's, render/imgui_draw_gl.hpp, on every context.
 #pragma once
 
 #include "render/damage.hpp"

@@ -21,13 +21,15 @@ target_link_libraries(slerpviz_frame
   PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB Fontconfig::Fontconfig slerpviz_warnings)
 
 # slerpviz_render: GL 3.3 core through glad. Draws a frame into the bound framebuffer, or into an
-# offscreen target; no context or window here. The ImGui draw diff needs ImGui's types, not GL:
-# it sits here as the renderer's partner in redrawing only what changed.
+# offscreen target; no context or window here. ImGui's draw data drawn through glad
+# (imgui_draw_gl, for the window and the headless overlay alike), and the diff of two frames'
+# draw data, which lets both redraw the panels only where they changed.
 add_library(slerpviz_render STATIC
   gl_util.cpp
   shader.cpp
   renderer.cpp
   offscreen.cpp
+  imgui_draw_gl.cpp
   imgui_diff.cpp)
 target_include_directories(slerpviz_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # ImGui's headers are third-party: SYSTEM keeps our warning flags off them.

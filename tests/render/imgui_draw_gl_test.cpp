@@ -1,10 +1,10 @@
-// The one ImGui renderer (headless/imgui_draw_gl.hpp), on the test's context (EGL and OSMesa both:
+// The one ImGui renderer (render/imgui_draw_gl.hpp), on the test's context (EGL and OSMesa both:
 // render_gl_egl, render_gl_osmesa): it draws ImGui's triangles with their colour, blended and
 // clipped as ImGui asks, and leaves the GL state as it found it (the window draws its scene
 // after it, next frame, and relies on its own state).
 #include "gl_env.hpp"
 
-#include "headless/imgui_draw_gl.hpp"
+#include "render/imgui_draw_gl.hpp"
 
 #include <imgui.h>
 
