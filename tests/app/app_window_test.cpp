@@ -126,7 +126,12 @@ TEST_F(WindowTest, ScreenshotShowsPanelsAndScene) {
     const Png img = readPng(dir / "shot.png");
     ASSERT_EQ(img.w, 1280);
     ASSERT_EQ(img.h, 720);
-    EXPECT_FALSE(fs::exists(dir / "shot.png.tmp")); // written atomically, no leftovers
+    // Written atomically: nothing else beside it that starts with its name (the temporary is
+    // "shot.png.tmp-XXXXXX", see io/output_file.cpp; any other scheme starts with the name too).
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string name = e.path().filename().string();
+        EXPECT_TRUE(name == "shot.png" || name.rfind("shot.png", 0) != 0) << "left behind: " << name;
+    }
 
     std::set<unsigned> colours;
     for (size_t i = 0; i < img.px.size(); i += 4)

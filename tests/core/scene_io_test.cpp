@@ -2,6 +2,7 @@
 // writer that never leaves a temporary file or clobbers the target on failure.
 #include "test_support.hpp"
 
+#include "io/files.hpp" // processUmask
 #include "scene/scene_io.hpp"
 
 #include <nlohmann/json.hpp>
@@ -323,9 +324,15 @@ TEST(WriteFileAtomic, WritesReplacesAndLeavesNoTemporary) {
     ASSERT_EQ(writeFileAtomic(file, "second"), "");
     EXPECT_EQ(readAll(file), "second");
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"scene.json"});
+    // A new file gets 0666 less the umask, whatever the umask of whoever runs the tests; a
+    // replaced one keeps its own mode (0640 is neither 0666 less 022 nor less 002).
     struct stat st {};
     ASSERT_EQ(stat(file.c_str(), &st), 0);
-    EXPECT_EQ(st.st_mode & 0777, 0644u);
+    EXPECT_EQ(st.st_mode & 0777, 0666u & ~processUmask());
+    ASSERT_EQ(chmod(file.c_str(), 0640), 0);
+    ASSERT_EQ(writeFileAtomic(file, "third"), "");
+    ASSERT_EQ(stat(file.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0640u);
     // saveSceneFile + loadSceneFile
     ASSERT_EQ(saveSceneFile(file, SceneState{}), "");
     EXPECT_TRUE(loadSceneFile(file).ok) << loadSceneFile(file).error;

@@ -64,16 +64,30 @@ TEST(Sequence, SegmentAtPicksTheSegmentAndExtrapolatesAtTheEnds) {
 }
 
 TEST(Sequence, PiecewiseIsTheTwoKeyMethodPerSegment) {
+    // Each segment and its h written out here, not found by segmentAt (the code under test).
     const Sequence s = threeAxes();
+    struct At {
+        double t;
+        size_t seg;
+        double h;
+    };
+    // t - t_seg is exact for 0.3 and 1.5; 2.9 - 2 is 0.8999999999999999, h's rounding (1 ulp of h
+    // moves a result of these methods by ~2e-16 per component: 4e-16 allows two).
+    constexpr double kTol = 4e-16;
     for (Method m : kMethods)
-        for (double t : {0.3, 1.5, 2.9}) {
-            const auto seg = segmentAt(s.keys, t);
-            const Quatd expect = interpolate(m, s.keys[size_t(seg.index)].q,
-                                             s.keys[size_t(seg.index) + 1].q, seg.h);
+        for (const At at : {At{0.3, 0, 0.3}, At{1.5, 1, 0.5}, At{2.9, 2, 0.9}}) {
+            const Quatd expect = interpolate(m, s.keys[at.seg].q, s.keys[at.seg + 1].q, at.h);
             SequenceOptions opt;
             opt.method = m;
-            EXPECT_EQ(evaluateSequence(s, t, opt), expect) << methodName(m) << " t " << t;
+            EXPECT_LT(maxComponentDiff(evaluateSequence(s, at.t, opt), expect), kTol)
+                << methodName(m) << " t " << at.t;
         }
+    // SLERP from first principles: the keys turn about body axis x, y, z by 60, 100, 40 deg, so
+    // piecewise SLERP at h into a segment is the key times that turn scaled by h.
+    SequenceOptions slerp;
+    EXPECT_LT(maxComponentDiff(evaluateSequence(s, 0.3, slerp), fromAxisAngleDeg({1, 0, 0}, 18)), 1e-15);
+    EXPECT_LT(maxComponentDiff(evaluateSequence(s, 1.5, slerp), s.keys[1].q * fromAxisAngleDeg({0, 1, 0}, 50)), 1e-15);
+    EXPECT_LT(maxComponentDiff(evaluateSequence(s, 2.9, slerp), s.keys[2].q * fromAxisAngleDeg({0, 0, 1}, 36)), 1e-15);
 }
 
 TEST(Sequence, SquadPassesThroughEveryKey) {

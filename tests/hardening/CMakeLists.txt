@@ -8,9 +8,11 @@ gtest_discover_tests(cli_bad_input_test PROPERTIES LABELS "cli;hardening" DISCOV
 # Soak: 2,000 headless frames in one process (label gl: needs a context; a failure on CI if none).
 add_executable(soak_test soak_test.cpp)
 target_link_libraries(soak_test PRIVATE slerpviz_headless slerpviz_output slerpviz_render slerpviz_scene
-                      GTest::gtest_main slerpviz_warnings)
+                      slerpviz_test_support GTest::gtest_main slerpviz_warnings)
 add_test(NAME soak_2000_frames COMMAND soak_test)
-set_tests_properties(soak_2000_frames PROPERTIES LABELS "gl;hardening" TIMEOUT 900)
+# Skipped (no context, off CI) shows as skipped, not passed (tests/support/skip_report.hpp).
+set_tests_properties(soak_2000_frames PROPERTIES LABELS "gl;hardening" TIMEOUT 900
+                     SKIP_REGULAR_EXPRESSION "SLERPVIZ_TESTS_SKIPPED")
 
 # Nothing lost: devices, FIFOs, full disks (private mount namespaces), odd names, signals, a stuck
 # ffmpeg, and I/O failures injected by an LD_PRELOAD shim into the real executable.

@@ -11,6 +11,7 @@
 #include "render/model.hpp"
 #include "render/renderer.hpp"
 #include "scene/presets.hpp"
+#include "skip_report.hpp" // skipped runs show as skipped in CTest
 
 #include <glad/gl.h>
 #include <gtest/gtest.h>

@@ -7,7 +7,7 @@ pkg_check_modules(TDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 add_executable(render_gl_tests gl_env.cpp damage_test.cpp geometry_test.cpp golden_test.cpp imgui_draw_gl_test.cpp line_mesh_test.cpp renderer_test.cpp s3_view_test.cpp
                sequence_render_test.cpp)
 target_link_libraries(render_gl_tests PRIVATE slerpviz_headless slerpviz_output slerpviz_render slerpviz_scene GTest::gtest_main
-                      PkgConfig::TSTB PkgConfig::TDEFLATE slerpviz_warnings)
+                      PkgConfig::TSTB PkgConfig::TDEFLATE slerpviz_test_support slerpviz_warnings)
 target_compile_definitions(render_gl_tests PRIVATE
   SLERPVIZ_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
   SLERPVIZ_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden-out"
@@ -15,7 +15,9 @@ target_compile_definitions(render_gl_tests PRIVATE
 foreach(backend egl osmesa)
   add_test(NAME render_gl_${backend} COMMAND render_gl_tests)
   set_tests_properties(render_gl_${backend} PROPERTIES
-    ENVIRONMENT "SLERPVIZ_TEST_BACKEND=${backend}" LABELS "gl;golden" TIMEOUT 300)
+    ENVIRONMENT "SLERPVIZ_TEST_BACKEND=${backend}" LABELS "gl;golden" TIMEOUT 300
+    # Skipped tests (no context, off CI) show as skipped, not passed (tests/support/skip_report.hpp).
+    SKIP_REGULAR_EXPRESSION "SLERPVIZ_TESTS_SKIPPED")
 endforeach()
 
 add_executable(render_cli_tests render_cli_test.cpp render_output_test.cpp)

@@ -1,5 +1,6 @@
 // Shared context and image helpers for the render tests.
 #include "gl_env.hpp"
+#include "skip_report.hpp" // skipped runs show as skipped in CTest
 
 #include <stb_image.h>
 
@@ -47,14 +48,16 @@ HeadlessBackend testBackend() {
 Renderer* sharedRenderer() { return shared().renderer.get(); }
 const std::string& contextError() { return shared().error; }
 
-Image drawFrame(const FrameData& f) {
-    OffscreenTarget target(f.width, f.height, 4);
+Image drawFrame(const FrameData& f, int samples) {
+    OffscreenTarget target(f.width, f.height, samples);
     target.bind();
     sharedRenderer()->draw(f);
     return target.readback();
 }
 
-Image renderScene(const SceneState& s, int width, int height) { return drawFrame(buildFrame(s, width, height)); }
+Image renderScene(const SceneState& s, int width, int height, int samples) {
+    return drawFrame(buildFrame(s, width, height), samples);
+}
 
 RGB pixel(const Image& img, int x, int y) {
     x = std::clamp(x, 0, img.width - 1);

@@ -18,9 +18,11 @@ Renderer* sharedRenderer();
 const std::string& contextError();
 HeadlessBackend testBackend();
 
-// Draws f (as built, or edited by the test) into an offscreen target of f's size and reads it back.
-Image drawFrame(const FrameData& f);
-Image renderScene(const SceneState& s, int width, int height);
+// Draws f (as built, or edited by the test) into an offscreen target of f's size and reads it
+// back. samples: the target's MSAA (4, as the window and a single image; 0, as a sequence on a
+// CPU rasteriser).
+Image drawFrame(const FrameData& f, int samples = 4);
+Image renderScene(const SceneState& s, int width, int height, int samples = 4);
 
 struct RGB {
     int r, g, b;

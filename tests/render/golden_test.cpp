@@ -10,7 +10,6 @@
 #include "scene/deck.hpp"
 
 #include <cstdlib>
-#include <stdexcept>
 #include <filesystem>
 #include <string>
 
@@ -38,6 +37,10 @@ struct GoldenCase {
     std::string name;
     SceneState scene;
     int width = 320, height = 240;
+    // 4: the window's and a single image's 4x MSAA target; 0: the target of a sequence on a CPU
+    // rasteriser (render --frames), where the object's edges are not antialiased.
+    int samples = 4;
+    std::string error = {}; // set when the case could not be built (its test then fails with it)
 };
 
 SceneState base() {
@@ -73,8 +76,8 @@ std::vector<GoldenCase> cases() {
     // `render --deck` show them (panels left out, as everywhere here), dark and light: step 1 with
     // its graph revealed, and step 7 (q vs -q), both arcs.
     const DeckLoad lecture = loadDeckFile(SLERPVIZ_SOURCE_DIR "/assets/lessons/lecture.json");
-    if (!lecture.ok) throw std::runtime_error(lecture.error);
-    for (const DeckCursor at : {DeckCursor{0, 1}, DeckCursor{6, 0}})
+    if (!lecture.ok) c.push_back({"lecture_deck", base(), 320, 240, 4, lecture.error});
+    else for (const DeckCursor at : {DeckCursor{0, 1}, DeckCursor{6, 0}})
         for (const Theme theme : {Theme::Dark, Theme::Light}) {
             const DeckView v = deckViewAt(lecture.deck, at);
             SceneState step = v.scene;
@@ -104,6 +107,11 @@ std::vector<GoldenCase> cases() {
     form5.methods = {Method::Slerp, Method::Form5};
     form5.sequence.keys = {{0.0, fromAxisAngleDeg({1, 0, 0}, 90)}, {1.0, fromAxisAngleDeg({0, 1, 0}, 150)}};
     c.push_back({"s3_form5_departs", form5, 640, 360});
+    // Without multisampling, as `render --frames` draws a sequence on llvmpipe (render_command:
+    // msaa 0 there): the two-key default, the three-key sequence, and the S^3 view.
+    c.push_back({"nomsaa_default_slerp_nlerp", base(), 320, 240, 0});
+    c.push_back({"nomsaa_sequence_three_keys", seq, 320, 240, 0});
+    c.push_back({"nomsaa_s3_slerp_nlerp_lerp", s3, 480, 360, 0});
     return c;
 }
 
@@ -116,34 +124,40 @@ Image diffImage(const Image& a, const Image& b) {
     return d;
 }
 
-TEST(RenderGolden, MatchesGoldenImages) {
+// One test per golden, so that each image passes or fails on its own.
+class RenderGolden : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(RenderGolden, MatchesItsGolden) {
     SLERPVIZ_REQUIRE_GL();
+    const GoldenCase& gc = GetParam();
+    ASSERT_TRUE(gc.error.empty()) << gc.error;
     const bool bless = std::getenv("SLERPVIZ_BLESS") && std::string(std::getenv("SLERPVIZ_BLESS")) == "1";
     const std::string backend = headlessBackendName(testBackend());
-    for (const GoldenCase& gc : cases()) {
-        const Image img = renderScene(gc.scene, gc.width, gc.height);
-        const std::string golden = std::string(SLERPVIZ_GOLDEN_DIR) + "/" + gc.name + ".png";
-        if (bless) {
-            ASSERT_EQ(writePngAtomic(golden, img), "");
-            continue;
-        }
-        Image want;
-        ASSERT_TRUE(loadPng(golden, want)) << "missing golden " << golden << " (bless with SLERPVIZ_BLESS=1)";
-        const ImageDiff d = compareImages(img, want);
-        std::printf("golden %s [%s]: max %d, mean %.4f\n", gc.name.c_str(), backend.c_str(), d.maxChannel, d.meanChannel);
-        if (d.maxChannel > kMaxChannelTolerance || d.meanChannel > kMeanChannelTolerance) {
-            const std::string out = std::string(SLERPVIZ_TEST_OUT_DIR) + "/" + gc.name + "." + backend;
-            std::filesystem::create_directories(SLERPVIZ_TEST_OUT_DIR);
-            writePngAtomic(out + ".actual.png", img);
-            if (d.sameSize) writePngAtomic(out + ".diff.png", diffImage(img, want));
-            ADD_FAILURE() << gc.name << ": max channel difference " << d.maxChannel << " (tolerance "
-                          << kMaxChannelTolerance << "), mean " << d.meanChannel << " (tolerance "
-                          << kMeanChannelTolerance << "); see " << out << ".{actual,diff}.png";
-        }
+    const Image img = renderScene(gc.scene, gc.width, gc.height, gc.samples);
+    const std::string golden = std::string(SLERPVIZ_GOLDEN_DIR) + "/" + gc.name + ".png";
+    if (bless) {
+        ASSERT_EQ(writePngAtomic(golden, img), "");
+        return;
+    }
+    Image want;
+    ASSERT_TRUE(loadPng(golden, want)) << "missing golden " << golden << " (bless with SLERPVIZ_BLESS=1)";
+    const ImageDiff d = compareImages(img, want);
+    std::printf("golden %s [%s]: max %d, mean %.4f\n", gc.name.c_str(), backend.c_str(), d.maxChannel, d.meanChannel);
+    if (d.maxChannel > kMaxChannelTolerance || d.meanChannel > kMeanChannelTolerance) {
+        const std::string out = std::string(SLERPVIZ_TEST_OUT_DIR) + "/" + gc.name + "." + backend;
+        std::filesystem::create_directories(SLERPVIZ_TEST_OUT_DIR);
+        writePngAtomic(out + ".actual.png", img);
+        if (d.sameSize) writePngAtomic(out + ".diff.png", diffImage(img, want));
+        ADD_FAILURE() << gc.name << ": max channel difference " << d.maxChannel << " (tolerance "
+                      << kMaxChannelTolerance << "), mean " << d.meanChannel << " (tolerance "
+                      << kMeanChannelTolerance << "); see " << out << ".{actual,diff}.png";
     }
 }
 
-TEST(RenderGolden, RepeatedRendersAreIdentical) {
+INSTANTIATE_TEST_SUITE_P(Cases, RenderGolden, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<GoldenCase>& i) { return i.param.name; });
+
+TEST(RenderDeterminism, RepeatedRendersAreIdentical) {
     SLERPVIZ_REQUIRE_GL();
     const SceneState s = base();
     const ImageDiff d = compareImages(renderScene(s, 320, 240), renderScene(s, 320, 240));
