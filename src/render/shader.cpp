@@ -41,11 +41,10 @@ GlObject compile(GLenum stage, const char* stageName, const std::string& path) {
 
 } // namespace
 
-GlObject buildProgram(const std::string& dir, const std::string& name, bool withGeometry) {
+GlObject buildProgram(const std::string& dir, const std::string& name) {
     const std::string base = dir + "/" + name;
     std::vector<GlObject> stages;
     stages.push_back(compile(GL_VERTEX_SHADER, "vertex", base + ".vert"));
-    if (withGeometry) stages.push_back(compile(GL_GEOMETRY_SHADER, "geometry", base + ".geom"));
     stages.push_back(compile(GL_FRAGMENT_SHADER, "fragment", base + ".frag"));
     GlObject prog = GlObject::create(GlKind::Program);
     for (const GlObject& s : stages) glAttachShader(prog.id(), s.id());

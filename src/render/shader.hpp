@@ -8,9 +8,9 @@
 
 namespace slerpviz {
 
-// Compiles dir/name.vert, dir/name.geom (when withGeometry) and dir/name.frag and links them.
+// Compiles dir/name.vert and dir/name.frag and links them.
 // Throws RenderError naming the file, the stage and the GL info log; never returns a broken
 // program.
-GlObject buildProgram(const std::string& dir, const std::string& name, bool withGeometry = false);
+GlObject buildProgram(const std::string& dir, const std::string& name);
 
 } // namespace slerpviz

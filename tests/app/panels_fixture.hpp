@@ -2,6 +2,7 @@
 // rendered), mouse and key input through io, and the SceneState / UiState the panels edit.
 #pragma once
 
+#include "imgui_keys.hpp"
 #include "ui/panels.hpp"
 
 #include <imgui.h>
@@ -75,11 +76,10 @@ protected:
     // A key pressed for one frame and released in the next, as the window gives it: a press in
     // ui.pendingKeys (where the shortcuts read it) and the key down in io (where ImGui does).
     void pressKey(int key, int mods = 0) {
-        ImGuiIO& io = ImGui::GetIO();
         ui.pendingKeys.push_back({key, false, mods});
-        io.KeysDown[key] = true;
+        test::imguiKey(key, true);
         frame();
-        io.KeysDown[key] = false;
+        test::imguiKey(key, false);
         frame();
     }
     void typeText(const char* text) {

@@ -322,8 +322,6 @@ TEST_F(PanelsTest, ZeroRawQuaternionIsAnErrorNotANaN) {
 // The text mode takes the command line's forms: typed, applied on Enter, a bad one refused with
 // the parser's message and the key unchanged.
 TEST_F(PanelsTest, TextEntryTakesTheCommandLinesForms) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.KeyMap[ImGuiKey_Enter] = 257; // GLFW_KEY_ENTER, as the window's backend maps it
     applyPreset(scene, ui, 0);
     ui.editMode = KeyEditMode::Text;
     frame();
