@@ -109,6 +109,8 @@ void printTiming(const Session& s, Timing& t, double wallSec) {
                      "png encode %.2f, file write %.2f (encode and write on worker threads), drawing thread "
                      "waited %.2f; wall %.2f\n",
                      t.encode * k, t.write * k, t.wait * k, wallSec * k);
+    std::fprintf(stderr, "slerpviz render: %d of %d frames redrawn in part, %.1f %% of their pixels\n", d.partialFrames,
+                 d.frames, d.partialFrames ? 100.0 * d.partialShare / d.partialFrames : 0.0);
 }
 
 // The first line of a child's standard error that reports a problem, clipped; empty if none.

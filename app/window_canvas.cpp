@@ -8,6 +8,8 @@
 #include <glad/gl.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 
 namespace slerpviz {
@@ -29,7 +31,15 @@ void drawChanges(RedrawCanvas& c, Renderer& renderer, ImGuiDrawGl& gl, FrameData
                                  if (r) renderImGuiWithin(panels, *r, render);
                                  else render(panels);
                              }};
-    renderer.drawOver(c.drawn && !c.wholeFrames ? &*c.drawn : nullptr, f, &imgui);
+    const std::optional<std::vector<PixelRect>> redrawn =
+        renderer.drawOver(c.drawn && !c.wholeFrames ? &*c.drawn : nullptr, f, &imgui);
+    ++c.frames;
+    if (redrawn) {
+        long long area = 0;
+        for (const PixelRect& r : *redrawn) area += r.area();
+        ++c.partialFrames;
+        c.partialShare += std::min(1.0, double(area) / (double(width) * double(height)));
+    }
     c.panelsDrawn.remember(panels);
     c.drawn = std::move(f);
     c.target->blitTo(0);
@@ -64,6 +74,12 @@ void drawWindowFrame(RedrawCanvas& canvas, Renderer& renderer, ImGuiDrawGl& pane
         renderer.draw(f);
         panels.render(ImGui::GetDrawData());
     }
+}
+
+void reportRedraws(const RedrawCanvas& c) {
+    if (!std::getenv("SLERPVIZ_TIMING") || c.frames == 0) return;
+    std::fprintf(stderr, "slerpviz: %d of %d frames redrawn in part, %.1f %% of their pixels\n", c.partialFrames,
+                 c.frames, c.partialFrames ? 100.0 * c.partialShare / c.partialFrames : 0.0);
 }
 
 std::string saveBackBuffer(const std::string& path, ImageFormat format, int width, int height) {

@@ -24,6 +24,11 @@ struct RedrawCanvas {
     std::unique_ptr<OffscreenTarget> target;
     std::optional<FrameData> drawn; // what the target holds
     ImGuiDrawDiff panelsDrawn;      // the panels the target holds
+    // Frames drawn through the canvas, those redrawn only in part, and the share of their pixels
+    // redrawn (summed): printed as the window closes with SLERPVIZ_TIMING=1, a test's proof that
+    // the partial path was taken.
+    int frames = 0, partialFrames = 0;
+    double partialShare = 0;
 };
 
 // Sets changesOnly as given and wholeFrames from the environment.
@@ -34,6 +39,9 @@ void setUpRedrawCanvas(RedrawCanvas& canvas, bool changesOnly);
 // framebuffer.
 void drawWindowFrame(RedrawCanvas& canvas, Renderer& renderer, ImGuiDrawGl& panels, FrameData&& f,
                      int width, int height);
+
+// With SLERPVIZ_TIMING set: "slerpviz: N of M frames redrawn in part, X % of their pixels".
+void reportRedraws(const RedrawCanvas& canvas);
 
 // The window's last frame (the back buffer, panels included) written to path in format.
 // Returns an error message, empty on success.

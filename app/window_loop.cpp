@@ -340,6 +340,7 @@ int shutdownWindowApp(WindowApp& app) {
         if (std::string err = saveSceneFile(at, app.scene, {app.scene.uiScale, app.scene.theme});
             !err.empty())
             std::fprintf(stderr, "slerpviz: final scene not saved: %s\n", err.c_str());
+    reportRedraws(app.canvas);
     app.canvas.target.reset(); // GL objects: before the context goes
     app.renderer.reset();
     app.panelsGl.reset();

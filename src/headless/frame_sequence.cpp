@@ -4,6 +4,7 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
 #include <chrono>
 
 namespace slerpviz {
@@ -29,6 +30,12 @@ void FrameSequence::renderInto(SceneState& scene, Image& img) {
     std::optional<std::vector<PixelRect>> changed = // since the previous frame; nullopt: anywhere
         renderer_.drawOver(drawn_ ? &*drawn_ : nullptr, f, ui_ ? &panels : nullptr);
     if (ui_) ui_->rendered();
+    if (changed) {
+        long long area = 0;
+        for (const PixelRect& r : *changed) area += r.area();
+        ++phases_.partialFrames;
+        phases_.partialShare += std::min(1.0, double(area) / (double(width) * double(height)));
+    }
     drawn_ = std::move(f);
     glFinish(); // so that draw time is not billed to the readback
     const double t2 = now();

@@ -22,10 +22,14 @@ public:
     FrameSequence(Renderer& renderer, OffscreenTarget& target, HeadlessUi* ui)
         : renderer_(renderer), target_(target), ui_(ui) {}
 
-    // Seconds spent in each phase, summed over the frames (SLERPVIZ_TIMING).
+    // Seconds spent in each phase, summed over the frames (SLERPVIZ_TIMING), and how many frames
+    // were redrawn only in part, with the share of their pixels that was redrawn (the rectangles'
+    // areas over the frame's, summed over those frames; a test's proof that drawOver took its
+    // partial path).
     struct Phases {
         double build = 0, draw = 0, resolve = 0, read = 0;
-        int frames = 0;
+        int frames = 0, partialFrames = 0;
+        double partialShare = 0;
     };
 
     // Draws the scene at its current h and reads it into img (GL's rows: bottomUp), whose storage

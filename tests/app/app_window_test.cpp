@@ -280,12 +280,30 @@ TEST_F(WindowTest, FlagsSetTheScene) {
 }
 
 // The window's screenshot and `slerpviz render --scene` of the same saved state show the same
-// image. Measured on Xvfb + llvmpipe (Mesa 22.3.6), 1280x720, default lesson: mean 0.60 channel
-// levels, 0.07 % of channels off by more than 96. The difference is antialiasing only: the
-// headless target is 4x MSAA, Xvfb's GLX visual has no multisampling, so edges of lines differ
-// by up to a full level step while everything else is identical. Tolerances: the golden tests'
-// mean (0.75) and 0.5 % of channels beyond their max (96): a moved panel, a missing trace or a
-// different h moves several percent of the image.
+// image. The difference is antialiasing only: the headless target is 4x MSAA, Xvfb's GLX visual
+// has no multisampling, so the object's edges differ by up to a full level step while everything
+// else is identical. Measured on Xvfb + llvmpipe (Mesa 22.3.6), 1280x720, this scene: mean
+// 0.146 channel levels, 0.019 % of channels off by more than 96; the same window against the
+// headless render at h = 0.65 instead of 0.6 (a small step of h: the object, the traces' markers
+// and the graph's cursor move): mean 0.819, 0.335 %. Tolerances: 3x and 5x the agreement, mean
+// 0.45 and 0.1 %, each well short of the h = 0.65 gap, which the test checks they refuse.
+struct ImageGap {
+    double mean = 0.0, shareOver96 = 0.0;
+};
+ImageGap imageGap(const Png& a, const Png& b) {
+    double sum = 0.0;
+    size_t over = 0, n = 0;
+    for (size_t i = 0; i < a.px.size(); ++i) {
+        if (i % 4 == 3) continue;
+        const int d = std::abs(int(a.px[i]) - int(b.px[i]));
+        sum += d;
+        over += d > 96;
+        ++n;
+    }
+    return {sum / double(n), double(over) / double(n)};
+}
+constexpr double kWindowMeanTolerance = 0.45, kWindowShareTolerance = 0.001;
+
 TEST_F(WindowTest, ScreenshotMatchesHeadlessRenderOfTheSavedScene) {
     REQUIRE_XVFB();
     SceneState s = presetScene(5); // different axes: form 5 departs
@@ -298,17 +316,17 @@ TEST_F(WindowTest, ScreenshotMatchesHeadlessRenderOfTheSavedScene) {
     const Png a = readPng(dir / "window.png"), b = readPng(dir / "headless.png");
     ASSERT_EQ(a.w, b.w);
     ASSERT_EQ(a.h, b.h);
-    double sum = 0.0;
-    size_t over = 0, n = 0;
-    for (size_t i = 0; i < a.px.size(); ++i) {
-        if (i % 4 == 3) continue;
-        const int d = std::abs(int(a.px[i]) - int(b.px[i]));
-        sum += d;
-        over += d > 96;
-        ++n;
-    }
-    EXPECT_LE(sum / double(n), 0.75);
-    EXPECT_LE(double(over) / double(n), 0.005);
+    const ImageGap same = imageGap(a, b);
+    std::printf("window vs headless, same h: mean %.3f, %.3f %% over 96\n", same.mean, 100 * same.shareOver96);
+    EXPECT_LE(same.mean, kWindowMeanTolerance);
+    EXPECT_LE(same.shareOver96, kWindowShareTolerance);
+    // A nearby h is told apart by the same measure.
+    const RunResult n = runShell(quote(SLERPVIZ_EXE) + " render --scene scene.json --h 0.65 --size 1280x720 --out near.png", dir);
+    ASSERT_EQ(n.rc, 0) << n.out;
+    const ImageGap near = imageGap(a, readPng(dir / "near.png"));
+    std::printf("window vs headless, h 0.65: mean %.3f, %.3f %% over 96\n", near.mean, 100 * near.shareOver96);
+    EXPECT_GT(near.mean, kWindowMeanTolerance) << "the tolerances do not tell h = 0.6 from h = 0.65";
+    EXPECT_GT(near.shareOver96, kWindowShareTolerance) << "the tolerances do not tell h = 0.6 from h = 0.65";
 }
 
 // On a CPU rasteriser the window redraws only what changed from frame to frame (a canvas copied
@@ -319,8 +337,20 @@ TEST_F(WindowTest, PartialRedrawsWhilePlayingGiveTheWholeFrames) {
     SceneState s = presetScene(1);
     s.playing = true;
     ASSERT_EQ(saveSceneFile((dir / "play.json").string(), s), "");
-    const RunResult partial = window("--scene play.json --frames 24 --size 1280x720 --screenshot partial.png");
+    const RunResult partial = window("--scene play.json --frames 24 --size 1280x720 --screenshot partial.png",
+                                     "SLERPVIZ_TIMING=1");
     ASSERT_EQ(partial.rc, 0) << partial.out;
+    // The partial path was taken: after the first frames (drawn whole: nothing drawn yet, then the
+    // panels settling) most frames redraw a part, and a part well short of the whole.
+    int partialFrames = -1, frames = -1;
+    double share = 100;
+    const size_t line = partial.out.find(" frames redrawn in part");
+    ASSERT_NE(line, std::string::npos) << partial.out;
+    ASSERT_EQ(std::sscanf(partial.out.c_str() + partial.out.rfind("slerpviz: ", line), "slerpviz: %d of %d frames redrawn in part, %lf",
+                          &partialFrames, &frames, &share), 3) << partial.out;
+    EXPECT_GE(frames, 24) << partial.out;
+    EXPECT_GE(partialFrames, frames / 2) << partial.out;
+    EXPECT_LT(share, 50.0) << partial.out;
     const RunResult whole = window("--scene play.json --frames 24 --size 1280x720 --screenshot whole.png", "SLERPVIZ_WHOLE_FRAMES=1 ");
     ASSERT_EQ(whole.rc, 0) << whole.out;
     const Png a = readPng(dir / "partial.png"), b = readPng(dir / "whole.png");

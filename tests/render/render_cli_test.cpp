@@ -195,8 +195,20 @@ TEST_F(RenderCli, SequenceFramesAreTheSingleImagesOfTheirH) {
                                      {"d", "--backend osmesa --encode-threads 1", noLeakCheck}};
     for (const Case& c : cases) {
         const std::string base = "--size 640x400 --msaa 0 " + c.flags + " "; // smaller: most of it changes
-        const CliRun seq = render(base + "--frames 5 --out " + out(c.name + "_{02}.png"), c.env);
+        const CliRun seq = render(base + "--frames 5 --out " + out(c.name + "_{02}.png"), "SLERPVIZ_TIMING=1 " + c.env);
         ASSERT_EQ(seq.code, 0) << c.flags << ": " << seq.err;
+        // The partial path was taken: frames 1-4 redrawn in part (frame 0 is drawn whole), each
+        // less than the whole (the 640x400 frame's traces stay; the object, markers, graph
+        // cursor and readouts move). Without this the equality below could hold for whole draws.
+        const size_t at = seq.err.find(" frames redrawn in part, ");
+        ASSERT_NE(at, std::string::npos) << seq.err;
+        int partialFrames = -1, frames = -1;
+        double share = 100;
+        ASSERT_EQ(std::sscanf(seq.err.c_str() + seq.err.rfind("render: ", at) + 8, "%d of %d frames redrawn in part, %lf",
+                              &partialFrames, &frames, &share), 3) << seq.err;
+        EXPECT_EQ(frames, 5) << c.flags;
+        EXPECT_EQ(partialFrames, 4) << c.flags;
+        EXPECT_LT(share, 90.0) << c.flags << ": " << seq.err;
         for (int i = 0; i < 5; ++i) {
             const std::string h = std::to_string(double(i) / 4.0); // 0, 0.25, 0.5, 0.75, 1: exact
             const std::string one = c.name + "_one_" + std::to_string(i) + ".png";
