@@ -118,12 +118,13 @@ TEST_F(KeyframesTest, DeleteKeepsTwoKeysAndRetimesThemToPAndQ) {
     clickWidget("delete key");
     EXPECT_EQ(times(), (std::vector<double>{0.0, 2.0, 3.0}));
     expectValid();
-    scene.h = 2.5;
-    clickWidget("key row 1");
+    clickWidget("key row 1"); // selects key 1 and shows it: h = 0
+    scene.h = 2.5; // then h moves on, halfway between the keys that will be left
     clickWidget("delete key");
-    // Two keys left: p and q at times 0 and 1.
+    // Two keys left: p and q at times 0 and 1, h where it was relative to them (2.5 of 2..3).
     ASSERT_EQ(scene.sequence.keys.size(), 2u);
     EXPECT_EQ(times(), (std::vector<double>{0.0, 1.0}));
+    EXPECT_DOUBLE_EQ(scene.h, 0.5);
     EXPECT_LT(diffNorm(scene.q(), last), 1e-15);
     EXPECT_FALSE(deleteKey(scene, 0).ok); // the rule: never fewer than 2
     EXPECT_EQ(scene.sequence.keys.size(), 2u);

@@ -96,6 +96,28 @@ TEST(SampleCommand, RowsMatchAnIndependentComputation) {
     }
 }
 
+// An axis with three different components, so that every column is its own number (about z
+// alone x and y are 0 and two swapped columns would pass): q = 90 deg about u = (1, 2, 3)/sqrt 14,
+// p = identity; SLERP at h is (cos(h pi/4), u sin(h pi/4)), by hand.
+TEST(SampleCommand, EveryColumnIsItsOwnComponent) {
+    const Result r = sample("--p 1,0,0,0 --q 1,2,3@90 --method slerp --steps 4 --out -");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto ls = lines(r.out);
+    ASSERT_EQ(ls.size(), 6u);
+    ASSERT_EQ(ls[0], kHeader);
+    const double n = std::sqrt(14.0);
+    for (int i = 0; i <= 4; ++i) {
+        const double h = i / 4.0, sn = std::sin(h * M_PI / 4);
+        const auto f = fields(ls[size_t(1 + i)]);
+        ASSERT_EQ(f.size(), 8u) << ls[size_t(1 + i)];
+        EXPECT_NEAR(std::stod(f[2]), std::cos(h * M_PI / 4), 1e-11) << "w, h " << h;
+        EXPECT_NEAR(std::stod(f[3]), 1 / n * sn, 1e-11) << "x, h " << h;
+        EXPECT_NEAR(std::stod(f[4]), 2 / n * sn, 1e-11) << "y, h " << h;
+        EXPECT_NEAR(std::stod(f[5]), 3 / n * sn, 1e-11) << "z, h " << h;
+        EXPECT_NEAR(std::stod(f[6]), h * M_PI / 2, 1e-11);
+    }
+}
+
 // A method named many times is one curve: 5,000 --method slerp give 11 rows, not 55,000, and the
 // order of first mention is kept.
 TEST(SampleCommand, RepeatedMethodsAreOneCurve) {

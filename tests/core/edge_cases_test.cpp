@@ -128,6 +128,14 @@ TEST(EdgeCases, QAgainstMinusQ) {
             const Quatd g = interpolate(Method::Slerp, p, q, h, {Path::AsGiven});
             EXPECT_NEAR(norm4(g), 1.0, 1e-15);
             EXPECT_NEAR(quatAngle(p, g), h * M_PI, 1e-14) << h;
+            // Component by component: cos(h pi) p + sin(h pi) p i, p i = (-x, w, -z, y) being the
+            // great circle the header promises (built from p; one from q = -p would give the
+            // same angle to p and a mirrored path).
+            const Quatd pi(-p.x, p.w, -p.z, p.y);
+            const double c = std::cos(h * M_PI), sn = std::sin(h * M_PI);
+            EXPECT_LE(maxComponentDiff(g, Quatd(c * p.w + sn * pi.w, c * p.x + sn * pi.x, c * p.y + sn * pi.y,
+                                                c * p.z + sn * pi.z)),
+                      4.5e-16) << h; // two roundings of the weights and the sum, ~1 ulp each
             EXPECT_NEAR(angularSpeed(Method::Slerp, p, q, h, {Path::AsGiven}), 2 * M_PI, 1e-8);
         }
         // The rotation at h = 1/2 is half a turn from p, and at h = 1 it is back.

@@ -53,7 +53,13 @@ TEST(AngularSpeed, SlerpSampledSpeedMatchesClosedFormInDouble) {
 
 TEST(AngularSpeed, NlerpMatchesItsClosedFormAndIsNotConstant) {
     double maxRel = 0, maxRatio = 1;
-    for (const auto& [p, q] : spreadPairs(500, 1e-3, 23)) {
+    int negative = 0;
+    // Every other pair is given with q negated (p.q < 0): the closed form must take the same
+    // short-arc flip as the interpolation it describes.
+    std::vector<Pair<double>> pairs = spreadPairs(500, 1e-3, 23);
+    for (size_t i = 0; i < pairs.size(); i += 2) pairs[i].q = -pairs[i].q;
+    for (const auto& [p, q] : pairs) {
+        negative += dot4(p, q) < 0;
         double lo = 1e300, hi = 0;
         for (double h : hGrid<double>(41)) {
             const double fd = angularSpeed(Method::Nlerp, p, q, h);
@@ -65,7 +71,7 @@ TEST(AngularSpeed, NlerpMatchesItsClosedFormAndIsNotConstant) {
             EXPECT_NEAR(angularSpeed(Method::Lerp, p, q, h), fd, 1e-9 * fd);
         }
         // Fastest in the middle by 1 / cos^2(Omega/2) (the closed form at h = 1/2 over h = 0).
-        const double c = std::cos(quatAngle(p, q) / 2);
+        const double c = std::cos(quatAngle(p, alignForPath(p, q, Path::Shortest)) / 2);
         EXPECT_NEAR(hi / lo, 1 / (c * c), 1e-6 / (c * c));
         maxRatio = std::max(maxRatio, hi / lo);
     }
@@ -73,14 +79,25 @@ TEST(AngularSpeed, NlerpMatchesItsClosedFormAndIsNotConstant) {
                 maxRatio);
     EXPECT_LE(maxRel, 1e-4);
     EXPECT_GT(maxRatio, 1.9); // Omega near pi/2: 1 / cos^2(pi/4) = 2
+    EXPECT_GE(negative, 200);
 }
 
 TEST(AngularSpeed, ClosedFormsByMethod) {
+    // Each method's closed form against that method's measured speed (central differences of its
+    // own curve, angularSpeed), not against the function it dispatches to. SLERP and forms 1-4
+    // turn at 2 Omega = 2.2831 rad per unit h here, NLERP at 2.4093 (h = 0.3) and 2.2363 (h =
+    // 0.8): a method sent to the other formula misses by >= 0.047; the differences err by ~1e-10
+    // (|omega''| d^2 / 6 with d = 1e-5).
     const Quatd p = fromAxisAngleDeg({1, 0, 0}, 20), q = fromAxisAngleDeg({0, 1, 1}, 130);
-    for (Method m : {Method::Slerp, Method::Form1, Method::Form2, Method::Form3, Method::Form4})
-        EXPECT_EQ(speedClosedForm(m, p, q, 0.3), slerpSpeedClosedForm(p, q)) << methodName(m);
-    EXPECT_EQ(speedClosedForm(Method::Nlerp, p, q, 0.3), nlerpSpeedClosedForm(p, q, 0.3));
-    EXPECT_EQ(speedClosedForm(Method::Lerp, p, q, 0.3), nlerpSpeedClosedForm(p, q, 0.3));
+    for (const double h : {0.3, 0.8})
+        for (Method m : {Method::Slerp, Method::Form1, Method::Form2, Method::Form3, Method::Form4, Method::Nlerp,
+                         Method::Lerp}) {
+            const std::optional<double> w = speedClosedForm(m, p, q, h);
+            ASSERT_TRUE(w.has_value()) << methodName(m);
+            EXPECT_NEAR(*w, angularSpeed(m, p, q, h), 1e-8) << methodName(m) << " h " << h;
+        }
+    EXPECT_GT(std::abs(*speedClosedForm(Method::Nlerp, p, q, 0.3) - *speedClosedForm(Method::Slerp, p, q, 0.3)), 0.1);
+    // Euler LERP and form 5 have none (their speed is measured).
     EXPECT_FALSE(speedClosedForm(Method::EulerLerp, p, q, 0.3).has_value());
     EXPECT_FALSE(speedClosedForm(Method::Form5, p, q, 0.3).has_value());
 }
@@ -155,6 +172,10 @@ TEST(Form5, DepartsWhenAxesDiffer) {
     const double mid = quatAngle(interpolate(Method::Form5, p, q, 0.5), slerpReference(p, q, 0.5));
     EXPECT_NEAR(mid, truth, 1e-12);
     EXPECT_GT(mid, 0.1);
+    // The midpoint itself: q^(1/2) p^(1/2) has the same angle to SLERP's (its z is -sin^2 a, and
+    // SLERP's z is 0), so only the components tell the order of the product.
+    const double c = std::cos(a), sn = std::sin(a);
+    EXPECT_LE(maxComponentDiff(interpolate(Method::Form5, p, q, 0.5), Quatd(c * c, sn * c, sn * c, sn * sn)), 1e-15);
     const EquivalenceReport r = equivalenceReport(p, q);
     EXPECT_FALSE(r.pqCommute);
     EXPECT_NEAR(r.commutatorNorm, 1.0, 1e-15); // |pq - qp| = 2 |sin45 x  sin45 y| = 1

@@ -216,6 +216,12 @@ TEST(SceneFile, EachBadDocumentGetsItsOwnMessage) {
         {"path", [](json& d) { d["path"] = "long"; }, {"path: expected \"shortest\" or \"as-given\", got \"long\""}},
         {"euler order", [](json& d) { d["euler_order"] = "XYX"; }, {"euler_order: expected one of XYZ", "\"XYX\""}},
         {"h out of range", [](json& d) { d["h"] = 5; }, {"h: out of range [-0.5, 1.5]"}},
+        {"h below range", [](json& d) { d["h"] = -0.6; }, {"h: out of range [-0.5, 1.5]"}},
+        {"ticks above 1000", [](json& d) { d["ticks"] = 1001; }, {"ticks: must be an integer from 0 to 1000 (got 1001)"}},
+        {"distance above 100", [](json& d) { d["camera"] = {{"distance", 100.5}}; }, {"camera.distance: must be in [1.5, 100] (got 100.5)"}},
+        {"fov below 5", [](json& d) { d["camera"] = {{"fov_y_deg", 4.5}}; }, {"camera.fov_y_deg: must be in [5, 120] (got 4.5)"}},
+        {"play speed above 100", [](json& d) { d["play"] = {{"speed", 100.5}}; }, {"play.speed: must be in (0, 100] (got 100.5)"}},
+        {"ui scale below 0.5", [](json& d) { d["view"] = {{"ui_scale", 0.45}}; }, {"view.ui_scale: must be in [0.5, 4] (got 0.45)"}},
         {"ticks", [](json& d) { d["ticks"] = 1.5; }, {"ticks: expected an integer from 0 to 1000"}},
         {"negative ticks", [](json& d) { d["ticks"] = -1; }, {"ticks: must be an integer from 0 to 1000"}},
         {"trace axis zero", [](json& d) { d["trace_axis"] = {0, 0, 0}; }, {"trace_axis: zero-length axis"}},
@@ -255,6 +261,27 @@ TEST(SceneFile, EachBadDocumentGetsItsOwnMessage) {
         seen.insert(l.error);
     }
     EXPECT_GE(seen.size(), bad.size() - 4) << "messages must tell the documents apart";
+}
+
+// The ends of each range are accepted and kept (a bound moved inwards is caught here, one moved
+// outwards or removed by the bad documents above).
+TEST(SceneFile, TheEndsOfEachRangeAreAccepted) {
+    for (const bool low : {true, false}) {
+        json d = validDoc();
+        d["h"] = low ? -0.5 : 1.5;
+        d["ticks"] = low ? 0 : 1000;
+        d["camera"] = {{"distance", low ? 1.5 : 100.0}, {"fov_y_deg", low ? 5.0 : 120.0}};
+        d["play"] = {{"speed", low ? 1e-9 : 100.0}};
+        d["view"] = {{"ui_scale", low ? 0.5 : 4.0}};
+        const SceneLoad l = parseScene(d.dump());
+        ASSERT_TRUE(l.ok) << l.error;
+        EXPECT_EQ(l.state.h, low ? -0.5 : 1.5);
+        EXPECT_EQ(l.state.ticks, low ? 0 : 1000);
+        EXPECT_EQ(l.state.camera.distance, low ? 1.5 : 100.0);
+        EXPECT_EQ(l.state.camera.fovYDeg, low ? 5.0 : 120.0);
+        EXPECT_EQ(l.state.uiScale, low ? 0.5 : 4.0);
+        EXPECT_EQ(l.state.playSpeed, low ? 1e-9 : 100.0);
+    }
 }
 
 TEST(SceneFile, InvalidJsonGivesLineAndColumn) {

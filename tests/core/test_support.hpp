@@ -109,9 +109,16 @@ template <class T> double normError(const Quat<T>& q) {
     return std::abs(double(norm4(quatCast<Ld>(q))) - 1.0);
 }
 
+// Largest |a_i - b_i|; NaN when any component of either is NaN, so that every comparison with
+// it fails (std::max({...}) would drop a NaN that is not first and report the other components).
 template <class T> double maxComponentDiff(const Quat<T>& a, const Quat<T>& b) {
-    return std::max({std::abs(double(a.w) - double(b.w)), std::abs(double(a.x) - double(b.x)),
-                     std::abs(double(a.y) - double(b.y)), std::abs(double(a.z) - double(b.z))});
+    double m = 0.0;
+    for (const double d : {double(a.w) - double(b.w), double(a.x) - double(b.x),
+                           double(a.y) - double(b.y), double(a.z) - double(b.z)}) {
+        if (std::isnan(d)) return std::numeric_limits<double>::quiet_NaN();
+        m = std::max(m, std::abs(d));
+    }
+    return m;
 }
 
 // Tolerances of the issue, per scalar: angle agreement with the reference (rad) and unit norm.

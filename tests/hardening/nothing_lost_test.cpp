@@ -266,6 +266,30 @@ TEST_F(NothingLost, RunningOutOfMemoryIsExit70) {
 // One writer run with the k-th write, fsync, close or rename failing (fault_inject.c). The run
 // either fails (non-zero) with the old file byte for byte, or succeeds with exactly the bytes a
 // run without faults writes; never a temporary left, never exit 0 with anything else.
+// The write itself fails, over an existing file: a file-size limit of 1 KiB (ulimit -f counts
+// 1024-byte blocks in dash and bash) with SIGXFSZ ignored, so that write() returns EFBIG instead
+// of the signal killing the process. A 320x240 PNG is ~10 KiB: its first KiB is written, the
+// next write fails. Written in place, the old file would now be the PNG's first KiB; atomically,
+// only the temporary is cut short, and it is removed.
+TEST_F(NothingLost, AFailingWriteKeepsTheOldFile) {
+    const fs::path target = dir / "kept.png";
+    const std::string old(300, 'o'); // under the limit: the test's own write is not cut short
+    std::ofstream(target, std::ios::binary) << old;
+    const ProcessResult r = runShell("trap '' XFSZ; ulimit -f 1 && MESA_SHADER_CACHE_DISABLE=true exec " +
+                                     shellQuote(kExe) + " render --size 320x240 --no-ui --out " +
+                                     shellQuote(target.string()));
+    EXPECT_EQ(r.signal, 0) << r.err;
+    EXPECT_EQ(r.exitCode, 73) << r.err;
+    EXPECT_NE(r.err.find("kept.png"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("too large"), std::string::npos) << r.err; // strerror(EFBIG)
+    EXPECT_EQ(readFile(target), old) << "the old file was written into";
+    EXPECT_EQ(temporaries(), 0);
+    // Without the limit the same command writes it (the failure above was the limit's).
+    const ProcessResult ok = runProcess({kExe, "render", "--size", "320x240", "--no-ui", "--out", target.string()});
+    ASSERT_EQ(ok.exitCode, 0) << ok.err;
+    EXPECT_GT(fs::file_size(target), 1024u);
+}
+
 struct Writer {
     const char* name;
     std::vector<std::string> args; // "@OUT" is the target

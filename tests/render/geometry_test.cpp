@@ -26,9 +26,12 @@ SceneState twoKeyScene(Method m) {
 
 // A point 2.2 px beside tick i, across the trace: inside the 7.5 px tick disc but outside the
 // 2.6 px line, so only the tick itself can colour it.
-glm::vec2 besideTick(const FrameData& f, const MethodTrace& t, size_t i) {
+// The trace's path runs over h in [h0, h1] (hRange: [-0.5, 1.5] when extrapolating) in
+// kTraceSteps steps; the direction across it is taken at the tick's h.
+glm::vec2 besideTick(const FrameData& f, const MethodTrace& t, size_t i, double h0 = 0.0, double h1 = 1.0) {
     const glm::vec3 c = projectToPixel(f.camera, t.ticks[i] * kTickLift);
-    const size_t k = std::min<size_t>(size_t(std::lround(double(i) / double(t.ticks.size() - 1) * kTraceSteps)), t.path.size() - 2);
+    const double along = (t.tickH[i] - h0) / (h1 - h0);
+    const size_t k = std::min<size_t>(size_t(std::lround(along * kTraceSteps)), t.path.size() - 2);
     const glm::vec3 a = projectToPixel(f.camera, t.path[k]), b = projectToPixel(f.camera, t.path[k + 1]);
     glm::vec2 d = glm::normalize(glm::vec2(b - a));
     return glm::vec2(c) + 2.2f * f.pxScale * glm::vec2(-d.y, d.x);
@@ -47,16 +50,33 @@ FrameData tracesOnly(FrameData f) {
 
 TEST(RenderGeometry, TicksCarryTheMethodColour) {
     SLERPVIZ_REQUIRE_GL();
+    // Also with extrapolation on (the trace runs over h in [-0.5, 1.5]): the ticks stay at equal
+    // h over [0, 1], where the core puts the traced axis (x: traceAxis's default) at that h.
+    for (const bool extrapolate : {false, true})
     for (Method m : {Method::Slerp, Method::Nlerp}) {
-        const SceneState s = twoKeyScene(m);
+        SceneState s = twoKeyScene(m);
+        s.extrapolate = extrapolate;
         const FrameData f = tracesOnly(buildFrame(s, kW, kH));
         const Image img = drawFrame(f);
         const MethodTrace& t = f.traces.at(0);
         ASSERT_EQ(t.ticks.size(), size_t(s.ticks) + 1);
+        for (size_t i = 0; i < t.ticks.size(); ++i) {
+            const double h = double(i) / double(s.ticks);
+            EXPECT_NEAR(t.tickH[i], h, 1e-15) << "tick " << i << (extrapolate ? " extrapolating" : "");
+            const Vec3d want = rotateVector(interpolate(m, s.p(), s.q(), h), {1, 0, 0});
+            // float geometry: 1e-6 is a few ulps of a unit vector's components.
+            EXPECT_LT(glm::length(glm::dvec3(t.ticks[i]) - want), 1e-6) << "tick " << i;
+        }
+        if (extrapolate) { // the trace itself does run past the keys
+            const Vec3d before = rotateVector(interpolate(m, s.p(), s.q(), -0.5), {1, 0, 0});
+            EXPECT_LT(glm::length(glm::dvec3(t.path.front()) - before), 1e-6);
+        }
         int checked = 0;
         for (size_t i = 1; i + 1 < t.ticks.size(); ++i) {
             if (!facesCamera(f, t.ticks[i])) continue; // far side: faded on purpose
-            const glm::vec2 p = besideTick(f, t, i);
+            double h0 = 0, h1 = 1;
+            hRange(s, h0, h1);
+            const glm::vec2 p = besideTick(f, t, i, h0, h1);
             // 60/255: the glass sphere and the rim tint the disc a little (measured <= 35).
             EXPECT_LE(colorDistance(pixel(img, int(std::lround(p.x - 0.5f)), int(std::lround(p.y - 0.5f))), methodColor(m, Theme::Dark)), 60)
                 << methodName(m) << " tick " << i << " at " << p.x << "," << p.y;
@@ -136,6 +156,23 @@ TEST(RenderGeometry, AtHZeroTheObjectIsAtP) {
         ++hits;
     }
     EXPECT_GE(hits, 2);
+
+    // Which method turns the object: the first one listed. At h = 0.5 Euler LERP and SLERP put it
+    // in different places (the keys here differ by 170 deg about a tilted axis); with both shown
+    // the object is where Euler LERP has it, in the frame and in the pixels.
+    SceneState euler = a, slerp = a, both = a;
+    euler.h = slerp.h = both.h = 0.5;
+    euler.methods = {Method::EulerLerp};
+    both.methods = {Method::EulerLerp, Method::Slerp};
+    const Quatd wantEuler = interpolate(Method::EulerLerp, a.p(), a.q(), 0.5);
+    const Quatd wantSlerp = interpolate(Method::Slerp, a.p(), a.q(), 0.5);
+    ASSERT_GT(rotationAngleBetween(wantEuler, wantSlerp), 0.3) << "the two methods must part here";
+    const FrameData fb = buildFrame(both, 640, 360);
+    const glm::quat ob = fb.object.orientation;
+    EXPECT_LT(rotationAngleBetween(Quatd(ob.w, ob.x, ob.y, ob.z), wantEuler), 1e-6);
+    const Image iBoth = drawFrame(objectOnly(fb));
+    EXPECT_EQ(compareImages(iBoth, drawFrame(objectOnly(buildFrame(euler, 640, 360)))).maxChannel, 0);
+    EXPECT_GT(compareImages(iBoth, drawFrame(objectOnly(buildFrame(slerp, 640, 360)))).maxChannel, 100);
 }
 
 } // namespace
