@@ -12,6 +12,11 @@ target_compile_definitions(slerpviz_ui_tests PRIVATE
 add_dependencies(slerpviz_ui_tests slerpviz)
 gtest_discover_tests(slerpviz_ui_tests PROPERTIES LABELS ui TIMEOUT 60 DISCOVERY_TIMEOUT 30)
 
+# ImGuiDrawDiff alone: what changed between two ImGui frames, and drawing within a rectangle.
+add_executable(imgui_diff_tests imgui_diff_test.cpp)
+target_link_libraries(imgui_diff_tests PRIVATE slerpviz_render PkgConfig::IMGUI GTest::gtest_main slerpviz_warnings)
+gtest_discover_tests(imgui_diff_tests PROPERTIES LABELS ui TIMEOUT 30 DISCOVERY_TIMEOUT 30)
+
 # The window tests tap keys through XTest on the window's Xvfb (libxtst-dev in .ci/deps.sh).
 pkg_check_modules(APPTEST_X11 REQUIRED IMPORTED_TARGET x11 xtst)
 

@@ -4,7 +4,7 @@
 pkg_check_modules(TSTB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(TDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
-add_executable(render_gl_tests gl_env.cpp damage_test.cpp geometry_test.cpp golden_test.cpp imgui_draw_gl_test.cpp line_mesh_test.cpp renderer_test.cpp s3_view_test.cpp
+add_executable(render_gl_tests gl_env.cpp damage_test.cpp geometry_test.cpp golden_test.cpp imgui_draw_gl_test.cpp line_mesh_test.cpp raw_readback_test.cpp renderer_test.cpp s3_view_test.cpp
                sequence_render_test.cpp)
 target_link_libraries(render_gl_tests PRIVATE slerpviz_headless slerpviz_output slerpviz_render slerpviz_scene GTest::gtest_main
                       PkgConfig::TSTB PkgConfig::TDEFLATE slerpviz_test_support slerpviz_warnings)
@@ -33,6 +33,17 @@ add_executable(row_deflate_tests row_deflate_test.cpp)
 target_link_libraries(row_deflate_tests PRIVATE slerpviz_output GTest::gtest_main PkgConfig::TSTB PkgConfig::TDEFLATE
                       slerpviz_warnings)
 gtest_discover_tests(row_deflate_tests PROPERTIES TIMEOUT 120)
+
+# FrameWriter alone (no GL): names, failures, recycled images, partial re-encoding.
+add_executable(frame_writer_tests frame_writer_test.cpp)
+target_link_libraries(frame_writer_tests PRIVATE slerpviz_output GTest::gtest_main PkgConfig::TSTB slerpviz_warnings)
+gtest_discover_tests(frame_writer_tests PROPERTIES TIMEOUT 60 DISCOVERY_TIMEOUT 30)
+
+# ProgramPipe alone (what render hands ffmpeg its frames through): POSIX programs stand in for
+# ffmpeg.
+add_executable(program_pipe_tests program_pipe_test.cpp)
+target_link_libraries(program_pipe_tests PRIVATE slerpviz_output GTest::gtest_main slerpviz_warnings)
+gtest_discover_tests(program_pipe_tests PROPERTIES LABELS cli TIMEOUT 60 DISCOVERY_TIMEOUT 30)
 
 # `render --theme`: light background and dark text (the built executable, a PNG decoded here).
 add_executable(theme_render_tests theme_render_test.cpp)
