@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -91,9 +92,14 @@ class WindowTest : public ::testing::Test {
 protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir = fs::temp_directory_path() / (std::string("slerpviz_app_") + info->name());
+        // The process id too: two checkouts running these tests at once must not share a folder.
+        dir = fs::temp_directory_path() / ("slerpviz_app_" + std::to_string(::getpid()) + "_" + info->name());
         fs::remove_all(dir);
         fs::create_directories(dir);
+    }
+    // Kept when the test failed, to look at.
+    void TearDown() override {
+        if (!HasFailure()) fs::remove_all(dir);
     }
     // The window under its own Xvfb, with a fresh config directory. The X authority file is the
     // test's own (-f): xvfb-run's temporary directory for it failed to be removed once in a CI
