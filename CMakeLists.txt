@@ -9,6 +9,11 @@ option(SLERPVIZ_WITH_GL "Build renderer, headless renderer and app (off: core an
 option(SLERPVIZ_BUILD_TESTS "Build the tests" ON)
 option(SLERPVIZ_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(SLERPVIZ_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+# The OSMesa headless backend (dlopened at run time, the fallback after EGL): AUTO builds it in
+# when libOSMesa is on the build machine (Mesa 25.1 dropped it: EGL only there), ON insists, OFF
+# leaves it out.
+set(SLERPVIZ_WITH_OSMESA AUTO CACHE STRING "OSMesa headless backend: AUTO (built when libOSMesa is found), ON or OFF")
+set_property(CACHE SLERPVIZ_WITH_OSMESA PROPERTY STRINGS AUTO ON OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -44,6 +49,17 @@ if(SLERPVIZ_WITH_GL)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   include(cmake/Glad.cmake)
+  set(SLERPVIZ_HAVE_OSMESA OFF) # what src/context and the tests read
+  if(NOT SLERPVIZ_WITH_OSMESA STREQUAL "OFF")
+    # The run-time library is enough (it is dlopened): no header, no link.
+    find_library(SLERPVIZ_OSMESA_LIBRARY NAMES libOSMesa.so.8 OSMesa)
+    if(SLERPVIZ_OSMESA_LIBRARY)
+      set(SLERPVIZ_HAVE_OSMESA ON)
+    elseif(SLERPVIZ_WITH_OSMESA STREQUAL "ON")
+      message(FATAL_ERROR "SLERPVIZ_WITH_OSMESA=ON but no libOSMesa was found (Debian: libosmesa6; Mesa 25.1 and later have none: use AUTO or OFF)")
+    endif()
+  endif()
+  message(STATUS "slerpviz: OSMesa backend ${SLERPVIZ_HAVE_OSMESA} (SLERPVIZ_WITH_OSMESA=${SLERPVIZ_WITH_OSMESA})")
   add_subdirectory(src/render)
   add_subdirectory(src/ui)
   add_subdirectory(src/context)

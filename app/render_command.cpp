@@ -290,7 +290,7 @@ int runRenderCommand(int argc, char** argv) {
     app.add_option("--encode-threads", encodeThreads,
                    "--frames with image output: threads encoding frames while the "
                    "next is drawn, 1 to 64 (default: the cores less one, at least 1)");
-    app.add_option("--backend", backendName, "headless context: auto (EGL, then OSMesa), egl, osmesa");
+    app.add_option("--backend", backendName, std::string("headless context: ") + headlessBackendsHelp());
     app.add_option("--model", modelPath, "OBJ model to rotate instead of the default airplane");
     app.add_option("--deck", deckPath,
                    "lesson deck (JSON): one image per step and reveal stage, as the window "
@@ -305,6 +305,8 @@ int runRenderCommand(int argc, char** argv) {
     if (!backend)
         return fail(kCmd, kExitUsage,
                     "--backend " + quotedValue(backendName) + ": expected auto, egl or osmesa");
+    if (!headlessBackendBuilt(*backend))
+        return fail(kCmd, kExitUnavailable, std::string("--backend osmesa: ") + kOsMesaNotBuilt);
     OutputFormat format{};
     if (std::string e = outputFormatOf("--out", out, true, format); !e.empty())
         return fail(kCmd, kExitUsage, e);

@@ -193,6 +193,7 @@ bool makeContext(EglContext& c, std::string& error) {
 }
 
 // ------------------------------------------------------------------------------------- OSMesa
+#if SLERPVIZ_HAVE_OSMESA
 
 // From <GL/osmesa.h> (Mesa 22): not included, so that no second GL header meets glad's.
 constexpr int kOsMesaFormat = 0x22, kOsMesaRgba = 0x1908, kOsMesaDepthBits = 0x30,
@@ -224,6 +225,8 @@ public:
 GLADapiproc glLoadThroughOsMesa(void* userptr, const char* name) {
     return asProc(static_cast<const OsMesaContext*>(userptr)->getProc(name));
 }
+
+#endif // SLERPVIZ_HAVE_OSMESA
 
 } // namespace
 
@@ -266,6 +269,7 @@ std::unique_ptr<HeadlessContext> createEglContext(std::string& error) {
     return nullptr;
 }
 
+#if SLERPVIZ_HAVE_OSMESA
 namespace {
 
 std::unique_ptr<OsMesaContext> makeOsMesaContext(std::string& error);
@@ -366,5 +370,6 @@ std::unique_ptr<OsMesaContext> makeOsMesaContext(std::string& error) {
 }
 
 } // namespace
+#endif // SLERPVIZ_HAVE_OSMESA
 
 } // namespace slerpviz::headless_detail

@@ -22,6 +22,16 @@ const char* headlessBackendName(HeadlessBackend b) {
     return "?";
 }
 
+bool headlessBackendBuilt(HeadlessBackend b) { return b != HeadlessBackend::OsMesa || SLERPVIZ_HAVE_OSMESA; }
+
+const char* const kOsMesaNotBuilt =
+    "not built in: this slerpviz was built without OSMesa (SLERPVIZ_WITH_OSMESA=OFF, or no libOSMesa "
+    "at build time; Mesa 25.1 and later have none); use EGL (--backend egl or auto)";
+
+const char* headlessBackendsHelp() {
+    return SLERPVIZ_HAVE_OSMESA ? "auto (EGL, then OSMesa), egl, osmesa" : "auto (EGL), egl (osmesa: not built in)";
+}
+
 ContextResult createHeadlessContext(HeadlessBackend backend) {
     pinGlLibraries();
     ContextResult r;
@@ -34,6 +44,11 @@ ContextResult createHeadlessContext(HeadlessBackend backend) {
         }
         r.error = "egl: " + err;
     }
+    if (backend == HeadlessBackend::OsMesa && !headlessBackendBuilt(backend)) {
+        r.error = std::string("osmesa: ") + kOsMesaNotBuilt;
+        return r;
+    }
+#if SLERPVIZ_HAVE_OSMESA
     if (backend == HeadlessBackend::Auto || backend == HeadlessBackend::OsMesa) {
         err.clear();
         r.context = headless_detail::createOsMesaContext(err);
@@ -44,6 +59,9 @@ ContextResult createHeadlessContext(HeadlessBackend backend) {
         }
         r.error += (r.error.empty() ? "" : "; ") + std::string("osmesa: ") + err;
     }
+#else
+    if (backend == HeadlessBackend::Auto) r.error += "; osmesa: not built in";
+#endif
     return r;
 }
 

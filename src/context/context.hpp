@@ -4,6 +4,8 @@
 //
 // Libraries are opened with dlopen, so a missing one is an error message, not a link failure:
 // libEGL.so.1 ($SLERPVIZ_EGL_LIBRARY overrides) and libOSMesa.so.8 ($SLERPVIZ_OSMESA_LIBRARY).
+// OSMesa is built in only where libOSMesa was found at build time (CMake's SLERPVIZ_WITH_OSMESA;
+// Mesa 25.1 dropped it): without it, Auto is EGL alone and OsMesa an error that says so.
 #pragma once
 
 #include <memory>
@@ -16,6 +18,13 @@ namespace slerpviz {
 enum class HeadlessBackend { Auto, Egl, OsMesa };
 std::optional<HeadlessBackend> parseHeadlessBackend(std::string_view name); // auto|egl|osmesa
 const char* headlessBackendName(HeadlessBackend b);
+// Whether this build has the backend (Egl and Auto always; OsMesa per SLERPVIZ_WITH_OSMESA).
+bool headlessBackendBuilt(HeadlessBackend b);
+// Why OsMesa is refused in a build without it (one sentence, for a user).
+extern const char* const kOsMesaNotBuilt;
+// The backends for a --backend flag's help: "auto (EGL, then OSMesa), egl, osmesa", or without
+// OSMesa "auto (EGL), egl (osmesa: not built in)".
+const char* headlessBackendsHelp();
 
 class HeadlessContext {
 public:

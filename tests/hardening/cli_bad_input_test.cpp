@@ -10,6 +10,10 @@
 #include <fstream>
 #include <sstream>
 
+#ifndef SLERPVIZ_HAVE_OSMESA
+#error "SLERPVIZ_HAVE_OSMESA (0 or 1) comes from CMake (SLERPVIZ_WITH_OSMESA)"
+#endif
+
 namespace fs = std::filesystem;
 using slerpviz::test::runProcess;
 
@@ -102,6 +106,13 @@ TEST_P(CliBadInput, ExitCodeMessageAndNoHalfWrittenFile) {
     EXPECT_TRUE(fs::is_directory(dir / "adir"));
 }
 
+// The backend of the output cases: OSMesa where it is built in (CMake's SLERPVIZ_WITH_OSMESA).
+#if SLERPVIZ_HAVE_OSMESA
+constexpr const char* kBackend = "osmesa";
+#else
+constexpr const char* kBackend = "egl";
+#endif
+
 const std::vector<std::string> kNoEgl{"SLERPVIZ_EGL_LIBRARY=/nonexistent/libEGL.so.1"};
 const std::vector<std::string> kNoGl{"SLERPVIZ_EGL_LIBRARY=/nonexistent/libEGL.so.1",
                                      "SLERPVIZ_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8"};
@@ -172,8 +183,8 @@ const BadInput kRenderCases[] = {
     {"render_bad_model", {"render", "--model", "@DIR/bad.obj", "--out", "@DIR/precious.png"}, 65, "bad.obj"},
     {"render_no_egl", {"render", "--backend", "egl", "--out", "@DIR/a.png"}, 69, "egl", kNoEgl},
     {"render_no_gl_at_all", {"render", "--out", "@DIR/precious.png"}, 69, "osmesa", kNoGl},
-    {"render_out_under_file", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "/dev/null/x.png"}, 73, "/dev/null/x.png"},
-    {"render_out_is_directory", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "@DIR/adir.png"}, 73, "adir.png"},
+    {"render_out_under_file", {"render", "--backend", kBackend, "--size", "64x48", "--out", "/dev/null/x.png"}, 73, "/dev/null/x.png"},
+    {"render_out_is_directory", {"render", "--backend", kBackend, "--size", "64x48", "--out", "@DIR/adir.png"}, 73, "adir.png"},
     {"render_out_no_format", {"render", "--out", "@DIR/adir"}, 64, "no extension (the format follows the extension: .png"},
     {"render_out_unknown_format", {"render", "--out", "@DIR/a.json"}, 64, "unknown extension '.json'"},
     {"render_out_is_scene", {"render", "--scene", "@DIR/1.png", "--out", "@DIR/1.png"}, 64, "is the input file"},
@@ -199,10 +210,15 @@ const BadInput kRenderCases[] = {
     {"render_font_not_truetype", {"render", "--out", "@DIR/precious.png"}, 69, "l.json: not a TrueType font", {"SLERPVIZ_FONT=@DIR/l.json"}},
     {"render_no_font_at_all", {"render", "--out", "@DIR/precious.png"}, 69, "no usable font: fontconfig has no DejaVu Sans (it finds no font at all); install fonts-dejavu-core", {"FONTCONFIG_FILE=@DIR/nofonts.conf"}},
     {"window_no_font", {"--frames", "1", "--screenshot", "@DIR/precious.png"}, 69, "slerpviz window: no usable font: fontconfig has no DejaVu Sans", {"FONTCONFIG_FILE=@DIR/nofonts.conf", "DISPLAY=:9999"}},
+#if SLERPVIZ_HAVE_OSMESA
     // Mesa's OSMesa crashes inside itself here; the probe in a child turns that into 69.
     {"osmesa_missing_gallium_driver", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "@DIR/precious.png"}, 69, "GALLIUM_DRIVER=zink", {"GALLIUM_DRIVER=zink"}},
     {"osmesa_unknown_gallium_driver", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "@DIR/a.png"}, 69, "crashed", {"GALLIUM_DRIVER=nonexistent"}},
     {"osmesa_glsl_110", {"render", "--backend", "osmesa", "--size", "64x48", "--out", "@DIR/a.png"}, 69, "MESA_GLSL_VERSION_OVERRIDE=110", {"MESA_GLSL_VERSION_OVERRIDE=110"}},
+#else
+    // Built without OSMesa: asked for, it is 69 and says so, before anything is read or written.
+    {"render_osmesa_not_built", {"render", "--backend", "osmesa", "--out", "@DIR/precious.png"}, 69, "--backend osmesa: not built in: this slerpviz was built without OSMesa"},
+#endif
 };
 
 std::string caseName(const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; }

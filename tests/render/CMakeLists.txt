@@ -1,6 +1,6 @@
 # GL tests of the renderer and the headless renderer. One context per test process (gl_env.cpp);
-# the GL tests run twice, under EGL and under OSMesa, so that both paths stay working. On CI
-# (CI=true) a missing context is a failure, not a skip.
+# the GL tests run twice, under EGL and under OSMesa (where it is built in: SLERPVIZ_WITH_OSMESA),
+# so that both paths stay working. On CI (CI=true) a missing context is a failure, not a skip.
 pkg_check_modules(TSTB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(TDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
@@ -12,7 +12,11 @@ target_compile_definitions(render_gl_tests PRIVATE
   SLERPVIZ_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
   SLERPVIZ_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden-out"
   SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-foreach(backend egl osmesa)
+set(_backends egl)
+if(SLERPVIZ_HAVE_OSMESA)
+  list(APPEND _backends osmesa)
+endif()
+foreach(backend ${_backends})
   add_test(NAME render_gl_${backend} COMMAND render_gl_tests)
   set_tests_properties(render_gl_${backend} PROPERTIES
     ENVIRONMENT "SLERPVIZ_TEST_BACKEND=${backend}" LABELS "gl;golden" TIMEOUT 300
@@ -24,7 +28,7 @@ add_executable(render_cli_tests render_cli_test.cpp render_output_test.cpp)
 target_link_libraries(render_cli_tests PRIVATE slerpviz_test_support slerpviz_core GTest::gtest_main PkgConfig::TSTB
                       slerpviz_warnings)
 target_compile_definitions(render_cli_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
-  SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SLERPVIZ_HAVE_OSMESA=$<BOOL:${SLERPVIZ_HAVE_OSMESA}>)
 add_dependencies(render_cli_tests slerpviz)
 gtest_discover_tests(render_cli_tests PROPERTIES LABELS gl TIMEOUT 120)
 

@@ -18,6 +18,9 @@
 #ifndef SLERPVIZ_EXE
 #error "SLERPVIZ_EXE must be the path of the slerpviz executable"
 #endif
+#ifndef SLERPVIZ_HAVE_OSMESA
+#error "SLERPVIZ_HAVE_OSMESA (0 or 1) comes from CMake (SLERPVIZ_WITH_OSMESA)"
+#endif
 
 namespace {
 
@@ -73,6 +76,30 @@ TEST_F(RenderCli, Ok0WritesAPng) {
 }
 
 TEST_F(RenderCli, HelpIs0) { EXPECT_EQ(render("--help").code, 0); }
+
+// OSMesa is built in where libOSMesa was found at build time (CMake's SLERPVIZ_WITH_OSMESA;
+// Mesa 25.1 dropped it). Built in, --backend osmesa renders; left out, it is 69 with a message
+// that says so, and no file is written. --help lists the backends this build has.
+TEST_F(RenderCli, OsMesaIsBuiltInOrSaysItIsNot) {
+    const slerpviz::test::ProcessResult help =
+        slerpviz::test::runShell(slerpviz::test::shellQuote(SLERPVIZ_EXE) + " render --help");
+    ASSERT_EQ(help.exitCode, 0);
+#if SLERPVIZ_HAVE_OSMESA
+    EXPECT_NE(help.out.find("auto (EGL, then OSMesa), egl, osmesa"), std::string::npos) << help.out;
+    requireGl();
+    const CliRun r = render("--backend osmesa --no-ui --size 64x48 --out " + out("o.png"));
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "o.png"));
+#else
+    EXPECT_NE(help.out.find("auto (EGL), egl (osmesa: not built in)"), std::string::npos) << help.out;
+    const CliRun r = render("--backend osmesa --out " + out("o.png"));
+    EXPECT_EQ(r.code, 69) << r.err;
+    expectOneLine(r);
+    EXPECT_NE(r.err.find("--backend osmesa: not built in: this slerpviz was built without OSMesa"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(dir / "o.png"));
+#endif
+}
 
 TEST_F(RenderCli, Usage64) {
     for (const char* args : {"--bogus --out x.png", "", "--size 10x10 --out x.png", "--size 9000x100 --out x.png",
@@ -188,11 +215,13 @@ TEST_F(RenderCli, SequenceFramesAreTheSingleImagesOfTheirH) {
     // it; the same command from a shell or Python exits 0 with no leak. Not understood yet: leak
     // detection is off for that one child (every comparison below still runs); OSMesa's leaks stay
     // checked in-process by render_gl_osmesa.
+    std::vector<Case> cases = {{"a", "--no-ui --encode-threads 1", ""},
+                               {"b", "--no-ui --encode-threads 2", ""},
+                               {"c", "--backend egl --encode-threads 1", ""}};
+#if SLERPVIZ_HAVE_OSMESA
     const std::string noLeakCheck = "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" ";
-    const std::vector<Case> cases = {{"a", "--no-ui --encode-threads 1", ""},
-                                     {"b", "--no-ui --encode-threads 2", ""},
-                                     {"c", "--backend egl --encode-threads 1", ""},
-                                     {"d", "--backend osmesa --encode-threads 1", noLeakCheck}};
+    cases.push_back({"d", "--backend osmesa --encode-threads 1", noLeakCheck});
+#endif
     for (const Case& c : cases) {
         const std::string base = "--size 640x400 --msaa 0 " + c.flags + " "; // smaller: most of it changes
         const CliRun seq = render(base + "--frames 5 --out " + out(c.name + "_{02}.png"), "SLERPVIZ_TIMING=1 " + c.env);
