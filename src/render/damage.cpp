@@ -203,6 +203,18 @@ PixelRect footprint(const FilledRect& r) {
 }
 
 std::optional<std::vector<PixelRect>> damagedRects(const FrameData& a, const FrameData& b, const ModelHull& modelHull) {
+    // Every member of FrameData and of the lists of lists it holds, named once: a member added
+    // there stops this file from compiling ("decomposes into N elements") until it is named here,
+    // and this is where it is compared, below (or said not to be drawn). The items themselves
+    // (Polyline, Marker, ModelInstance, TextItem, FilledRect) compare every member (= default).
+    [[maybe_unused]] const auto& [width, height, pxScale, textScale /* in the texts' sizePx */, background, camera,
+                                  object, showObject, ghosts, showSphere, sphereAlpha, sphereGlass, sphereRim,
+                                  sphereGrid, axes, lines3d, markers3d, traces /* not drawn: readouts, tests */,
+                                  graph /* drawn as overlay items */, components /* the same */, s3, overlay] = b;
+    [[maybe_unused]] const auto& [overlayRects, overlayLines, overlayMarkers, overlayTexts] = b.overlay;
+    [[maybe_unused]] const auto& [s3Visible, s3Room, s3Camera, s3Grid, s3Lines, s3Markers,
+                                  s3Ticks /* not drawn: the tests' */, s3SphereAlpha] = b.s3;
+
     // Changes that reach everywhere (or nearly): draw the frame whole.
     if (a.width != b.width || a.height != b.height || a.pxScale != b.pxScale || a.background != b.background ||
         a.camera.view != b.camera.view || a.camera.proj != b.camera.proj || a.camera.eye != b.camera.eye ||
