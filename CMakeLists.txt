@@ -37,8 +37,16 @@ if(SLERPVIZ_SANITIZE)
   add_link_options(-fsanitize=${SLERPVIZ_SANITIZE})
 endif()
 
-find_package(glm REQUIRED)
 include(GNUInstallDirs) # before src/io: the data folder is found relative to the installed executable
+
+# The web build (preset "web") has its own short list of parts: cmake/Web.cmake.
+if(EMSCRIPTEN)
+  include(cmake/Web.cmake)
+  return()
+endif()
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(src/io)
 add_subdirectory(src/core)

@@ -17,3 +17,7 @@ endfunction()
 
 slerpviz_glad(glad_gl "gl:core=3.3" gl.h gl.c)
 slerpviz_glad(glad_egl "egl=1.5" egl.h egl.c)
+
+# The GL API the renderer calls (the web build's is WebGL 2, with no loader: cmake/Web.cmake).
+add_library(slerpviz_gl_api INTERFACE)
+target_link_libraries(slerpviz_gl_api INTERFACE glad_gl)

@@ -1,6 +1,5 @@
 // Coverage of a line from the distance to its centre: smooth edges without multisampling.
 // The same rule as lineCoverage() in src/render/line_mesh.cpp.
-#version 330 core
 in vec4 vColor;
 in vec2 vEdge;
 out vec4 fragColor;

@@ -3,7 +3,6 @@
 // matches per-fragment light, and the fragment shader then costs next to nothing (the sphere
 // covers a third of the image, and llvmpipe shades every pixel on the CPU). Same light as
 // mesh.frag, plus a glassy rim.
-#version 330 core
 layout(location = 0) in vec3 aCap; // (cos phi, sin phi, t): t = 0 at the centre, 1 on the silhouette
 uniform mat4 uViewProj;
 uniform mat3 uCapFrame;  // columns u, v, w: w is the unit vector towards the eye

@@ -1,4 +1,3 @@
-#version 330 core
 in vec2 vUv;
 in vec4 vColor;
 uniform sampler2D uTexture;

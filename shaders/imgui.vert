@@ -1,5 +1,4 @@
 // ImGui draw lists (src/headless/imgui_draw_gl.cpp, every context), the maths of ImGui's OpenGL3 backend.
-#version 330 core
 layout(location = 0) in vec2 aPos;
 layout(location = 1) in vec2 aUv;
 layout(location = 2) in vec4 aColor;

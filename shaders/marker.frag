@@ -1,5 +1,4 @@
 // A disc with a one-pixel soft edge; outlined markers get a white ring and a dark border.
-#version 330 core
 in vec4 vColor;
 in float vSize;
 in float vOutlined;

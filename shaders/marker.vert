@@ -1,5 +1,4 @@
 // Round markers (ticks, the current-h dots) as point sprites.
-#version 330 core
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec4 aColor;
 layout(location = 2) in float aSize; // diameter, pixels

@@ -1,5 +1,4 @@
 // Two-sided diffuse light plus a head light: the model and its ghosts.
-#version 330 core
 in vec3 vNormal;
 in vec3 vColor;
 in vec3 vWorld;

@@ -1,5 +1,4 @@
 // Lit, flat-coloured triangles: the model and its ghosts (the sphere: glass.vert).
-#version 330 core
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec3 aColor;

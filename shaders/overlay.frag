@@ -1,5 +1,4 @@
 // Text: glyph quads over the single-channel coverage atlas (rectangles go through flat.frag).
-#version 330 core
 in vec2 vUv;
 in vec4 vColor;
 uniform sampler2D uAtlas;

@@ -1,6 +1,7 @@
 # The math of the lesson: GLM and the standard library only. No GL, window or UI here.
 add_library(slerpviz_core STATIC
   rotation.cpp
+  parse_number.cpp
   interpolate.cpp
   measures.cpp
   sequence.cpp)

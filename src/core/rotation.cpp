@@ -2,6 +2,7 @@
 #include "rotation.hpp"
 
 #include "io/quote.hpp"
+#include "parse_number.hpp"
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/euler_angles.hpp>
@@ -151,7 +152,7 @@ std::vector<std::string_view> splitCommas(std::string_view text) {
 std::string leadingNumber(std::string_view s, double& v, std::string_view& rest) {
     std::string_view digits = s;
     if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
-    const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+    const auto [ptr, ec] = parseDouble(digits.data(), digits.data() + digits.size(), v);
     if (ec == std::errc::result_out_of_range) return "number out of range: " + quotedValue(s);
     if (ec != std::errc()) return "not a number: " + quotedValue(s);
     if (!std::isfinite(v)) return "not a finite number: " + quotedValue(s);

@@ -2,9 +2,12 @@
 # slerpviz_frame: what a frame shows, computed without GL: the layout, the camera, the palette, the
 # frame's items (frame.cpp), damage, line meshes, the model, text layout and the font, the image
 # read back. The panels (src/ui) and the GL-free tests use it alone: they do not link glad.
-find_package(tinyobjloader REQUIRED)
-find_package(Fontconfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# The web build (cmake/Web.cmake) makes these targets itself and has no fontconfig.
+if(NOT EMSCRIPTEN)
+  find_package(tinyobjloader REQUIRED)
+  find_package(Fontconfig REQUIRED)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+endif()
 
 add_library(slerpviz_frame STATIC
   frame.cpp
@@ -18,10 +21,14 @@ add_library(slerpviz_frame STATIC
 target_include_directories(slerpviz_frame PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(slerpviz_frame
   PUBLIC slerpviz_scene slerpviz_core
-  PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB Fontconfig::Fontconfig slerpviz_warnings)
+  PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB slerpviz_warnings)
+if(TARGET Fontconfig::Fontconfig)
+  target_link_libraries(slerpviz_frame PRIVATE Fontconfig::Fontconfig)
+  target_compile_definitions(slerpviz_frame PRIVATE SLERPVIZ_HAVE_FONTCONFIG)
+endif()
 
-# slerpviz_render: GL 3.3 core through glad. Draws a frame into the bound framebuffer, or into an
-# offscreen target; no context or window here. ImGui's draw data drawn through glad
+# slerpviz_render: GL 3.3 core through glad (WebGL 2 in the web build: gl_api.hpp). Draws a frame
+# into the bound framebuffer, or into an offscreen target; no context or window here. ImGui's draw data drawn through glad
 # (imgui_draw_gl, for the window and the headless overlay alike), and the diff of two frames'
 # draw data, which lets both redraw the panels only where they changed.
 add_library(slerpviz_render STATIC
@@ -36,5 +43,5 @@ target_include_directories(slerpviz_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 get_target_property(_render_imgui_inc PkgConfig::IMGUI INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(slerpviz_render SYSTEM PRIVATE ${_render_imgui_inc})
 target_link_libraries(slerpviz_render
-  PUBLIC slerpviz_frame glad_gl
+  PUBLIC slerpviz_frame slerpviz_gl_api
   PRIVATE PkgConfig::IMGUI slerpviz_warnings)

@@ -1,9 +1,13 @@
 // Asking fontconfig for DejaVu Sans, and checking that stb_truetype can read what it answers.
+// Without fontconfig (the web build), the font is the copy packaged with the data.
 #include "font_lookup.hpp"
 
+#include "io/data_dir.hpp"
 #include "io/files.hpp"
 
+#ifdef SLERPVIZ_HAVE_FONTCONFIG
 #include <fontconfig/fontconfig.h>
+#endif
 #include <stb_truetype.h>
 
 #include <cstdint>
@@ -14,8 +18,10 @@ namespace slerpviz {
 namespace {
 
 constexpr const char* kPreferred = "DejaVu Sans";
+#ifdef SLERPVIZ_HAVE_FONTCONFIG
 constexpr const char* kWhatToDo =
     "install fonts-dejavu-core, or set SLERPVIZ_FONT to a TrueType (.ttf) file";
+#endif
 
 std::uint32_t be32(const std::string& b, size_t at) {
     return std::uint32_t(std::uint8_t(b[at])) << 24 | std::uint32_t(std::uint8_t(b[at + 1])) << 16 |
@@ -42,6 +48,7 @@ std::string unreadableBecause(const std::string& path) {
     return {};
 }
 
+#ifdef SLERPVIZ_HAVE_FONTCONFIG
 // What fontconfig's best match for `name` is: its file and whether it is `name`'s family.
 struct Match {
     std::string file, format;
@@ -83,6 +90,8 @@ std::string unusableBecause(const Match& m) {
     return unreadableBecause(m.file);
 }
 
+#endif
+
 } // namespace
 
 FontChoice lookUpFont(const std::string& overridePath) {
@@ -92,6 +101,12 @@ FontChoice lookUpFont(const std::string& overridePath) {
                             kPreferred + " through fontconfig"};
         return {overridePath, ""};
     }
+#ifndef SLERPVIZ_HAVE_FONTCONFIG
+    const std::string packaged = assetDir() + "/fonts/DejaVuSans.ttf";
+    if (std::string why = unreadableBecause(packaged); !why.empty())
+        return {"", "no usable font: the packaged " + std::string(kPreferred) + ": " + why};
+    return {packaged, ""};
+#else
     // A configuration of our own, loaded now and freed after: the answer depends on
     // FONTCONFIG_FILE as it is at this call, and nothing of fontconfig's stays behind.
     FcConfig* config = FcInitLoadConfigAndFonts();
@@ -112,6 +127,7 @@ FontChoice lookUpFont(const std::string& overridePath) {
     else if (sans.file != preferred.file || !preferred.sameFamily)
         why += ", and its best sans-serif match, " + sansWhyNot;
     return {"", "no usable font: " + why + "; " + kWhatToDo};
+#endif
 }
 
 const FontChoice& defaultFont() {

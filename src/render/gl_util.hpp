@@ -1,9 +1,9 @@
 // GL helpers of the renderer: the one exception type, RAII handles for GL objects, and the GL
 // error check that debug builds run after each group of calls (with file and line).
-// Needs glad's <glad/gl.h>, loaded by whoever made the context current.
+// The GL API is gl_api.hpp's (glad on the desktop, WebGL 2 on the web).
 #pragma once
 
-#include <glad/gl.h>
+#include "gl_api.hpp"
 
 #include <stdexcept>
 #include <string>

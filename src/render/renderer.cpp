@@ -358,7 +358,7 @@ std::optional<std::vector<PixelRect>> Renderer::drawOver(const FrameData* previo
 void Renderer::drawPass(const FrameData& f, const PixelRect* within) {
     glViewport(0, 0, f.width, f.height);
     glClearColor(f.background.r, f.background.g, f.background.b, f.background.a);
-    glClearDepth(1.0);
+    clearDepth(1.0f);
     glDepthMask(GL_TRUE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     within_ = within ? std::optional(*within) : std::nullopt;
@@ -374,7 +374,9 @@ void Renderer::drawPass(const FrameData& f, const PixelRect* within) {
     glDepthFunc(GL_LEQUAL);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+#ifdef GL_PROGRAM_POINT_SIZE // desktop core profile; GL ES and WebGL always take gl_PointSize
     glEnable(GL_PROGRAM_POINT_SIZE);
+#endif
     glDisable(GL_CULL_FACE);
 
     const glm::mat4 vp = f.camera.proj * f.camera.view;

@@ -21,11 +21,16 @@ std::string trimLog(std::string log) {
     return log;
 }
 
+// The file's text after the GLSL header of this build's GL (gl_api.hpp): one source for desktop
+// GL 3.3 core and WebGL 2. A "#line 1" keeps the log's line numbers those of the file.
 GlObject compile(GLenum stage, const char* stageName, const std::string& path) {
     const std::string src = readFile(path);
+    if (src.find("#version") != std::string::npos)
+        throw RenderError("shader " + path + " has a #version line: the shader files leave it out, "
+                          "the program puts in the one of its GL (" + std::string(kGlslName) + ")");
     GlObject sh(GlKind::Shader, glCreateShader(stage));
-    const char* text = src.c_str();
-    glShaderSource(sh.id(), 1, &text, nullptr);
+    const char* texts[] = {kGlslHeader, "#line 1\n", src.c_str()};
+    glShaderSource(sh.id(), 3, texts, nullptr);
     glCompileShader(sh.id());
     GLint ok = 0, len = 0;
     glGetShaderiv(sh.id(), GL_COMPILE_STATUS, &ok);
@@ -33,7 +38,7 @@ GlObject compile(GLenum stage, const char* stageName, const std::string& path) {
         glGetShaderiv(sh.id(), GL_INFO_LOG_LENGTH, &len);
         std::vector<char> log(size_t(std::max(len, 1)));
         glGetShaderInfoLog(sh.id(), GLsizei(log.size()), nullptr, log.data());
-        throw RenderError("shader " + path + " (" + stageName + " stage, GLSL 330 core) failed to compile: " +
+        throw RenderError("shader " + path + " (" + stageName + " stage, " + kGlslName + ") failed to compile: " +
                           trimLog(std::string(log.data())));
     }
     return sh;

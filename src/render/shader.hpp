@@ -8,9 +8,9 @@
 
 namespace slerpviz {
 
-// Compiles dir/name.vert and dir/name.frag and links them.
-// Throws RenderError naming the file, the stage and the GL info log; never returns a broken
-// program.
+// Compiles dir/name.vert and dir/name.frag, each after this GL's GLSL header (gl_api.hpp: the
+// files have no #version), and links them. Throws RenderError naming the file, the stage, the
+// GLSL version and the GL info log; never returns a broken program.
 GlObject buildProgram(const std::string& dir, const std::string& name);
 
 } // namespace slerpviz

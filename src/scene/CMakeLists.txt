@@ -1,5 +1,4 @@
 # User state and its file format (JSON). Depends on core only: no GL.
-find_package(nlohmann_json 3 REQUIRED)
 add_library(slerpviz_scene STATIC scene.cpp scene_io.cpp scene_rules.cpp presets.cpp csv_export.cpp
             readout_numbers.cpp deck.cpp
             keyframe_edit.cpp)

@@ -195,7 +195,7 @@ TEST_F(WindowTest, BrokenShaderExits70WithFileStageAndLog) {
     REQUIRE_XVFB();
     const fs::path shaders = dir / "shaders";
     fs::copy(fs::path(SLERPVIZ_SOURCE_DIR) / "shaders", shaders);
-    std::ofstream(shaders / "mesh.frag") << "#version 330 core\nvoid main() { this is not glsl; }\n";
+    std::ofstream(shaders / "mesh.frag") << "void main() { this is not glsl; }\n";
     const RunResult r = window("--frames 1 --screenshot never.png", "SLERPVIZ_SHADER_DIR=" + quote(shaders.string()));
     EXPECT_EQ(r.rc, 70) << r.out;
     EXPECT_NE(r.out.find("mesh.frag"), std::string::npos) << r.out;

@@ -11,31 +11,59 @@
 namespace slerpviz::test {
 namespace {
 
-std::filesystem::path copyShadersWithBrokenFragment() {
+std::filesystem::path copyShadersWithFragment(const std::string& meshFrag) {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "slerpviz-broken-shaders";
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     for (const auto& e : std::filesystem::directory_iterator(shaderDir()))
         std::filesystem::copy_file(e.path(), dir / e.path().filename());
-    std::ofstream(dir / "mesh.frag") << "#version 330 core\nout vec4 c;\nvoid main() { c = undefinedThing; }\n";
+    std::ofstream(dir / "mesh.frag") << meshFrag;
     return dir;
+}
+
+// The renderer's error for the shipped shaders with mesh.frag replaced by meshFrag; empty when
+// it builds.
+std::string rendererErrorWith(const std::string& meshFrag) {
+    const std::filesystem::path dir = copyShadersWithFragment(meshFrag);
+    const ModelLoad m = loadObjModel(defaultModelPath());
+    EXPECT_TRUE(m.ok);
+    std::string msg;
+    try {
+        Renderer r(RendererConfig{dir.string(), ""}, m.mesh);
+    } catch (const RenderError& e) {
+        msg = e.what();
+    }
+    std::filesystem::remove_all(dir);
+    return msg;
 }
 
 TEST(Renderer, BrokenShaderIsReportedWithFileStageAndLog) {
     SLERPVIZ_REQUIRE_GL();
-    const std::filesystem::path dir = copyShadersWithBrokenFragment();
-    const ModelLoad m = loadObjModel(defaultModelPath());
-    ASSERT_TRUE(m.ok);
-    try {
-        Renderer r(RendererConfig{dir.string(), ""}, m.mesh);
-        FAIL() << "a broken shader must not give a renderer";
-    } catch (const RenderError& e) {
-        const std::string msg = e.what();
-        EXPECT_NE(msg.find("mesh.frag"), std::string::npos) << msg;
-        EXPECT_NE(msg.find("fragment"), std::string::npos) << msg;
-        EXPECT_NE(msg.find("undefinedThing"), std::string::npos) << "the GL info log: " << msg;
-    }
-    std::filesystem::remove_all(dir);
+    const std::string msg = rendererErrorWith("out vec4 c;\nvoid main() { c = undefinedThing; }\n");
+    ASSERT_FALSE(msg.empty()) << "a broken shader must not give a renderer";
+    EXPECT_NE(msg.find("mesh.frag"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("fragment"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("undefinedThing"), std::string::npos) << "the GL info log: " << msg;
+}
+
+// One source for GL 3.3 core and WebGL 2: the program puts the #version in front of every file
+// (gl_api.hpp), so a file with one of its own would have two, and is refused by name.
+TEST(Renderer, AShaderFileWithItsOwnVersionLineIsRefused) {
+    SLERPVIZ_REQUIRE_GL();
+    const std::string msg =
+        rendererErrorWith("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+    ASSERT_FALSE(msg.empty()) << "a shader file with a #version line must be refused";
+    EXPECT_NE(msg.find("mesh.frag"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("#version"), std::string::npos) << msg;
+}
+
+// A line number in a compile log is the file's own, not the file's plus its header's.
+TEST(Renderer, ShaderLogLinesAreTheFilesOwn) {
+    SLERPVIZ_REQUIRE_GL();
+    const std::string msg =
+        rendererErrorWith("out vec4 c;\nvoid main() {\n  c = vec4(1.0);\n  c = undefinedThing;\n}\n");
+    // Mesa's log says "0:4(...)": line 4 of the file.
+    EXPECT_NE(msg.find("0:4("), std::string::npos) << msg;
 }
 
 TEST(Renderer, MissingShaderDirectoryIsAnError) {

@@ -1,0 +1,62 @@
+# The web build (preset "web", emscripten's toolchain): the same core, scene, renderer and ImGui
+# panels compiled to WebAssembly with WebGL 2, in a static site (index.html, slerpviz.js,
+# slerpviz.wasm, slerpviz.data). Only Debian's packages: emscripten, the header-only libraries
+# from /usr/include (glm, nlohmann-json, stb, tinyobjloader), and Dear ImGui's sources from
+# Debian's source package of the installed version (cmake/fetch_imgui_source.sh, a build step).
+
+# Host headers: one folder of links to exactly the header-only libraries we use, never all of
+# /usr/include (whose libc headers are the host's, not emscripten's).
+set(_host ${CMAKE_BINARY_DIR}/host-headers)
+file(MAKE_DIRECTORY ${_host})
+foreach(_h glm nlohmann stb tiny_obj_loader.h)
+  if(NOT EXISTS /usr/include/${_h})
+    message(FATAL_ERROR "web build: /usr/include/${_h} is missing (run ./.ci/deps.sh)")
+  endif()
+  file(CREATE_LINK /usr/include/${_h} ${_host}/${_h} SYMBOLIC)
+endforeach()
+
+add_library(glm::glm INTERFACE IMPORTED)
+target_include_directories(glm::glm SYSTEM INTERFACE ${_host})
+add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
+target_include_directories(nlohmann_json::nlohmann_json SYSTEM INTERFACE ${_host})
+add_library(PkgConfig::STB INTERFACE IMPORTED)
+target_include_directories(PkgConfig::STB SYSTEM INTERFACE ${_host}/stb)
+# tinyobjloader's Debian library is x86 code: its single header is compiled here instead.
+file(WRITE ${CMAKE_BINARY_DIR}/tinyobjloader_impl.cpp
+     "#define TINYOBJLOADER_IMPLEMENTATION\n#include <tiny_obj_loader.h>\n")
+add_library(web_tinyobjloader STATIC ${CMAKE_BINARY_DIR}/tinyobjloader_impl.cpp)
+target_include_directories(web_tinyobjloader SYSTEM PUBLIC ${_host})
+add_library(tinyobjloader::tinyobjloader ALIAS web_tinyobjloader)
+
+# Dear ImGui from source: core, the C++ string helpers, and the GLFW and OpenGL3 backends
+# (emscripten's own GLFW library; OpenGL ES 3 = WebGL 2).
+set(_imgui ${CMAKE_BINARY_DIR}/imgui-source/imgui)
+set(_imgui_sources
+  ${_imgui}/imgui.cpp ${_imgui}/imgui_draw.cpp ${_imgui}/imgui_tables.cpp ${_imgui}/imgui_widgets.cpp
+  ${_imgui}/misc/cpp/imgui_stdlib.cpp
+  ${_imgui}/backends/imgui_impl_glfw.cpp ${_imgui}/backends/imgui_impl_opengl3.cpp)
+add_custom_command(
+  OUTPUT ${_imgui_sources}
+  COMMAND ${PROJECT_SOURCE_DIR}/cmake/fetch_imgui_source.sh ${CMAKE_BINARY_DIR}/imgui-source
+  DEPENDS ${PROJECT_SOURCE_DIR}/cmake/fetch_imgui_source.sh
+  COMMENT "Dear ImGui: apt-get source imgui (Debian's source package, the installed version)"
+  VERBATIM)
+add_library(web_imgui STATIC ${_imgui_sources})
+# The headers are where libimgui-dev puts them (<imgui.h>, <backends/...>, <imgui_stdlib.h>).
+target_include_directories(web_imgui SYSTEM PUBLIC ${_imgui} ${_imgui}/misc/cpp)
+target_compile_definitions(web_imgui PUBLIC IMGUI_IMPL_OPENGL_ES3)
+add_library(PkgConfig::IMGUI ALIAS web_imgui)
+
+# The GL API the renderer calls: WebGL 2 through emscripten's <GLES3/gl3.h>, no loader.
+add_library(slerpviz_gl_api INTERFACE)
+
+# C++ exceptions are how the renderer and the file readers report failures: keep them on.
+add_compile_options(-fexceptions)
+add_link_options(-fexceptions)
+
+add_subdirectory(src/io)
+add_subdirectory(src/core)
+add_subdirectory(src/scene)
+add_subdirectory(src/render)
+add_subdirectory(src/ui)
+add_subdirectory(app/web)
