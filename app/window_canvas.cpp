@@ -5,7 +5,7 @@
 #include "render/imgui_draw_gl.hpp"
 #include "render/renderer.hpp"
 
-#include <glad/gl.h>
+#include "render/gl_api.hpp"
 #include <imgui.h>
 
 #include <algorithm>

@@ -8,6 +8,7 @@
 #include "output_format.hpp"
 #include "scene_flags.hpp"
 #include "window_loop.hpp"
+#include "window_platform.hpp"
 #include "window_settings.hpp"
 
 #include "scene/deck.hpp"
@@ -34,6 +35,7 @@ constexpr SizeRule kWindowSize{"window",
 
 void addWindowFlags(CLI::App& cli, WindowOptions& o) {
     addSceneFlags(cli, o.scene, {.h = true, .size = &kWindowSize});
+#ifndef __EMSCRIPTEN__ // a page cannot go fullscreen by itself, nor write files for a script
     auto* fs =
         cli.add_flag("--fullscreen", o.fullscreen, "start fullscreen on the primary monitor");
     cli.add_flag("--windowed", o.windowed,
@@ -44,6 +46,7 @@ void addWindowFlags(CLI::App& cli, WindowOptions& o) {
     cli.add_option("--screenshot", o.screenshotPath,
                    "with --frames: write the last frame (window and panels) to this image, " +
                        outputFormatList(false) + " by its extension");
+#endif
     cli.add_option("--deck", o.deckPath,
                    "lesson deck (JSON) to present: PageDown/space/Right reveal or go on, "
                    "PageUp/Left back, Home/End, a number then Enter jumps");
@@ -124,17 +127,16 @@ int runWindowCommand(int argc, char** argv) {
         "With no display use `slerpviz render` instead.\n" +
             std::string(kRotationFormsHelp),
         "slerpviz"};
-    WindowApp app;
-    addWindowFlags(cli, app.options);
+    // On the heap: in a browser the app outlives this function (window_platform.hpp).
+    auto app = std::make_unique<WindowApp>();
+    addWindowFlags(cli, app->options);
     if (int rc = parseCli(cli, argc, argv); rc >= 0) return rc;
-    if (int rc = checkSceneFlags(kCmd, cli, app.options.scene); rc >= 0) return rc;
-    if (int rc = checkWindowFlags(cli, app.options); rc >= 0) return rc;
-    if (int rc = prepareLesson(cli, app); rc >= 0) return rc;
+    if (int rc = checkSceneFlags(kCmd, cli, app->options.scene); rc >= 0) return rc;
+    if (int rc = checkWindowFlags(cli, app->options); rc >= 0) return rc;
+    if (int rc = prepareLesson(cli, *app); rc >= 0) return rc;
 
-    if (!initWindowApp(app)) return app.exitCode;
-    while (stepWindowFrame(app)) {
-    }
-    return shutdownWindowApp(app);
+    if (!initWindowApp(*app)) return app->exitCode;
+    return runWindowFrames(std::move(app));
 }
 
 } // namespace slerpviz

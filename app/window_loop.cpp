@@ -1,16 +1,16 @@
 // The window's init, frame and shutdown (window_loop.hpp).
 #include "window_loop.hpp"
 
+#include "window_platform.hpp"
+
 #include "cli_common.hpp"
 #include "exit_codes.hpp"
 
-#include "context/library_pin.hpp"
 #include "render/imgui_draw_gl.hpp"
 #include "io/files.hpp"
 #include "render/font_lookup.hpp"
 #include "scene/scene_io.hpp"
 
-#include <glad/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -29,10 +29,6 @@ namespace {
 
 constexpr const char* kCmd = "window";
 
-void glfwErrorCallback(int code, const char* description) {
-    std::fprintf(stderr, "slerpviz: GLFW error %d: %s\n", code, description);
-}
-
 // Rebuilds the font atlas at the panels' scale for this framebuffer and re-uploads it, and
 // restyles.
 void rebuildFonts(WindowApp& app, int fbW, int fbH) {
@@ -40,103 +36,7 @@ void rebuildFonts(WindowApp& app, int fbW, int fbH) {
     app.panelsGl->uploadFonts();
 }
 
-void toggleFullscreen(WindowApp& app) {
-    if (!app.fullscreen) {
-        glfwGetWindowPos(app.window, &app.geometry.x, &app.geometry.y);
-        glfwGetWindowSize(app.window, &app.geometry.width, &app.geometry.height);
-        GLFWmonitor* mon = glfwGetPrimaryMonitor();
-        const GLFWvidmode* mode = mon ? glfwGetVideoMode(mon) : nullptr;
-        if (!mode) return;
-        glfwSetWindowMonitor(app.window, mon, 0, 0, mode->width, mode->height, mode->refreshRate);
-        app.fullscreen = true;
-    } else {
-        glfwSetWindowMonitor(app.window, nullptr, std::max(app.geometry.x, 0),
-                             std::max(app.geometry.y, 0), app.geometry.width, app.geometry.height,
-                             GLFW_DONT_CARE);
-        app.fullscreen = false;
-    }
-}
-
 // ---- init ---------------------------------------------------------------------------------------
-
-// A display and a font, before anything is opened. Returns an exit code, -1 when both are there.
-int checkDisplayAndFont() {
-    const char* display = std::getenv("DISPLAY");
-    const char* wayland = std::getenv("WAYLAND_DISPLAY");
-    if ((!display || !*display) && (!wayland || !*wayland))
-        return fail(kCmd, kExitUnavailable,
-                    "no display (DISPLAY and WAYLAND_DISPLAY are not set). To draw without a "
-                    "display use `slerpviz render --out FILE.png` (it takes the same scene flags: "
-                    "--scene, --p, --q, --h, --method, --size, --theme, --deck ...), or run under "
-                    "xvfb-run.");
-    if (const FontChoice& font = defaultFont(); font.path.empty())
-        return fail(kCmd, kExitUnavailable, font.problem);
-    return -1;
-}
-
-// A hidden window with a GL 3.3 core context made current, glad loaded; returns glad's version
-// (0: none), app.window null when no window was made.
-int openWindow(WindowApp& app, int samples) {
-    glfwDefaultWindowHints();
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_SAMPLES, samples);
-    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-    // No larger than the monitor (a saved size from a bigger screen, or a typo in --size).
-    WindowSettings& g = app.geometry;
-    if (GLFWmonitor* mon = glfwGetPrimaryMonitor())
-        if (const GLFWvidmode* mode = glfwGetVideoMode(mon)) {
-            g.width = std::min(g.width, std::max(mode->width, kMinWindowWidth));
-            g.height = std::min(g.height, std::max(mode->height, kMinWindowHeight));
-        }
-    app.window = glfwCreateWindow(g.width, g.height, "slerpviz: SLERP vs LERP", nullptr, nullptr);
-    if (!app.window) return 0;
-    glfwMakeContextCurrent(app.window);
-    pinGlLibraries(); // the driver GLX loaded for this context
-    return gladLoadGL(glfwGetProcAddress);
-}
-
-// GLFW and the window, shown. Returns an exit code, -1 when the window is open.
-int openGlWindow(WindowApp& app) {
-    glfwSetErrorCallback(glfwErrorCallback);
-    pinGlLibraries(); // before GLFW can dlclose libGL (see library_pin.hpp)
-    if (!glfwInit())
-        return fail(kCmd, kExitUnavailable,
-                    "cannot open the display (glfwInit failed). To draw without a display use "
-                    "`slerpviz render --out FILE.png`.");
-    // The window is made hidden with 4 samples, and made again without them when the driver is
-    // a CPU rasteriser (a projector PC with no GPU driver gets llvmpipe): there multisampling
-    // multiplies every frame's cost (2.5-3x at 1080p), while lines, dots and text are smooth
-    // without it.
-    int glVersion = openWindow(app, 4);
-    bool changesOnly = false;
-    if (app.window && glVersion && isSoftwareRasterizer()) {
-        glfwDestroyWindow(app.window);
-        glVersion = openWindow(app, 0);
-        changesOnly = glVersion != 0;
-    }
-    setUpRedrawCanvas(app.canvas, changesOnly);
-    if (!app.window) {
-        pinGlLibraries(); // the driver GLX loaded while it tried: glfwTerminate would unload it
-        glfwTerminate();
-        return fail(kCmd, kExitUnavailable,
-                    "cannot create an OpenGL 3.3 core context: the graphics driver offers less "
-                    "(see the GLFW error above). `slerpviz render` may still work (Mesa's "
-                    "software renderer).");
-    }
-    if (!glVersion || GLAD_VERSION_MAJOR(glVersion) * 10 + GLAD_VERSION_MINOR(glVersion) < 33) {
-        glfwDestroyWindow(app.window);
-        glfwTerminate();
-        return fail(kCmd, kExitUnavailable, "OpenGL 3.3 core is needed; the context offers less.");
-    }
-    if (app.geometry.x >= 0 && app.geometry.y >= 0)
-        glfwSetWindowPos(app.window, app.geometry.x, app.geometry.y);
-    glfwShowWindow(app.window);
-    glfwSwapInterval(1); // vsync
-    return -1;
-}
 
 // ImGui's context, its saved layout and its GLFW backend (its renderer: startRenderer).
 void startImGui(WindowApp& app) {
@@ -218,31 +118,26 @@ bool drawFrame(WindowApp& app, int fbW, int fbH) {
     return true;
 }
 
-// --screenshot on the last frame: that file; the S key: a new name in the pictures folder
-// (created). Said in the status line, over the scene, and on stdout (stderr when it failed).
+// --screenshot on the last frame: that file; the S key: the platform's (a new name in the
+// pictures folder, or a download). Said in the status line, over the scene, and on stdout (stderr when it failed).
 void takeScreenshot(WindowApp& app, bool lastFrame, int fbW, int fbH) {
     const WindowOptions& o = app.options;
     UiState& ui = app.ui;
     const bool scriptedShot = lastFrame && !o.screenshotPath.empty();
     if (!ui.requestScreenshot && !scriptedShot) return;
-    std::string path = o.screenshotPath, err;
-    if (!scriptedShot) {
-        const std::string folder = screenshotFolder();
-        std::error_code ec;
-        std::filesystem::create_directories(folder, ec);
-        if (ec) err = "cannot create the folder " + folder + ": " + ec.message();
-        path = timestampedScreenshotName(folder);
+    std::string where, err;
+    if (scriptedShot) {
+        where = o.screenshotPath == "-" ? "-" : std::filesystem::absolute(o.screenshotPath).string();
+        err = saveBackBuffer(o.screenshotPath, imageFormat(o.screenshotFormat), fbW, fbH);
+    } else {
+        err = saveUserScreenshot(fbW, fbH, where);
     }
-    if (err.empty())
-        err = saveBackBuffer(
-            path, scriptedShot ? imageFormat(o.screenshotFormat) : ImageFormat::Png, fbW, fbH);
-    const std::string where = std::filesystem::absolute(path).string();
     ui.status = err.empty() ? "screenshot saved: " + where : "screenshot failed: " + err;
     ui.statusIsError = !err.empty();
     // Shown over the scene for a few seconds, where the eyes are when S is pressed.
     showToast(ui, ui.status, ui.statusIsError);
     // A screenshot to standard output ("-") keeps stdout for the PNG alone.
-    std::fprintf(err.empty() && path != "-" ? stdout : stderr, "slerpviz: %s\n", ui.status.c_str());
+    std::fprintf(err.empty() && where != "-" ? stdout : stderr, "slerpviz: %s\n", ui.status.c_str());
     if (!err.empty() && lastFrame) app.exitCode = kExitCantCreate;
     ui.requestScreenshot = false;
 }
@@ -255,7 +150,7 @@ void applyUiRequests(WindowApp& app) {
         app.ui.requestResetView = false;
     }
     if (app.ui.requestFullscreenToggle) {
-        toggleFullscreen(app);
+        togglePlatformFullscreen(app);
         app.ui.requestFullscreenToggle = false;
     }
 }
@@ -288,11 +183,15 @@ void saveSettings(WindowApp& app) {
 
 bool initWindowApp(WindowApp& app) {
     app.exitCode = kExitOk;
-    if (int rc = checkDisplayAndFont(); rc >= 0) {
+    if (int rc = checkPlatformDisplay(); rc >= 0) {
         app.exitCode = rc;
         return false;
     }
-    if (int rc = openGlWindow(app); rc >= 0) {
+    if (const FontChoice& font = defaultFont(); font.path.empty()) {
+        app.exitCode = fail(kCmd, kExitUnavailable, font.problem);
+        return false;
+    }
+    if (int rc = openPlatformWindow(app); rc >= 0) {
         app.exitCode = rc;
         return false;
     }
@@ -300,7 +199,7 @@ bool initWindowApp(WindowApp& app) {
     app.exitCode = startRenderer(app);
     const WindowOptions& o = app.options;
     if ((o.fullscreen || (app.geometry.fullscreen && !o.windowed)) && app.exitCode == kExitOk)
-        toggleFullscreen(app);
+        togglePlatformFullscreen(app);
     app.lastTime = glfwGetTime();
     return true;
 }

@@ -256,10 +256,14 @@ void csvExportRow(SceneState& s, UiState& ui) {
     OutputFile file(ui.csvPath);
     writeSceneCsv([&](std::string_view piece) { return file.write(piece); }, s, ui.csvSteps);
     const std::string err = file.commit();
-    if (err.empty())
-        setStatus(ui, "exported CSV to " + ui.csvPath, false);
-    else
+    if (!err.empty()) {
         setStatus(ui, "CSV export failed: " + err, true);
+    } else if (ui.filesLeaveAsDownloads) {
+        ui.downloads.push_back(ui.csvPath);
+        setStatus(ui, "CSV downloaded as " + ui.csvPath, false);
+    } else {
+        setStatus(ui, "exported CSV to " + ui.csvPath, false);
+    }
 }
 
 } // namespace slerpviz::uidetail

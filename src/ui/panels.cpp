@@ -340,28 +340,22 @@ void fileSection(SceneState& s, UiState& ui) {
     noteRect(ui, "save");
     if (save) {
         const std::string err = saveSceneFile(ui.scenePath, s, ui.sceneRoom);
-        if (err.empty())
-            setStatus(ui, "saved scene to " + ui.scenePath, false);
-        else
+        if (!err.empty())
             setStatus(ui, "save failed: " + err, true);
+        else if (!ui.filesLeaveAsDownloads)
+            setStatus(ui, "saved scene to " + ui.scenePath, false);
+        else {
+            ui.downloads.push_back(ui.scenePath);
+            setStatus(ui, "scene downloaded as " + ui.scenePath, false);
+        }
     }
     ImGui::SameLine();
     const bool load = ImGui::Button("load");
     noteRect(ui, "load");
-    if (load) {
-        SceneLoad loaded = loadSceneFile(ui.scenePath);
-        if (loaded.ok) {
-            // The lesson, not the room: UI scale and theme change only where the file sets them.
-            const SceneState before = s;
-            loaded.state.selectedKey = std::clamp(s.selectedKey, 0, int(loaded.state.sequence.keys.size()) - 1);
-            takeLesson(loaded, s);
-            ui.sceneRoom = loaded.room;
-            ui.fontRebuild = ui.fontRebuild || s.uiScale != before.uiScale || s.theme != before.theme;
-            setStatus(ui, "loaded " + ui.scenePath, false);
-        } else {
-            setStatus(ui, "load failed (scene kept): " + loaded.error, true);
-        }
-    }
+    if (load && ui.filesLeaveAsDownloads)
+        ui.requestFilePicker = true;
+    else if (load)
+        openSceneFile(s, ui, ui.scenePath);
     csvExportRow(s, ui);
 }
 
@@ -482,6 +476,23 @@ void handleShortcuts(SceneState& s, UiState& ui) {
 }
 
 } // namespace
+
+bool openSceneFile(SceneState& s, UiState& ui, const std::string& path, const std::string& shownAs) {
+    SceneLoad loaded = loadSceneFile(path);
+    if (!loaded.ok) {
+        setStatus(ui, "load failed (scene kept): " + loaded.error, true);
+        return false;
+    }
+    // The lesson, not the room: UI scale and theme change only where the file sets them.
+    const SceneState before = s;
+    loaded.state.selectedKey =
+        std::clamp(s.selectedKey, 0, int(loaded.state.sequence.keys.size()) - 1);
+    takeLesson(loaded, s);
+    ui.sceneRoom = loaded.room;
+    ui.fontRebuild = ui.fontRebuild || s.uiScale != before.uiScale || s.theme != before.theme;
+    setStatus(ui, "loaded " + (shownAs.empty() ? path : shownAs), false);
+    return true;
+}
 
 void applyPreset(SceneState& s, UiState& ui, int index) {
     if (index < 0 || index >= kPresetCount) return;

@@ -135,6 +135,12 @@ struct UiState {
 
     // Scene file box, and the CSV export beside it (the bytes of `slerpviz sample --scene`).
     std::string scenePath = "scene.json";
+    // In a browser (the web build) files come and go through the page: "save" and the CSV
+    // export write their file, then append its path to downloads (the page hands it to the
+    // user and clears the list), and "load" sets requestFilePicker for the page's file picker.
+    bool filesLeaveAsDownloads = false;
+    std::vector<std::string> downloads;
+    bool requestFilePicker = false;
     // The room settings the open scene file set explicitly (UI scale, theme): saving writes
     // those, and only those, back into it (README: Room settings).
     RoomFields sceneRoom;
@@ -178,6 +184,12 @@ struct UiState {
     // no test engine) and for anything that points at a control, e.g. a guided tour.
     std::map<std::string, PanelsRect> widgetRects;
 };
+
+// Loads the scene file at path into s as the panels' "load" does: the lesson, not the room (UI
+// scale and theme change only where the file sets them), the selected key kept where it can be.
+// The status line says what happened (the file named shownAs, or path); on failure s is unchanged.
+bool openSceneFile(SceneState& s, UiState& ui, const std::string& path,
+                   const std::string& shownAs = "");
 
 // Makes ImGui's allocations throw std::bad_alloc when memory runs out (ImGui itself would use the
 // null pointer): an out-of-memory render or window then ends as every other one does (exit 70,
