@@ -36,24 +36,23 @@ add_library(web_tinyobjloader STATIC ${CMAKE_BINARY_DIR}/tinyobjloader_impl.cpp)
 target_include_directories(web_tinyobjloader SYSTEM PUBLIC ${_host})
 add_library(tinyobjloader::tinyobjloader ALIAS web_tinyobjloader)
 
-# Dear ImGui from source: core, the C++ string helpers, and the GLFW and OpenGL3 backends
-# (emscripten's own GLFW library; OpenGL ES 3 = WebGL 2).
+# Dear ImGui from source: core, the C++ string helpers and the GLFW backend (emscripten's own GLFW
+# library). Its draw lists are drawn by the project's own renderer (src/render/imgui_draw_gl).
 set(_imgui ${CMAKE_BINARY_DIR}/imgui-source/src)
 set(_imgui_sources
   ${_imgui}/imgui.cpp ${_imgui}/imgui_draw.cpp ${_imgui}/imgui_tables.cpp ${_imgui}/imgui_widgets.cpp
   ${_imgui}/misc/cpp/imgui_stdlib.cpp
-  ${_imgui}/backends/imgui_impl_glfw.cpp ${_imgui}/backends/imgui_impl_opengl3.cpp)
+  ${_imgui}/backends/imgui_impl_glfw.cpp)
 add_custom_command(
   OUTPUT ${_imgui_sources}
   COMMAND ${PROJECT_SOURCE_DIR}/cmake/fetch_debian_source.sh libimgui-dev
-          backends/imgui_impl_opengl3.cpp ${CMAKE_BINARY_DIR}/imgui-source
+          backends/imgui_impl_glfw.cpp ${CMAKE_BINARY_DIR}/imgui-source
   DEPENDS ${PROJECT_SOURCE_DIR}/cmake/fetch_debian_source.sh
   COMMENT "Dear ImGui: apt-get source imgui (Debian's source package, the installed version)"
   VERBATIM)
 add_library(web_imgui STATIC ${_imgui_sources})
 # The headers are where libimgui-dev puts them (<imgui.h>, <backends/...>, <imgui_stdlib.h>).
 target_include_directories(web_imgui SYSTEM PUBLIC ${_imgui} ${_imgui}/misc/cpp)
-target_compile_definitions(web_imgui PUBLIC IMGUI_IMPL_OPENGL_ES3)
 add_library(PkgConfig::IMGUI ALIAS web_imgui)
 
 # libdeflate's checksums (the PNG encoder's CRC-32 and Adler-32; src/output/png.cpp).

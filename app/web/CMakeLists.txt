@@ -15,12 +15,11 @@ add_executable(slerpviz_web
   ${_app}/cli_common.cpp
   ${_app}/scene_flags.cpp
   ${_app}/output_format.cpp
-  # The screenshot's image files: the desktop's own PNG encoder.
-  ${PROJECT_SOURCE_DIR}/src/headless/png.cpp
-  ${PROJECT_SOURCE_DIR}/src/headless/row_deflate.cpp
-  ${PROJECT_SOURCE_DIR}/src/headless/image_file.cpp
-  ${PROJECT_SOURCE_DIR}/src/headless/offscreen.cpp
-  ${PROJECT_SOURCE_DIR}/src/headless/imgui_diff.cpp)
+  # The screenshot's image file: the desktop's own PNG encoder (not the rest of src/output:
+  # frame sequences, their threads and the ffmpeg pipe are the headless renderer's).
+  ${PROJECT_SOURCE_DIR}/src/output/png.cpp
+  ${PROJECT_SOURCE_DIR}/src/output/row_deflate.cpp
+  ${PROJECT_SOURCE_DIR}/src/output/image_file.cpp)
 target_include_directories(slerpviz_web PRIVATE ${_app} ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(slerpviz_web PRIVATE SLERPVIZ_VERSION="${PROJECT_VERSION}")
 # EM_ASM's JavaScript names the arguments $0, $1, ...
@@ -55,8 +54,8 @@ file(GLOB _packed CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/* ${PROJECT_SO
 set_property(TARGET slerpviz_web APPEND PROPERTY LINK_DEPENDS
              ${_packed} ${PROJECT_SOURCE_DIR}/assets/airplane.obj ${PROJECT_SOURCE_DIR}/assets/airplane.mtl)
 
-# The page around it.
-foreach(_f index.html page.js)
-  configure_file(${_f} ${_site}/${_f} COPYONLY)
-endforeach()
-configure_file(${PROJECT_SOURCE_DIR}/assets/slerpviz.svg ${_site}/slerpviz.svg COPYONLY)
+# The page around it, copied at every build.
+add_custom_command(TARGET slerpviz_web POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/index.html
+          ${CMAKE_CURRENT_SOURCE_DIR}/page.js ${PROJECT_SOURCE_DIR}/assets/slerpviz.svg ${_site}
+  VERBATIM)

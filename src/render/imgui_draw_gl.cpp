@@ -36,7 +36,9 @@ ImGuiDrawGl::ImGuiDrawGl(const std::string& dir) {
     glBindBuffer(GL_ARRAY_BUFFER, GLuint(lastArrayBuffer));
     ImGuiIO& io = ImGui::GetIO();
     io.BackendRendererName = "slerpviz_imgui_draw_gl";
+#ifndef __EMSCRIPTEN__ // GL ES 3.0 (WebGL 2) has no glDrawElementsBaseVertex
     io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset; // glDrawElementsBaseVertex: 16-bit indices, big lists
+#endif
     SLERPVIZ_GL_CHECK();
 }
 
@@ -158,8 +160,14 @@ void ImGuiDrawGl::render(const ImDrawData* d) {
             if (x1 <= x0 || y1 <= y0) continue;
             glScissor(int(x0), int(float(fbH) - y1), int(x1 - x0), int(y1 - y0));
             glBindTexture(GL_TEXTURE_2D, GLuint(reinterpret_cast<std::uintptr_t>(cmd.GetTexID())));
-            glDrawElementsBaseVertex(GL_TRIANGLES, GLsizei(cmd.ElemCount), sizeof(ImDrawIdx) == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT,
-                                     reinterpret_cast<void*>(size_t(cmd.IdxOffset) * sizeof(ImDrawIdx)), GLint(cmd.VtxOffset));
+            const GLenum indexType = sizeof(ImDrawIdx) == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT;
+            void* firstIndex = reinterpret_cast<void*>(size_t(cmd.IdxOffset) * sizeof(ImDrawIdx));
+#ifdef __EMSCRIPTEN__ // VtxOffset is always 0 without ImGuiBackendFlags_RendererHasVtxOffset
+            glDrawElements(GL_TRIANGLES, GLsizei(cmd.ElemCount), indexType, firstIndex);
+#else
+            glDrawElementsBaseVertex(GL_TRIANGLES, GLsizei(cmd.ElemCount), indexType, firstIndex,
+                                     GLint(cmd.VtxOffset));
+#endif
         }
     }
     SLERPVIZ_GL_CHECK();
