@@ -43,7 +43,11 @@ private:
     HeadlessUi* ui_;
     std::optional<FrameData> drawn_; // what the target holds (under the panels)
     // Where each of the last frames differed from the one before (nullopt: anywhere): frame
-    // firstChange_ + i at [i]. Only the last kKeptChanges are kept (an image older than that is
+    // firstChange_ + i at [i]. The partial readback it allows pays for this history: reading
+    // every frame whole made `render --no-ui --size 1920x1080 --frames 60` 1.14-1.15x as long
+    // (paired whole-process runs, medians of 7, A/B wall 0.867 and 0.878; CPU 0.93x: the
+    // readback is memory-bound, ~0.7 ms of CPU and 3-6 ms of wall a frame on a loaded 2-core
+    // machine, of ~18 ms). Only the last kKeptChanges are kept (an image older than that is
     // read back whole), so that a sequence of 10^5 frames does not keep 10^5 lists.
     static constexpr size_t kKeptChanges = 64;
     std::deque<std::optional<std::vector<PixelRect>>> changes_;

@@ -6,7 +6,10 @@
 // longer run becomes a match, and anything else a literal. Blocks are coded with their own
 // Huffman codes (dynamic blocks, RFC 1951 3.2.7), or stored when that is smaller.
 // A 1920x1080 frame of the default lesson: ~3 ms instead of libdeflate level 1's ~9 ms, for
-// ~1.2x the bytes; a frame of a sequence that says what changed, a fraction of that.
+// ~1.2x the bytes; a frame of a sequence that says what changed, a fraction of that. That reuse
+// across frames (one encoder thread only: FrameWriter) pays for its coupling: without it,
+// `render --no-ui --size 1920x1080 --frames 60 --encode-threads 1` took 1.16x as long (paired
+// whole-process runs, median of 7, A/B wall 0.862, CPU 0.90x: ~1.4 ms of CPU a frame of ~12).
 #pragma once
 
 #include <cstddef>
