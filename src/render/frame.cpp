@@ -14,7 +14,9 @@
 namespace slerpviz {
 namespace {
 
-glm::vec3 toVec3f(const Vec3d& v) { return {float(v.x), float(v.y), float(v.z)}; }
+glm::vec3 toVec3f(const Vec3d& v) {
+    return {float(v.x), float(v.y), float(v.z)};
+}
 
 glm::vec4 towardsWhite(glm::vec4 c, float t) {
     return {c.r + (1.0f - c.r) * t, c.g + (1.0f - c.g) * t, c.b + (1.0f - c.b) * t, c.a};
@@ -26,10 +28,8 @@ Quatd normalisedOrIdentity(const Quatd& q) {
     return Quatd(q.w / n, q.x / n, q.y / n, q.z / n);
 }
 
-
 // The x axis never gets more labels than this (a sequence's nice step gives at most ~6).
 constexpr int kMaxAxisLabels = 64;
-
 
 // 1, 2, 2.5, 5 times a power of ten, at least v.
 double niceCeil(double v) {
@@ -59,14 +59,16 @@ struct Curve {
 
 // Seconds per unit h on a graph's x axis: the duration for two keys that have one, else 1 (h,
 // or a sequence's times, already seconds).
-double xScaleOf(const SceneState& s) { return (s.isTwoKey() && s.durationSec > 0.0) ? s.durationSec : 1.0; }
+double xScaleOf(const SceneState& s) {
+    return (s.isTwoKey() && s.durationSec > 0.0) ? s.durationSec : 1.0;
+}
 
 std::vector<double> hValues(double h0, double h1, int steps) {
     std::vector<double> v(size_t(steps) + 1);
-    for (int i = 0; i <= steps; ++i) v[size_t(i)] = h0 + (h1 - h0) * double(i) / double(steps);
+    for (int i = 0; i <= steps; ++i)
+        v[size_t(i)] = h0 + (h1 - h0) * double(i) / double(steps);
     return v;
 }
-
 
 // What is drawn thin and dashed beside the scene's own curves, as a scene for SLERP: under SQUAD
 // piecewise SLERP through the same keys (the steps SQUAD smooths); for two keys with p.q < 0 SLERP
@@ -81,13 +83,16 @@ std::optional<SceneState> referenceScene(const SceneState& s, const char** name)
     if (s.isTwoKey() && dot4(s.p(), s.q()) < 0.0) {
         SceneState other = s;
         other.path = s.path == Path::Shortest ? Path::AsGiven : Path::Shortest;
-        if (name) *name = other.path == Path::AsGiven ? "SLERP, long way (q)" : "SLERP, short way (-q)";
+        if (name)
+            *name = other.path == Path::AsGiven ? "SLERP, long way (q)" : "SLERP, short way (-q)";
         return other;
     }
     return std::nullopt;
 }
 
-glm::vec4 curveColor(const SceneState& s, Method m) { return isSquad(s) ? squadColor(s.theme) : methodColor(m, s.theme); }
+glm::vec4 curveColor(const SceneState& s, Method m) {
+    return isSquad(s) ? squadColor(s.theme) : methodColor(m, s.theme);
+}
 // Legend text: short, so it never runs into the curves ("form 5", not the whole formula, which
 // the panels spell out).
 std::string curveLabel(const SceneState& s, Method m) {
@@ -116,8 +121,10 @@ MethodTrace buildTrace(const SceneState& s, Method m, const Vec3d& axis) {
     hRange(s, h0, h1);
     // Two keys: kTraceSteps intervals over the h range; sequences: as many per segment, up to
     // kMaxTraceSteps.
-    const int steps = int(std::min<size_t>(size_t(kTraceSteps) * (s.sequence.keys.size() - 1), kMaxTraceSteps));
-    for (double h : hValues(h0, h1, steps)) t.path.push_back(axisTip(at, m, h, axis));
+    const int steps =
+        int(std::min<size_t>(size_t(kTraceSteps) * (s.sequence.keys.size() - 1), kMaxTraceSteps));
+    for (double h : hValues(h0, h1, steps))
+        t.path.push_back(axisTip(at, m, h, axis));
     // Equal-h ticks over [0, 1] for two keys (also when extrapolating), the key times otherwise.
     const double t0 = s.isTwoKey() ? 0.0 : h0, t1 = s.isTwoKey() ? 1.0 : h1;
     for (double h : hValues(t0, t1, ticks)) {
@@ -137,7 +144,8 @@ double progressShare(const SceneState& s, const Quatd& qh) {
 
 Curve buildProgressCurve(const SceneState& s, Method m, double h0, double h1) {
     Curve c;
-    for (const Sample& smp : sampleMethod(m, s.p(), s.q(), kGraphSteps, s.interpOptions(), h0, h1)) {
+    for (const Sample& smp :
+         sampleMethod(m, s.p(), s.q(), kGraphSteps, s.interpOptions(), h0, h1)) {
         c.x.push_back(smp.h);
         c.omega.push_back(progressShare(s, smp.q));
     }
@@ -148,12 +156,15 @@ Curve buildProgressCurve(const SceneState& s, Method m, double h0, double h1) {
 Curve buildCurve(const SceneState& s, Method m, double h0, double h1) {
     Curve c;
     if (s.isTwoKey()) {
-        for (const Sample& smp : sampleMethod(m, s.p(), s.q(), kGraphSteps, s.interpOptions(), h0, h1)) {
+        for (const Sample& smp :
+             sampleMethod(m, s.p(), s.q(), kGraphSteps, s.interpOptions(), h0, h1)) {
             c.x.push_back(smp.h);
             c.omega.push_back(smp.omega);
         }
         if (speedClosedForm(m, s.p(), s.q(), 0.5, s.interpOptions())) {
-            for (double h : c.x) c.closedForm.push_back(speedClosedForm(m, s.p(), s.q(), h, s.interpOptions()).value_or(0.0));
+            for (double h : c.x)
+                c.closedForm.push_back(
+                    speedClosedForm(m, s.p(), s.q(), h, s.interpOptions()).value_or(0.0));
         }
     } else {
         // Segment by segment, each end taken from its own side (sequenceSpeed one-sided), so that
@@ -188,7 +199,8 @@ void addSphereGrid(FrameData& f, const ThemePalette& pal) {
         l.color = lat == 0 ? equator : grid;
         l.widthPx = w;
         l.backFade = 0.45f;
-        const float z = std::sin(float(lat) * kPi / 180.0f), r = std::cos(float(lat) * kPi / 180.0f);
+        const float z = std::sin(float(lat) * kPi / 180.0f),
+                    r = std::cos(float(lat) * kPi / 180.0f);
         for (int i = 0; i <= kSeg; ++i) {
             const float a = 2.0f * kPi * float(i) / kSeg;
             l.points.push_back({r * std::cos(a), r * std::sin(a), z});
@@ -225,9 +237,12 @@ void addAxisTriad(FrameData& f, const glm::quat& q, Theme theme) {
 // pixel is blended once (a software rasteriser pays for every blended pixel): four strips of
 // the panel around the box, and the box in the colour of its fill over the panel's, which the
 // "over" operator composes into one: alpha A = a + b(1 - a), colour (a c_a + b(1 - a) c_b) / A.
-void addPanelFills(Overlay2D& o, const RectPx& panel, const glm::vec4& panelColor, const RectPx& box, const glm::vec4& boxColor) {
+void addPanelFills(Overlay2D& o, const RectPx& panel, const glm::vec4& panelColor,
+                   const RectPx& box, const glm::vec4& boxColor) {
     const float a = boxColor.a, b = panelColor.a * (1.0f - a), alpha = a + b;
-    const glm::vec3 rgb = alpha > 0.0f ? (a * glm::vec3(boxColor) + b * glm::vec3(panelColor)) / alpha : glm::vec3(0.0f);
+    const glm::vec3 rgb = alpha > 0.0f
+                              ? (a * glm::vec3(boxColor) + b * glm::vec3(panelColor)) / alpha
+                              : glm::vec3(0.0f);
     o.rects.push_back({{panel.x0, panel.y0, panel.x1, box.y0}, panelColor}); // above the box
     o.rects.push_back({{panel.x0, box.y1, panel.x1, panel.y1}, panelColor}); // below
     o.rects.push_back({{panel.x0, box.y0, box.x0, box.y1}, panelColor});     // left
@@ -239,7 +254,8 @@ void addPanelFills(Overlay2D& o, const RectPx& panel, const glm::vec4& panelColo
 // (two keys) or for sequences (key times). Returns whether x is in seconds.
 bool placePlot(GraphLayout& g, const SceneState& s, const RectPx& panel, float font) {
     g.panel = panel;
-    g.plot = {panel.x0 + 3.4f * font, panel.y0 + 2.1f * font, panel.x1 - 1.0f * font, panel.y1 - 2.4f * font};
+    g.plot = {panel.x0 + 3.4f * font, panel.y0 + 2.1f * font, panel.x1 - 1.0f * font,
+              panel.y1 - 2.4f * font};
     double h0 = 0, h1 = 1;
     hRange(s, h0, h1);
     const double xScale = xScaleOf(s);
@@ -252,8 +268,8 @@ bool placePlot(GraphLayout& g, const SceneState& s, const RectPx& panel, float f
 // a fifth, so that the labels stay short. Labels ("0.25", "12.5") need ~3 em between their
 // centres: fewer, coarser steps where the plot is narrow. With a grid colour, a vertical line
 // at each step.
-void addXAxis(Overlay2D& o, const GraphLayout& g, const SceneState& s, bool seconds, float font, float small,
-              const ThemePalette& pal, const glm::vec4* grid, float pxScale) {
+void addXAxis(Overlay2D& o, const GraphLayout& g, const SceneState& s, bool seconds, float font,
+              float small, const ThemePalette& pal, const glm::vec4* grid, float pxScale) {
     const RectPx& p = g.plot;
     auto xPx = [&](double x) { return float(p.x0 + (x - g.xMin) / (g.xMax - g.xMin) * p.width()); };
     const bool roomy = p.width() >= 4.0f * 3.0f * small;
@@ -267,160 +283,280 @@ void addXAxis(Overlay2D& o, const GraphLayout& g, const SceneState& s, bool seco
     const long firstStep = xLabelsOk ? std::lround(firstK) : 0;
     for (long k = firstStep; xLabelsOk && double(k) * xStep <= g.xMax + 1e-9 * xStep; ++k) {
         const double x = double(k) * xStep;
-        if (grid) o.lines.push_back({{glm::vec3(xPx(x), p.y1, 0.0f), glm::vec3(xPx(x), p.y0, 0.0f)}, *grid, 1.0f * pxScale});
-        o.texts.push_back({formatNumber(x, xStep), {xPx(x), p.y1 + 0.75f * font}, pal.dimText, small, TextAlign::Center});
+        if (grid)
+            o.lines.push_back({{glm::vec3(xPx(x), p.y1, 0.0f), glm::vec3(xPx(x), p.y0, 0.0f)},
+                               *grid,
+                               1.0f * pxScale});
+        o.texts.push_back({formatNumber(x, xStep),
+                           {xPx(x), p.y1 + 0.75f * font},
+                           pal.dimText,
+                           small,
+                           TextAlign::Center});
     }
-    o.texts.push_back({seconds ? "t [s]" : "h", {0.5f * (p.x0 + p.x1), p.y1 + 1.75f * font}, pal.text, font, TextAlign::Center});
+    o.texts.push_back({seconds ? "t [s]" : "h",
+                       {0.5f * (p.x0 + p.x1), p.y1 + 1.75f * font},
+                       pal.text,
+                       font,
+                       TextAlign::Center});
+}
+
+// One graph panel's plot as it is built: its text sizes, its curves, and where a value lands in
+// pixels. The steps below (addGraph) each add one part of the plot to the overlay.
+struct Plot {
+    const SceneState& s;
+    const ThemePalette& pal;
+    GraphLayout& g;
+    float font = 0, small = 0, pxScale = 1;
+    bool progress = false; // the progress (two keys), else omega
+    double xScale = 1, yScale = 1;
+    std::vector<Method> shown{};
+    std::vector<Curve> curves{};
+    // The reference drawn dashed beside the curves (referenceScene): piecewise SLERP under
+    // SQUAD, or SLERP the other way round for q vs -q.
+    std::optional<Curve> reference{};
+    const char* referenceName = nullptr;
+    bool anyClosedForm = false;
+
+    glm::vec3 toPx(double x, double y) const {
+        const RectPx& p = g.plot;
+        const double tx = (x - g.xMin) / (g.xMax - g.xMin);
+        const double ty = std::clamp(y / g.yMax, -0.02, 1.02);
+        return glm::vec3(float(p.x0 + tx * p.width()), float(p.y1 - ty * p.height()), 0.0f);
+    }
+    // A curve's x (h, or key times) on the axis: seconds for two keys with a duration.
+    double curveX(double x) const { return x * (s.isTwoKey() ? xScale : 1.0); }
+};
+
+// The shown methods' curves over [h0, h1] and the reference's; returns the largest value, in
+// the plot's unit.
+double buildPlotCurves(Plot& pl, double h0, double h1) {
+    const SceneState& s = pl.s;
+    double maxOmega = 0.0;
+    auto grow = [&](const Curve& c) {
+        for (double w : c.omega)
+            if (std::isfinite(w)) maxOmega = std::max(maxOmega, w * pl.yScale);
+        for (double w : c.closedForm)
+            if (std::isfinite(w)) maxOmega = std::max(maxOmega, w * pl.yScale);
+    };
+    for (Method m : pl.shown) {
+        pl.curves.push_back(pl.progress ? buildProgressCurve(s, m, h0, h1)
+                                        : buildCurve(s, m, h0, h1));
+        grow(pl.curves.back());
+    }
+    if (const std::optional<SceneState> ref =
+            pl.progress ? std::nullopt : referenceScene(s, &pl.referenceName)) {
+        pl.reference = buildCurve(*ref, Method::Slerp, h0, h1);
+        grow(*pl.reference);
+    }
+    pl.anyClosedForm = std::any_of(pl.curves.begin(), pl.curves.end(),
+                                   [](const Curve& c) { return !c.closedForm.empty(); });
+    return maxOmega;
+}
+
+// The y axis's top. Headroom: the legend sits in the plot's top-right corner, so the curves are
+// kept below its last row (rows of 1.25 font from 0.9 font down; capped so a long legend cannot
+// flatten the curves to nothing: at most half the plot, reached at large UI scales), then
+// rounded up to a nice scale. Progress: the legend goes top-left, where curves from (0, 0) to
+// (1, 1) are not; past 1 only when extrapolating.
+double plotTop(const Plot& pl, double maxOmega) {
+    if (pl.progress) return maxOmega <= 1.0 + 1e-9 ? 1.0 : niceCeil(maxOmega);
+    const int legendRows =
+        int(pl.shown.size()) + (pl.reference ? 1 : 0) + (pl.anyClosedForm ? 1 : 0);
+    const double legendFrac = std::min(0.5, (0.9 + 1.25 * legendRows) * double(pl.font) /
+                                                std::max(1.0, double(pl.g.plot.height())));
+    return niceCeil(maxOmega * 1.04 / (1.0 - legendFrac));
+}
+
+// y grid and labels: 5 steps of a nice size.
+void addYAxis(Overlay2D& o, const Plot& pl) {
+    const GraphLayout& g = pl.g;
+    const double yStep = g.yMax / 5.0;
+    for (int i = 0; i <= 5; ++i) {
+        const double y = yStep * i;
+        o.lines.push_back(
+            {{pl.toPx(g.xMin, y), pl.toPx(g.xMax, y)}, pl.pal.graphGrid, 1.0f * pl.pxScale});
+        o.texts.push_back({formatNumber(y, yStep),
+                           {g.plot.x0 - 0.4f * pl.font, pl.toPx(g.xMin, y).y},
+                           pl.pal.dimText,
+                           pl.small,
+                           TextAlign::Right});
+    }
+}
+
+// Sequences: a dashed vertical line at each key's time, its number above the plot.
+void addKeyMarkers(Overlay2D& o, const Plot& pl) {
+    const SceneState& s = pl.s;
+    if (s.isTwoKey()) return;
+    GraphLayout& g = pl.g;
+    for (size_t i : decoratedKeys(s)) {
+        const double kt = s.sequence.keys[i].time;
+        g.keyMarkers.push_back(kt);
+        const Polyline l{
+            {pl.toPx(kt, 0.0), pl.toPx(kt, g.yMax)}, pl.pal.keyLine, 1.2f * pl.pxScale};
+        for (Polyline& d : dashed(l, 5.0f * pl.pxScale, 3.0f * pl.pxScale))
+            o.lines.push_back(std::move(d));
+        o.texts.push_back({std::to_string(i + 1),
+                           {pl.toPx(kt, 0).x, g.plot.y0 - 0.55f * pl.font},
+                           pl.pal.text,
+                           pl.small,
+                           TextAlign::Center});
+    }
+}
+
+void addGraphTitle(Overlay2D& o, const Plot& pl) {
+    const char* progressTitle = pl.s.graphMode == GraphMode::Both
+                                    ? "progress: angle done / whole"
+                                    : "progress: angle from p / whole angle";
+    o.texts.push_back({pl.progress ? std::string(progressTitle)
+                                   : std::string("angular speed \xCF\x89  [") + pl.g.yUnit + "]",
+                       {pl.g.panel.x0 + 0.7f * pl.font, pl.g.panel.y0 + 0.95f * pl.font},
+                       pl.pal.text,
+                       pl.font,
+                       TextAlign::Left});
+}
+
+// The reference (dashed), then each curve: measured (solid), closed form (thin dashes, lighter)
+// on top.
+void addPlotCurves(Overlay2D& o, const Plot& pl) {
+    const SceneState& s = pl.s;
+    const float px = pl.pxScale;
+    if (pl.reference) {
+        Polyline ref{{}, towardsWhite(methodColor(Method::Slerp, s.theme), 0.25f), 1.5f * px};
+        for (size_t i = 0; i < pl.reference->x.size(); ++i)
+            ref.points.push_back(
+                pl.toPx(pl.curveX(pl.reference->x[i]), pl.reference->omega[i] * pl.yScale));
+        for (Polyline& d : dashed(ref, 6.0f * px, 4.0f * px))
+            o.lines.push_back(std::move(d));
+    }
+    for (size_t k = 0; k < pl.curves.size(); ++k) {
+        const Curve& curve = pl.curves[k];
+        const glm::vec4 c = curveColor(s, pl.shown[k]);
+        Polyline measured{{}, c, 2.2f * px};
+        for (size_t i = 0; i < curve.x.size(); ++i)
+            measured.points.push_back(pl.toPx(pl.curveX(curve.x[i]), curve.omega[i] * pl.yScale));
+        o.lines.push_back(measured);
+        if (curve.closedForm.empty()) continue;
+        Polyline cf{{}, towardsWhite(c, 0.45f), 1.3f * px};
+        for (size_t i = 0; i < curve.x.size(); ++i)
+            cf.points.push_back(pl.toPx(curve.x[i] * pl.xScale, curve.closedForm[i] * pl.yScale));
+        for (Polyline& d : dashed(cf, 6.0f * px, 4.0f * px))
+            o.lines.push_back(std::move(d));
+    }
+}
+
+// The cursor at the current h, with a dot on each curve.
+void addPlotCursor(Overlay2D& o, const Plot& pl) {
+    const SceneState& s = pl.s;
+    const double hNow = s.h * (s.isTwoKey() ? pl.xScale : 1.0);
+    o.lines.push_back(
+        {{pl.toPx(hNow, 0.0), pl.toPx(hNow, pl.g.yMax)}, pl.pal.cursor, 1.5f * pl.pxScale});
+    for (Method m : pl.shown) {
+        double w = pl.progress    ? progressShare(s, orientationAt(s, m, s.h))
+                   : s.isTwoKey() ? angularSpeed(m, s.p(), s.q(), s.h, s.interpOptions())
+                                  : sequenceSpeed(s.sequence, sequenceOptions(s, m), s.h, +1);
+        if (!std::isfinite(w)) continue;
+        o.markers.push_back(
+            {pl.toPx(hNow, w * pl.yScale), curveColor(s, m), 7.0f * pl.pxScale, true});
+    }
+}
+
+// A legend row's sample, dashed: from x0 to x1 at height y.
+void addDashedSample(Overlay2D& o, float x0, float x1, float y, const glm::vec4& color, float width,
+                     float pxScale) {
+    Polyline l{{glm::vec3(x0, y, 0), glm::vec3(x1, y, 0)}, color, width};
+    for (Polyline& d : dashed(l, 4.0f * pxScale, 3.0f * pxScale))
+        o.lines.push_back(std::move(d));
+}
+
+// The progress plot's legend, top-left inside the plot, its text to the right of the samples.
+void addProgressLegend(Overlay2D& o, const Plot& pl) {
+    const float font = pl.font, lx0 = pl.g.plot.x0 + 0.6f * font;
+    float ly = pl.g.plot.y0 + 0.9f * font;
+    for (Method m : pl.shown) {
+        o.texts.push_back(
+            {curveLabel(pl.s, m), {lx0 + 2.2f * font, ly}, pl.pal.text, pl.small, TextAlign::Left});
+        o.lines.push_back({{glm::vec3(lx0, ly, 0), glm::vec3(lx0 + 1.8f * font, ly, 0)},
+                           curveColor(pl.s, m),
+                           2.5f * pl.pxScale});
+        ly += 1.25f * font;
+    }
+    if (!pl.anyClosedForm) return;
+    o.texts.push_back(
+        {"SLERP's: h itself", {lx0 + 2.2f * font, ly}, pl.pal.dimText, pl.small, TextAlign::Left});
+    addDashedSample(o, lx0, lx0 + 1.8f * font, ly, pl.pal.legendLine, 1.3f * pl.pxScale,
+                    pl.pxScale);
+}
+
+// The speed plot's legend, top-right inside the plot: the methods, the reference, the closed
+// form.
+void addSpeedLegend(Overlay2D& o, const Plot& pl) {
+    const float font = pl.font, lx1 = pl.g.plot.x1 - 0.5f * font;
+    float ly = pl.g.plot.y0 + 0.9f * font;
+    for (Method m : pl.shown) {
+        o.texts.push_back({curveLabel(pl.s, m),
+                           {lx1 - 2.2f * font, ly},
+                           pl.pal.text,
+                           pl.small,
+                           TextAlign::Right});
+        o.lines.push_back({{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)},
+                           curveColor(pl.s, m),
+                           2.5f * pl.pxScale});
+        ly += 1.25f * font;
+    }
+    if (pl.reference) {
+        o.texts.push_back({pl.referenceName,
+                           {lx1 - 2.2f * font, ly},
+                           pl.pal.dimText,
+                           pl.small,
+                           TextAlign::Right});
+        addDashedSample(o, lx1 - 1.8f * font, lx1, ly,
+                        towardsWhite(methodColor(Method::Slerp, pl.s.theme), 0.25f),
+                        1.5f * pl.pxScale, pl.pxScale);
+        ly += 1.25f * font;
+    }
+    if (!pl.anyClosedForm) return;
+    o.texts.push_back(
+        {"closed form", {lx1 - 2.2f * font, ly}, pl.pal.dimText, pl.small, TextAlign::Right});
+    addDashedSample(o, lx1 - 1.8f * font, lx1, ly, pl.pal.legendLine, 1.3f * pl.pxScale,
+                    pl.pxScale);
 }
 
 // One plot in `panel`: omega against h, or (progressPlot, two keys) the progress. g receives its
 // geometry (FrameData::graph for the main plot).
-void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progressPlot, GraphLayout& g) {
+void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progressPlot,
+              GraphLayout& g) {
     g.visible = panel.width() > 40.0f && panel.height() > 40.0f;
     if (!g.visible) return;
+    Plot pl{s, themePalette(s.theme), g};
     // The UI scale's size, but never so large that the axes' box is squeezed flat or the title
     // (~15 em) runs out of the panel.
-    const float font = std::min({15.0f * f.textScale, panel.height() / 9.0f, panel.width() / 15.5f});
-    const float small = font * (13.0f / 15.0f);
-    const bool seconds = placePlot(g, s, panel, font);
+    pl.font = std::min({15.0f * f.textScale, panel.height() / 9.0f, panel.width() / 15.5f});
+    pl.small = pl.font * (13.0f / 15.0f);
+    pl.pxScale = f.pxScale;
+    const bool seconds = placePlot(g, s, panel, pl.font);
     double h0 = 0, h1 = 1;
     hRange(s, h0, h1);
-    const double xScale = xScaleOf(s);
+    pl.xScale = xScaleOf(s);
     // Progress (two keys): a share of the whole angle, whatever the duration.
-    const bool progress = progressPlot && s.isTwoKey();
+    pl.progress = progressPlot && s.isTwoKey();
     const SpeedUnit unit = speedUnit(s);
-    const double yScale = progress ? 1.0 : unit.perRad;
-    g.yUnit = progress ? "share of the whole angle" : unit.name;
+    pl.yScale = pl.progress ? 1.0 : unit.perRad;
+    g.yUnit = pl.progress ? "share of the whole angle" : unit.name;
+    pl.shown = shownMethods(s);
+    g.yMax = plotTop(pl, buildPlotCurves(pl, h0, h1));
 
-    const std::vector<Method> shown = shownMethods(s);
-    std::vector<Curve> curves;
-    double maxOmega = 0.0;
-    auto grow = [&](const Curve& c) {
-        for (double w : c.omega) if (std::isfinite(w)) maxOmega = std::max(maxOmega, w * yScale);
-        for (double w : c.closedForm) if (std::isfinite(w)) maxOmega = std::max(maxOmega, w * yScale);
-    };
-    for (Method m : shown) {
-        curves.push_back(progress ? buildProgressCurve(s, m, h0, h1) : buildCurve(s, m, h0, h1));
-        grow(curves.back());
-    }
-    // The reference drawn dashed beside the curves (referenceScene): piecewise SLERP under SQUAD,
-    // or SLERP the other way round for q vs -q.
-    std::optional<Curve> reference;
-    const char* referenceName = nullptr;
-    if (const std::optional<SceneState> ref = progress ? std::nullopt : referenceScene(s, &referenceName)) {
-        reference = buildCurve(*ref, Method::Slerp, h0, h1);
-        grow(*reference);
-    }
-    // Headroom: the legend sits in the plot's top-right corner, so the curves are kept below its
-    // last row (rows of 1.25 font from 0.9 font down; capped so a long legend cannot flatten the
-    // curves to nothing: at most half the plot, reached at large UI scales), then rounded up to a nice scale.
-    const bool anyClosedForm = std::any_of(curves.begin(), curves.end(),
-                                           [](const Curve& c) { return !c.closedForm.empty(); });
-    const int legendRows = int(shown.size()) + (reference ? 1 : 0) + (anyClosedForm ? 1 : 0);
-    const double legendFrac =
-        std::min(0.5, (0.9 + 1.25 * legendRows) * double(font) / std::max(1.0, double(g.plot.height())));
-    // Progress: the legend goes top-left, where curves from (0, 0) to (1, 1) are not.
-    g.yMax = progress ? (maxOmega <= 1.0 + 1e-9 ? 1.0 : niceCeil(maxOmega)) // past 1 only when extrapolating
-                      : niceCeil(maxOmega * 1.04 / (1.0 - legendFrac));
     Overlay2D& o = f.overlay;
-    const RectPx& p = g.plot;
-    auto toPx = [&](double x, double y) {
-        const double tx = (x - g.xMin) / (g.xMax - g.xMin);
-        const double ty = std::clamp(y / g.yMax, -0.02, 1.02);
-        return glm::vec3(float(p.x0 + tx * p.width()), float(p.y1 - ty * p.height()), 0.0f);
-    };
-
-    const ThemePalette& pal = themePalette(s.theme);
-    addPanelFills(o, g.panel, pal.graphPanel, p, pal.graphBox);
-    const glm::vec4 gridColor = pal.graphGrid;
-    const glm::vec4 textColor = pal.text;
-    const glm::vec4 dimText = pal.dimText;
-    // y grid and labels: 5 steps of a nice size.
-    const double yStep = g.yMax / 5.0;
-    for (int i = 0; i <= 5; ++i) {
-        const double y = yStep * i;
-        o.lines.push_back({{toPx(g.xMin, y), toPx(g.xMax, y)}, gridColor, 1.0f * f.pxScale});
-        o.texts.push_back({formatNumber(y, yStep), {p.x0 - 0.4f * font, toPx(g.xMin, y).y}, dimText, small, TextAlign::Right});
-    }
-    addXAxis(o, g, s, seconds, font, small, pal, &gridColor, f.pxScale);
-    // Key markers: a dashed vertical line at each key's time, its number above the plot.
-    if (!s.isTwoKey()) {
-        const glm::vec4 keyLine = pal.keyLine;
-        for (size_t i : decoratedKeys(s)) {
-            const double kt = s.sequence.keys[i].time;
-            g.keyMarkers.push_back(kt);
-            const Polyline l{{toPx(kt, 0.0), toPx(kt, g.yMax)}, keyLine, 1.2f * f.pxScale};
-            for (Polyline& d : dashed(l, 5.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
-            o.texts.push_back({std::to_string(i + 1), {toPx(kt, 0).x, p.y0 - 0.55f * font}, textColor, small, TextAlign::Center});
-        }
-    }
-    o.texts.push_back({progress ? std::string(s.graphMode == GraphMode::Both ? "progress: angle done / whole"
-                                                                              : "progress: angle from p / whole angle")
-                                : std::string("angular speed \xCF\x89  [") + g.yUnit + "]",
-                       {g.panel.x0 + 0.7f * font, g.panel.y0 + 0.95f * font}, textColor, font, TextAlign::Left});
-
-    // Curves: measured (solid), closed form (thin dashes, lighter) on top.
-    const double hNow = s.h * (s.isTwoKey() ? xScale : 1.0);
-    if (reference) {
-        Polyline ref{{}, towardsWhite(methodColor(Method::Slerp, s.theme), 0.25f), 1.5f * f.pxScale};
-        for (size_t i = 0; i < reference->x.size(); ++i)
-            ref.points.push_back(toPx(reference->x[i] * (s.isTwoKey() ? xScale : 1.0), reference->omega[i] * yScale));
-        for (Polyline& d : dashed(ref, 6.0f * f.pxScale, 4.0f * f.pxScale)) o.lines.push_back(std::move(d));
-    }
-    for (size_t k = 0; k < curves.size(); ++k) {
-        const glm::vec4 c = curveColor(s, shown[k]);
-        Polyline measured{{}, c, 2.2f * f.pxScale};
-        for (size_t i = 0; i < curves[k].x.size(); ++i) measured.points.push_back(toPx(curves[k].x[i] * (s.isTwoKey() ? xScale : 1.0), curves[k].omega[i] * yScale));
-        o.lines.push_back(measured);
-        if (!curves[k].closedForm.empty()) {
-            Polyline cf{{}, towardsWhite(c, 0.45f), 1.3f * f.pxScale};
-            for (size_t i = 0; i < curves[k].x.size(); ++i) cf.points.push_back(toPx(curves[k].x[i] * xScale, curves[k].closedForm[i] * yScale));
-            for (Polyline& d : dashed(cf, 6.0f * f.pxScale, 4.0f * f.pxScale)) o.lines.push_back(std::move(d));
-        }
-    }
-    // Cursor at the current h, with a dot on each curve.
-    o.lines.push_back({{toPx(hNow, 0.0), toPx(hNow, g.yMax)}, pal.cursor, 1.5f * f.pxScale});
-    for (Method m : shown) {
-        double w = progress ? progressShare(s, orientationAt(s, m, s.h))
-                   : s.isTwoKey() ? angularSpeed(m, s.p(), s.q(), s.h, s.interpOptions())
-                                  : sequenceSpeed(s.sequence, sequenceOptions(s, m), s.h, +1);
-        if (!std::isfinite(w)) continue;
-        o.markers.push_back({toPx(hNow, w * yScale), curveColor(s, m), 7.0f * f.pxScale, true});
-    }
-    // Legend, top-right inside the plot (progress: top-left, its text then to the right of the
-    // line samples).
-    float ly = p.y0 + 0.9f * font;
-    if (progress) {
-        const float lx0 = p.x0 + 0.6f * font;
-        for (Method m : shown) {
-            o.texts.push_back({curveLabel(s, m), {lx0 + 2.2f * font, ly}, textColor, small, TextAlign::Left});
-            o.lines.push_back({{glm::vec3(lx0, ly, 0), glm::vec3(lx0 + 1.8f * font, ly, 0)}, curveColor(s, m), 2.5f * f.pxScale});
-            ly += 1.25f * font;
-        }
-        if (anyClosedForm) {
-            o.texts.push_back({"SLERP's: h itself", {lx0 + 2.2f * font, ly}, dimText, small, TextAlign::Left});
-            Polyline cf{{glm::vec3(lx0, ly, 0), glm::vec3(lx0 + 1.8f * font, ly, 0)}, pal.legendLine, 1.3f * f.pxScale};
-            for (Polyline& d : dashed(cf, 4.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
-        }
-        return;
-    }
-    const float lx1 = p.x1 - 0.5f * font;
-    for (Method m : shown) {
-        o.texts.push_back({curveLabel(s, m), {lx1 - 2.2f * font, ly}, textColor, small, TextAlign::Right});
-        o.lines.push_back({{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)}, curveColor(s, m), 2.5f * f.pxScale});
-        ly += 1.25f * font;
-    }
-    if (reference) {
-        o.texts.push_back({referenceName, {lx1 - 2.2f * font, ly}, dimText, small, TextAlign::Right});
-        Polyline ref{{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)}, towardsWhite(methodColor(Method::Slerp, s.theme), 0.25f), 1.5f * f.pxScale};
-        for (Polyline& d : dashed(ref, 4.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
-        ly += 1.25f * font;
-    }
-    if (anyClosedForm) {
-        o.texts.push_back({"closed form", {lx1 - 2.2f * font, ly}, dimText, small, TextAlign::Right});
-        Polyline cf{{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)}, pal.legendLine, 1.3f * f.pxScale};
-        for (Polyline& d : dashed(cf, 4.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
-    }
+    addPanelFills(o, g.panel, pl.pal.graphPanel, g.plot, pl.pal.graphBox);
+    addYAxis(o, pl);
+    addXAxis(o, g, s, seconds, pl.font, pl.small, pl.pal, &pl.pal.graphGrid, f.pxScale);
+    addKeyMarkers(o, pl);
+    addGraphTitle(o, pl);
+    addPlotCurves(o, pl);
+    addPlotCursor(o, pl);
+    if (pl.progress)
+        addProgressLegend(o, pl);
+    else
+        addSpeedLegend(o, pl);
 }
 
 // The strip: copies of the object in the band below the sphere, each placed on the plane through
@@ -435,7 +571,8 @@ void addStrip(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     const bool sideBySide = s.strip == 1;
     if (!sideBySide && int(methods.size()) > kMaxStripRows) methods.resize(kMaxStripRows);
     const int n = sideBySide ? 1 : std::max(2, s.strip);
-    const int rows = sideBySide ? 1 : int(methods.size()), cols = sideBySide ? int(methods.size()) : n;
+    const int rows = sideBySide ? 1 : int(methods.size()),
+              cols = sideBySide ? int(methods.size()) : n;
     const float font = 13.0f * f.textScale;
     const float labelW = sideBySide ? 0.0f : 6.5f * font;
     const float top = sideBySide ? 0.0f : 1.1f * font, bottom = sideBySide ? 1.2f * font : 0.0f;
@@ -444,7 +581,8 @@ void addStrip(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     if (!(cellW > 4.0f && cellH > 4.0f)) return;
     // World units a pixel at the origin's depth, measured through the camera itself.
     const glm::vec2 c{0.5f * (band.x0 + band.x1), 0.5f * (band.y0 + band.y1)};
-    const float perPx = glm::length(pointAtPixel(f.camera, c + glm::vec2(1.0f, 0.0f)) - pointAtPixel(f.camera, c));
+    const float perPx =
+        glm::length(pointAtPixel(f.camera, c + glm::vec2(1.0f, 0.0f)) - pointAtPixel(f.camera, c));
     const float scale = 0.85f * 0.5f * std::min(cellW, cellH) * perPx / kModelRadius;
     double h0 = 0.0, h1 = 1.0;
     if (!s.isTwoKey()) hRange(s, h0, h1);
@@ -454,16 +592,30 @@ void addStrip(FrameData& f, const SceneState& s, const FrameLayout& lay) {
             const Method m = methods[size_t(sideBySide ? k : r)];
             const double h = sideBySide ? s.h : h0 + (h1 - h0) * double(k) / double(n - 1);
             const Quatd q = normalisedOrIdentity(orientationAt(s, m, h));
-            const glm::vec2 at{band.x0 + labelW + (float(k) + 0.5f) * cellW, band.y0 + top + (float(r) + 0.5f) * cellH};
-            f.ghosts.push_back({glm::quat(float(q.w), float(q.x), float(q.y), float(q.z)), pointAtPixel(f.camera, at), scale, 1.0f});
+            const glm::vec2 at{band.x0 + labelW + (float(k) + 0.5f) * cellW,
+                               band.y0 + top + (float(r) + 0.5f) * cellH};
+            f.ghosts.push_back({glm::quat(float(q.w), float(q.x), float(q.y), float(q.z)),
+                                pointAtPixel(f.camera, at), scale, 1.0f});
             if (sideBySide)
-                f.overlay.texts.push_back({curveLabel(s, m), {at.x, band.y1 - 0.45f * font}, curveColor(s, m), font, TextAlign::Center});
+                f.overlay.texts.push_back({curveLabel(s, m),
+                                           {at.x, band.y1 - 0.45f * font},
+                                           curveColor(s, m),
+                                           font,
+                                           TextAlign::Center});
             if (!sideBySide && r == 0)
-                f.overlay.texts.push_back({formatNumber(h, (h1 - h0) / double(n - 1)), {at.x, band.y0 + 0.55f * font}, dim, font, TextAlign::Center});
+                f.overlay.texts.push_back({formatNumber(h, (h1 - h0) / double(n - 1)),
+                                           {at.x, band.y0 + 0.55f * font},
+                                           dim,
+                                           font,
+                                           TextAlign::Center});
         }
     if (!sideBySide)
         for (int r = 0; r < rows; ++r)
-            f.overlay.texts.push_back({curveLabel(s, methods[size_t(r)]), {band.x0, band.y0 + top + (float(r) + 0.5f) * cellH}, curveColor(s, methods[size_t(r)]), font, TextAlign::Left});
+            f.overlay.texts.push_back({curveLabel(s, methods[size_t(r)]),
+                                       {band.x0, band.y0 + top + (float(r) + 0.5f) * cellH},
+                                       curveColor(s, methods[size_t(r)]),
+                                       font,
+                                       TextAlign::Left});
 }
 
 // The component curves: w, x, y and z of each shown method's q(h) against h (time for
@@ -472,7 +624,8 @@ void addStrip(FrameData& f, const SceneState& s, const FrameLayout& lay) {
 void addComponents(FrameData& f, const SceneState& s, const RectPx& panel, GraphLayout& g) {
     g.visible = panel.width() > 40.0f && panel.height() > 60.0f;
     if (!g.visible) return;
-    const float font = std::min({15.0f * f.textScale, panel.height() / 11.0f, panel.width() / 15.5f});
+    const float font =
+        std::min({15.0f * f.textScale, panel.height() / 11.0f, panel.width() / 15.5f});
     const float small = font * (13.0f / 15.0f);
     const bool seconds = placePlot(g, s, panel, font);
     if (!(g.plot.width() > 8.0f && g.plot.height() > 16.0f)) {
@@ -484,7 +637,9 @@ void addComponents(FrameData& f, const SceneState& s, const RectPx& panel, Graph
     const double xScale = xScaleOf(s);
 
     const std::vector<Method> shown = shownMethods(s);
-    const std::vector<double> hs = hValues(h0, h1, s.isTwoKey() ? kGraphSteps : std::max(kGraphSteps, 8 * int(s.sequence.keys.size())));
+    const std::vector<double> hs = hValues(
+        h0, h1,
+        s.isTwoKey() ? kGraphSteps : std::max(kGraphSteps, 8 * int(s.sequence.keys.size())));
     std::vector<std::vector<Quatd>> values;
     double maxAbs = 1.0;
     for (Method m : shown) {
@@ -493,7 +648,8 @@ void addComponents(FrameData& f, const SceneState& s, const RectPx& panel, Graph
         for (double h : hs) {
             const Quatd q = at.at(h);
             values.back().push_back(q);
-            for (double c : {q.w, q.x, q.y, q.z}) if (std::isfinite(c)) maxAbs = std::max(maxAbs, std::abs(c));
+            for (double c : {q.w, q.x, q.y, q.z})
+                if (std::isfinite(c)) maxAbs = std::max(maxAbs, std::abs(c));
         }
     }
     g.yMax = maxAbs > 1.0 + 1e-9 ? niceCeil(maxAbs) : 1.0; // past 1 only for raw LERP extrapolated
@@ -506,55 +662,91 @@ void addComponents(FrameData& f, const SceneState& s, const RectPx& panel, Graph
         const double tx = (x - g.xMin) / (g.xMax - g.xMin);
         const double ty = std::clamp(y / g.yMax, -1.02, 1.02);
         const float mid = g.plot.y0 + (float(row) + 0.5f) * rowH;
-        return glm::vec3(float(g.plot.x0 + tx * g.plot.width()), float(mid - ty * 0.42 * rowH), 0.0f);
+        return glm::vec3(float(g.plot.x0 + tx * g.plot.width()), float(mid - ty * 0.42 * rowH),
+                         0.0f);
     };
     const char* names[4] = {"w", "x", "y", "z"};
     for (int r = 0; r < 4; ++r) {
         // Each row: its zero line, +-yMax as faint lines, its name and range on the left.
-        o.lines.push_back({{toPx(g.xMin, r, 0.0), toPx(g.xMax, r, 0.0)}, pal.graphGrid, 1.0f * f.pxScale});
+        o.lines.push_back(
+            {{toPx(g.xMin, r, 0.0), toPx(g.xMax, r, 0.0)}, pal.graphGrid, 1.0f * f.pxScale});
         if (r > 0) {
             const float y = g.plot.y0 + float(r) * rowH;
-            o.lines.push_back({{glm::vec3(g.plot.x0, y, 0), glm::vec3(g.plot.x1, y, 0)}, pal.graphGrid, 1.0f * f.pxScale});
+            o.lines.push_back({{glm::vec3(g.plot.x0, y, 0), glm::vec3(g.plot.x1, y, 0)},
+                               pal.graphGrid,
+                               1.0f * f.pxScale});
         }
-        o.texts.push_back({names[r], {g.plot.x0 - 1.6f * font, toPx(g.xMin, r, 0.0).y}, pal.text, font, TextAlign::Center});
+        o.texts.push_back({names[r],
+                           {g.plot.x0 - 1.6f * font, toPx(g.xMin, r, 0.0).y},
+                           pal.text,
+                           font,
+                           TextAlign::Center});
         if (r == 0 && rowH > 2.6f * small) { // the rows share one scale: said once
-            o.texts.push_back({formatNumber(g.yMax, g.yMax), {g.plot.x0 - 0.3f * font, toPx(g.xMin, r, g.yMax).y}, pal.dimText, 0.8f * small, TextAlign::Right});
-            o.texts.push_back({formatNumber(-g.yMax, g.yMax), {g.plot.x0 - 0.3f * font, toPx(g.xMin, r, -g.yMax).y}, pal.dimText, 0.8f * small, TextAlign::Right});
+            o.texts.push_back({formatNumber(g.yMax, g.yMax),
+                               {g.plot.x0 - 0.3f * font, toPx(g.xMin, r, g.yMax).y},
+                               pal.dimText,
+                               0.8f * small,
+                               TextAlign::Right});
+            o.texts.push_back({formatNumber(-g.yMax, g.yMax),
+                               {g.plot.x0 - 0.3f * font, toPx(g.xMin, r, -g.yMax).y},
+                               pal.dimText,
+                               0.8f * small,
+                               TextAlign::Right});
         }
     }
     addXAxis(o, g, s, seconds, font, small, pal, nullptr, f.pxScale);
-    o.texts.push_back({"components of q(h)", {panel.x0 + 0.7f * font, panel.y0 + 0.95f * font}, pal.text, font, TextAlign::Left});
-    // The methods' names in their colours, right-aligned in the title row (the graph may be hidden).
+    o.texts.push_back({"components of q(h)",
+                       {panel.x0 + 0.7f * font, panel.y0 + 0.95f * font},
+                       pal.text,
+                       font,
+                       TextAlign::Left});
+    // The methods' names in their colours, right-aligned in the title row (the graph may be
+    // hidden).
     float lx = g.plot.x1;
     for (size_t k = shown.size(); k-- > 0;) {
         const std::string name = curveLabel(s, shown[k]);
-        o.texts.push_back({name, {lx, panel.y0 + 0.95f * font}, curveColor(s, shown[k]), small, TextAlign::Right});
+        o.texts.push_back({name,
+                           {lx, panel.y0 + 0.95f * font},
+                           curveColor(s, shown[k]),
+                           small,
+                           TextAlign::Right});
         lx -= (0.62f * float(name.size()) + 1.0f) * small;
     }
     if (!s.isTwoKey())
         for (size_t i : decoratedKeys(s)) {
             const double kt = s.sequence.keys[i].time;
             g.keyMarkers.push_back(kt);
-            const Polyline l{{toPx(kt, 0, 1.19 * g.yMax), toPx(kt, 3, -1.19 * g.yMax)}, pal.keyLine, 1.2f * f.pxScale};
-            for (Polyline& d : dashed(l, 5.0f * f.pxScale, 3.0f * f.pxScale)) o.lines.push_back(std::move(d));
+            const Polyline l{{toPx(kt, 0, 1.19 * g.yMax), toPx(kt, 3, -1.19 * g.yMax)},
+                             pal.keyLine,
+                             1.2f * f.pxScale};
+            for (Polyline& d : dashed(l, 5.0f * f.pxScale, 3.0f * f.pxScale))
+                o.lines.push_back(std::move(d));
         }
     for (size_t k = 0; k < shown.size(); ++k)
         for (int r = 0; r < 4; ++r) {
             Polyline line{{}, curveColor(s, shown[k]), 2.0f * f.pxScale};
             for (size_t i = 0; i < hs.size(); ++i) {
                 const Quatd& q = values[k][i];
-                line.points.push_back(toPx(hs[i] * xScale, r, r == 0 ? q.w : r == 1 ? q.x : r == 2 ? q.y : q.z));
+                line.points.push_back(toPx(hs[i] * xScale, r,
+                                           r == 0   ? q.w
+                                           : r == 1 ? q.x
+                                           : r == 2 ? q.y
+                                                    : q.z));
             }
             o.lines.push_back(std::move(line));
         }
     // The cursor through all four rows, a dot on each curve.
     const double hNow = s.h * (s.isTwoKey() ? xScale : 1.0);
-    o.lines.push_back({{glm::vec3(toPx(hNow, 0, 0).x, g.plot.y0, 0), glm::vec3(toPx(hNow, 0, 0).x, g.plot.y1, 0)}, pal.cursor, 1.5f * f.pxScale});
+    o.lines.push_back(
+        {{glm::vec3(toPx(hNow, 0, 0).x, g.plot.y0, 0), glm::vec3(toPx(hNow, 0, 0).x, g.plot.y1, 0)},
+         pal.cursor,
+         1.5f * f.pxScale});
     for (Method m : shown) {
         const Quatd q = orientationAt(s, m, s.h);
         for (int r = 0; r < 4; ++r) {
             const double c = r == 0 ? q.w : r == 1 ? q.x : r == 2 ? q.y : q.z;
-            if (std::isfinite(c)) o.markers.push_back({toPx(hNow, r, c), curveColor(s, m), 6.0f * f.pxScale, true});
+            if (std::isfinite(c))
+                o.markers.push_back({toPx(hNow, r, c), curveColor(s, m), 6.0f * f.pxScale, true});
         }
     }
 }
@@ -574,15 +766,18 @@ struct S3Projector {
     }
     // The polyline through the points, split where one is left out (a circle through the pole
     // is a line through infinity: two pieces).
-    void addPath(std::vector<Polyline>& out, const std::vector<Quatd>& xs, const Polyline& style) const {
+    void addPath(std::vector<Polyline>& out, const std::vector<Quatd>& xs,
+                 const Polyline& style) const {
         Polyline piece = style;
         auto flush = [&] {
             if (piece.points.size() >= 2) out.push_back(piece);
             piece.points.clear();
         };
         for (const Quatd& x : xs) {
-            if (const auto y = at(x)) piece.points.push_back(*y);
-            else flush();
+            if (const auto y = at(x))
+                piece.points.push_back(*y);
+            else
+                flush();
         }
         flush();
     }
@@ -594,9 +789,11 @@ std::vector<Quatd> pathOf(const SceneState& s, Method m) {
     const PreparedOrientation at(s, m);
     double h0 = 0, h1 = 1;
     hRange(s, h0, h1);
-    const int steps = int(std::min<size_t>(size_t(kTraceSteps) * (s.sequence.keys.size() - 1), kMaxTraceSteps));
+    const int steps =
+        int(std::min<size_t>(size_t(kTraceSteps) * (s.sequence.keys.size() - 1), kMaxTraceSteps));
     std::vector<Quatd> xs;
-    for (double h : hValues(h0, h1, steps)) xs.push_back(at.at(h));
+    for (double h : hValues(h0, h1, steps))
+        xs.push_back(at.at(h));
     return xs;
 }
 
@@ -608,7 +805,8 @@ void addS3View(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     v.camera = cameraMatrices(s.s3View.camera, lay.width, lay.height, lay.s3CenterPx, lay.s3Zoom);
     const ThemePalette& pal = themePalette(s.theme);
     std::vector<Quatd> keys;
-    for (const Keyframe& k : s.sequence.keys) keys.push_back(k.q);
+    for (const Keyframe& k : s.sequence.keys)
+        keys.push_back(k.q);
     const S3Frame<double> home = s3FrameFor(keys);
     S3Projector proj{rotatedFrame(home, normalisedRotation(s.s3View.rotation)),
                      std::min(double(kS3FarRadius), 0.8 * s.s3View.camera.distance)};
@@ -624,7 +822,8 @@ void addS3View(FrameData& f, const SceneState& s, const FrameLayout& lay) {
         const double t = 2.0 * M_PI * i / 360.0;
         circle.push_back(home.axes[0] * std::cos(t) + home.axes[1] * std::sin(t));
     }
-    proj.addPath(v.lines, circle, {{}, towardsWhite(pal.sphereEquator, 0.2f), 1.4f * f.pxScale, 0.45f});
+    proj.addPath(v.lines, circle,
+                 {{}, towardsWhite(pal.sphereEquator, 0.2f), 1.4f * f.pxScale, 0.45f});
     if (const std::optional<SceneState> ref = referenceScene(s, nullptr)) {
         glm::vec4 c = methodColor(Method::Slerp, s.theme);
         c.a = 0.45f;
@@ -649,15 +848,19 @@ void addS3View(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     }
 
     // Labelled points: the keys and their negatives, then the basis 1, i, j, k (dim, small).
-    auto label = [&](const glm::vec3& at, const std::string& text, const glm::vec4& color, float px) {
+    auto label = [&](const glm::vec3& at, const std::string& text, const glm::vec4& color,
+                     float px) {
         const float r = glm::length(at);
         const glm::vec3 out = r > 1e-3f ? at * (1.0f + 0.13f / r) : at + glm::vec3(0, 0, 0.13f);
         const glm::vec3 pix = projectToPixel(v.camera, out);
-        if (lay.s3.contains(glm::vec2(pix.x, pix.y))) f.overlay.texts.push_back({text, {pix.x, pix.y}, color, px, TextAlign::Center});
+        if (lay.s3.contains(glm::vec2(pix.x, pix.y)))
+            f.overlay.texts.push_back({text, {pix.x, pix.y}, color, px, TextAlign::Center});
     };
     const float keyPx = 15.0f * f.textScale, dimPx = 12.0f * f.textScale;
-    const std::vector<std::pair<Quatd, const char*>> basis{{Quatd(1, 0, 0, 0), "1"}, {Quatd(0, 1, 0, 0), "i"},
-                                                           {Quatd(0, 0, 1, 0), "j"}, {Quatd(0, 0, 0, 1), "k"}};
+    const std::vector<std::pair<Quatd, const char*>> basis{{Quatd(1, 0, 0, 0), "1"},
+                                                           {Quatd(0, 1, 0, 0), "i"},
+                                                           {Quatd(0, 0, 1, 0), "j"},
+                                                           {Quatd(0, 0, 0, 1), "k"}};
     auto isKey = [&](const Quatd& x) { // a key or its negative is there: its label wins
         for (size_t i : decoratedKeys(s))
             if (std::abs(dot4(x, s.sequence.keys[i].q)) > 0.9995) return true;
@@ -667,15 +870,18 @@ void addS3View(FrameData& f, const SceneState& s, const FrameLayout& lay) {
         for (double sign : {1.0, -1.0})
             if (const auto y = isKey(b) ? std::nullopt : proj.at(b * sign)) {
                 v.markers.push_back({*y, pal.dimText, 5.0f * f.pxScale, false});
-                label(*y, std::string(sign < 0 ? "\xE2\x88\x92" : "") + name, pal.dimText, dimPx); // U+2212 minus
+                label(*y, std::string(sign < 0 ? "\xE2\x88\x92" : "") + name, pal.dimText,
+                      dimPx); // U+2212 minus
             }
     if (s.isTwoKey())
         // q and -q (p and -p) are inverse points on opposite sides: the segment between them
         // passes through the origin, however the view is turned.
         for (const Quatd& k : {s.p(), s.q()})
             if (const auto a = proj.at(k), b = proj.at(-k); a && b) {
-                const Polyline l{{*a, *b}, glm::vec4(glm::vec3(pal.keyLabel), 0.30f), 1.0f * f.pxScale, 1.0f};
-                for (Polyline& d : dashed(l, 0.05f, 0.04f)) v.lines.push_back(std::move(d));
+                const Polyline l{
+                    {*a, *b}, glm::vec4(glm::vec3(pal.keyLabel), 0.30f), 1.0f * f.pxScale, 1.0f};
+                for (Polyline& d : dashed(l, 0.05f, 0.04f))
+                    v.lines.push_back(std::move(d));
             }
     for (size_t i : decoratedKeys(s)) {
         const std::string name = s.isTwoKey() ? (i == 0 ? "p" : "q") : std::to_string(i + 1);
@@ -693,10 +899,12 @@ void addS3View(FrameData& f, const SceneState& s, const FrameLayout& lay) {
 
     // What the view shows, in words, at the room's top-left; what leaves S^3 at its foot. Each
     // line as large as the room's width lets it be.
-    const float m = 8.0f * f.pxScale, font = kS3NotePx * f.textScale, roomW = lay.s3.width() - 2.0f * m;
+    const float m = 8.0f * f.pxScale, font = kS3NotePx * f.textScale,
+                roomW = lay.s3.width() - 2.0f * m;
     // Lines shrink to three quarters of their size to fit, then wrap; `down` false stacks them
     // upwards from y (the foot).
-    auto line = [&](const std::string& text, float px, float& y, const glm::vec4& color, bool down) {
+    auto line = [&](const std::string& text, float px, float& y, const glm::vec4& color,
+                    bool down) {
         const float size = std::max(fittedTextPx(px, text, roomW), 0.75f * px);
         std::vector<std::string> lines = wrappedLines(text, size, roomW);
         if (!down) std::reverse(lines.begin(), lines.end());
@@ -707,7 +915,8 @@ void addS3View(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     };
     const bool turned = !(s.s3View.rotation == Rotation4<double>{});
     float topY = lay.s3.y0 + m + 0.6f * font;
-    line(turned ? "S\xC2\xB3, stereographic, turned in 4D (R resets)" : "S\xC2\xB3, stereographic", font, topY, pal.text, true);
+    line(turned ? "S\xC2\xB3, stereographic, turned in 4D (R resets)" : "S\xC2\xB3, stereographic",
+         font, topY, pal.text, true);
     float footY = lay.s3.y1 - m - 0.6f * font;
     if (s.isTwoKey() && std::find(shown.begin(), shown.end(), Method::Lerp) != shown.end()) {
         const double mid = norm4(interpolate(Method::Lerp, s.p(), s.q(), 0.5, s.interpOptions()));
@@ -739,15 +948,18 @@ Quatd displayedOrientation(const SceneState& s) {
 std::vector<Polyline> dashed(const Polyline& line, float dashPx, float gapPx) {
     const size_t n = line.points.size();
     if (n < 2 || !(dashPx > 0.0f) || !(gapPx >= 0.0f) || dashPx + gapPx < 0.5f) return {line};
-    constexpr float kMaxDashes = 4096.0f; // a line far off screen is drawn solid, not in 10^9 dashes
+    constexpr float kMaxDashes =
+        4096.0f; // a line far off screen is drawn solid, not in 10^9 dashes
     // Arc length at each vertex; dash k covers [k period, k period + dashPx].
     std::vector<float> cum(n, 0.0f);
-    for (size_t i = 1; i < n; ++i) cum[i] = cum[i - 1] + glm::length(line.points[i] - line.points[i - 1]);
+    for (size_t i = 1; i < n; ++i)
+        cum[i] = cum[i - 1] + glm::length(line.points[i] - line.points[i - 1]);
     const float total = cum.back(), period = dashPx + gapPx;
     if (!std::isfinite(total) || total / period > kMaxDashes) return {line};
     size_t seg = 0; // segment [seg, seg + 1] holds the arc length asked for last (never goes back)
     auto pointAt = [&](float a) {
-        while (seg + 2 < n && cum[seg + 1] < a) ++seg;
+        while (seg + 2 < n && cum[seg + 1] < a)
+            ++seg;
         const float len = cum[seg + 1] - cum[seg];
         const float t = len > 0.0f ? std::clamp((a - cum[seg]) / len, 0.0f, 1.0f) : 0.0f;
         return line.points[seg] + (line.points[seg + 1] - line.points[seg]) * t;
@@ -756,7 +968,8 @@ std::vector<Polyline> dashed(const Polyline& line, float dashPx, float gapPx) {
     for (int k = 0; float(k) * period < total; ++k) {
         const float a0 = float(k) * period, a1 = std::min(a0 + dashPx, total);
         Polyline d{{pointAt(a0)}, line.color, line.widthPx, line.backFade};
-        for (size_t i = seg + 1; i < n && cum[i] < a1; ++i) d.points.push_back(line.points[i]);
+        for (size_t i = seg + 1; i < n && cum[i] < a1; ++i)
+            d.points.push_back(line.points[i]);
         d.points.push_back(pointAt(a1));
         out.push_back(std::move(d));
     }
@@ -785,8 +998,10 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
 
     const Vec3d axis = unitTraceAxis(s);
     if (f.showSphere)
-        for (Method m : shownMethods(s)) f.traces.push_back(buildTrace(s, m, axis));
-    if (const std::optional<SceneState> pw = f.showSphere ? referenceScene(s, nullptr) : std::nullopt) {
+        for (Method m : shownMethods(s))
+            f.traces.push_back(buildTrace(s, m, axis));
+    if (const std::optional<SceneState> pw =
+            f.showSphere ? referenceScene(s, nullptr) : std::nullopt) {
         // Thin and faint: the corners SQUAD rounds (piecewise SLERP through the same keys), or
         // the other arc of q vs -q (SLERP the long way when the short one is shown, and back).
         const MethodTrace ref = buildTrace(*pw, Method::Slerp, axis);
@@ -796,10 +1011,12 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
     }
     for (const MethodTrace& t : f.traces) {
         f.lines3d.push_back({t.path, t.color, 2.6f * f.pxScale, 0.35f});
-        for (const glm::vec3& tick : t.ticks) f.markers3d.push_back({tick * kTickLift, t.color, kTickSizePx * f.pxScale, false});
+        for (const glm::vec3& tick : t.ticks)
+            f.markers3d.push_back({tick * kTickLift, t.color, kTickSizePx * f.pxScale, false});
     }
     // Current-h markers last so that they sit on top of the ticks.
-    for (const MethodTrace& t : f.traces) f.markers3d.push_back({t.current * 1.006f, t.color, 14.0f * f.pxScale, true});
+    for (const MethodTrace& t : f.traces)
+        f.markers3d.push_back({t.current * 1.006f, t.color, 14.0f * f.pxScale, true});
 
     // Key tips on the sphere, labelled p and q (1, 2, 3... for sequences), each with a small
     // translucent copy of the object at that key's orientation just outside the sphere.
@@ -807,16 +1024,21 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
     // ("1, 3") and their ghosts stack outwards, so that every key stays visible.
     const glm::vec4 keyColor = pal.keyLabel;
     if (s.views.sphere) {
-        std::vector<std::pair<size_t, glm::vec3>> ghostAt; // key index, position: in key order below
+        std::vector<std::pair<size_t, glm::vec3>>
+            ghostAt; // key index, position: in key order below
         for (const KeyMark& k : keyMarks(s)) {
             const glm::vec3 px = projectToPixel(f.camera, k.tip * 1.10f);
-            f.overlay.texts.push_back({k.label, {px.x, px.y}, keyColor, 15.0f * f.textScale, TextAlign::Center});
-            for (size_t j = 0; j < k.keys.size(); ++j) ghostAt.push_back({k.keys[j], k.ghostPositions[j]});
+            f.overlay.texts.push_back(
+                {k.label, {px.x, px.y}, keyColor, 15.0f * f.textScale, TextAlign::Center});
+            for (size_t j = 0; j < k.keys.size(); ++j)
+                ghostAt.push_back({k.keys[j], k.ghostPositions[j]});
         }
-        std::sort(ghostAt.begin(), ghostAt.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        std::sort(ghostAt.begin(), ghostAt.end(),
+                  [](const auto& a, const auto& b) { return a.first < b.first; });
         for (const auto& [key, pos] : ghostAt) {
             const Quatd g = normalisedOrIdentity(s.sequence.keys[key].q);
-            f.ghosts.push_back({glm::quat(float(g.w), float(g.x), float(g.y), float(g.z)), pos, kGhostScale, 0.55f});
+            f.ghosts.push_back({glm::quat(float(g.w), float(g.x), float(g.y), float(g.z)), pos,
+                                kGhostScale, 0.55f});
         }
     }
     addStrip(f, s, lay);
@@ -827,11 +1049,23 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
         const ThemePalette& band = themePalette(s.theme);
         f.overlay.rects.push_back({lay.slide, band.panelBg});
         const float titleY = m + 0.65f * lay.slideTitlePx;
-        f.overlay.texts.push_back({s.slide.title, {lay.slide.x0 + 2.0f * m, titleY}, band.keyLabel, lay.slideTitlePx, TextAlign::Left});
-        f.overlay.texts.push_back({s.slide.counter, {lay.slide.x1 - 2.0f * m, titleY}, band.dimText, lay.slideTitlePx, TextAlign::Right});
+        f.overlay.texts.push_back({s.slide.title,
+                                   {lay.slide.x0 + 2.0f * m, titleY},
+                                   band.keyLabel,
+                                   lay.slideTitlePx,
+                                   TextAlign::Left});
+        f.overlay.texts.push_back({s.slide.counter,
+                                   {lay.slide.x1 - 2.0f * m, titleY},
+                                   band.dimText,
+                                   lay.slideTitlePx,
+                                   TextAlign::Right});
         float y = m + 1.35f * lay.slideTitlePx + 0.6f * lay.slideCaptionPx;
         for (const std::string& line : slideCaptionLines(s.slide)) {
-            f.overlay.texts.push_back({line, {lay.slide.x0 + 2.0f * m, y}, band.text, lay.slideCaptionPx, TextAlign::Left});
+            f.overlay.texts.push_back({line,
+                                       {lay.slide.x0 + 2.0f * m, y},
+                                       band.text,
+                                       lay.slideCaptionPx,
+                                       TextAlign::Left});
             y += 1.3f * lay.slideCaptionPx;
         }
     }
