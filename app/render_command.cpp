@@ -12,18 +12,18 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "frame_pattern.hpp"
-#include "output_format.hpp"
 #include "output/program_pipe.hpp"
+#include "output_format.hpp"
 #include "progress.hpp"
 #include "scene_flags.hpp"
 
 #include "context/context.hpp"
 #include "headless/frame_sequence.hpp"
+#include "headless/imgui_overlay.hpp"
 #include "output/frame_writer.hpp"
 #include "output/image_file.hpp"
-#include "headless/imgui_overlay.hpp"
-#include "render/offscreen.hpp"
 #include "render/font_lookup.hpp"
+#include "render/offscreen.hpp"
 #include "render/renderer.hpp"
 #include "scene/deck.hpp"
 #include "scene/scene_io.hpp"
@@ -70,7 +70,8 @@ bool onPath(const std::string& program) {
     size_t start = 0;
     while (start <= p.size()) {
         const size_t end = p.find(':', start);
-        const std::string dir = p.substr(start, end == std::string::npos ? std::string::npos : end - start);
+        const std::string dir =
+            p.substr(start, end == std::string::npos ? std::string::npos : end - start);
         if (!dir.empty() && ::access((dir + "/" + program).c_str(), X_OK) == 0) return true;
         if (end == std::string::npos) break;
         start = end + 1;
@@ -93,24 +94,32 @@ struct Timing {
     double encode = 0, write = 0, wait = 0;
     bool toFfmpeg = false; // write: time spent writing frames into ffmpeg's pipe
 };
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
 
 void printTiming(const Session& s, Timing& t, double wallSec) {
     t.drawing = s.frames->phases();
     const FrameSequence::Phases& d = t.drawing;
     if (!std::getenv("SLERPVIZ_TIMING") || d.frames == 0) return;
     const double k = 1000.0 / d.frames;
-    std::fprintf(stderr, "slerpviz render: %d frames, ms per frame: build %.2f, draw %.2f, resolve %.2f, read %.2f, ",
+    std::fprintf(stderr,
+                 "slerpviz render: %d frames, ms per frame: build %.2f, draw %.2f, resolve %.2f, "
+                 "read %.2f, ",
                  d.frames, d.build * k, d.draw * k, d.resolve * k, d.read * k);
     if (t.toFfmpeg)
         std::fprintf(stderr, "handed to ffmpeg %.2f; wall %.2f\n", t.write * k, wallSec * k);
     else
-        std::fprintf(stderr,
-                     "png encode %.2f, file write %.2f (encode and write on worker threads), drawing thread "
-                     "waited %.2f; wall %.2f\n",
-                     t.encode * k, t.write * k, t.wait * k, wallSec * k);
-    std::fprintf(stderr, "slerpviz render: %d of %d frames redrawn in part, %.1f %% of their pixels\n", d.partialFrames,
-                 d.frames, d.partialFrames ? 100.0 * d.partialShare / d.partialFrames : 0.0);
+        std::fprintf(
+            stderr,
+            "png encode %.2f, file write %.2f (encode and write on worker threads), drawing thread "
+            "waited %.2f; wall %.2f\n",
+            t.encode * k, t.write * k, t.wait * k, wallSec * k);
+    std::fprintf(stderr,
+                 "slerpviz render: %d of %d frames redrawn in part, %.1f %% of their pixels\n",
+                 d.partialFrames, d.frames,
+                 d.partialFrames ? 100.0 * d.partialShare / d.partialFrames : 0.0);
 }
 
 // The first line of a child's standard error that reports a problem, clipped; empty if none.
@@ -118,8 +127,10 @@ std::string firstErrorLine(const std::string& err) {
     std::istringstream lines(err);
     for (std::string line; std::getline(lines, line);) {
         std::string lower = line;
-        for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
-        if (lower.find("error") != std::string::npos || lower.find("no space") != std::string::npos ||
+        for (char& c : lower)
+            c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (lower.find("error") != std::string::npos ||
+            lower.find("no space") != std::string::npos ||
             lower.find("invalid") != std::string::npos || lower.find("failed") != std::string::npos)
             return clipped(line, 160);
     }
@@ -128,9 +139,9 @@ std::string firstErrorLine(const std::string& err) {
 
 // ffprobe's count of the video packets (= frames) in a file; -1 when it cannot tell.
 long long probeFrameCount(const std::string& absPath) {
-    const ProgramRun r = runProgram({"ffprobe", "-v", "error", "-count_packets", "-select_streams", "v:0",
-                                     "-show_entries", "stream=nb_read_packets", "-of", "csv=p=0",
-                                     "file:" + absPath});
+    const ProgramRun r = runProgram({"ffprobe", "-v", "error", "-count_packets", "-select_streams",
+                                     "v:0", "-show_entries", "stream=nb_read_packets", "-of",
+                                     "csv=p=0", "file:" + absPath});
     if (r.exitCode != 0) return -1;
     char* end = nullptr;
     const long long n = std::strtoll(r.out.c_str(), &end, 10);
@@ -167,9 +178,51 @@ int checkVideoTools(OutputFormat format, const std::string& out, std::string* we
         *webm = webmEncoder();
         if (webm->empty())
             return fail(kCmd, kExitUnavailable,
-                        "writing " + quotedValue(out) + " needs an ffmpeg with a VP9 or VP8 encoder " +
+                        "writing " + quotedValue(out) +
+                            " needs an ffmpeg with a VP9 or VP8 encoder " +
                             "(libvpx); this one has neither: use .mp4 or .gif");
     }
+    return -1;
+}
+
+// ffmpeg's command line: raw frames on standard input, the video into descriptor 3.
+std::vector<std::string> ffmpegArgs(int width, int height, OutputFormat format,
+                                    const std::string& webm) {
+    // clang-format off
+    std::vector<std::string> args{"ffmpeg", "-nostdin", "-y", "-loglevel", "error",
+                                  "-f", "rawvideo", "-pix_fmt", "rgb0",
+                                  "-s", std::to_string(width) + "x" + std::to_string(height),
+                                  "-framerate", "30", "-i", "pipe:0"};
+    // clang-format on
+    const char* even = "vflip,pad=ceil(iw/2)*2:ceil(ih/2)*2"; // yuv420p: even sides
+    if (format == OutputFormat::Gif)
+        args.insert(args.end(),
+                    {"-vf", "vflip,split[a][b];[a]palettegen[p];[b][p]paletteuse", "-f", "gif"});
+    else if (format == OutputFormat::Mp4)
+        args.insert(args.end(), {"-vf", even, "-pix_fmt", "yuv420p", "-f", "mp4"});
+    else // WebM: constant quality; "realtime" and cpu-used 8, or VP9 takes seconds a frame
+        args.insert(args.end(), {"-vf", even, "-pix_fmt", "yuv420p", "-c:v", webm, "-deadline",
+                                 "realtime", "-cpu-used", "8", "-b:v",
+                                 webm == "libvpx" ? "4M" : "0", "-crf", "20", "-f", "webm"});
+    // The temporary by its descriptor, not its name: if a signal removes the name while ffmpeg
+    // starts, ffmpeg cannot create it again (and "file:" keeps any name from being a protocol).
+    args.push_back("file:/proc/self/fd/3");
+    return args;
+}
+
+// The checked video in the scratch file copied into the device or FIFO, a piece at a time.
+// Returns an exit code, -1 when copied (or as far as the target took it).
+int copyIntoTarget(const std::string& encoded, OutputFile& file) {
+    const int fd = ::open(encoded.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return fail(kCmd, kExitCantCreate,
+                    encoded + ": cannot read back (" + std::strerror(errno) + ")");
+    std::vector<char> buf(1 << 20);
+    for (ssize_t n; (n = ::read(fd, buf.data(), buf.size())) != 0;) {
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0 || !file.write(std::string_view(buf.data(), size_t(n)))) break;
+    }
+    ::close(fd);
     return -1;
 }
 
@@ -187,28 +240,16 @@ int renderVideo(Session& s, SceneState& scene, int width, int height, int frames
     std::optional<OutputFile> scratch; // for a device or FIFO target: ffmpeg needs a seekable file
     if (file.direct()) {
         const char* tmp = std::getenv("TMPDIR");
-        scratch.emplace(std::string(tmp && *tmp ? tmp : "/tmp") + "/slerpviz-video-" + std::to_string(::getpid()));
+        scratch.emplace(std::string(tmp && *tmp ? tmp : "/tmp") + "/slerpviz-video-" +
+                        std::to_string(::getpid()));
         if (!scratch->ok()) return fail(kCmd, kExitCantCreate, scratch->error());
     }
     OutputFile& into = scratch ? *scratch : file;
     const std::string encoded = std::filesystem::absolute(into.tempPath()).string();
-    std::vector<std::string> args{"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb0",
-                                  "-s", std::to_string(width) + "x" + std::to_string(height), "-framerate", "30", "-i", "pipe:0"};
-    const char* even = "vflip,pad=ceil(iw/2)*2:ceil(ih/2)*2"; // yuv420p: even sides
-    if (format == OutputFormat::Gif)
-        args.insert(args.end(),
-                    {"-vf", "vflip,split[a][b];[a]palettegen[p];[b][p]paletteuse", "-f", "gif"});
-    else if (format == OutputFormat::Mp4)
-        args.insert(args.end(), {"-vf", even, "-pix_fmt", "yuv420p", "-f", "mp4"});
-    else // WebM: constant quality; "realtime" and cpu-used 8, or VP9 takes seconds a frame
-        args.insert(args.end(), {"-vf", even, "-pix_fmt", "yuv420p", "-c:v", webm, "-deadline",
-                                 "realtime", "-cpu-used", "8", "-b:v",
-                                 webm == "libvpx" ? "4M" : "0", "-crf", "20", "-f", "webm"});
-    // The temporary by its descriptor, not its name: if a signal removes the name while ffmpeg
-    // starts, ffmpeg cannot create it again (and "file:" keeps any name from being a protocol).
-    args.push_back("file:/proc/self/fd/3");
+    const std::vector<std::string> args = ffmpegArgs(width, height, format, webm);
     ProgramPipe ffmpeg;
-    if (std::string e = ffmpeg.start(args, -1, into.descriptor()); !e.empty()) return fail(kCmd, kExitUnavailable, e);
+    if (std::string e = ffmpeg.start(args, -1, into.descriptor()); !e.empty())
+        return fail(kCmd, kExitUnavailable, e);
     timing.toFfmpeg = true;
     Image img;
     bool fed = true;
@@ -224,25 +265,368 @@ int renderVideo(Session& s, SceneState& scene, int width, int height, int frames
     const std::string said = firstErrorLine(ffmpeg.errorOutput());
     const std::string what = "ffmpeg failed to encode " + quotedValue(out);
     if (ffmpeg.stalled())
-        return fail(kCmd, kExitCantCreate, what + ": it stopped reading frames for " +
-                                               std::to_string(int(ProgramPipe::stallSeconds())) + " s and was stopped");
+        return fail(kCmd, kExitCantCreate,
+                    what + ": it stopped reading frames for " +
+                        std::to_string(int(ProgramPipe::stallSeconds())) + " s and was stopped");
     if (!fed || rc != 0 || !said.empty())
-        return fail(kCmd, kExitCantCreate, what + " (exit " + std::to_string(rc) + ")" + (said.empty() ? "" : ": " + said));
+        return fail(kCmd, kExitCantCreate,
+                    what + " (exit " + std::to_string(rc) + ")" +
+                        (said.empty() ? "" : ": " + said));
     const long long got = probeFrameCount(encoded);
     if (got != frames)
-        return fail(kCmd, kExitCantCreate, what + ": the result holds " + (got < 0 ? std::string("no readable video") : std::to_string(got) + " of " + std::to_string(frames) + " frames"));
-    if (scratch) { // copy into the device or FIFO, a piece at a time
-        const int fd = ::open(encoded.c_str(), O_RDONLY | O_CLOEXEC);
-        if (fd < 0) return fail(kCmd, kExitCantCreate, encoded + ": cannot read back (" + std::strerror(errno) + ")");
-        std::vector<char> buf(1 << 20);
-        for (ssize_t n; (n = ::read(fd, buf.data(), buf.size())) != 0;) {
-            if (n < 0 && errno == EINTR) continue;
-            if (n < 0 || !file.write(std::string_view(buf.data(), size_t(n)))) break;
-        }
-        ::close(fd);
-    }
+        return fail(kCmd, kExitCantCreate,
+                    what + ": the result holds " +
+                        (got < 0
+                             ? std::string("no readable video")
+                             : std::to_string(got) + " of " + std::to_string(frames) + " frames"));
+    if (scratch)
+        if (int copied = copyIntoTarget(encoded, file); copied >= 0) return copied;
     if (std::string e = file.commit(); !e.empty()) return fail(kCmd, kExitCantCreate, e);
     return kExitOk;
+}
+
+// ---- the flags
+// -----------------------------------------------------------------------------------
+
+struct RenderOptions {
+    SceneFlags scene; // --scene, --p, --q, ..., --size, --theme (scene_flags.hpp)
+    std::string out, backendName = "auto", modelPath, deckPath, graphName;
+    double duration = 0.0, yaw = 0, pitch = 0, distance = 0;
+    int frames = 0, ticks = 20, msaa = 4, encodeThreads = 0;
+    bool noUi = false, showProgress = false;
+};
+
+void addRenderFlags(CLI::App& app, RenderOptions& o) {
+    addSceneFlags(app, o.scene, {.h = true, .size = &kImageSize});
+    app.add_option("--out", o.out,
+                   "output: an image (" + outputFormatList(false) +
+                       "), a numbered image pattern with "
+                       "--frames or --deck (frame_{04}.png, frame_%04d.png), a video (.gif, .mp4, "
+                       ".webm), or - (one PNG on standard output); the format follows the "
+                       "extension")
+        ->required();
+    app.add_option("--frames", o.frames,
+                   "render N frames (1 to 100000) over the whole h range into a numbered --out "
+                   "or a video (default for a video: 60)");
+    app.add_flag("--progress", o.showProgress,
+                 "frames done, frames a second and the time left on stderr, also when "
+                 "it is not a terminal (on a terminal they are shown unless --quiet)");
+    app.add_option("--ticks", o.ticks, "equal-h tick marks on each trace (1 to 1000)");
+    app.add_option("--duration", o.duration,
+                   "seconds for h from 0 to 1: graph in deg/s (0: rad per unit h)");
+    app.add_option("--yaw", o.yaw, "camera yaw about +z, degrees");
+    app.add_option("--pitch", o.pitch, "camera pitch, degrees");
+    app.add_option("--distance", o.distance, "camera distance from the origin");
+    app.add_flag("--no-ui", o.noUi, "leave out the ImGui panels (the graph and its labels stay)");
+    app.add_option("--graph", o.graphName,
+                   "what the graph plots: omega (angular speed), progress (the angle from p "
+                   "as a share of the whole; two keys) or both side by side")
+        ->check(CLI::IsMember({"omega", "progress", "both"}));
+    app.add_option("--msaa", o.msaa,
+                   std::string("multisample antialiasing, samples a pixel: ") + kMsaaList +
+                       "; the context may offer fewer (llvmpipe: 4). Default 4, but 0 for --frames "
+                       "on a software rasteriser such as llvmpipe (lines, dots and text are smooth "
+                       "without it; 4 samples make each frame ~2.5x as slow there)");
+    app.add_option("--encode-threads", o.encodeThreads,
+                   "--frames with image output: threads encoding frames while the "
+                   "next is drawn, 1 to 64 (default: the cores less one, at least 1)");
+    app.add_option("--backend", o.backendName,
+                   std::string("headless context: ") + headlessBackendsHelp());
+    app.add_option("--model", o.modelPath, "OBJ model to rotate instead of the default airplane");
+    app.add_option("--deck", o.deckPath,
+                   "lesson deck (JSON): one image per step and reveal stage, as the window "
+                   "shows them; --out numbered from 1 (slides/step_{02}.png)");
+}
+
+// What the flags ask for, checked, and what follows from them: the scene (or the deck's slides),
+// the output's form and every frame's name.
+struct RenderPlan {
+    RenderOptions o;
+    HeadlessBackend backend = HeadlessBackend::Auto;
+    OutputFormat format{};
+    bool video = false;
+    std::optional<FramePattern> pattern; // a numbered --out
+    std::optional<Deck> deck;
+    SceneState scene;
+    // The deck's images, each the step's scene at its stage with the room's flags applied.
+    std::vector<SceneState> slides;
+    std::vector<DeckView> slideViews;
+    int firstNumber = 0;                        // slides count from 1, as the deck's "1 / 14" does
+    bool numberedFrames = false;                // frames > 0 into a numbered --out
+    std::vector<std::filesystem::path> folders; // a numbered --out's folders, made before drawing
+    std::string webm;                           // the WebM encoder, for .webm
+
+    std::string frameName(int i) const {
+        return numberedFrames ? pattern->at(i + firstNumber) : o.out;
+    }
+};
+
+// Flags that need no GL, in the order they are reported: every usage error before a file is
+// read. Returns an exit code, -1 when they hold.
+int checkRenderFlags(const CLI::App& app, RenderPlan& plan) {
+    RenderOptions& o = plan.o;
+    if (int rc = checkSceneFlags(kCmd, app, o.scene); rc >= 0) return rc;
+    const auto backend = parseHeadlessBackend(o.backendName);
+    if (!backend)
+        return fail(kCmd, kExitUsage,
+                    "--backend " + quotedValue(o.backendName) + ": expected auto, egl or osmesa");
+    if (!headlessBackendBuilt(*backend))
+        return fail(kCmd, kExitUnavailable, std::string("--backend osmesa: ") + kOsMesaNotBuilt);
+    plan.backend = *backend;
+    if (std::string e = outputFormatOf("--out", o.out, true, plan.format); !e.empty())
+        return fail(kCmd, kExitUsage, e);
+    plan.video = isVideo(plan.format);
+    std::string patternError;
+    if (!plan.video) plan.pattern = parseFramePattern(o.out, patternError);
+    if (!patternError.empty())
+        return fail(kCmd, kExitUsage, "--out " + quotedValue(o.out) + ": " + patternError);
+    const bool framesGiven = app.count("--frames") > 0;
+    if (o.out == "-" && framesGiven)
+        return fail(
+            kCmd, kExitUsage,
+            "--out - (standard output) takes one PNG; --frames needs a numbered --out or a video");
+    if (framesGiven && (o.frames < 1 || o.frames > 100000))
+        return fail(kCmd, kExitUsage, "--frames must be in 1..100000");
+    if (framesGiven && !plan.video && !plan.pattern)
+        return fail(kCmd, kExitUsage,
+                    "--frames needs a numbered --out such as frame_{04}.png or frame_%04d.png "
+                    "(or a .gif, .mp4 or .webm)");
+    if (plan.video && !framesGiven) o.frames = 60;
+    if (std::find(std::begin(kMsaaChoices), std::end(kMsaaChoices), o.msaa) ==
+        std::end(kMsaaChoices))
+        return fail(kCmd, kExitUsage,
+                    "--msaa " + std::to_string(o.msaa) + ": expected " + kMsaaList);
+    if (app.count("--encode-threads") && (o.encodeThreads < 1 || o.encodeThreads > 64))
+        return fail(kCmd, kExitUsage, "--encode-threads must be in 1..64");
+    if (app.count("--ticks") && (o.ticks < 1 || o.ticks > 1000))
+        return fail(kCmd, kExitUsage, "--ticks must be in 1..1000");
+    if (o.deckPath.empty()) return -1;
+    // A deck is its own lesson: the flags that would edit one scene do not apply to it.
+    const char* lesson = lessonFlagGiven(app);
+    if (!lesson) lesson = framesGiven ? "--frames" : app.count("--graph") ? "--graph" : nullptr;
+    if (lesson)
+        return fail(kCmd, kExitUsage, std::string("--deck and ") + lesson + " do not go together");
+    if (!plan.pattern)
+        return fail(kCmd, kExitUsage,
+                    "--deck needs a numbered --out such as slides/step_{02}.png (one image a "
+                    "step and stage)");
+    return -1;
+}
+
+// The scene: the scene flags, then render's own (--ticks, the camera, --graph, --model), checked
+// by the scene file's rules under the flags' names. Returns an exit code, -1 when it is made.
+int buildRenderScene(const CLI::App& app, RenderPlan& plan) {
+    const RenderOptions& o = plan.o;
+    SceneState& scene = plan.scene;
+    if (int rc = buildScene(kCmd, app, o.scene, scene); rc >= 0) return rc;
+    if (app.count("--ticks")) scene.ticks = o.ticks;
+    const std::pair<const char*, std::string> checks[] = {
+        {"--duration", app.count("--duration") ? checkDuration(o.duration) : ""},
+        {"--yaw", app.count("--yaw") ? checkYaw(o.yaw) : ""},
+        {"--pitch", app.count("--pitch") ? checkPitch(o.pitch) : ""},
+        {"--distance", app.count("--distance") ? checkDistance(o.distance) : ""}};
+    for (const auto& [flag, problem] : checks)
+        if (!problem.empty()) return fail(kCmd, kExitDataErr, std::string(flag) + " " + problem);
+    if (app.count("--duration")) scene.durationSec = o.duration;
+    if (app.count("--yaw")) scene.camera.yawDeg = o.yaw;
+    if (app.count("--pitch")) scene.camera.pitchDeg = o.pitch;
+    if (app.count("--distance")) scene.camera.distance = o.distance;
+    if (o.noUi) scene.showUi = false;
+    if (!o.graphName.empty())
+        scene.graphMode = o.graphName == "progress" ? GraphMode::Progress
+                          : o.graphName == "both"   ? GraphMode::Both
+                                                    : GraphMode::Omega;
+    if (!o.modelPath.empty()) scene.modelPath = o.modelPath;
+    return -1;
+}
+
+// --deck: its slides, one a step and stage, the room's flags applied to each; the scene becomes
+// the first. Returns an exit code, -1 when done (or no deck).
+int buildSlides(const CLI::App& app, RenderPlan& plan) {
+    const RenderOptions& o = plan.o;
+    if (!plan.deck) return -1;
+    for (const DeckCursor& c : allCursors(*plan.deck)) {
+        DeckView v = deckViewAt(*plan.deck, c);
+        SceneState& sc = v.scene;
+        sc.slide = slideText(v);
+        applyRoomFlags(o.scene, sc);
+        if (o.noUi) sc.showUi = false;
+        if (app.count("--ticks")) sc.ticks = o.ticks;
+        if (!o.modelPath.empty()) sc.modelPath = o.modelPath;
+        if (o.scene.tab) v.tab = *o.scene.tab;
+        plan.slides.push_back(sc);
+        plan.slideViews.push_back(std::move(v));
+    }
+    plan.scene = plan.slides.front();
+    plan.scene.showUi = !o.noUi;
+    plan.o.frames = int(plan.slides.size());
+    return -1;
+}
+
+// The deck (read before the scene, as the messages' order has it), the scene and the slides.
+int buildLesson(const CLI::App& app, RenderPlan& plan) {
+    if (!plan.o.deckPath.empty()) {
+        setActivity("reading the deck");
+        DeckLoad load = loadDeckFile(plan.o.deckPath);
+        if (!load.ok) return fail(kCmd, load.exitCode, load.error);
+        plan.deck = std::move(load.deck);
+    }
+    if (int rc = buildRenderScene(app, plan); rc >= 0) return rc;
+    return buildSlides(app, plan);
+}
+
+// No output may be an input: checked for every frame's name before anything is drawn. A numbered
+// pattern's folders are listed, to be made (README's frames/f_{04}.png needs no mkdir first); a
+// video's programs are looked for. Returns an exit code, -1 when all is well.
+int planOutputs(RenderPlan& plan) {
+    const RenderOptions& o = plan.o;
+    std::vector<std::string> inputs{o.scene.scenePath, plan.scene.modelPath, o.deckPath};
+    for (const DeckStep& step : plan.deck ? plan.deck->steps : std::vector<DeckStep>{})
+        inputs.push_back(step.scenePath);
+    plan.firstNumber = plan.deck ? 1 : 0;
+    plan.numberedFrames = o.frames > 0 && !plan.video;
+    for (int i = 0; i < (plan.numberedFrames ? o.frames : 1); ++i) {
+        const std::string name = plan.frameName(i);
+        if (std::string e = outputClobbersInput(name, inputs); !e.empty())
+            return fail(kCmd, kExitUsage, e);
+        const std::filesystem::path folder = std::filesystem::path(name).parent_path();
+        if (plan.numberedFrames && !folder.empty() &&
+            (plan.folders.empty() || plan.folders.back() != folder))
+            plan.folders.push_back(folder);
+    }
+    if (plan.video)
+        if (int rc = checkVideoTools(plan.format, o.out, &plan.webm); rc >= 0) return rc;
+    return -1;
+}
+
+// The model read, then the output's folders made. Returns an exit code, -1 when both are done.
+int readModelAndMakeFolders(const RenderPlan& plan, ModelLoad& model) {
+    setActivity("reading the model");
+    const std::string& path = plan.scene.modelPath;
+    model = loadObjModel(path.empty() ? defaultModelPath() : path);
+    if (!model.ok)
+        return fail(kCmd, model.failure == ModelFailure::Missing ? kExitNoInput : kExitDataErr,
+                    model.error);
+    for (const std::filesystem::path& folder : plan.folders) {
+        std::error_code ec;
+        std::filesystem::create_directories(folder, ec);
+        if (ec)
+            return fail(kCmd, kExitCantCreate,
+                        "cannot create the folder " + quotedValue(folder.string()) + ": " +
+                            ec.message());
+    }
+    return -1;
+}
+
+// ---- drawing
+// -------------------------------------------------------------------------------------
+
+// The font and the headless context. Returns an exit code, -1 when the context is made.
+int openContext(const RenderPlan& plan, Session& s) {
+    setActivity("setting up the renderer");
+    if (const FontChoice& font = defaultFont(); font.path.empty())
+        return fail(kCmd, kExitUnavailable, font.problem);
+    ContextResult ctx = createHeadlessContext(plan.backend);
+    if (!ctx.context)
+        return fail(kCmd, kExitUnavailable, "no headless GL 3.3 context: " + ctx.error);
+    s.context = std::move(ctx.context);
+    if (std::getenv("SLERPVIZ_VERBOSE"))
+        std::fprintf(stderr, "slerpviz render: %s\n", s.context->description().c_str());
+    return -1;
+}
+
+// The renderer, the offscreen target, the panels and the frame sequence over them. Throws
+// RenderError.
+void openRenderer(const CLI::App& app, const RenderPlan& plan, const ModelLoad& model, Session& s) {
+    const RenderOptions& o = plan.o;
+    s.renderer = std::make_unique<Renderer>(RendererConfig{}, model.mesh);
+    // 4 samples by default (they smooth the object's edges; lines, dots and text are smoothed
+    // in their shaders either way). A sequence on a CPU rasteriser goes without: there they
+    // cost 2.5-3x the frame, and a sequence is where the cost per frame counts.
+    const int msaa = app.count("--msaa") ? o.msaa : o.frames > 0 && isSoftwareRasterizer() ? 0 : 4;
+    s.target = std::make_unique<OffscreenTarget>(o.scene.width, o.scene.height, msaa);
+    if (std::getenv("SLERPVIZ_VERBOSE"))
+        std::fprintf(stderr, "slerpviz render: %dx%d, %d samples\n", o.scene.width, o.scene.height,
+                     s.target->samples());
+    if (plan.scene.showUi) s.ui = std::make_unique<HeadlessUi>(plan.scene, shaderDir());
+    s.frames.emplace(*s.renderer, *s.target, s.ui.get());
+    if (s.ui && o.scene.tab && !plan.deck) s.ui->showReadouts(int(*o.scene.tab), false);
+}
+
+// One image: drawn, encoded, written atomically. Returns the exit code.
+int renderOneImage(RenderPlan& plan, Session& s, Timing& timing) {
+    const std::string& out = plan.o.out;
+    Image img;
+    s.frames->renderInto(plan.scene, img);
+    const double t0 = now();
+    ImageEncoder encoder;
+    const std::vector<std::uint8_t>& bytes = encoder.encode(img, imageFormat(plan.format));
+    const double t1 = now();
+    if (bytes.empty())
+        return fail(kCmd, kExitCantCreate,
+                    "cannot encode " + out + " as " + imageFormatName(imageFormat(plan.format)));
+    if (std::string e = writeFileAtomic(out, bytes); !e.empty())
+        return fail(kCmd, kExitCantCreate, e);
+    timing.encode = t1 - t0;
+    timing.write = now() - t1;
+    return kExitOk;
+}
+
+// Numbered images: frame i is encoded and written on a worker while frame i + 1 is drawn. A
+// failed write stops the drawing; the lowest-numbered failure is the one reported.
+int renderImageSequence(const CLI::App& app, RenderPlan& plan, Session& s,
+                        const std::function<double(int)>& hAt, Progress& progress, Timing& timing) {
+    const RenderOptions& o = plan.o;
+    FrameWriter writer(app.count("--encode-threads") ? o.encodeThreads : defaultEncodeThreads(),
+                       imageFormat(plan.format));
+    for (int i = 0; i < o.frames; ++i) {
+        if (plan.deck) {
+            const DeckView& view = plan.slideViews[size_t(i)];
+            plan.scene = plan.slides[size_t(i)];
+            if (s.ui) s.ui->showReadouts(int(view.tab), view.homeworkAnswer);
+        } else {
+            plan.scene.h = hAt(i);
+        }
+        Image img = writer.takeImage();
+        s.frames->renderInto(plan.scene, img);
+        if (!writer.submit(i, plan.frameName(i), std::move(img))) break;
+        progress.frameDone();
+    }
+    const std::string e = writer.finish();
+    timing.encode = writer.encodeSeconds();
+    timing.write = writer.writeSeconds();
+    timing.wait = writer.waitSeconds();
+    if (!e.empty()) return fail(kCmd, writer.outOfMemory() ? kExitSoftware : kExitCantCreate, e);
+    return kExitOk;
+}
+
+// Every frame into its output: one image, a video, or numbered images (h over the whole range,
+// or the deck's slides). Returns the exit code; throws RenderError.
+int renderFrames(const CLI::App& app, RenderPlan& plan, Session& s) {
+    Timing timing;
+    const double wall0 = now();
+    setActivity("drawing and encoding the frames");
+    const int frames = plan.o.frames;
+    int rc = kExitOk;
+    if (frames == 0) {
+        rc = renderOneImage(plan, s, timing);
+    } else {
+        Progress progress(kCmd, frames, progressShown(plan.o.showProgress));
+        const SceneState& scene = plan.scene;
+        const double t0 = scene.isTwoKey() ? 0.0 : scene.tMin();
+        const double t1 = scene.isTwoKey() ? 1.0 : scene.tMax();
+        const double hOne = scene.h;
+        auto hAt = [&](int i) {
+            return frames == 1 ? hOne : t0 + (t1 - t0) * double(i) / double(frames - 1);
+        };
+        rc = plan.video
+                 ? renderVideo(s, plan.scene, plan.o.scene.width, plan.o.scene.height, frames, hAt,
+                               plan.o.out, plan.format, plan.webm, progress, timing)
+                 : renderImageSequence(app, plan, s, hAt, progress, timing);
+        if (rc == kExitOk) progress.finish();
+    }
+    if (rc == kExitOk) printTiming(s, timing, now() - wall0);
+    return rc;
 }
 
 } // namespace
@@ -254,256 +638,19 @@ int runRenderCommand(int argc, char** argv) {
             "), a numbered image sequence, or a video (.gif, .mp4 or .webm; needs ffmpeg).\n" +
             kRotationFormsHelp,
         "slerpviz render"};
-    SceneFlags f;
-    addSceneFlags(app, f, {.h = true, .size = &kImageSize});
-    std::string out, backendName = "auto", modelPath, deckPath, graphName;
-    double duration = 0.0, yaw = 0, pitch = 0, distance = 0;
-    int frames = 0, ticks = 20, msaa = 4, encodeThreads = 0;
-    bool noUi = false, showProgress = false;
-    app.add_option(
-           "--out", out,
-           "output: an image (" + outputFormatList(false) +
-               "), a numbered image pattern with "
-               "--frames or --deck (frame_{04}.png, frame_%04d.png), a video (.gif, .mp4, .webm), "
-               "or - (one PNG on standard output); the format follows the extension")
-        ->required();
-    app.add_option("--frames", frames,
-                   "render N frames (1 to 100000) over the whole h range into a numbered --out "
-                   "or a video (default for a video: 60)");
-    app.add_flag("--progress", showProgress,
-                 "frames done, frames a second and the time left on stderr, also when "
-                 "it is not a terminal (on a terminal they are shown unless --quiet)");
-    app.add_option("--ticks", ticks, "equal-h tick marks on each trace (1 to 1000)");
-    app.add_option("--duration", duration, "seconds for h from 0 to 1: graph in deg/s (0: rad per unit h)");
-    app.add_option("--yaw", yaw, "camera yaw about +z, degrees");
-    app.add_option("--pitch", pitch, "camera pitch, degrees");
-    app.add_option("--distance", distance, "camera distance from the origin");
-    app.add_flag("--no-ui", noUi, "leave out the ImGui panels (the graph and its labels stay)");
-    app.add_option("--graph", graphName, "what the graph plots: omega (angular speed), progress (the angle from p "
-                                         "as a share of the whole; two keys) or both side by side")
-        ->check(CLI::IsMember({"omega", "progress", "both"}));
-    app.add_option("--msaa", msaa,
-                   std::string("multisample antialiasing, samples a pixel: ") + kMsaaList +
-                       "; the context may offer fewer (llvmpipe: 4). Default 4, but 0 for --frames "
-                       "on a software rasteriser such as llvmpipe (lines, dots and text are smooth "
-                       "without it; 4 samples make each frame ~2.5x as slow there)");
-    app.add_option("--encode-threads", encodeThreads,
-                   "--frames with image output: threads encoding frames while the "
-                   "next is drawn, 1 to 64 (default: the cores less one, at least 1)");
-    app.add_option("--backend", backendName, std::string("headless context: ") + headlessBackendsHelp());
-    app.add_option("--model", modelPath, "OBJ model to rotate instead of the default airplane");
-    app.add_option("--deck", deckPath,
-                   "lesson deck (JSON): one image per step and reveal stage, as the window "
-                   "shows them; --out numbered from 1 (slides/step_{02}.png)");
-
+    RenderPlan plan;
+    addRenderFlags(app, plan.o);
     if (int rc = parseCli(app, argc, argv); rc >= 0) return rc;
-
-    // Flags that need no GL first: every usage and data error before a context is made.
-    if (int rc = checkSceneFlags(kCmd, app, f); rc >= 0) return rc;
-    const int width = f.width, height = f.height;
-    const auto backend = parseHeadlessBackend(backendName);
-    if (!backend)
-        return fail(kCmd, kExitUsage,
-                    "--backend " + quotedValue(backendName) + ": expected auto, egl or osmesa");
-    if (!headlessBackendBuilt(*backend))
-        return fail(kCmd, kExitUnavailable, std::string("--backend osmesa: ") + kOsMesaNotBuilt);
-    OutputFormat format{};
-    if (std::string e = outputFormatOf("--out", out, true, format); !e.empty())
-        return fail(kCmd, kExitUsage, e);
-    const bool video = isVideo(format);
-    std::string patternError;
-    const std::optional<FramePattern> pattern =
-        video ? std::nullopt : parseFramePattern(out, patternError);
-    if (!patternError.empty())
-        return fail(kCmd, kExitUsage, "--out " + quotedValue(out) + ": " + patternError);
-    if (out == "-" && app.count("--frames"))
-        return fail(
-            kCmd, kExitUsage,
-            "--out - (standard output) takes one PNG; --frames needs a numbered --out or a video");
-    if (app.count("--frames") && (frames < 1 || frames > 100000)) return fail(kCmd, kExitUsage, "--frames must be in 1..100000");
-    if (app.count("--frames") && !video && !pattern)
-        return fail(kCmd, kExitUsage,
-                    "--frames needs a numbered --out such as frame_{04}.png or frame_%04d.png "
-                    "(or a .gif, .mp4 or .webm)");
-    if (video && !app.count("--frames")) frames = 60;
-    if (std::find(std::begin(kMsaaChoices), std::end(kMsaaChoices), msaa) == std::end(kMsaaChoices))
-        return fail(kCmd, kExitUsage, "--msaa " + std::to_string(msaa) + ": expected " + kMsaaList);
-    if (app.count("--encode-threads") && (encodeThreads < 1 || encodeThreads > 64))
-        return fail(kCmd, kExitUsage, "--encode-threads must be in 1..64");
-    if (app.count("--ticks") && (ticks < 1 || ticks > 1000))
-        return fail(kCmd, kExitUsage, "--ticks must be in 1..1000");
-    if (!deckPath.empty()) {
-        // A deck is its own lesson: the flags that would edit one scene do not apply to it.
-        const char* lesson = lessonFlagGiven(app);
-        if (!lesson)
-            lesson = app.count("--frames")  ? "--frames"
-                     : app.count("--graph") ? "--graph"
-                                            : nullptr;
-        if (lesson)
-            return fail(kCmd, kExitUsage,
-                        std::string("--deck and ") + lesson + " do not go together");
-        if (!pattern)
-            return fail(
-                kCmd, kExitUsage,
-                "--deck needs a numbered --out such as slides/step_{02}.png (one image a step "
-                "and stage)");
-    }
-
-    std::optional<Deck> deck;
-    if (!deckPath.empty()) {
-        setActivity("reading the deck");
-        DeckLoad load = loadDeckFile(deckPath);
-        if (!load.ok) return fail(kCmd, load.exitCode, load.error);
-        deck = std::move(load.deck);
-    }
-    SceneState scene;
-    if (int rc = buildScene(kCmd, app, f, scene); rc >= 0) return rc;
-    if (app.count("--ticks")) scene.ticks = ticks;
-    // The scene file's rules (scene_rules.hpp), under the flags' names.
-    const std::pair<const char*, std::string> checks[] = {
-        {"--duration", app.count("--duration") ? checkDuration(duration) : ""},
-        {"--yaw", app.count("--yaw") ? checkYaw(yaw) : ""},
-        {"--pitch", app.count("--pitch") ? checkPitch(pitch) : ""},
-        {"--distance", app.count("--distance") ? checkDistance(distance) : ""}};
-    for (const auto& [flag, problem] : checks)
-        if (!problem.empty()) return fail(kCmd, kExitDataErr, std::string(flag) + " " + problem);
-    if (app.count("--duration")) scene.durationSec = duration;
-    if (app.count("--yaw")) scene.camera.yawDeg = yaw;
-    if (app.count("--pitch")) scene.camera.pitchDeg = pitch;
-    if (app.count("--distance")) scene.camera.distance = distance;
-    if (noUi) scene.showUi = false;
-    if (!graphName.empty())
-        scene.graphMode = graphName == "progress" ? GraphMode::Progress : graphName == "both" ? GraphMode::Both : GraphMode::Omega;
-    if (!modelPath.empty()) scene.modelPath = modelPath;
-    // The deck's images, each the step's scene at its stage with the room's flags applied.
-    std::vector<SceneState> slides;
-    std::vector<DeckView> slideViews;
-    if (deck) {
-        for (const DeckCursor& c : allCursors(*deck)) {
-            DeckView v = deckViewAt(*deck, c);
-            SceneState& sc = v.scene;
-            sc.slide = slideText(v);
-            applyRoomFlags(f, sc);
-            if (noUi) sc.showUi = false;
-            if (app.count("--ticks")) sc.ticks = ticks;
-            if (!modelPath.empty()) sc.modelPath = modelPath;
-            if (f.tab) v.tab = *f.tab;
-            slides.push_back(sc);
-            slideViews.push_back(std::move(v));
-        }
-        scene = slides.front();
-        scene.showUi = !noUi;
-        frames = int(slides.size());
-    }
-
-    // No output may be an input: checked for every frame's name before anything is drawn. A
-    // numbered pattern's folders are made (README's frames/f_{04}.png needs no mkdir first).
-    std::vector<std::string> inputs{f.scenePath, scene.modelPath, deckPath};
-    for (const DeckStep& step : deck ? deck->steps : std::vector<DeckStep>{}) inputs.push_back(step.scenePath);
-    const int firstNumber = deck ? 1 : 0; // slides count from 1, as the deck's "1 / 14" does
-    const bool numberedFrames = frames > 0 && !video;
-    auto frameName = [&](int i) { return numberedFrames ? pattern->at(i + firstNumber) : out; };
-    std::vector<std::filesystem::path> folders;
-    for (int i = 0; i < (numberedFrames ? frames : 1); ++i) {
-        const std::string name = frameName(i);
-        if (std::string e = outputClobbersInput(name, inputs); !e.empty()) return fail(kCmd, kExitUsage, e);
-        const std::filesystem::path folder = std::filesystem::path(name).parent_path();
-        if (numberedFrames && !folder.empty() && (folders.empty() || folders.back() != folder))
-            folders.push_back(folder);
-    }
-    std::string webm;
-    if (video)
-        if (int rc = checkVideoTools(format, out, &webm); rc >= 0) return rc;
-
-    setActivity("reading the model");
-    const ModelLoad model = loadObjModel(scene.modelPath.empty() ? defaultModelPath() : scene.modelPath);
-    if (!model.ok) return fail(kCmd, model.failure == ModelFailure::Missing ? kExitNoInput : kExitDataErr, model.error);
-    for (const std::filesystem::path& folder : folders) {
-        std::error_code ec;
-        std::filesystem::create_directories(folder, ec);
-        if (ec)
-            return fail(kCmd, kExitCantCreate,
-                        "cannot create the folder " + quotedValue(folder.string()) + ": " +
-                            ec.message());
-    }
-
-    setActivity("setting up the renderer");
-    if (const FontChoice& font = defaultFont(); font.path.empty()) return fail(kCmd, kExitUnavailable, font.problem);
+    if (int rc = checkRenderFlags(app, plan); rc >= 0) return rc;
+    if (int rc = buildLesson(app, plan); rc >= 0) return rc;
+    if (int rc = planOutputs(plan); rc >= 0) return rc;
+    ModelLoad model;
+    if (int rc = readModelAndMakeFolders(plan, model); rc >= 0) return rc;
     Session s;
-    ContextResult ctx = createHeadlessContext(*backend);
-    if (!ctx.context) return fail(kCmd, kExitUnavailable, "no headless GL 3.3 context: " + ctx.error);
-    s.context = std::move(ctx.context);
-    if (std::getenv("SLERPVIZ_VERBOSE")) std::fprintf(stderr, "slerpviz render: %s\n", s.context->description().c_str());
+    if (int rc = openContext(plan, s); rc >= 0) return rc;
     try {
-        s.renderer = std::make_unique<Renderer>(RendererConfig{}, model.mesh);
-        // 4 samples by default (they smooth the object's edges; lines, dots and text are smoothed
-        // in their shaders either way). A sequence on a CPU rasteriser goes without: there they
-        // cost 2.5-3x the frame, and a sequence is where the cost per frame counts.
-        if (!app.count("--msaa")) msaa = frames > 0 && isSoftwareRasterizer() ? 0 : 4;
-        s.target = std::make_unique<OffscreenTarget>(width, height, msaa);
-        if (std::getenv("SLERPVIZ_VERBOSE")) std::fprintf(stderr, "slerpviz render: %dx%d, %d samples\n", width, height, s.target->samples());
-        if (scene.showUi) s.ui = std::make_unique<HeadlessUi>(scene, shaderDir());
-        s.frames.emplace(*s.renderer, *s.target, s.ui.get());
-        if (s.ui && f.tab && !deck) s.ui->showReadouts(int(*f.tab), false);
-
-        Timing timing;
-        const double wall0 = now();
-        setActivity("drawing and encoding the frames");
-        if (frames == 0) {
-            Image img;
-            s.frames->renderInto(scene, img);
-            const double t0 = now();
-            ImageEncoder encoder;
-            const std::vector<std::uint8_t>& bytes = encoder.encode(img, imageFormat(format));
-            const double t1 = now();
-            if (bytes.empty())
-                return fail(kCmd, kExitCantCreate,
-                            "cannot encode " + out + " as " + imageFormatName(imageFormat(format)));
-            if (std::string e = writeFileAtomic(out, bytes); !e.empty()) return fail(kCmd, kExitCantCreate, e);
-            timing.encode = t1 - t0;
-            timing.write = now() - t1;
-            printTiming(s, timing, now() - wall0);
-            return kExitOk;
-        }
-
-        Progress progress(kCmd, frames, progressShown(showProgress));
-        const double t0 = scene.isTwoKey() ? 0.0 : scene.tMin(), t1 = scene.isTwoKey() ? 1.0 : scene.tMax();
-        auto hAt = [&](int i) { return frames == 1 ? scene.h : t0 + (t1 - t0) * double(i) / double(frames - 1); };
-        if (video) {
-            const int rc = renderVideo(s, scene, width, height, frames, hAt, out, format, webm,
-                                       progress, timing);
-            if (rc != kExitOk) return rc;
-            progress.finish();
-            printTiming(s, timing, now() - wall0);
-            return rc;
-        }
-        {
-            // Frame i is encoded and written on a worker while frame i + 1 is drawn. A failed
-            // write stops the drawing; the lowest-numbered failure is the one reported.
-            FrameWriter writer(app.count("--encode-threads") ? encodeThreads
-                                                             : defaultEncodeThreads(),
-                               imageFormat(format));
-            for (int i = 0; i < frames; ++i) {
-                if (deck) {
-                    scene = slides[size_t(i)];
-                    if (s.ui) s.ui->showReadouts(int(slideViews[size_t(i)].tab), slideViews[size_t(i)].homeworkAnswer);
-                } else {
-                    scene.h = hAt(i);
-                }
-                Image img = writer.takeImage();
-                s.frames->renderInto(scene, img);
-                if (!writer.submit(i, frameName(i), std::move(img))) break;
-                progress.frameDone();
-            }
-            const std::string e = writer.finish();
-            timing.encode = writer.encodeSeconds();
-            timing.write = writer.writeSeconds();
-            timing.wait = writer.waitSeconds();
-            if (!e.empty()) return fail(kCmd, writer.outOfMemory() ? kExitSoftware : kExitCantCreate, e);
-        }
-        progress.finish();
-        printTiming(s, timing, now() - wall0);
-        return kExitOk;
+        openRenderer(app, plan, model, s);
+        return renderFrames(app, plan, s);
     } catch (const RenderError& e) {
         return fail(kCmd, kExitSoftware, e.what());
     }
