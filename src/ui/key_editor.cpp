@@ -1,6 +1,6 @@
 // The editor of one key (axis-angle, Euler angles, raw w,x,y,z or typed text in the command
 // line's forms): p and q use it, and so does
-// the selected key of a sequence. The arcball drag of the object (app/window_command.cpp) edits
+// the selected key of a sequence. The arcball drag of the object (app/window_input.cpp) edits
 // the same key, s.selectedKey. Typed text lives in a KeyEditBuffer, so a half-typed entry never
 // puts a NaN in the scene.
 #include "ui_common.hpp"

@@ -1,6 +1,6 @@
 // The ImGui panels of the visualizer: they read and edit SceneState (what the user set) and
 // UiState (transient UI-only state). They only call ImGui widgets: no GLFW, no GL, no window, so
-// the window (app/window_command.cpp) and the headless renderer (src/headless) draw the same
+// the window (app/window_loop.cpp) and the headless renderer (src/headless) draw the same
 // panels, and the tests drive them with a backend-less ImGui context.
 //
 // Frame order for a caller (window or headless):
