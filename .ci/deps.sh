@@ -14,9 +14,14 @@ packages=(
   xvfb xauth ffmpeg
   libx11-dev libxtst-dev
 )
-if [ "${SLERPVIZ_DEPS_EXTRA:-}" = "hardening" ]; then
-  packages+=(clang libclang-rt-14-dev)
-fi
+case " ${SLERPVIZ_DEPS_EXTRA:-} " in *" hardening "*) packages+=(clang libclang-rt-14-dev) ;; esac
+# The web build and its browser test (./run.sh --web, label "web"): Debian's emscripten and
+# chromium; node and npm fetch puppeteer-core (no browser download). dpkg-dev: apt-get source.
+case " ${SLERPVIZ_DEPS_EXTRA:-} " in *" web "*)
+  packages+=(emscripten chromium)
+  command -v node >/dev/null || packages+=(nodejs)
+  command -v npm >/dev/null || packages+=(npm) ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

@@ -54,6 +54,9 @@ Image readBackBuffer(int width, int height) {
     img.bottomUp = true;
     img.rgba.resize(size_t(width) * size_t(height) * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    // The window's framebuffer, whatever the canvas's copy left bound for reading (WebGL 2 then
+    // reads nothing from GL_BACK and answers zeros).
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
     return img;

@@ -36,7 +36,8 @@ set(_font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
 if(NOT EXISTS ${_font})
   message(FATAL_ERROR "web build: ${_font} is missing (fonts-dejavu-core; run ./.ci/deps.sh)")
 endif()
-set(_exported _main _slerpviz_web_open _slerpviz_web_save _slerpviz_web_screenshot)
+set(_exported _main _slerpviz_web_open _slerpviz_web_save _slerpviz_web_screenshot
+              _slerpviz_web_scene _slerpviz_web_widget)
 string(REPLACE ";" "," _exported "${_exported}")
 target_link_options(slerpviz_web PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2

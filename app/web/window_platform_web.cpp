@@ -11,6 +11,7 @@
 #include "exit_codes.hpp"
 #include "render/gl_api.hpp"
 #include "scene/deck.hpp"
+#include "scene/scene_io.hpp"
 #include "io/files.hpp"
 #include "ui/panels.hpp"
 
@@ -154,7 +155,13 @@ std::string saveUserScreenshot(int fbW, int fbH, std::string& where) {
     const std::time_t now = std::time(nullptr);
     std::strftime(name, sizeof name, "slerpviz-%Y%m%d-%H%M%S.png", std::localtime(&now));
     const std::string path = std::string("/tmp/") + name;
-    if (std::string err = saveBackBuffer(path, ImageFormat::Png, fbW, fbH); !err.empty()) return err;
+    // The frame as the canvas's offscreen target holds it (every web frame is drawn through it):
+    // the page's own drawing buffer reads back as zeros in Chromium's WebGL 2 (seen: a black PNG).
+    RedrawCanvas& canvas = page.app->canvas;
+    if (!canvas.target || canvas.target->width() != fbW || canvas.target->height() != fbH)
+        return "no frame drawn yet";
+    const std::string err = writeImageAtomic(path, canvas.target->readback(), ImageFormat::Png);
+    if (!err.empty()) return err;
     download(path);
     where = std::string("a download, ") + name;
     return {};
@@ -214,6 +221,26 @@ EMSCRIPTEN_KEEPALIVE int slerpviz_web_save() {
     app.ui.status = "scene downloaded as " + name;
     app.ui.statusIsError = false;
     return 0;
+}
+
+// The scene as it is now, as a scene file's text (for the page's tests and scripts).
+EMSCRIPTEN_KEEPALIVE const char* slerpviz_web_scene() {
+    static std::string json;
+    json = slerpviz::page.app ? slerpviz::sceneToJson(slerpviz::page.app->scene) : "";
+    return json.c_str();
+}
+
+// Where the panels drew the widget called name in the last frame ("h slider", "preset 2", ...;
+// UiState::widgetRects), as "x0 y0 x1 y1" in the canvas's pixels; empty when it was not drawn.
+EMSCRIPTEN_KEEPALIVE const char* slerpviz_web_widget(const char* name) {
+    static std::string rect;
+    rect.clear();
+    if (!slerpviz::page.app) return rect.c_str();
+    const auto& rects = slerpviz::page.app->ui.widgetRects;
+    if (auto it = rects.find(name); it != rects.end())
+        rect = std::to_string(it->second.x0) + " " + std::to_string(it->second.y0) + " " +
+               std::to_string(it->second.x1) + " " + std::to_string(it->second.y1);
+    return rect.c_str();
 }
 
 // The S key's screenshot, at the end of the next frame.

@@ -104,6 +104,11 @@ std::string outputClobbersInput(const std::string& output, const std::vector<std
 }
 
 mode_t processUmask() {
+#ifdef __EMSCRIPTEN__
+    // The web build's file system has no users: emscripten 3.1.6's umask() answers 0777, and a
+    // file made with 0666 & ~0777 could not be read back (seen: a screenshot of mode 0).
+    return 022;
+#endif
     static const mode_t mask = [] {
         const mode_t m = ::umask(0);
         ::umask(m);
