@@ -9,7 +9,8 @@
 //   4. a lesson file from the file picker loads; a deck from the lessons menu opens;
 //   5. a broken scene file shows its error in the page and changes nothing;
 //   6. the S key and "save scene" give a PNG and a scene file as downloads;
-//   7. the page's console has no errors or warnings throughout.
+//   7. without WebGL 2 the page says so;
+//   8. the page's console has no errors or warnings throughout.
 // The pictures compared are left in OUT_DIR.
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -233,7 +234,18 @@ try {
   check(saved.format === 'slerpviz-scene' && saved.h === good.h, '"save scene" downloads the scene file');
   await page.close();
 
-  // 7. The console, all along.
+  // 7. A browser without WebGL 2: the page says so, and loads nothing else.
+  const noGl = await puppeteer.launch({ executablePath: chromium, headless: 'new',
+                                        args: ['--no-sandbox', '--disable-webgl', '--disable-3d-apis',
+                                               '--disable-background-networking', '--no-first-run'] });
+  const plain = await noGl.newPage();
+  await plain.goto(base);
+  const said = await plain.evaluate(() => document.getElementById('message').textContent);
+  const programLoaded = await plain.evaluate(() => !!document.querySelector('script[src="slerpviz.js"]'));
+  await noGl.close();
+  check(said.includes("needs WebGL 2") && !programLoaded, `without WebGL 2 the page says so ("${said.slice(0, 40)}...")`);
+
+  // 8. The console, all along.
   check(consoleProblems.length === 0, 'no console errors or warnings' +
         (consoleProblems.length ? ':\n        ' + consoleProblems.join('\n        ') : ''));
 } catch (e) {
