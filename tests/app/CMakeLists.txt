@@ -14,7 +14,7 @@ gtest_discover_tests(slerpviz_ui_tests PROPERTIES LABELS ui TIMEOUT 60 DISCOVERY
 
 # ImGuiDrawDiff alone: what changed between two ImGui frames, and drawing within a rectangle.
 add_executable(imgui_diff_tests imgui_diff_test.cpp)
-target_link_libraries(imgui_diff_tests PRIVATE slerpviz_render PkgConfig::IMGUI GTest::gtest_main slerpviz_warnings)
+target_link_libraries(imgui_diff_tests PRIVATE slerpviz_imgui_diff PkgConfig::IMGUI GTest::gtest_main slerpviz_warnings)
 gtest_discover_tests(imgui_diff_tests PROPERTIES LABELS ui TIMEOUT 30 DISCOVERY_TIMEOUT 30)
 
 # The window tests tap keys through XTest on the window's Xvfb (libxtst-dev in .ci/deps.sh).
