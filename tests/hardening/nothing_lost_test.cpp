@@ -235,10 +235,22 @@ TEST_F(NothingLost, InterruptedRendersLeaveNothingBehind) {
             }
         }
     }
-    // None left running (a zombie, dead and waiting for the container's init to reap it, is not:
-    // a signal between fork and registerChild leaves the child to PR_SET_PDEATHSIG).
-    const ProcessResult ps = runShell("ps -eo stat=,comm= | awk '$2 == \"ffmpeg\" && $1 !~ /^Z/'");
-    EXPECT_EQ(ps.out, "") << "ffmpeg was left running";
+    // None of this test's ffmpegs left running: an ffmpeg writes its output through fd 3 (the
+    // temporary in this test's folder), so those whose fd 3 lies in the folder are this test's,
+    // and another test's ffmpeg running beside this one under ctest -j is not counted. A zombie,
+    // dead and waiting for the container's init to reap it, has no descriptors and is not running:
+    // a signal between fork and registerChild leaves the child to PR_SET_PDEATHSIG.
+    std::vector<std::string> running;
+    for (const auto& e : fs::directory_iterator("/proc")) {
+        const std::string pid = e.path().filename().string();
+        if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+        std::string comm = readFile(e.path() / "comm");
+        if (comm != "ffmpeg\n") continue;
+        std::error_code ec;
+        const fs::path out = fs::read_symlink(e.path() / "fd" / "3", ec);
+        if (!ec && out.string().rfind(dir.string(), 0) == 0) running.push_back(pid + " " + out.string());
+    }
+    EXPECT_EQ(running, std::vector<std::string>{}) << "ffmpeg was left running";
 }
 
 // Memory running out is exit 70 with a message that says so, never an abort: an 8192x8192
