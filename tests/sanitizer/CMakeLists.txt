@@ -5,4 +5,4 @@ set_tests_properties(lsan_canary_is_caught PROPERTIES
   LABELS sanitizer
   # Caught means: LeakSanitizer's report, naming our function (not merely a non-zero exit).
   PASS_REGULAR_EXPRESSION "LeakSanitizer: detected memory leaks.*leakOnPurpose"
-  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:intercept_tls_get_addr=0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
