@@ -156,11 +156,14 @@ TEST_F(Soak, TwoThousandSequenceFramesThroughTheFrameWriter) {
                 kWarmup, afterWarmup, middle, peakFirstHalf, peakFirstHalf - afterWarmup, kFrames, peak,
                 peak - peakFirstHalf);
 #if !defined(__SANITIZE_ADDRESS__)
-    // Seen on a loaded 2-core machine since the panels are drawn by imgui_draw_gl: +1.6 MiB to
-    // the middle and +1.0 MiB more to the end (about 1.1 KiB a frame, not yet explained: an open
-    // finding of issue 16's notes), where the old bound of 2 MiB over all frames failed now and
-    // then. The bounds below still catch what matters: a leak of one image a frame (300 KiB)
-    // adds 260 MiB to the second half; 2 MiB there is about 2.3 KiB a frame.
+    // Seen on a loaded 2-core machine since the panels are drawn by imgui_draw_gl: +0.4 to +2.9
+    // MiB to the middle and up to +1.0 MiB more to the end, where the old bound of 2 MiB over all
+    // frames failed now and then. Not a leak of the heap: under heaptrack the heap stays between
+    // 22.3 and 25.8 MiB from the warm-up to frame 2000 (one blip to 26.7), and 176 KiB are still
+    // allocated at exit, all from the driver's and the test's set-up; so the growth is memory
+    // outside malloc's heap (the driver's own mappings, e.g. its compiled shader variants) or
+    // freed memory not yet handed back. The bounds below still catch what matters: a leak of one
+    // image a frame (300 KiB) adds 260 MiB to the second half; 2 MiB there is 2.3 KiB a frame.
     EXPECT_LE(peak - peakFirstHalf, 2 * 1024) << "resident memory still grew in the second half";
     EXPECT_LE(peak - afterWarmup, 8 * 1024) << "resident memory grew after warm-up";
 #endif
