@@ -113,9 +113,6 @@ public:
     }
     HeadlessBackend backend() const override { return HeadlessBackend::Egl; }
     std::string description() const override { return "EGL " + platform + ", " + gl; }
-    void* procAddress(const char* name) const override {
-        return reinterpret_cast<void*>(lib.getProcAddress(name));
-    }
 };
 
 bool isSoftwareDevice(EGLDeviceEXT dev) {
@@ -219,7 +216,6 @@ public:
     }
     HeadlessBackend backend() const override { return HeadlessBackend::OsMesa; }
     std::string description() const override { return "OSMesa, " + gl; }
-    void* procAddress(const char* name) const override { return getProc(name); }
 };
 
 GLADapiproc glLoadThroughOsMesa(void* userptr, const char* name) {

@@ -36,8 +36,6 @@ public:
     virtual HeadlessBackend backend() const = 0; // Egl or OsMesa, never Auto
     // e.g. "EGL surfaceless (Mesa), llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) Mesa 22.3.6"
     virtual std::string description() const = 0;
-    // Address of a GL function of this context (for loaders other than glad, e.g. ImGui's).
-    virtual void* procAddress(const char* name) const = 0;
 };
 
 struct ContextResult {
