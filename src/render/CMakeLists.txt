@@ -1,7 +1,8 @@
 # The scene renderer, in two targets.
 # slerpviz_frame: what a frame shows, computed without GL: the layout, the camera, the palette, the
-# frame's items (frame.cpp), damage, line meshes, the model, text layout and the font, the image
-# read back. The panels (src/ui) and the GL-free tests use it alone: they do not link glad.
+# frame's items (frame.cpp; its S^3 view in s3_view.cpp), damage, line meshes, the model, text
+# layout and the font, the image read back. The panels (src/ui) and the GL-free tests use it
+# alone: they do not link glad.
 # The web build (cmake/Web.cmake) makes these targets itself and has no fontconfig.
 if(NOT EMSCRIPTEN)
   find_package(tinyobjloader REQUIRED)
@@ -11,6 +12,7 @@ endif()
 
 add_library(slerpviz_frame STATIC
   frame.cpp
+  s3_view.cpp
   layout.cpp
   damage.cpp
   line_mesh.cpp

@@ -1,9 +1,11 @@
-// buildFrame(): SceneState -> FrameData. No GL here.
+// buildFrame(): SceneState -> FrameData: the scene (the object, the sphere, the traces, the keys'
+// tips and ghosts, the strip), the slide's band, the graph and the component curves; the S^3 view
+// is s3_view.cpp's. No GL here.
 #include "frame.hpp"
 
 #include "core/measures.hpp"
 #include "core/sequence.hpp"
-#include "core/stereographic.hpp"
+#include "frame_detail.hpp"
 #include "palette.hpp"
 
 #include <algorithm>
@@ -12,15 +14,97 @@
 #include <optional>
 
 namespace slerpviz {
+
+namespace frame_detail {
+
+std::vector<double> hValues(double h0, double h1, int steps) {
+    std::vector<double> v(size_t(steps) + 1);
+    for (int i = 0; i <= steps; ++i)
+        v[size_t(i)] = h0 + (h1 - h0) * double(i) / double(steps);
+    return v;
+}
+
+std::vector<double> traceHValues(const SceneState& s) {
+    double h0 = 0, h1 = 1;
+    hRange(s, h0, h1);
+    const int steps =
+        int(std::min<size_t>(size_t(kTraceSteps) * (s.sequence.keys.size() - 1), kMaxTraceSteps));
+    return hValues(h0, h1, steps);
+}
+
+TickSpan tickSpan(const SceneState& s) {
+    if (s.isTwoKey()) return {0.0, 1.0};
+    TickSpan span;
+    hRange(s, span.h0, span.h1);
+    return span;
+}
+
+std::vector<double> tickHValues(const SceneState& s) {
+    const TickSpan span = tickSpan(s);
+    return hValues(span.h0, span.h1, std::clamp(s.ticks, 1, 1000));
+}
+
+std::optional<SceneState> referenceScene(const SceneState& s, const char** name) {
+    if (isSquad(s)) {
+        SceneState pw = s;
+        pw.sequenceKind = SequenceMethod::Piecewise;
+        if (name) *name = "piecewise SLERP";
+        return pw;
+    }
+    if (s.isTwoKey() && dot4(s.p(), s.q()) < 0.0) {
+        SceneState other = s;
+        other.path = s.path == Path::Shortest ? Path::AsGiven : Path::Shortest;
+        if (name)
+            *name = other.path == Path::AsGiven ? "SLERP, long way (q)" : "SLERP, short way (-q)";
+        return other;
+    }
+    return std::nullopt;
+}
+
+glm::vec4 curveColor(const SceneState& s, Method m) {
+    return isSquad(s) ? squadColor(s.theme) : methodColor(m, s.theme);
+}
+
+std::vector<Polyline> sphereGridLines(const ThemePalette& pal, float pxScale) {
+    std::vector<Polyline> out;
+    const glm::vec4 grid = pal.sphereGrid;
+    const glm::vec4 equator = pal.sphereEquator;
+    const float w = 1.0f * pxScale;
+    constexpr int kSeg = 96;
+    constexpr float kPi = 3.14159265358979f;
+    for (int lat = -60; lat <= 60; lat += 30) {
+        Polyline l;
+        l.color = lat == 0 ? equator : grid;
+        l.widthPx = w;
+        l.backFade = 0.45f;
+        const float z = std::sin(float(lat) * kPi / 180.0f),
+                    r = std::cos(float(lat) * kPi / 180.0f);
+        for (int i = 0; i <= kSeg; ++i) {
+            const float a = 2.0f * kPi * float(i) / kSeg;
+            l.points.push_back({r * std::cos(a), r * std::sin(a), z});
+        }
+        out.push_back(std::move(l));
+    }
+    for (int lon = 0; lon < 180; lon += 30) {
+        Polyline l;
+        l.color = grid;
+        l.widthPx = w;
+        l.backFade = 0.45f;
+        const float a = float(lon) * kPi / 180.0f;
+        for (int i = 0; i <= kSeg; ++i) {
+            const float t = 2.0f * kPi * float(i) / kSeg;
+            l.points.push_back({std::cos(t) * std::cos(a), std::cos(t) * std::sin(a), std::sin(t)});
+        }
+        out.push_back(std::move(l));
+    }
+    return out;
+}
+
+} // namespace frame_detail
+
+using namespace frame_detail;
+
 namespace {
-
-glm::vec3 toVec3f(const Vec3d& v) {
-    return {float(v.x), float(v.y), float(v.z)};
-}
-
-glm::vec4 towardsWhite(glm::vec4 c, float t) {
-    return {c.r + (1.0f - c.r) * t, c.g + (1.0f - c.g) * t, c.b + (1.0f - c.b) * t, c.a};
-}
 
 Quatd normalisedOrIdentity(const Quatd& q) {
     const double n = norm4(q);
@@ -63,36 +147,6 @@ double xScaleOf(const SceneState& s) {
     return (s.isTwoKey() && s.durationSec > 0.0) ? s.durationSec : 1.0;
 }
 
-std::vector<double> hValues(double h0, double h1, int steps) {
-    std::vector<double> v(size_t(steps) + 1);
-    for (int i = 0; i <= steps; ++i)
-        v[size_t(i)] = h0 + (h1 - h0) * double(i) / double(steps);
-    return v;
-}
-
-// What is drawn thin and dashed beside the scene's own curves, as a scene for SLERP: under SQUAD
-// piecewise SLERP through the same keys (the steps SQUAD smooths); for two keys with p.q < 0 SLERP
-// along the other arc (q vs -q: both arcs and both speeds at once). nullopt: none.
-std::optional<SceneState> referenceScene(const SceneState& s, const char** name) {
-    if (isSquad(s)) {
-        SceneState pw = s;
-        pw.sequenceKind = SequenceMethod::Piecewise;
-        if (name) *name = "piecewise SLERP";
-        return pw;
-    }
-    if (s.isTwoKey() && dot4(s.p(), s.q()) < 0.0) {
-        SceneState other = s;
-        other.path = s.path == Path::Shortest ? Path::AsGiven : Path::Shortest;
-        if (name)
-            *name = other.path == Path::AsGiven ? "SLERP, long way (q)" : "SLERP, short way (-q)";
-        return other;
-    }
-    return std::nullopt;
-}
-
-glm::vec4 curveColor(const SceneState& s, Method m) {
-    return isSquad(s) ? squadColor(s.theme) : methodColor(m, s.theme);
-}
 // Legend text: short, so it never runs into the curves ("form 5", not the whole formula, which
 // the panels spell out).
 std::string curveLabel(const SceneState& s, Method m) {
@@ -115,19 +169,10 @@ MethodTrace buildTrace(const SceneState& s, Method m, const Vec3d& axis) {
     MethodTrace t;
     t.method = m;
     t.color = curveColor(s, m);
-    const int ticks = std::clamp(s.ticks, 1, 1000);
     const PreparedOrientation at(s, m); // once: a trace has kTraceSteps points per segment
-    double h0 = 0, h1 = 1;
-    hRange(s, h0, h1);
-    // Two keys: kTraceSteps intervals over the h range; sequences: as many per segment, up to
-    // kMaxTraceSteps.
-    const int steps =
-        int(std::min<size_t>(size_t(kTraceSteps) * (s.sequence.keys.size() - 1), kMaxTraceSteps));
-    for (double h : hValues(h0, h1, steps))
+    for (double h : traceHValues(s))
         t.path.push_back(axisTip(at, m, h, axis));
-    // Equal-h ticks over [0, 1] for two keys (also when extrapolating), the key times otherwise.
-    const double t0 = s.isTwoKey() ? 0.0 : h0, t1 = s.isTwoKey() ? 1.0 : h1;
-    for (double h : hValues(t0, t1, ticks)) {
+    for (double h : tickHValues(s)) {
         t.tickH.push_back(h);
         t.ticks.push_back(axisTip(at, m, h, axis));
     }
@@ -186,39 +231,6 @@ Curve buildCurve(const SceneState& s, Method m, double h0, double h1) {
         }
     }
     return c;
-}
-
-void addSphereGrid(FrameData& f, const ThemePalette& pal) {
-    const glm::vec4 grid = pal.sphereGrid;
-    const glm::vec4 equator = pal.sphereEquator;
-    const float w = 1.0f * f.pxScale;
-    constexpr int kSeg = 96;
-    constexpr float kPi = 3.14159265358979f;
-    for (int lat = -60; lat <= 60; lat += 30) {
-        Polyline l;
-        l.color = lat == 0 ? equator : grid;
-        l.widthPx = w;
-        l.backFade = 0.45f;
-        const float z = std::sin(float(lat) * kPi / 180.0f),
-                    r = std::cos(float(lat) * kPi / 180.0f);
-        for (int i = 0; i <= kSeg; ++i) {
-            const float a = 2.0f * kPi * float(i) / kSeg;
-            l.points.push_back({r * std::cos(a), r * std::sin(a), z});
-        }
-        f.sphereGrid.push_back(std::move(l));
-    }
-    for (int lon = 0; lon < 180; lon += 30) {
-        Polyline l;
-        l.color = grid;
-        l.widthPx = w;
-        l.backFade = 0.45f;
-        const float a = float(lon) * kPi / 180.0f;
-        for (int i = 0; i <= kSeg; ++i) {
-            const float t = 2.0f * kPi * float(i) / kSeg;
-            l.points.push_back({std::cos(t) * std::cos(a), std::cos(t) * std::sin(a), std::sin(t)});
-        }
-        f.sphereGrid.push_back(std::move(l));
-    }
 }
 
 void addAxisTriad(FrameData& f, const glm::quat& q, Theme theme) {
@@ -559,383 +571,379 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
         addSpeedLegend(o, pl);
 }
 
-// The strip: copies of the object in the band below the sphere, each placed on the plane through
-// the origin where it lands in its cell (pointAtPixel) and scaled to fill ~85 % of it, so that it
-// is drawn by the same camera and light as the object itself. Side by side (strip 1): one per
-// shown method at h, its name under it. Strip N: N copies at equal h over the whole range, one
-// row per method, its name on the left and the h of each column above the first row.
-void addStrip(FrameData& f, const SceneState& s, const FrameLayout& lay) {
-    const RectPx& band = lay.strip;
-    if (!(band.width() > 8.0f && band.height() > 8.0f)) return;
-    std::vector<Method> methods = shownMethods(s);
-    const bool sideBySide = s.strip == 1;
-    if (!sideBySide && int(methods.size()) > kMaxStripRows) methods.resize(kMaxStripRows);
-    const int n = sideBySide ? 1 : std::max(2, s.strip);
-    const int rows = sideBySide ? 1 : int(methods.size()),
-              cols = sideBySide ? int(methods.size()) : n;
-    const float font = 13.0f * f.textScale;
-    const float labelW = sideBySide ? 0.0f : 6.5f * font;
-    const float top = sideBySide ? 0.0f : 1.1f * font, bottom = sideBySide ? 1.2f * font : 0.0f;
-    const float cellW = (band.width() - labelW) / float(cols);
-    const float cellH = (band.height() - top - bottom) / float(rows);
-    if (!(cellW > 4.0f && cellH > 4.0f)) return;
-    // World units a pixel at the origin's depth, measured through the camera itself.
+// The strip's cells in its band (addStrip): side by side (strip 1) one row, a column per shown
+// method, the names below; strip N a row per method (at most kMaxStripRows), N columns, the
+// names on the left and the h of each column above.
+struct StripGrid {
+    std::vector<Method> methods;
+    bool sideBySide = true;
+    int n = 1, rows = 1, cols = 1; // n: copies a method
+    float font = 0, labelW = 0, top = 0, bottom = 0, cellW = 0, cellH = 0;
+
+    glm::vec2 cellCentre(const RectPx& band, int r, int k) const {
+        return {band.x0 + labelW + (float(k) + 0.5f) * cellW,
+                band.y0 + top + (float(r) + 0.5f) * cellH};
+    }
+};
+
+// nullopt when the band or its cells are too small to show a copy.
+std::optional<StripGrid> stripGrid(const SceneState& s, const RectPx& band, float textScale) {
+    if (!(band.width() > 8.0f && band.height() > 8.0f)) return std::nullopt;
+    StripGrid g;
+    g.methods = shownMethods(s);
+    g.sideBySide = s.strip == 1;
+    if (!g.sideBySide && int(g.methods.size()) > kMaxStripRows) g.methods.resize(kMaxStripRows);
+    g.n = g.sideBySide ? 1 : std::max(2, s.strip);
+    g.rows = g.sideBySide ? 1 : int(g.methods.size());
+    g.cols = g.sideBySide ? int(g.methods.size()) : g.n;
+    g.font = 13.0f * textScale;
+    g.labelW = g.sideBySide ? 0.0f : 6.5f * g.font;
+    g.top = g.sideBySide ? 0.0f : 1.1f * g.font;
+    g.bottom = g.sideBySide ? 1.2f * g.font : 0.0f;
+    g.cellW = (band.width() - g.labelW) / float(g.cols);
+    g.cellH = (band.height() - g.top - g.bottom) / float(g.rows);
+    if (!(g.cellW > 4.0f && g.cellH > 4.0f)) return std::nullopt;
+    return g;
+}
+
+// The copies' scale: ~85 % of a cell, from the world units a pixel spans at the origin's depth,
+// measured through the camera itself.
+float stripScale(const FrameData& f, const RectPx& band, const StripGrid& g) {
     const glm::vec2 c{0.5f * (band.x0 + band.x1), 0.5f * (band.y0 + band.y1)};
     const float perPx =
         glm::length(pointAtPixel(f.camera, c + glm::vec2(1.0f, 0.0f)) - pointAtPixel(f.camera, c));
-    const float scale = 0.85f * 0.5f * std::min(cellW, cellH) * perPx / kModelRadius;
-    double h0 = 0.0, h1 = 1.0;
-    if (!s.isTwoKey()) hRange(s, h0, h1);
+    return 0.85f * 0.5f * std::min(g.cellW, g.cellH) * perPx / kModelRadius;
+}
+
+// Strip N: each row's method, named on the left in its colour.
+void addStripRowNames(FrameData& f, const SceneState& s, const RectPx& band, const StripGrid& g) {
+    for (int r = 0; r < g.rows; ++r)
+        f.overlay.texts.push_back({curveLabel(s, g.methods[size_t(r)]),
+                                   {band.x0, g.cellCentre(band, r, 0).y},
+                                   curveColor(s, g.methods[size_t(r)]),
+                                   g.font,
+                                   TextAlign::Left});
+}
+
+// The strip: copies of the object in the band below the sphere, each placed on the plane through
+// the origin where it lands in its cell (pointAtPixel) and scaled to fill ~85 % of it, so that it
+// is drawn by the same camera and light as the object itself. Side by side (strip 1): one per
+// shown method at h, its name under it. Strip N: N copies at equal h over the ticks' span
+// (tickSpan), one row per method, its name on the left and the h of each column above the
+// first row.
+void addStrip(FrameData& f, const SceneState& s, const FrameLayout& lay) {
+    const RectPx& band = lay.strip;
+    const std::optional<StripGrid> grid = stripGrid(s, band, f.textScale);
+    if (!grid) return;
+    const StripGrid& g = *grid;
+    const float scale = stripScale(f, band, g);
+    const auto [h0, h1] = tickSpan(s);
     const glm::vec4 dim = themePalette(s.theme).dimText;
-    for (int r = 0; r < rows; ++r)
-        for (int k = 0; k < cols; ++k) {
-            const Method m = methods[size_t(sideBySide ? k : r)];
-            const double h = sideBySide ? s.h : h0 + (h1 - h0) * double(k) / double(n - 1);
+    for (int r = 0; r < g.rows; ++r)
+        for (int k = 0; k < g.cols; ++k) {
+            const Method m = g.methods[size_t(g.sideBySide ? k : r)];
+            const double h = g.sideBySide ? s.h : h0 + (h1 - h0) * double(k) / double(g.n - 1);
             const Quatd q = normalisedOrIdentity(orientationAt(s, m, h));
-            const glm::vec2 at{band.x0 + labelW + (float(k) + 0.5f) * cellW,
-                               band.y0 + top + (float(r) + 0.5f) * cellH};
+            const glm::vec2 at = g.cellCentre(band, r, k);
             f.ghosts.push_back({glm::quat(float(q.w), float(q.x), float(q.y), float(q.z)),
                                 pointAtPixel(f.camera, at), scale, 1.0f});
-            if (sideBySide)
+            if (g.sideBySide)
                 f.overlay.texts.push_back({curveLabel(s, m),
-                                           {at.x, band.y1 - 0.45f * font},
+                                           {at.x, band.y1 - 0.45f * g.font},
                                            curveColor(s, m),
-                                           font,
+                                           g.font,
                                            TextAlign::Center});
-            if (!sideBySide && r == 0)
-                f.overlay.texts.push_back({formatNumber(h, (h1 - h0) / double(n - 1)),
-                                           {at.x, band.y0 + 0.55f * font},
+            if (!g.sideBySide && r == 0)
+                f.overlay.texts.push_back({formatNumber(h, (h1 - h0) / double(g.n - 1)),
+                                           {at.x, band.y0 + 0.55f * g.font},
                                            dim,
-                                           font,
+                                           g.font,
                                            TextAlign::Center});
         }
-    if (!sideBySide)
-        for (int r = 0; r < rows; ++r)
-            f.overlay.texts.push_back({curveLabel(s, methods[size_t(r)]),
-                                       {band.x0, band.y0 + top + (float(r) + 0.5f) * cellH},
-                                       curveColor(s, methods[size_t(r)]),
-                                       font,
-                                       TextAlign::Left});
+    if (!g.sideBySide) addStripRowNames(f, s, band, g);
+}
+
+// The component plot as it is built, as Plot is for the graph: four rows (w, x, y, z) on one
+// x axis, each shown method's q at the samples' h. The steps below (addComponents) each add one
+// part of it to the overlay.
+struct ComponentsPlot {
+    const SceneState& s;
+    const ThemePalette& pal;
+    GraphLayout& g;
+    float font = 0, small = 0, pxScale = 1;
+    float rowH = 0;       // a row's height: a quarter of the plot
+    bool seconds = false; // x in seconds (placePlot)
+    double xScale = 1;
+    std::vector<Method> shown{};
+    std::vector<double> hs{};                 // the samples' h (time for sequences)
+    std::vector<std::vector<Quatd>> values{}; // per shown method, q at each of hs
+
+    // Where value y of row r (0 w, 1 x, 2 y, 3 z) lands at x: 0 in the row's middle, +-yMax
+    // 0.42 of a row from it.
+    glm::vec3 toPx(double x, int row, double y) const {
+        const double tx = (x - g.xMin) / (g.xMax - g.xMin);
+        const double ty = std::clamp(y / g.yMax, -1.02, 1.02);
+        const float mid = g.plot.y0 + (float(row) + 0.5f) * rowH;
+        return glm::vec3(float(g.plot.x0 + tx * g.plot.width()), float(mid - ty * 0.42 * rowH),
+                         0.0f);
+    }
+};
+
+// Component r of q: 0 w, 1 x, 2 y, 3 z.
+double component(const Quatd& q, int r) {
+    return r == 0 ? q.w : r == 1 ? q.x : r == 2 ? q.y : q.z;
+}
+
+// The plot's font and box in the panel (placePlot); false, and g.visible false, when the panel
+// has no room for four rows.
+bool placeComponents(ComponentsPlot& c, const RectPx& panel, float textScale) {
+    GraphLayout& g = c.g;
+    g.visible = panel.width() > 40.0f && panel.height() > 60.0f;
+    if (!g.visible) return false;
+    c.font = std::min({15.0f * textScale, panel.height() / 11.0f, panel.width() / 15.5f});
+    c.small = c.font * (13.0f / 15.0f);
+    c.seconds = placePlot(g, c.s, panel, c.font);
+    if (!(g.plot.width() > 8.0f && g.plot.height() > 16.0f)) {
+        g.visible = false;
+        return false;
+    }
+    c.rowH = g.plot.height() / 4.0f;
+    return true;
+}
+
+// Each shown method's q over the h range: kGraphSteps samples, at least 8 a key for sequences.
+// The rows' scale, g.yMax: 1, past it only for raw LERP extrapolated.
+void sampleComponents(ComponentsPlot& c) {
+    const SceneState& s = c.s;
+    double h0 = 0, h1 = 1;
+    hRange(s, h0, h1);
+    c.hs = hValues(h0, h1,
+                   s.isTwoKey() ? kGraphSteps
+                                : std::max(kGraphSteps, 8 * int(s.sequence.keys.size())));
+    double maxAbs = 1.0;
+    for (Method m : c.shown) {
+        const PreparedOrientation at(s, m);
+        c.values.emplace_back();
+        for (double h : c.hs) {
+            const Quatd q = at.at(h);
+            c.values.back().push_back(q);
+            for (double v : {q.w, q.x, q.y, q.z})
+                if (std::isfinite(v)) maxAbs = std::max(maxAbs, std::abs(v));
+        }
+    }
+    c.g.yMax = maxAbs > 1.0 + 1e-9 ? niceCeil(maxAbs) : 1.0;
+}
+
+// The rows share one scale: +yMax and -yMax said once, beside the first row.
+void addComponentScale(Overlay2D& o, const ComponentsPlot& c) {
+    const GraphLayout& g = c.g;
+    for (double y : {g.yMax, -g.yMax})
+        o.texts.push_back({formatNumber(y, g.yMax),
+                           {g.plot.x0 - 0.3f * c.font, c.toPx(g.xMin, 0, y).y},
+                           c.pal.dimText,
+                           0.8f * c.small,
+                           TextAlign::Right});
+}
+
+// Each row: its zero line, a line between it and the row above, its name on the left; the
+// scale by the first row where there is room for it.
+void addComponentRows(Overlay2D& o, const ComponentsPlot& c) {
+    const GraphLayout& g = c.g;
+    const float px = c.pxScale;
+    const char* names[4] = {"w", "x", "y", "z"};
+    for (int r = 0; r < 4; ++r) {
+        o.lines.push_back({{c.toPx(g.xMin, r, 0.0), c.toPx(g.xMax, r, 0.0)}, c.pal.graphGrid, px});
+        if (r > 0) {
+            const float y = g.plot.y0 + float(r) * c.rowH;
+            o.lines.push_back(
+                {{glm::vec3(g.plot.x0, y, 0), glm::vec3(g.plot.x1, y, 0)}, c.pal.graphGrid, px});
+        }
+        o.texts.push_back({names[r],
+                           {g.plot.x0 - 1.6f * c.font, c.toPx(g.xMin, r, 0.0).y},
+                           c.pal.text,
+                           c.font,
+                           TextAlign::Center});
+        if (r == 0 && c.rowH > 2.6f * c.small) addComponentScale(o, c);
+    }
+}
+
+// The title, and the methods' names in their colours right-aligned in the title row (the graph,
+// which has the legend, may be hidden).
+void addComponentsTitle(Overlay2D& o, const ComponentsPlot& c) {
+    const RectPx& panel = c.g.panel;
+    const float y = panel.y0 + 0.95f * c.font;
+    o.texts.push_back(
+        {"components of q(h)", {panel.x0 + 0.7f * c.font, y}, c.pal.text, c.font, TextAlign::Left});
+    float lx = c.g.plot.x1;
+    for (size_t k = c.shown.size(); k-- > 0;) {
+        const std::string name = curveLabel(c.s, c.shown[k]);
+        o.texts.push_back({name, {lx, y}, curveColor(c.s, c.shown[k]), c.small, TextAlign::Right});
+        lx -= (0.62f * float(name.size()) + 1.0f) * c.small;
+    }
+}
+
+// Sequences: a dashed vertical line through the four rows at each key's time.
+void addComponentKeyLines(Overlay2D& o, const ComponentsPlot& c) {
+    if (c.s.isTwoKey()) return;
+    const float px = c.pxScale;
+    for (size_t i : decoratedKeys(c.s)) {
+        const double kt = c.s.sequence.keys[i].time;
+        c.g.keyMarkers.push_back(kt);
+        const Polyline l{{c.toPx(kt, 0, 1.19 * c.g.yMax), c.toPx(kt, 3, -1.19 * c.g.yMax)},
+                         c.pal.keyLine,
+                         1.2f * px};
+        for (Polyline& d : dashed(l, 5.0f * px, 3.0f * px))
+            o.lines.push_back(std::move(d));
+    }
+}
+
+// Each method's four curves in its colour.
+void addComponentCurves(Overlay2D& o, const ComponentsPlot& c) {
+    for (size_t k = 0; k < c.shown.size(); ++k)
+        for (int r = 0; r < 4; ++r) {
+            Polyline line{{}, curveColor(c.s, c.shown[k]), 2.0f * c.pxScale};
+            for (size_t i = 0; i < c.hs.size(); ++i)
+                line.points.push_back(c.toPx(c.hs[i] * c.xScale, r, component(c.values[k][i], r)));
+            o.lines.push_back(std::move(line));
+        }
+}
+
+// The cursor at the current h through all four rows, a dot on each curve.
+void addComponentsCursor(Overlay2D& o, const ComponentsPlot& c) {
+    const SceneState& s = c.s;
+    const double hNow = s.h * (s.isTwoKey() ? c.xScale : 1.0);
+    const float x = c.toPx(hNow, 0, 0).x;
+    o.lines.push_back({{glm::vec3(x, c.g.plot.y0, 0), glm::vec3(x, c.g.plot.y1, 0)},
+                       c.pal.cursor,
+                       1.5f * c.pxScale});
+    for (Method m : c.shown) {
+        const Quatd q = orientationAt(s, m, s.h);
+        for (int r = 0; r < 4; ++r) {
+            const double v = component(q, r);
+            if (std::isfinite(v))
+                o.markers.push_back({c.toPx(hNow, r, v), curveColor(s, m), 6.0f * c.pxScale, true});
+        }
+    }
 }
 
 // The component curves: w, x, y and z of each shown method's q(h) against h (time for
 // sequences), four rows on one x axis, the methods in their colours, the cursor and key lines
 // as in the graph. Raw LERP's components are straight lines: it mixes p and q linearly.
 void addComponents(FrameData& f, const SceneState& s, const RectPx& panel, GraphLayout& g) {
-    g.visible = panel.width() > 40.0f && panel.height() > 60.0f;
-    if (!g.visible) return;
-    const float font =
-        std::min({15.0f * f.textScale, panel.height() / 11.0f, panel.width() / 15.5f});
-    const float small = font * (13.0f / 15.0f);
-    const bool seconds = placePlot(g, s, panel, font);
-    if (!(g.plot.width() > 8.0f && g.plot.height() > 16.0f)) {
-        g.visible = false;
-        return;
-    }
-    double h0 = 0, h1 = 1;
-    hRange(s, h0, h1);
-    const double xScale = xScaleOf(s);
-
-    const std::vector<Method> shown = shownMethods(s);
-    const std::vector<double> hs = hValues(
-        h0, h1,
-        s.isTwoKey() ? kGraphSteps : std::max(kGraphSteps, 8 * int(s.sequence.keys.size())));
-    std::vector<std::vector<Quatd>> values;
-    double maxAbs = 1.0;
-    for (Method m : shown) {
-        const PreparedOrientation at(s, m);
-        values.emplace_back();
-        for (double h : hs) {
-            const Quatd q = at.at(h);
-            values.back().push_back(q);
-            for (double c : {q.w, q.x, q.y, q.z})
-                if (std::isfinite(c)) maxAbs = std::max(maxAbs, std::abs(c));
-        }
-    }
-    g.yMax = maxAbs > 1.0 + 1e-9 ? niceCeil(maxAbs) : 1.0; // past 1 only for raw LERP extrapolated
-
+    ComponentsPlot c{s, themePalette(s.theme), g};
+    if (!placeComponents(c, panel, f.textScale)) return;
+    c.pxScale = f.pxScale;
+    c.xScale = xScaleOf(s);
+    c.shown = shownMethods(s);
+    sampleComponents(c);
     Overlay2D& o = f.overlay;
-    const ThemePalette& pal = themePalette(s.theme);
-    addPanelFills(o, panel, pal.graphPanel, g.plot, pal.graphBox);
-    const float rowH = g.plot.height() / 4.0f;
-    auto toPx = [&](double x, int row, double y) {
-        const double tx = (x - g.xMin) / (g.xMax - g.xMin);
-        const double ty = std::clamp(y / g.yMax, -1.02, 1.02);
-        const float mid = g.plot.y0 + (float(row) + 0.5f) * rowH;
-        return glm::vec3(float(g.plot.x0 + tx * g.plot.width()), float(mid - ty * 0.42 * rowH),
-                         0.0f);
-    };
-    const char* names[4] = {"w", "x", "y", "z"};
-    for (int r = 0; r < 4; ++r) {
-        // Each row: its zero line, +-yMax as faint lines, its name and range on the left.
-        o.lines.push_back(
-            {{toPx(g.xMin, r, 0.0), toPx(g.xMax, r, 0.0)}, pal.graphGrid, 1.0f * f.pxScale});
-        if (r > 0) {
-            const float y = g.plot.y0 + float(r) * rowH;
-            o.lines.push_back({{glm::vec3(g.plot.x0, y, 0), glm::vec3(g.plot.x1, y, 0)},
-                               pal.graphGrid,
-                               1.0f * f.pxScale});
-        }
-        o.texts.push_back({names[r],
-                           {g.plot.x0 - 1.6f * font, toPx(g.xMin, r, 0.0).y},
-                           pal.text,
-                           font,
-                           TextAlign::Center});
-        if (r == 0 && rowH > 2.6f * small) { // the rows share one scale: said once
-            o.texts.push_back({formatNumber(g.yMax, g.yMax),
-                               {g.plot.x0 - 0.3f * font, toPx(g.xMin, r, g.yMax).y},
-                               pal.dimText,
-                               0.8f * small,
-                               TextAlign::Right});
-            o.texts.push_back({formatNumber(-g.yMax, g.yMax),
-                               {g.plot.x0 - 0.3f * font, toPx(g.xMin, r, -g.yMax).y},
-                               pal.dimText,
-                               0.8f * small,
-                               TextAlign::Right});
-        }
-    }
-    addXAxis(o, g, s, seconds, font, small, pal, nullptr, f.pxScale);
-    o.texts.push_back({"components of q(h)",
-                       {panel.x0 + 0.7f * font, panel.y0 + 0.95f * font},
-                       pal.text,
-                       font,
-                       TextAlign::Left});
-    // The methods' names in their colours, right-aligned in the title row (the graph may be
-    // hidden).
-    float lx = g.plot.x1;
-    for (size_t k = shown.size(); k-- > 0;) {
-        const std::string name = curveLabel(s, shown[k]);
-        o.texts.push_back({name,
-                           {lx, panel.y0 + 0.95f * font},
-                           curveColor(s, shown[k]),
-                           small,
-                           TextAlign::Right});
-        lx -= (0.62f * float(name.size()) + 1.0f) * small;
-    }
-    if (!s.isTwoKey())
-        for (size_t i : decoratedKeys(s)) {
-            const double kt = s.sequence.keys[i].time;
-            g.keyMarkers.push_back(kt);
-            const Polyline l{{toPx(kt, 0, 1.19 * g.yMax), toPx(kt, 3, -1.19 * g.yMax)},
-                             pal.keyLine,
-                             1.2f * f.pxScale};
-            for (Polyline& d : dashed(l, 5.0f * f.pxScale, 3.0f * f.pxScale))
-                o.lines.push_back(std::move(d));
-        }
-    for (size_t k = 0; k < shown.size(); ++k)
-        for (int r = 0; r < 4; ++r) {
-            Polyline line{{}, curveColor(s, shown[k]), 2.0f * f.pxScale};
-            for (size_t i = 0; i < hs.size(); ++i) {
-                const Quatd& q = values[k][i];
-                line.points.push_back(toPx(hs[i] * xScale, r,
-                                           r == 0   ? q.w
-                                           : r == 1 ? q.x
-                                           : r == 2 ? q.y
-                                                    : q.z));
-            }
-            o.lines.push_back(std::move(line));
-        }
-    // The cursor through all four rows, a dot on each curve.
-    const double hNow = s.h * (s.isTwoKey() ? xScale : 1.0);
-    o.lines.push_back(
-        {{glm::vec3(toPx(hNow, 0, 0).x, g.plot.y0, 0), glm::vec3(toPx(hNow, 0, 0).x, g.plot.y1, 0)},
-         pal.cursor,
-         1.5f * f.pxScale});
-    for (Method m : shown) {
-        const Quatd q = orientationAt(s, m, s.h);
-        for (int r = 0; r < 4; ++r) {
-            const double c = r == 0 ? q.w : r == 1 ? q.x : r == 2 ? q.y : q.z;
-            if (std::isfinite(c))
-                o.markers.push_back({toPx(hNow, r, c), curveColor(s, m), 6.0f * f.pxScale, true});
-        }
-    }
+    addPanelFills(o, panel, c.pal.graphPanel, g.plot, c.pal.graphBox);
+    addComponentRows(o, c);
+    addXAxis(o, g, s, c.seconds, c.font, c.small, c.pal, nullptr, f.pxScale);
+    addComponentsTitle(o, c);
+    addComponentKeyLines(o, c);
+    addComponentCurves(o, c);
+    addComponentsCursor(o, c);
 }
 
-// --- The S^3 view ------------------------------------------------------------------------
-
-// Points of R^4 into the S^3 view: the frame chosen for the keys, turned by the view's rotation;
-// points past the far radius (near the pole) are left out.
-struct S3Projector {
-    S3Frame<double> frame;
-    double far = kS3FarRadius;
-    std::optional<glm::vec3> at(const Quatd& x) const {
-        if (!(1.0 - dot4(x, frame.pole) > 1e-12)) return std::nullopt;
-        const Vec3d y = stereographic(frame, x);
-        if (!(glm::length(y) <= far)) return std::nullopt;
-        return toVec3f(y);
-    }
-    // The polyline through the points, split where one is left out (a circle through the pole
-    // is a line through infinity: two pieces).
-    void addPath(std::vector<Polyline>& out, const std::vector<Quatd>& xs,
-                 const Polyline& style) const {
-        Polyline piece = style;
-        auto flush = [&] {
-            if (piece.points.size() >= 2) out.push_back(piece);
-            piece.points.clear();
-        };
-        for (const Quatd& x : xs) {
-            if (const auto y = at(x))
-                piece.points.push_back(*y);
-            else
-                flush();
-        }
-        flush();
-    }
-};
-
-// q(h) of method m over the scene's h range: kTraceSteps a segment as the S^2 trace, raw
-// (LERP's is not unit: the central projection draws its chord).
-std::vector<Quatd> pathOf(const SceneState& s, Method m) {
-    const PreparedOrientation at(s, m);
-    double h0 = 0, h1 = 1;
-    hRange(s, h0, h1);
-    const int steps =
-        int(std::min<size_t>(size_t(kTraceSteps) * (s.sequence.keys.size() - 1), kMaxTraceSteps));
-    std::vector<Quatd> xs;
-    for (double h : hValues(h0, h1, steps))
-        xs.push_back(at.at(h));
-    return xs;
+// The object at the displayed orientation with its axis triad, the glass sphere with its grid,
+// in the theme's colours.
+void addObjectAndSphere(FrameData& f, const SceneState& s, const ThemePalette& pal) {
+    const Quatd qd = displayedOrientation(s);
+    f.object.orientation = glm::quat(float(qd.w), float(qd.x), float(qd.y), float(qd.z));
+    f.showObject = s.views.object;
+    f.showSphere = s.views.sphere;
+    f.background = pal.background;
+    f.sphereGlass = pal.sphereGlass;
+    f.sphereRim = pal.sphereRim;
+    if (f.showSphere) f.sphereGrid = sphereGridLines(pal, f.pxScale);
+    if (f.showObject) addAxisTriad(f, f.object.orientation, s.theme);
 }
 
-void addS3View(FrameData& f, const SceneState& s, const FrameLayout& lay) {
-    S3Drawing& v = f.s3;
-    v.visible = !lay.s3.empty() && lay.s3.width() > 8.0f && lay.s3.height() > 8.0f;
-    if (!v.visible) return;
-    v.room = lay.s3;
-    v.camera = cameraMatrices(s.s3View.camera, lay.width, lay.height, lay.s3CenterPx, lay.s3Zoom);
-    const ThemePalette& pal = themePalette(s.theme);
-    std::vector<Quatd> keys;
-    for (const Keyframe& k : s.sequence.keys)
-        keys.push_back(k.q);
-    const S3Frame<double> home = s3FrameFor(keys);
-    S3Projector proj{rotatedFrame(home, normalisedRotation(s.s3View.rotation)),
-                     std::min(double(kS3FarRadius), 0.8 * s.s3View.camera.distance)};
-
-    // The reference: the unit sphere, image of the great 2-sphere orthogonal to the pole.
-    FrameData grid;
-    grid.pxScale = f.pxScale;
-    addSphereGrid(grid, pal);
-    v.grid = std::move(grid.sphereGrid);
-    // The great circle through the first two keys (through p, q, -p and -q).
-    std::vector<Quatd> circle;
-    for (int i = 0; i <= 360; ++i) {
-        const double t = 2.0 * M_PI * i / 360.0;
-        circle.push_back(home.axes[0] * std::cos(t) + home.axes[1] * std::sin(t));
-    }
-    proj.addPath(v.lines, circle,
-                 {{}, towardsWhite(pal.sphereEquator, 0.2f), 1.4f * f.pxScale, 0.45f});
-    if (const std::optional<SceneState> ref = referenceScene(s, nullptr)) {
+// On the sphere: each shown method's trace with its ticks, the reference beneath them, and the
+// current-h markers last so that they sit on top of the ticks.
+void addTraces(FrameData& f, const SceneState& s) {
+    if (!f.showSphere) return;
+    const Vec3d axis = unitTraceAxis(s);
+    for (Method m : shownMethods(s))
+        f.traces.push_back(buildTrace(s, m, axis));
+    if (const std::optional<SceneState> pw = referenceScene(s, nullptr)) {
+        // Thin and faint: the corners SQUAD rounds (piecewise SLERP through the same keys), or
+        // the other arc of q vs -q (SLERP the long way when the short one is shown, and back).
+        const MethodTrace ref = buildTrace(*pw, Method::Slerp, axis);
         glm::vec4 c = methodColor(Method::Slerp, s.theme);
         c.a = 0.45f;
-        proj.addPath(v.lines, pathOf(*ref, Method::Slerp), {{}, c, 1.2f * f.pxScale, 0.35f});
+        f.lines3d.push_back({ref.path, c, 1.2f * f.pxScale, 0.35f});
     }
-    const std::vector<Method> shown = shownMethods(s);
-    std::vector<Marker> current;
-    for (Method m : shown) {
-        const glm::vec4 c = curveColor(s, m);
-        proj.addPath(v.lines, pathOf(s, m), {{}, c, 2.6f * f.pxScale, 0.35f});
-        const PreparedOrientation at(s, m);
-        double h0 = 0, h1 = 1;
-        hRange(s, h0, h1);
-        const double t0 = s.isTwoKey() ? 0.0 : h0, t1 = s.isTwoKey() ? 1.0 : h1;
-        v.ticks.emplace_back();
-        for (double h : hValues(t0, t1, std::clamp(s.ticks, 1, 1000)))
-            if (const auto y = proj.at(at.at(h))) {
-                v.markers.push_back({*y, c, kTickSizePx * f.pxScale, false});
-                v.ticks.back().push_back(*y);
-            }
-        if (const auto y = proj.at(at.at(s.h))) current.push_back({*y, c, 14.0f * f.pxScale, true});
+    for (const MethodTrace& t : f.traces) {
+        f.lines3d.push_back({t.path, t.color, 2.6f * f.pxScale, 0.35f});
+        for (const glm::vec3& tick : t.ticks)
+            f.markers3d.push_back({tick * kTickLift, t.color, kTickSizePx * f.pxScale, false});
     }
+    for (const MethodTrace& t : f.traces)
+        f.markers3d.push_back({t.current * 1.006f, t.color, 14.0f * f.pxScale, true});
+}
 
-    // Labelled points: the keys and their negatives, then the basis 1, i, j, k (dim, small).
-    auto label = [&](const glm::vec3& at, const std::string& text, const glm::vec4& color,
-                     float px) {
-        const float r = glm::length(at);
-        const glm::vec3 out = r > 1e-3f ? at * (1.0f + 0.13f / r) : at + glm::vec3(0, 0, 0.13f);
-        const glm::vec3 pix = projectToPixel(v.camera, out);
-        if (lay.s3.contains(glm::vec2(pix.x, pix.y)))
-            f.overlay.texts.push_back({text, {pix.x, pix.y}, color, px, TextAlign::Center});
-    };
-    const float keyPx = 15.0f * f.textScale, dimPx = 12.0f * f.textScale;
-    const std::vector<std::pair<Quatd, const char*>> basis{{Quatd(1, 0, 0, 0), "1"},
-                                                           {Quatd(0, 1, 0, 0), "i"},
-                                                           {Quatd(0, 0, 1, 0), "j"},
-                                                           {Quatd(0, 0, 0, 1), "k"}};
-    auto isKey = [&](const Quatd& x) { // a key or its negative is there: its label wins
-        for (size_t i : decoratedKeys(s))
-            if (std::abs(dot4(x, s.sequence.keys[i].q)) > 0.9995) return true;
-        return false;
-    };
-    for (const auto& [b, name] : basis)
-        for (double sign : {1.0, -1.0})
-            if (const auto y = isKey(b) ? std::nullopt : proj.at(b * sign)) {
-                v.markers.push_back({*y, pal.dimText, 5.0f * f.pxScale, false});
-                label(*y, std::string(sign < 0 ? "\xE2\x88\x92" : "") + name, pal.dimText,
-                      dimPx); // U+2212 minus
-            }
-    if (s.isTwoKey())
-        // q and -q (p and -p) are inverse points on opposite sides: the segment between them
-        // passes through the origin, however the view is turned.
-        for (const Quatd& k : {s.p(), s.q()})
-            if (const auto a = proj.at(k), b = proj.at(-k); a && b) {
-                const Polyline l{
-                    {*a, *b}, glm::vec4(glm::vec3(pal.keyLabel), 0.30f), 1.0f * f.pxScale, 1.0f};
-                for (Polyline& d : dashed(l, 0.05f, 0.04f))
-                    v.lines.push_back(std::move(d));
-            }
-    for (size_t i : decoratedKeys(s)) {
-        const std::string name = s.isTwoKey() ? (i == 0 ? "p" : "q") : std::to_string(i + 1);
-        const Quatd& k = s.sequence.keys[i].q;
-        if (const auto y = proj.at(k)) {
-            v.markers.push_back({*y, pal.keyLabel, 9.0f * f.pxScale, true});
-            label(*y, name, pal.keyLabel, keyPx);
-        }
-        if (const auto y = proj.at(-k)) {
-            v.markers.push_back({*y, pal.keyLabel, 7.0f * f.pxScale, false});
-            if (s.sequence.keys.size() <= 8) label(*y, "\xE2\x88\x92" + name, pal.keyLabel, keyPx);
-        }
+// Key tips on the sphere, labelled p and q (1, 2, 3... for sequences), each with a small
+// translucent copy of the object at that key's orientation just outside the sphere.
+// Keys whose tips coincide (same traced axis, e.g. a turn about that axis) share one label
+// ("1, 3") and their ghosts stack outwards, so that every key stays visible.
+void addKeyTips(FrameData& f, const SceneState& s, const ThemePalette& pal) {
+    if (!s.views.sphere) return;
+    std::vector<std::pair<size_t, glm::vec3>> ghostAt; // key index, position: in key order below
+    for (const KeyMark& k : keyMarks(s)) {
+        const glm::vec3 px = projectToPixel(f.camera, k.tip * 1.10f);
+        f.overlay.texts.push_back(
+            {k.label, {px.x, px.y}, pal.keyLabel, 15.0f * f.textScale, TextAlign::Center});
+        for (size_t j = 0; j < k.keys.size(); ++j)
+            ghostAt.push_back({k.keys[j], k.ghostPositions[j]});
     }
-    v.markers.insert(v.markers.end(), current.begin(), current.end()); // on top of the ticks
+    std::sort(ghostAt.begin(), ghostAt.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [key, pos] : ghostAt) {
+        const Quatd g = normalisedOrIdentity(s.sequence.keys[key].q);
+        f.ghosts.push_back(
+            {glm::quat(float(g.w), float(g.x), float(g.y), float(g.z)), pos, kGhostScale, 0.55f});
+    }
+}
 
-    // What the view shows, in words, at the room's top-left; what leaves S^3 at its foot. Each
-    // line as large as the room's width lets it be.
-    const float m = 8.0f * f.pxScale, font = kS3NotePx * f.textScale,
-                roomW = lay.s3.width() - 2.0f * m;
-    // Lines shrink to three quarters of their size to fit, then wrap; `down` false stacks them
-    // upwards from y (the foot).
-    auto line = [&](const std::string& text, float px, float& y, const glm::vec4& color,
-                    bool down) {
-        const float size = std::max(fittedTextPx(px, text, roomW), 0.75f * px);
-        std::vector<std::string> lines = wrappedLines(text, size, roomW);
-        if (!down) std::reverse(lines.begin(), lines.end());
-        for (const std::string& l : lines) {
-            f.overlay.texts.push_back({l, {lay.s3.x0 + m, y}, color, size, TextAlign::Left});
-            y += (down ? 1.25f : -1.25f) * size;
-        }
-    };
-    const bool turned = !(s.s3View.rotation == Rotation4<double>{});
-    float topY = lay.s3.y0 + m + 0.6f * font;
-    line(turned ? "S\xC2\xB3, stereographic, turned in 4D (R resets)" : "S\xC2\xB3, stereographic",
-         font, topY, pal.text, true);
-    float footY = lay.s3.y1 - m - 0.6f * font;
-    if (s.isTwoKey() && std::find(shown.begin(), shown.end(), Method::Lerp) != shown.end()) {
-        const double mid = norm4(interpolate(Method::Lerp, s.p(), s.q(), 0.5, s.interpOptions()));
-        char buf[128];
-        std::snprintf(buf, sizeof buf, "raw LERP leaves S\xC2\xB3: |q(0.5)| = %.2f (a chord)", mid);
-        line(buf, 0.9f * font, footY, curveColor(s, Method::Lerp), false);
+// A lesson step's band: its title on the left, "3 / 14" on the right, the caption below.
+void addSlideBand(FrameData& f, const SceneState& s, const FrameLayout& lay) {
+    if (lay.slide.empty()) return;
+    const float m = 8.0f * f.pxScale;
+    const ThemePalette& band = themePalette(s.theme);
+    f.overlay.rects.push_back({lay.slide, band.panelBg});
+    const float titleY = m + 0.65f * lay.slideTitlePx;
+    f.overlay.texts.push_back({s.slide.title,
+                               {lay.slide.x0 + 2.0f * m, titleY},
+                               band.keyLabel,
+                               lay.slideTitlePx,
+                               TextAlign::Left});
+    f.overlay.texts.push_back({s.slide.counter,
+                               {lay.slide.x1 - 2.0f * m, titleY},
+                               band.dimText,
+                               lay.slideTitlePx,
+                               TextAlign::Right});
+    float y = m + 1.35f * lay.slideTitlePx + 0.6f * lay.slideCaptionPx;
+    for (const std::string& line : slideCaptionLines(s.slide)) {
+        f.overlay.texts.push_back(
+            {line, {lay.slide.x0 + 2.0f * m, y}, band.text, lay.slideCaptionPx, TextAlign::Left});
+        y += 1.3f * lay.slideCaptionPx;
     }
-    if (s.isTwoKey() && std::find(shown.begin(), shown.end(), Method::Form5) != shown.end()) {
-        double off = 0.0; // form 5's largest distance from the great circle of p and q, in S^3
-        for (const Quatd& x : pathOf(s, Method::Form5)) {
-            const double a = dot4(x, home.axes[0]), b = dot4(x, home.axes[1]);
-            off = std::max(off, std::sqrt(std::max(0.0, 1.0 - a * a - b * b)));
-        }
-        if (off > 1e-6) {
-            char buf[128];
-            std::snprintf(buf, sizeof buf, "form 5 leaves the circle by up to %.3f", off);
-            line(buf, 0.9f * font, footY, curveColor(s, Method::Form5), false);
-        }
+}
+
+// The graph in its panel: omega or the progress; for GraphMode::Both (two keys) omega on the
+// left and the progress beside it, the two readings of the same motion.
+void addGraphs(FrameData& f, const SceneState& s, const FrameLayout& lay) {
+    if (!(s.graphMode == GraphMode::Both && s.isTwoKey())) {
+        addGraph(f, s, lay.graph, s.graphMode == GraphMode::Progress, f.graph);
+        return;
     }
+    const RectPx& gp = lay.graph;
+    const float split = gp.x0 + 0.58f * gp.width();
+    GraphLayout beside;
+    addGraph(f, s, {gp.x0, gp.y0, split - 4.0f * f.pxScale, gp.y1}, false, f.graph);
+    addGraph(f, s, {split + 4.0f * f.pxScale, gp.y0, gp.x1, gp.y1}, true, beside);
 }
 
 } // namespace
@@ -984,101 +992,14 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
     f.pxScale = lay.pxScale;
     f.textScale = lay.textScale;
     f.camera = sceneCamera(s, f.width, f.height);
-
-    const Quatd qd = displayedOrientation(s);
-    f.object.orientation = glm::quat(float(qd.w), float(qd.x), float(qd.y), float(qd.z));
-    f.showObject = s.views.object;
-    f.showSphere = s.views.sphere;
     const ThemePalette& pal = themePalette(s.theme);
-    f.background = pal.background;
-    f.sphereGlass = pal.sphereGlass;
-    f.sphereRim = pal.sphereRim;
-    if (f.showSphere) addSphereGrid(f, pal);
-    if (f.showObject) addAxisTriad(f, f.object.orientation, s.theme);
-
-    const Vec3d axis = unitTraceAxis(s);
-    if (f.showSphere)
-        for (Method m : shownMethods(s))
-            f.traces.push_back(buildTrace(s, m, axis));
-    if (const std::optional<SceneState> pw =
-            f.showSphere ? referenceScene(s, nullptr) : std::nullopt) {
-        // Thin and faint: the corners SQUAD rounds (piecewise SLERP through the same keys), or
-        // the other arc of q vs -q (SLERP the long way when the short one is shown, and back).
-        const MethodTrace ref = buildTrace(*pw, Method::Slerp, axis);
-        glm::vec4 c = methodColor(Method::Slerp, s.theme);
-        c.a = 0.45f;
-        f.lines3d.push_back({ref.path, c, 1.2f * f.pxScale, 0.35f});
-    }
-    for (const MethodTrace& t : f.traces) {
-        f.lines3d.push_back({t.path, t.color, 2.6f * f.pxScale, 0.35f});
-        for (const glm::vec3& tick : t.ticks)
-            f.markers3d.push_back({tick * kTickLift, t.color, kTickSizePx * f.pxScale, false});
-    }
-    // Current-h markers last so that they sit on top of the ticks.
-    for (const MethodTrace& t : f.traces)
-        f.markers3d.push_back({t.current * 1.006f, t.color, 14.0f * f.pxScale, true});
-
-    // Key tips on the sphere, labelled p and q (1, 2, 3... for sequences), each with a small
-    // translucent copy of the object at that key's orientation just outside the sphere.
-    // Keys whose tips coincide (same traced axis, e.g. a turn about that axis) share one label
-    // ("1, 3") and their ghosts stack outwards, so that every key stays visible.
-    const glm::vec4 keyColor = pal.keyLabel;
-    if (s.views.sphere) {
-        std::vector<std::pair<size_t, glm::vec3>>
-            ghostAt; // key index, position: in key order below
-        for (const KeyMark& k : keyMarks(s)) {
-            const glm::vec3 px = projectToPixel(f.camera, k.tip * 1.10f);
-            f.overlay.texts.push_back(
-                {k.label, {px.x, px.y}, keyColor, 15.0f * f.textScale, TextAlign::Center});
-            for (size_t j = 0; j < k.keys.size(); ++j)
-                ghostAt.push_back({k.keys[j], k.ghostPositions[j]});
-        }
-        std::sort(ghostAt.begin(), ghostAt.end(),
-                  [](const auto& a, const auto& b) { return a.first < b.first; });
-        for (const auto& [key, pos] : ghostAt) {
-            const Quatd g = normalisedOrIdentity(s.sequence.keys[key].q);
-            f.ghosts.push_back({glm::quat(float(g.w), float(g.x), float(g.y), float(g.z)), pos,
-                                kGhostScale, 0.55f});
-        }
-    }
+    addObjectAndSphere(f, s, pal);
+    addTraces(f, s);
+    addKeyTips(f, s, pal);
     addStrip(f, s, lay);
     addS3View(f, s, lay);
-    if (!lay.slide.empty()) {
-        // The step's band: title on the left, "3 / 14" on the right, the caption below.
-        const float m = 8.0f * f.pxScale;
-        const ThemePalette& band = themePalette(s.theme);
-        f.overlay.rects.push_back({lay.slide, band.panelBg});
-        const float titleY = m + 0.65f * lay.slideTitlePx;
-        f.overlay.texts.push_back({s.slide.title,
-                                   {lay.slide.x0 + 2.0f * m, titleY},
-                                   band.keyLabel,
-                                   lay.slideTitlePx,
-                                   TextAlign::Left});
-        f.overlay.texts.push_back({s.slide.counter,
-                                   {lay.slide.x1 - 2.0f * m, titleY},
-                                   band.dimText,
-                                   lay.slideTitlePx,
-                                   TextAlign::Right});
-        float y = m + 1.35f * lay.slideTitlePx + 0.6f * lay.slideCaptionPx;
-        for (const std::string& line : slideCaptionLines(s.slide)) {
-            f.overlay.texts.push_back({line,
-                                       {lay.slide.x0 + 2.0f * m, y},
-                                       band.text,
-                                       lay.slideCaptionPx,
-                                       TextAlign::Left});
-            y += 1.3f * lay.slideCaptionPx;
-        }
-    }
-    if (s.graphMode == GraphMode::Both && s.isTwoKey()) {
-        // omega on the left, the progress beside it: the two readings of the same motion.
-        const RectPx& gp = lay.graph;
-        const float split = gp.x0 + 0.58f * gp.width();
-        GraphLayout beside;
-        addGraph(f, s, {gp.x0, gp.y0, split - 4.0f * f.pxScale, gp.y1}, false, f.graph);
-        addGraph(f, s, {split + 4.0f * f.pxScale, gp.y0, gp.x1, gp.y1}, true, beside);
-    } else {
-        addGraph(f, s, lay.graph, s.graphMode == GraphMode::Progress, f.graph);
-    }
+    addSlideBand(f, s, lay);
+    addGraphs(f, s, lay);
     addComponents(f, s, lay.components, f.components);
     return f;
 }
