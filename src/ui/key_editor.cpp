@@ -50,7 +50,7 @@ bool keyEditor(const char* label, const char* name, SceneState& s, UiState& ui, 
         fillBuffer(b, key, q, ui.editEulerOrder);
 
     ImGui::PushID(label);
-    ImGui::TextUnformatted(label);
+    panelTextUnformatted(label);
     bool changed = false;
     std::optional<Quatd> next;
     switch (ui.editMode) {
@@ -120,9 +120,9 @@ bool keyEditor(const char* label, const char* name, SceneState& s, UiState& ui, 
         ImGui::SameLine();
         // |input| - 1 beyond 1e-9 is what parseRotation also calls "not unit".
         if (std::isfinite(n) && std::fabs(n - 1.0) > 1e-9 && n > 0.0)
-            ImGui::TextColored(warnColor(), "|input| = %.4f, used normalised", n);
+            panelTextColored(warnColor(), "|input| = %.4f, used normalised", n);
         else if (n > 0.0)
-            ImGui::TextDisabled("|input| = 1");
+            panelTextDisabled("|input| = 1");
         break;
     }
     case KeyEditMode::Text: {
@@ -148,8 +148,8 @@ bool keyEditor(const char* label, const char* name, SceneState& s, UiState& ui, 
         b.error.clear();
         changed = true;
     }
-    if (!b.error.empty()) ImGui::TextColored(errorColor(), "%s", b.error.c_str());
-    ImGui::TextDisabled("= (%.4f, %.4f, %.4f, %.4f)", q.w, q.x, q.y, q.z);
+    if (!b.error.empty()) panelTextColored(errorColor(), "%s", b.error.c_str());
+    panelTextDisabled("= (%.4f, %.4f, %.4f, %.4f)", q.w, q.x, q.y, q.z);
     ImGui::PopID();
     return changed;
 }

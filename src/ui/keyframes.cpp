@@ -53,7 +53,7 @@ void keyframeList(SceneState& s, UiState& ui) {
                                 true, "A copy of the key chosen under 'drag object rotates'.");
         if (dup) report(ui, duplicateKey(s, s.selectedKey));
         if (!ui.keyframeMessage.empty() && ui.keyframeMessageIsError)
-            ImGui::TextColored(errorColor(), "%s", ui.keyframeMessage.c_str());
+            panelTextColored(errorColor(), "%s", ui.keyframeMessage.c_str());
         return;
     }
     // A long list scrolls after 7 rows.
@@ -94,11 +94,11 @@ void keyframeList(SceneState& s, UiState& ui) {
             }
             ImGui::TableSetColumnIndex(2);
             const AxisAngle aa = toAxisAngle(keys[k].q);
-            ImGui::Text("%.1f\xC2\xB0 about (%.2f, %.2f, %.2f)", aa.angleRad * kRadToDeg, aa.axis.x,
+            panelText("%.1f\xC2\xB0 about (%.2f, %.2f, %.2f)", aa.angleRad * kRadToDeg, aa.axis.x,
                         aa.axis.y, aa.axis.z);
             if (k > 0 && dot4(keys[k - 1].q, keys[k].q) < 0.0) {
                 ImGui::SameLine();
-                ImGui::TextColored(warnColor(), "\xC2\xB7<0");
+                panelTextColored(warnColor(), "\xC2\xB7<0");
                 if (ImGui::IsItemHovered())
                     ImGui::SetTooltip("dot with the previous key < 0: the same rotation as its "
                                       "negative,\non the far side of S^3 (see sign align)");
@@ -131,7 +131,7 @@ void keyframeList(SceneState& s, UiState& ui) {
         report(ui, moveKey(s, sel, +1));
     if (!ui.keyframeMessage.empty()) {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextColored(ui.keyframeMessageIsError ? errorColor() : okColor(), "%s",
+        panelTextColored(ui.keyframeMessageIsError ? errorColor() : okColor(), "%s",
                            ui.keyframeMessage.c_str());
         ImGui::PopTextWrapPos();
     }
@@ -140,7 +140,7 @@ void keyframeList(SceneState& s, UiState& ui) {
 void sequenceControls(SceneState& s, UiState& ui) {
     if (s.isTwoKey()) return; // p and q: the methods alone
     int kind = int(s.sequenceKind);
-    ImGui::TextUnformatted("across the keys:");
+    panelTextUnformatted("across the keys:");
     sameLineIfFits(checkboxWidth("piecewise"));
     ImGui::RadioButton("piecewise", &kind, int(SequenceMethod::Piecewise));
     noteRect(ui, "sequence piecewise");
@@ -162,12 +162,12 @@ void sequenceControls(SceneState& s, UiState& ui) {
         negative += dot4(s.sequence.keys[i - 1].q, s.sequence.keys[i].q) < 0.0 ? 1 : 0;
     sameLineIfFits(ImGui::CalcTextSize("(no key has dot < 0)").x);
     if (negative > 0)
-        ImGui::TextColored(s.signAlign ? okColor() : warnColor(), "%d key%s with dot < 0 %s", negative,
+        panelTextColored(s.signAlign ? okColor() : warnColor(), "%d key%s with dot < 0 %s", negative,
                            negative == 1 ? "" : "s", s.signAlign ? "negated" : "as given");
     else
-        ImGui::TextDisabled("(no key has dot < 0)");
+        panelTextDisabled("(no key has dot < 0)");
     ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextDisabled(s.signAlign
+    panelTextDisabled(s.signAlign
                             ? "On: a key is negated when its dot with the previous one is < 0 (the "
                               "same rotation), so every segment takes the short arc."
                             : "Off: keys are used as given. A key with dot < 0 sends SQUAD, and "

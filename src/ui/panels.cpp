@@ -47,7 +47,7 @@ void keysSection(SceneState& s, UiState& ui) {
     ImGui::RadioButton("text", &mode, int(KeyEditMode::Text));
     ui.editMode = KeyEditMode(mode);
     if (ui.editMode == KeyEditMode::Text)
-        ImGui::TextDisabled("as --p takes it (z@90, euler:XYZ:30,40,50); Enter applies");
+        panelTextDisabled("as --p takes it (z@90, euler:XYZ:30,40,50); Enter applies");
     if (ui.editMode == KeyEditMode::Euler) {
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
         if (ImGui::BeginCombo("order (intrinsic)", eulerOrderName(ui.editEulerOrder))) {
@@ -75,14 +75,14 @@ void keysSection(SceneState& s, UiState& ui) {
 
     // Which key the arcball drag of the object rotates.
     if (s.isTwoKey()) {
-        ImGui::TextUnformatted("drag object rotates:");
+        panelTextUnformatted("drag object rotates:");
         sameLineIfFits(checkboxWidth("p") * 2.0f + ImGui::GetStyle().ItemSpacing.x);
         ImGui::RadioButton("p##drag", &s.selectedKey, 0);
         ImGui::SameLine();
         ImGui::RadioButton("q##drag", &s.selectedKey, 1);
         if (ui.arcballDragging) {
             sameLineIfFits(ImGui::CalcTextSize("(dragging)").x);
-            ImGui::TextColored(warnColor(), "(dragging)");
+            panelTextColored(warnColor(), "(dragging)");
         }
     }
 
@@ -126,11 +126,11 @@ void keysSection(SceneState& s, UiState& ui) {
     if (!s.isTwoKey()) return;
     const double d = dot4(p, q);
     if (d < 0.0) {
-        ImGui::TextColored(warnColor(), "p\xC2\xB7q = %+.4f  < 0: %s", d,
+        panelTextColored(warnColor(), "p\xC2\xB7q = %+.4f  < 0: %s", d,
                            s.path == Path::Shortest ? "shortest arc uses -q"
                                                     : "long way round (as given)");
     } else {
-        ImGui::TextColored(okColor(), "p\xC2\xB7q = %+.4f  \xE2\x89\xA5 0: q is on the short arc", d);
+        panelTextColored(okColor(), "p\xC2\xB7q = %+.4f  \xE2\x89\xA5 0: q is on the short arc", d);
     }
 }
 
@@ -238,7 +238,7 @@ void methodsSection(SceneState& s, UiState& ui) {
             ImGui::EndCombo();
         }
     }
-    if (s.methods.empty()) ImGui::TextColored(warnColor(), "no method shown: the object uses SLERP");
+    if (s.methods.empty()) panelTextColored(warnColor(), "no method shown: the object uses SLERP");
 }
 
 // ---- view, classroom and file --------------------------------------------------------------
@@ -255,7 +255,7 @@ void classroomSection(SceneState& s, UiState& ui) {
         s.uiScale = scale;
     }
     // The theme: a radio button each, wrapping as the panel narrows.
-    ImGui::TextUnformatted("theme:");
+    panelTextUnformatted("theme:");
     int theme = int(s.theme);
     for (const auto& [name, value] : kThemeNames) {
         sameLineIfFits(checkboxWidth(name));
@@ -274,7 +274,7 @@ void classroomSection(SceneState& s, UiState& ui) {
     sameLineIfFits(buttonWidth("screenshot (S)"));
     if (ImGui::Button("screenshot (S)")) ui.requestScreenshot = true;
     int graph = int(s.graphMode);
-    ImGui::TextUnformatted("graph:");
+    panelTextUnformatted("graph:");
     sameLineIfFits(checkboxWidth("\xCF\x89"));
     ImGui::RadioButton("\xCF\x89", &graph, int(GraphMode::Omega));
     sameLineIfFits(checkboxWidth("progress"));
@@ -287,7 +287,7 @@ void classroomSection(SceneState& s, UiState& ui) {
                           "line), NLERP's an S-curve. Two keys only.");
     s.graphMode = GraphMode(graph);
     // The views, a checkbox each (viewNames()'s main ones, the --views names).
-    ImGui::TextUnformatted("views:");
+    panelTextUnformatted("views:");
     for (const ViewName& n : viewNames()) {
         if (n.kind != ViewName::Main) continue;
         bool on = s.views.*n.member && (!n.alsoMember || s.views.*n.alsoMember);
@@ -381,7 +381,7 @@ void presetsSection(SceneState& s, UiState& ui) {
     }
     if (ui.lastPreset >= 0) {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextColored(warnColor(), "%s", presetHint(ui.lastPreset));
+        panelTextColored(warnColor(), "%s", presetHint(ui.lastPreset));
         ImGui::PopTextWrapPos();
     }
 }
@@ -573,7 +573,7 @@ void drawToast(UiState& ui, const FrameLayout& lay) {
     const RectPx& room = lay.scene;
     const ImVec2 pad = ImGui::GetStyle().WindowPadding;
     const float maxTextW = std::max(0.9f * room.width() - 2.0f * pad.x, 1.0f);
-    const ImVec2 text = ImGui::CalcTextSize(ui.toast.c_str(), nullptr, false, maxTextW);
+    const ImVec2 text = panelTextSize(ui.toast.c_str(), maxTextW);
     const ImVec2 size(text.x + 2.0f * pad.x, text.y + 2.0f * pad.y);
     const float top =
         std::max(room.y0, lay.slide.empty() ? room.y0 : lay.slide.y1) + 8.0f * lay.pxScale;
@@ -585,7 +585,7 @@ void drawToast(UiState& ui, const FrameLayout& lay) {
                                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
     if (ImGui::Begin("##toast", nullptr, flags)) {
         ImGui::PushTextWrapPos(pad.x + maxTextW);
-        ImGui::TextColored(ui.toastIsError ? errorColor() : ImGui::GetStyleColorVec4(ImGuiCol_Text),
+        panelTextColored(ui.toastIsError ? errorColor() : ImGui::GetStyleColorVec4(ImGuiCol_Text),
                            "%s", ui.toast.c_str());
         ImGui::PopTextWrapPos();
         noteRect(ui, "toast");
@@ -613,7 +613,7 @@ void drawPanels(SceneState& s, UiState& ui) {
             const float wrapW = ImGui::GetContentRegionAvail().x;
             const ImGuiStyle& st = ImGui::GetStyle();
             const float statusH = ui.status.empty() ? 0.0f
-                : ImGui::CalcTextSize(ui.status.c_str(), nullptr, false, wrapW).y + 2.0f * st.ItemSpacing.y + 1.0f;
+                : panelTextSize(ui.status.c_str(), wrapW).y + 2.0f * st.ItemSpacing.y + 1.0f;
             if (ImGui::BeginChild("sections", ImVec2(0.0f, -statusH))) {
                 ImGui::PushTextWrapPos(0.0f); // every text line wraps at the panel's edge
                 auto header = [&](const char* title, const char* name, bool open) {
@@ -633,7 +633,7 @@ void drawPanels(SceneState& s, UiState& ui) {
             if (!ui.status.empty()) {
                 ImGui::Separator();
                 ImGui::PushTextWrapPos(0.0f);
-                ImGui::TextColored(ui.statusIsError ? errorColor() : ImGui::GetStyleColorVec4(ImGuiCol_Text),
+                panelTextColored(ui.statusIsError ? errorColor() : ImGui::GetStyleColorVec4(ImGuiCol_Text),
                                    "%s", ui.status.c_str());
                 ImGui::PopTextWrapPos();
                 noteRect(ui, "status");

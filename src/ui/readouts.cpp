@@ -36,25 +36,25 @@ double speedInUnit(const SceneState& s, double omega) { return omega * speedUnit
 
 void twoKeyReadouts(const ReadoutNumbers& n, const SceneState& s) {
     const TwoKeyNumbers& t = *n.twoKey;
-    ImGui::Text("cos " OMEGA_UC " = p" CDOT "q = %+.4f%s", t.cosOmega, t.flipped ? "  (with -q: the short arc)" : "");
-    ImGui::Text(OMEGA_UC " = %.2f" DEG "   rotation " THETA " = 2" OMEGA_UC " = %.2f" DEG,
+    panelText("cos " OMEGA_UC " = p" CDOT "q = %+.4f%s", t.cosOmega, t.flipped ? "  (with -q: the short arc)" : "");
+    panelText(OMEGA_UC " = %.2f" DEG "   rotation " THETA " = 2" OMEGA_UC " = %.2f" DEG,
                 t.omega * kRadToDeg, 2.0 * t.omega * kRadToDeg);
     if (!t.sinOmegaZero) {
-        ImGui::Text("weights at h = %.3f:  sin((1-h)" OMEGA_UC ")/sin " OMEGA_UC " = %.4f,  sin(h" OMEGA_UC
+        panelText("weights at h = %.3f:  sin((1-h)" OMEGA_UC ")/sin " OMEGA_UC " = %.4f,  sin(h" OMEGA_UC
                     ")/sin " OMEGA_UC " = %.4f",
                     s.h, t.weightP, t.weightQ);
     } else {
-        ImGui::Text("sin weights at h = %.3f: sin " OMEGA_UC " = 0, limits (1-h, h) = (%.4f, %.4f)",
+        panelText("sin weights at h = %.3f: sin " OMEGA_UC " = 0, limits (1-h, h) = (%.4f, %.4f)",
                     s.h, t.weightP, t.weightQ);
     }
     // One wrapped line: the sphere view is S^2 (a body axis's tip), where q v q* with |q| < 1
     // scales v by |q|^2.
     ImGui::PushStyleColor(ImGuiCol_Text, methodImColor(Method::Lerp));
     if (t.rawLerpNorm < 0.999)
-        ImGui::TextWrapped("|raw LERP(h)| = %.4f: not unit (it cuts through S^3); its trace lies at radius "
+        panelTextWrapped("|raw LERP(h)| = %.4f: not unit (it cuts through S^3); its trace lies at radius "
                            "|q|^2 = %.4f", t.rawLerpNorm, t.rawLerpNorm * t.rawLerpNorm);
     else
-        ImGui::Text("|raw LERP(h)| = %.4f", t.rawLerpNorm);
+        panelText("|raw LERP(h)| = %.4f", t.rawLerpNorm);
     ImGui::PopStyleColor();
 }
 
@@ -77,9 +77,9 @@ void fittedTable(const char* id, const std::vector<std::string>& headers, const 
     }
     auto cell = [](const TextCell& t) {
         if (t.color)
-            ImGui::TextColored(*t.color, "%s", t.text.c_str());
+            panelTextColored(*t.color, "%s", t.text.c_str());
         else
-            ImGui::TextUnformatted(t.text.c_str());
+            panelTextUnformatted(t.text.c_str());
         if (!t.tooltip.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", t.tooltip.c_str());
     };
     if (need <= ImGui::GetContentRegionAvail().x) {
@@ -154,13 +154,13 @@ void methodsTable(const ReadoutNumbers& n, const SceneState& s) {
     }
     fittedTable("methods", headers, rows);
     if (two) {
-        ImGui::TextDisabled(OMEGA_LC " in %s", speedUnit(s).name);
+        panelTextDisabled(OMEGA_LC " in %s", speedUnit(s).name);
         const auto has = [&](Method m) {
             return std::any_of(n.methods.begin(), n.methods.end(), [m](const MethodNumbers& x) { return x.method == m; });
         };
         ImGui::PushTextWrapPos(0.0f);
         if (has(Method::Slerp) && has(Method::Nlerp))
-            ImGui::TextDisabled("SLERP and NLERP run on the same great circle (\xCE\xBA = 1), NLERP at a "
+            panelTextDisabled("SLERP and NLERP run on the same great circle (\xCE\xBA = 1), NLERP at a "
                                 "speed that changes with h; raw LERP's chord is straight (\xCE\xBA = 0).");
         ImGui::PopTextWrapPos();
     }
@@ -168,9 +168,9 @@ void methodsTable(const ReadoutNumbers& n, const SceneState& s) {
 
 void sequenceReadouts(const SceneState& s) {
     const SegmentAt seg = segmentAt(s.sequence.keys, s.h);
-    ImGui::Text("%d keys, t = %.3f s: segment %d-%d, local h = %.3f", int(s.sequence.keys.size()),
+    panelText("%d keys, t = %.3f s: segment %d-%d, local h = %.3f", int(s.sequence.keys.size()),
                 s.h, seg.index, seg.index + 1, seg.h);
-    ImGui::Text("%s%s", s.sequenceKind == SequenceMethod::Squad ? "SQUAD (C1 through the keys)" : "piecewise",
+    panelText("%s%s", s.sequenceKind == SequenceMethod::Squad ? "SQUAD (C1 through the keys)" : "piecewise",
                 s.signAlign ? ", keys sign-aligned" : "");
 }
 
@@ -193,21 +193,21 @@ void equivalenceSummary(const ReadoutNumbers& n) {
     ImGui::Spacing();
     ImGui::PushTextWrapPos(0.0f);
     if (agree == 5)
-        ImGui::TextColored(okColor(), "all five lecture forms agree with SLERP here");
+        panelTextColored(okColor(), "all five lecture forms agree with SLERP here");
     else
-        ImGui::TextColored(warnColor(), "%d of the five forms agree with SLERP%s (see Equivalence)", agree,
+        panelTextColored(warnColor(), "%d of the five forms agree with SLERP%s (see Equivalence)", agree,
                            r.form5.agrees() ? "" : form5CauseShort(r.form5.verdict));
     ImGui::PopTextWrapPos();
 }
 
 void equivalenceTab(const ReadoutNumbers& n, const SceneState& s) {
     if (!s.isTwoKey()) {
-        ImGui::TextWrapped("The equivalence of the five forms is about two keys p and q: load a "
+        panelTextWrapped("The equivalence of the five forms is about two keys p and q: load a "
                            "two-key preset (1-9).");
         return;
     }
     const EquivalenceReport& r = *n.equivalence;
-    ImGui::TextWrapped("Max over h of the S^3 angle to a long-double great-circle SLERP (%d steps):",
+    panelTextWrapped("Max over h of the S^3 angle to a long-double great-circle SLERP (%d steps):",
                        r.steps);
     std::vector<std::vector<TextCell>> rows;
     auto row = [&](Method m, double residual, const char* label) {
@@ -222,32 +222,32 @@ void equivalenceTab(const ReadoutNumbers& n, const SceneState& s) {
     row(Method::Slerp, r.sinFormulaResidual, "sin formula");
     fittedTable("equiv", {"expression", "max residual", ""}, rows);
     ImGui::PushTextWrapPos(0.0f);
-    ImGui::Text("sin formula: max ||Slerp(h)| - 1| = %.1e: for unit keys it is unit already "
+    panelText("sin formula: max ||Slerp(h)| - 1| = %.1e: for unit keys it is unit already "
                 "(rounding only); only non-unit keys would need normalising.",
                 r.sinFormulaNormError);
-    ImGui::Text("NLERP re-timed (NLERP at a corrected h): up to %.4f rad from SLERP (NLERP: %.4f): the "
+    panelText("NLERP re-timed (NLERP at a corrected h): up to %.4f rad from SLERP (NLERP: %.4f): the "
                 "path was right, only the timing was wrong.",
                 r.nlerpRetimedResidual, r.nlerpResidual);
-    ImGui::Text("symmetry: max |Slerp(p,q,h) - Slerp(q,p,1-h)| = %.2e", r.symmetryResidual);
+    panelText("symmetry: max |Slerp(p,q,h) - Slerp(q,p,1-h)| = %.2e", r.symmetryResidual);
     if (dot4(s.p(), s.q()) < 0.0 && s.path == Path::Shortest)
-        ImGui::TextDisabled("(p.q < 0: each side flips its second key, so the two sides differ by -1: "
+        panelTextDisabled("(p.q < 0: each side flips its second key, so the two sides differ by -1: "
                             "the same rotation)");
     // Form 5's exact condition (core/measures.hpp), with q' = q after the path choice.
-    ImGui::Text("form 5 is SLERP iff log p || log q' and |log p - log q'| <= \xCF\x80:");
-    ImGui::Text("  |log p x log q'| = %.2e, |log p - log q'| = %.4f (\xCF\x80 = 3.1416), |pq - qp| = %.2e",
+    panelText("form 5 is SLERP iff log p || log q' and |log p - log q'| <= \xCF\x80:");
+    panelText("  |log p x log q'| = %.2e, |log p - log q'| = %.4f (\xCF\x80 = 3.1416), |pq - qp| = %.2e",
                 r.form5.logCross, r.form5.logDistance, r.commutatorNorm);
-    ImGui::TextColored(r.form5.agrees() ? okColor() : warnColor(), "%s.", form5VerdictText(r.form5.verdict));
+    panelTextColored(r.form5.agrees() ? okColor() : warnColor(), "%s.", form5VerdictText(r.form5.verdict));
     if (!r.form5.agrees())
-        ImGui::Text("What shows it (its speed may be constant): its path is up to %.3f rad from SLERP's, "
+        panelText("What shows it (its speed may be constant): its path is up to %.3f rad from SLERP's, "
                     "curvature on S^3 at h = 1/2: %.3f (SLERP: 1).",
                     r.formResidual[4], r.form5CurvatureMid);
     ImGui::PopTextWrapPos();
-    ImGui::TextDisabled("agrees: residual < %.0e (double rounding through exp/log ~1e-15)",
+    panelTextDisabled("agrees: residual < %.0e (double rounding through exp/log ~1e-15)",
                         kEquivalenceTolerance);
 }
 
 void homeworkTab(const ReadoutNumbers& n, SceneState& s, UiState& ui) {
-    ImGui::TextWrapped("Homework: for r = (cos(" THETA "/2), u sin(" THETA "/2)), show that r^h = (cos(h" THETA
+    panelTextWrapped("Homework: for r = (cos(" THETA "/2), u sin(" THETA "/2)), show that r^h = (cos(h" THETA
                        "/2), u sin(h" THETA "/2)), and that SLERP = p (p^-1 q)^h. Compare with exp(h log r).");
     fitField("axis u", 9.0f);
     ImGui::InputScalarN("axis u", ImGuiDataType_Double, ui.hwAxis, 3, nullptr, nullptr, "%.3f");
@@ -266,29 +266,29 @@ void homeworkTab(const ReadoutNumbers& n, SceneState& s, UiState& ui) {
     const Vec3d axis(ui.hwAxis[0], ui.hwAxis[1], ui.hwAxis[2]);
     const double len = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
     if (!(len > 1e-12) || !std::isfinite(len) || !std::isfinite(ui.hwAngleDeg)) {
-        ImGui::TextColored(errorColor(), "the axis must be a non-zero vector");
+        panelTextColored(errorColor(), "the axis must be a non-zero vector");
         return;
     }
     const HomeworkNumbers hw = homeworkNumbers(fromAxisAngleDeg(axis, ui.hwAngleDeg), ui.hwH);
     const Quatd& r = hw.r;
-    ImGui::Text("r            = (%+.6f, %+.6f, %+.6f, %+.6f)", r.w, r.x, r.y, r.z);
-    ImGui::Text("exp(h log r) = (%+.6f, %+.6f, %+.6f, %+.6f)", hw.viaExp.w, hw.viaExp.x, hw.viaExp.y, hw.viaExp.z);
+    panelText("r            = (%+.6f, %+.6f, %+.6f, %+.6f)", r.w, r.x, r.y, r.z);
+    panelText("exp(h log r) = (%+.6f, %+.6f, %+.6f, %+.6f)", hw.viaExp.w, hw.viaExp.x, hw.viaExp.y, hw.viaExp.z);
     const bool shown = ui.homeworkAnswerShown || ui.teacherMode;
     if (!ui.teacherMode) {
         if (ImGui::Button(shown ? "hide answer" : "show answer")) ui.homeworkAnswerShown = !shown;
         noteRect(ui, "show answer");
     }
     if (!shown) return;
-    ImGui::Text("closed form  = (%+.6f, %+.6f, %+.6f, %+.6f)", hw.closedForm.w, hw.closedForm.x, hw.closedForm.y,
+    panelText("closed form  = (%+.6f, %+.6f, %+.6f, %+.6f)", hw.closedForm.w, hw.closedForm.x, hw.closedForm.y,
                 hw.closedForm.z);
-    ImGui::TextColored(hw.difference < 1e-12 ? okColor() : warnColor(), "|difference| = %.2e", hw.difference);
+    panelTextColored(hw.difference < 1e-12 ? okColor() : warnColor(), "|difference| = %.2e", hw.difference);
     if (s.isTwoKey()) {
         // The homework's answer: Slerp(p, q, h) = p r^h with r = p^-1 q.
         const Quatd& answer = n.homeworkAnswer;
         ImGui::Separator();
-        ImGui::Text("p (p^-1 q)^h at the scene's h = %.3f: (%+.4f, %+.4f, %+.4f, %+.4f)", s.h,
+        panelText("p (p^-1 q)^h at the scene's h = %.3f: (%+.4f, %+.4f, %+.4f, %+.4f)", s.h,
                     answer.w, answer.x, answer.y, answer.z);
-        ImGui::Text("vs the sin formula: |difference| = %.2e", n.homeworkAnswerDifference);
+        panelText("vs the sin formula: |difference| = %.2e", n.homeworkAnswerDifference);
     }
 }
 

@@ -7,26 +7,38 @@
 
 #include <imgui.h>
 
+#include <functional>
 #include <string>
+#include <string_view>
 
 namespace slerpviz::uidetail {
 
-inline ImVec4 toImVec4(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a); }
+inline ImVec4 toImVec4(const glm::vec4& c) {
+    return ImVec4(c.r, c.g, c.b, c.a);
+}
 
 // The theme the panels are drawn in: drawPanels() sets it from the scene each frame, as ImGui's
 // style (applyUiStyle) is set for it; the colours below follow it.
 Theme panelTheme();
 void setPanelTheme(Theme t);
 
-inline ImVec4 methodImColor(Method m) { return toImVec4(methodColor(m, panelTheme())); }
+inline ImVec4 methodImColor(Method m) {
+    return toImVec4(methodColor(m, panelTheme()));
+}
 
 inline constexpr double kRadToDeg = 180.0 / M_PI;
 inline constexpr double kDegToRad = M_PI / 180.0;
 
 // Colours of notes in the panels, readable on the theme's panels (render/palette.hpp).
-inline ImVec4 errorColor() { return toImVec4(themePalette(panelTheme()).error); }
-inline ImVec4 warnColor() { return toImVec4(themePalette(panelTheme()).warn); }
-inline ImVec4 okColor() { return toImVec4(themePalette(panelTheme()).ok); }
+inline ImVec4 errorColor() {
+    return toImVec4(themePalette(panelTheme()).error);
+}
+inline ImVec4 warnColor() {
+    return toImVec4(themePalette(panelTheme()).warn);
+}
+inline ImVec4 okColor() {
+    return toImVec4(themePalette(panelTheme()).ok);
+}
 
 void drawReadoutsWindow(SceneState& s, UiState& ui, const RectPx& r);
 
@@ -37,13 +49,32 @@ void noteRect(UiState& ui, const std::string& name);
 
 // Narrow panels (large UI scales, small windows): rows of widgets wrap instead of running past
 // the panel's edge, and a field leaves room for its label.
-float labelWidth(const char* label);    // the visible part (up to "##") and its spacing; 0 if none
+float labelWidth(const char* label); // the visible part (up to "##") and its spacing; 0 if none
 float buttonWidth(const char* label);
 float checkboxWidth(const char* label); // also radio buttons
 // SameLine() when an item itemWidth wide still fits on the line, else the item starts a new one.
 void sameLineIfFits(float itemWidth);
 // SetNextItemWidth so that the field and its label fill the line (the field at least minEm wide).
 void fitField(const char* label, float minEm = 4.0f);
+
+// Text in the panels, as ImGui::Text, TextColored, TextDisabled, TextWrapped and
+// TextUnformatted draw it, except where a line wraps (ImGui::PushTextWrapPos, TextWrapped): ImGui
+// 1.86 also breaks a line after '.', ',', ';', '!', '?' and '"', and so splits a number at its
+// decimal point ("0." then "0000"); these break at blanks only, and split only a word wider than
+// the line (a path: after a '/' where they can).
+void panelText(const char* fmt, ...) IM_FMTARGS(1);
+void panelTextColored(const ImVec4& color, const char* fmt, ...) IM_FMTARGS(2);
+void panelTextDisabled(const char* fmt, ...) IM_FMTARGS(1);
+void panelTextWrapped(const char* fmt, ...) IM_FMTARGS(1);
+void panelTextUnformatted(const char* text);
+// The size of text as these draw it wrapped at wrapWidth (a window sized to its text).
+ImVec2 panelTextSize(const char* text, float wrapWidth);
+// Where breaking at blanks ends text's lines within `width` pixels: text with a '\n' for each
+// break (in place of the blank, or inserted where a word wider than the line is split). Measured by
+// `widthOf` (ImGui::CalcTextSize in the panels; a parameter so that the rule is tested without a
+// font).
+std::string breakAtBlanks(std::string_view text, float width,
+                          const std::function<float(std::string_view)>& widthOf);
 
 // key_editor.cpp: the editor of key `key` in ui.editMode; name prefixes its widget rects
 // ("p axis", "key raw", ...). Returns true when the key changed.
