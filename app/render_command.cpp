@@ -613,8 +613,8 @@ int renderFrames(const CLI::App& app, RenderPlan& plan, Session& s) {
     } else {
         Progress progress(kCmd, frames, progressShown(plan.o.showProgress));
         const SceneState& scene = plan.scene;
-        const double t0 = scene.isTwoKey() ? 0.0 : scene.tMin();
-        const double t1 = scene.isTwoKey() ? 1.0 : scene.tMax();
+        double t0 = 0.0, t1 = 1.0; // the range playback runs over, extrapolation's too
+        hRange(scene, t0, t1);
         const double hOne = scene.h;
         auto hAt = [&](int i) {
             return frames == 1 ? hOne : t0 + (t1 - t0) * double(i) / double(frames - 1);

@@ -210,11 +210,12 @@ TEST_F(RenderCli, SequenceFramesAreTheSingleImagesOfTheirH) {
     struct Case {
         std::string name, flags, env;
     };
-    // Under ASan, LeakSanitizer's own tracer dies (SIGSEGV in the tracer, "Tracer caught signal
-    // 11", exit 134) at the end of the OSMesa sequence with panels when this test process spawns
-    // it; the same command from a shell or Python exits 0 with no leak. Not understood yet: leak
-    // detection is off for that one child (every comparison below still runs); OSMesa's leaks stay
-    // checked in-process by render_gl_osmesa.
+    // Under ASan, LeakSanitizer's own tracer died (SIGSEGV in the tracer, "Tracer caught signal
+    // 11", exit 134) at the end of the OSMesa sequence with panels when this test process spawned
+    // it. Since explained: GCC 12's __tls_get_addr interceptor misreads a dynamic TLS block now
+    // and then, which the asan preset's intercept_tls_get_addr=0 prevents (README, Testing). Leak
+    // detection stays off for that one child (every comparison below still runs): the asan tree
+    // is built without OSMesa, so it would not be run there to show the flag's effect.
     std::vector<Case> cases = {{"a", "--no-ui --encode-threads 1", ""},
                                {"b", "--no-ui --encode-threads 2", ""},
                                {"c", "--backend egl --encode-threads 1", ""}};
@@ -247,6 +248,22 @@ TEST_F(RenderCli, SequenceFramesAreTheSingleImagesOfTheirH) {
             std::snprintf(frame, sizeof frame, "%s_%02d.png", c.name.c_str(), i);
             EXPECT_TRUE(slurp(dir / frame) == slurp(dir / one)) << c.flags << ": frame " << i << " (h " << h << ")";
         }
+    }
+}
+
+// Extrapolating, the frames run over the whole h range as playback does, [-0.5, 1.5]: the first
+// and last are the single images at h = -0.5 and 1.5 (both extrapolating, as the sequence is).
+TEST_F(RenderCli, ExtrapolatingFramesSpanTheWholeHRange) {
+    requireGl();
+    const std::string base = "--size 320x200 --msaa 0 --no-ui ";
+    const CliRun seq = render(base + "--h 1.25 --frames 3 --out " + out("x_{}.png"));
+    ASSERT_EQ(seq.code, 0) << seq.err;
+    for (const auto& [frame, h] : {std::pair{0, "-0.5"}, std::pair{2, "1.5"}}) {
+        const std::string one = "x_one_" + std::to_string(frame) + ".png";
+        const CliRun single = render(base + "--h " + h + " --out " + out(one));
+        ASSERT_EQ(single.code, 0) << single.err;
+        EXPECT_TRUE(slurp(dir / ("x_" + std::to_string(frame) + ".png")) == slurp(dir / one))
+            << "frame " << frame << " is not the image at h = " << h;
     }
 }
 
