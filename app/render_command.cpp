@@ -311,7 +311,7 @@ void addRenderFlags(CLI::App& app, RenderOptions& o) {
     app.add_flag("--progress", o.showProgress,
                  "frames done, frames a second and the time left on stderr, also when "
                  "it is not a terminal (on a terminal they are shown unless --quiet)");
-    app.add_option("--ticks", o.ticks, "equal-h tick marks on each trace (1 to 1000)");
+    app.add_option("--ticks", o.ticks, "equal-h tick marks on each trace (0 to 1000; 0: none)");
     app.add_option("--duration", o.duration,
                    "seconds for h from 0 to 1: graph in deg/s (0: rad per unit h)");
     app.add_option("--yaw", o.yaw, "camera yaw about +z, degrees");
@@ -398,8 +398,9 @@ int checkRenderFlags(const CLI::App& app, RenderPlan& plan) {
                     "--msaa " + std::to_string(o.msaa) + ": expected " + kMsaaList);
     if (app.count("--encode-threads") && (o.encodeThreads < 1 || o.encodeThreads > 64))
         return fail(kCmd, kExitUsage, "--encode-threads must be in 1..64");
-    if (app.count("--ticks") && (o.ticks < 1 || o.ticks > 1000))
-        return fail(kCmd, kExitUsage, "--ticks must be in 1..1000");
+    if (app.count("--ticks"))
+        if (const std::string e = checkTicks(o.ticks); !e.empty())
+            return fail(kCmd, kExitUsage, "--ticks " + e); // the scene file's rule
     if (o.deckPath.empty()) return -1;
     // A deck is its own lesson: the flags that would edit one scene do not apply to it.
     const char* lesson = lessonFlagGiven(app);

@@ -40,8 +40,9 @@ TickSpan tickSpan(const SceneState& s) {
 }
 
 std::vector<double> tickHValues(const SceneState& s) {
+    if (s.ticks <= 0) return {}; // no tick marks
     const TickSpan span = tickSpan(s);
-    return hValues(span.h0, span.h1, std::clamp(s.ticks, 1, 1000));
+    return hValues(span.h0, span.h1, std::min(s.ticks, kMaxTicks));
 }
 
 std::optional<SceneState> referenceScene(const SceneState& s, const char** name) {

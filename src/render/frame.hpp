@@ -85,7 +85,7 @@ struct MethodTrace {
     Method method = Method::Slerp;
     glm::vec4 color{1.0f};
     std::vector<glm::vec3> path;    // kTraceSteps + 1 points
-    std::vector<double> tickH;      // ticks + 1 values of h (time for sequences), equal steps
+    std::vector<double> tickH;      // ticks + 1 values of h (time for sequences), equal steps; none for ticks 0
     std::vector<glm::vec3> ticks;   // axis tip at each tickH
     glm::vec3 current{0.0f};        // axis tip at the current h
 };

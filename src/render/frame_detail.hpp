@@ -36,7 +36,7 @@ struct TickSpan {
 TickSpan tickSpan(const SceneState& s);
 
 // The h of each tick, on the S^2 traces and on the S^3 view alike: s.ticks equal steps over
-// tickSpan, both ends included; 1 to 1000 steps (a scene's 0 still draws the two ends).
+// tickSpan, both ends included; up to 1000 steps; none for 0 (the scene's "no tick marks").
 std::vector<double> tickHValues(const SceneState& s);
 
 // What is drawn thin and dashed beside the scene's own curves, as a scene for SLERP: under SQUAD

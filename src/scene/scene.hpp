@@ -136,6 +136,7 @@ struct SceneState {
 void hRange(const SceneState& s, double& hMin, double& hMax);
 
 inline constexpr int kMaxStrip = 12, kMaxStripRows = 4;
+inline constexpr int kMaxTicks = 1000; // tick marks a trace (0: none)
 
 // A SQUAD sequence: more than two keys and sequenceKind Squad.
 bool isSquad(const SceneState& s);

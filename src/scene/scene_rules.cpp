@@ -52,7 +52,8 @@ std::string checkPlaySpeed(double s) {
 }
 
 std::string checkTicks(long long n) {
-    if (n < 0 || n > 1000) return "must be an integer from 0 to 1000 (got " + std::to_string(n) + ")";
+    if (n < 0 || n > kMaxTicks)
+        return "must be an integer from 0 to " + std::to_string(kMaxTicks) + " (got " + std::to_string(n) + ")";
     return {};
 }
 

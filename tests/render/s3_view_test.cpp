@@ -55,6 +55,25 @@ TEST(S3View, SlerpAndNlerpTicksShareTheUnitCircleAndOnlyNlerpsBunch) {
     EXPECT_LT(glm::length(f.s3.ticks[0].back() - f.s3.ticks[1].back()), 1e-5f);
 }
 
+// ticks: 0 is "no tick marks" (the scene file's and --ticks' 0), on S^2 and S^3 alike; 1 marks
+// the two ends. Before, 0 was drawn as 1.
+TEST(S3View, ZeroTicksDrawNoTickMarks) {
+    SceneState s = s3Scene({Method::Slerp, Method::Nlerp});
+    s.views.sphere = true; // the S^2 traces beside the S^3 view
+    for (const int ticks : {0, 1, 7}) {
+        s.ticks = ticks;
+        const FrameData f = buildFrame(s, 1280, 720);
+        const size_t want = ticks == 0 ? 0 : size_t(ticks) + 1;
+        ASSERT_EQ(f.traces.size(), 2u);
+        ASSERT_EQ(f.s3.ticks.size(), 2u);
+        for (size_t m = 0; m < 2; ++m) {
+            EXPECT_EQ(f.traces[m].ticks.size(), want) << "ticks " << ticks;
+            EXPECT_EQ(f.traces[m].tickH.size(), want) << "ticks " << ticks;
+            EXPECT_EQ(f.s3.ticks[m].size(), want) << "ticks " << ticks; // all in view here
+        }
+    }
+}
+
 TEST(S3View, RawLerpIsTheChordInsideAndSaysSo) {
     const SceneState s = s3Scene({Method::Lerp});
     const FrameData f = buildFrame(s, 1280, 720);
