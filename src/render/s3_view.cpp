@@ -66,6 +66,9 @@ struct S3Build {
     S3Frame<double> home;
     S3Projector proj;
     std::vector<Method> shown;
+    // The points' labels, emitted together by addS3Labels (the basis's first): a basis label
+    // that would touch a key's is left out.
+    std::vector<TextItem> basisLabels, keyLabels;
 };
 
 // Whether the layout has a room for the view; if so, the view's room and camera.
@@ -89,7 +92,9 @@ S3Build startS3Build(FrameData& f, const SceneState& s, const FrameLayout& lay) 
             home,
             {rotatedFrame(home, normalisedRotation(s.s3View.rotation)),
              std::min(double(kS3FarRadius), 0.8 * s.s3View.camera.distance)},
-            shownMethods(s)};
+            shownMethods(s),
+            {},
+            {}};
 }
 
 // What the paths are seen against: the unit sphere (the image of the great 2-sphere orthogonal
@@ -136,13 +141,37 @@ std::vector<Marker> addS3Paths(S3Build& b) {
 }
 
 // A point's label just outside it (away from the origin), when that falls inside the room.
-void addS3Label(const S3Build& b, const glm::vec3& at, const std::string& text,
-                const glm::vec4& color, float px) {
+void addS3Label(const S3Build& b, std::vector<TextItem>& labels, const glm::vec3& at,
+                const std::string& text, const glm::vec4& color, float px) {
     const float r = glm::length(at);
     const glm::vec3 out = r > 1e-3f ? at * (1.0f + 0.13f / r) : at + glm::vec3(0, 0, 0.13f);
     const glm::vec3 pix = projectToPixel(b.f.s3.camera, out);
     if (b.lay.s3.contains(glm::vec2(pix.x, pix.y)))
-        b.f.overlay.texts.push_back({text, {pix.x, pix.y}, color, px, TextAlign::Center});
+        labels.push_back({text, {pix.x, pix.y}, color, px, TextAlign::Center});
+}
+
+// Whether two centred labels' boxes come closer than a fifth of their size: widths by the
+// layout's estimate of DejaVu Sans (~0.55 em a character; U+2212, three bytes, is one).
+bool labelsTouch(const TextItem& a, const TextItem& b) {
+    const auto halfWidth = [](const TextItem& t) {
+        const auto chars = std::count_if(t.text.begin(), t.text.end(), [](char c) {
+            return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+        });
+        return 0.5f * 0.55f * t.sizePx * float(chars);
+    };
+    const float gap = 0.2f * std::max(a.sizePx, b.sizePx);
+    return std::abs(a.pos.x - b.pos.x) < halfWidth(a) + halfWidth(b) + gap &&
+           std::abs(a.pos.y - b.pos.y) < 0.5f * (a.sizePx + b.sizePx) + gap;
+}
+
+// The labels, the basis's first (as before the keys were labelled over them); a basis label
+// that would touch a key's is left out, its dim dot stays.
+void addS3Labels(S3Build& b) {
+    for (const TextItem& t : b.basisLabels)
+        if (std::none_of(b.keyLabels.begin(), b.keyLabels.end(),
+                         [&](const TextItem& k) { return labelsTouch(t, k); }))
+            b.f.overlay.texts.push_back(t);
+    b.f.overlay.texts.insert(b.f.overlay.texts.end(), b.keyLabels.begin(), b.keyLabels.end());
 }
 
 // Whether a key or its negative is at x: its label wins over the basis's.
@@ -163,7 +192,8 @@ void addS3Basis(S3Build& b) {
         for (double sign : {1.0, -1.0})
             if (const auto y = isKeyOrNegative(b.s, e) ? std::nullopt : b.proj.at(e * sign)) {
                 b.f.s3.markers.push_back({*y, b.pal.dimText, 5.0f * b.f.pxScale, false});
-                addS3Label(b, *y, std::string(sign < 0 ? "\xE2\x88\x92" : "") + name, b.pal.dimText,
+                addS3Label(b, b.basisLabels, *y, std::string(sign < 0 ? "\xE2\x88\x92" : "") + name,
+                           b.pal.dimText,
                            dimPx); // U+2212 minus
             }
 }
@@ -193,12 +223,12 @@ void addS3Keys(S3Build& b) {
         const Quatd& k = s.sequence.keys[i].q;
         if (const auto y = b.proj.at(k)) {
             b.f.s3.markers.push_back({*y, b.pal.keyLabel, 9.0f * b.f.pxScale, true});
-            addS3Label(b, *y, name, b.pal.keyLabel, keyPx);
+            addS3Label(b, b.keyLabels, *y, name, b.pal.keyLabel, keyPx);
         }
         if (const auto y = b.proj.at(-k)) {
             b.f.s3.markers.push_back({*y, b.pal.keyLabel, 7.0f * b.f.pxScale, false});
             if (s.sequence.keys.size() <= 8)
-                addS3Label(b, *y, "\xE2\x88\x92" + name, b.pal.keyLabel, keyPx);
+                addS3Label(b, b.keyLabels, *y, "\xE2\x88\x92" + name, b.pal.keyLabel, keyPx);
         }
     }
 }
@@ -278,6 +308,7 @@ void addS3View(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     addS3Basis(b);
     addS3Antipodes(b);
     addS3Keys(b);
+    addS3Labels(b);
     f.s3.markers.insert(f.s3.markers.end(), current.begin(), current.end()); // on top of the ticks
     addS3Title(b);
     addS3FootNotes(b);

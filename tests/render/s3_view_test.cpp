@@ -8,7 +8,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace slerpviz::test {
 namespace {
@@ -115,6 +117,50 @@ TEST(S3View, ItsRoomSitsBesideTheSceneAndNeverMeetsIt) {
         for (const glm::vec2& p : sphereOutlinePx(s3Camera(s, w, h), glm::vec3(0.0f), 1.0f))
             EXPECT_TRUE(l.s3.contains(p)) << w << "x" << h;
     }
+}
+
+// A dim basis label (1, i, j, k and their negatives) never sits on a key's label (p, q, -p, -q):
+// over 300 turns of the view at classroom sizes and UI scales, no two such boxes meet (widths by
+// DejaVu Sans' ~0.55 em a character); and basis labels are still drawn where there is room.
+TEST(S3View, BasisLabelsNeverSitOnAKeysLabel) {
+    std::mt19937 rng(4242);
+    std::normal_distribution<double> g;
+    const std::string minus = "\xE2\x88\x92";
+    const auto isKey = [&](const std::string& t) {
+        return t == "p" || t == "q" || t == minus + "p" || t == minus + "q";
+    };
+    const auto chars = [](const std::string& t) {
+        return float(std::count_if(t.begin(), t.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+    };
+    int basisDrawn = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        SceneState s = s3Scene({Method::Slerp});
+        s.views.sphere = s.views.graph = s.views.readouts = s.views.controls = true;
+        s.showUi = trial % 2 == 0;
+        s.uiScale = trial % 3 == 0 ? 2.0 : 1.0;
+        const S3Frame<double> home = viewFrame(s);
+        s.s3View.rotation = planeRotation(home.pole, home.axes[trial % 3], 0.7 * g(rng))
+                                .then(planeRotation(home.axes[0], home.axes[1 + trial % 2], g(rng)));
+        const int w = trial % 2 ? 1024 : 1920, h = trial % 2 ? 768 : 1080;
+        const FrameData f = buildFrame(s, w, h);
+        if (!f.s3.visible) continue;
+        std::vector<TextItem> keys, basis;
+        for (const TextItem& t : f.overlay.texts) {
+            if (!f.s3.room.contains(t.pos)) continue;
+            if (isKey(t.text)) keys.push_back(t);
+            else if (chars(t.text) <= 2 && t.text.find_first_of("1ijk") != std::string::npos)
+                basis.push_back(t);
+        }
+        basisDrawn += int(basis.size());
+        for (const TextItem& b : basis)
+            for (const TextItem& k : keys) {
+                const bool meet = std::abs(b.pos.x - k.pos.x) < 0.275f * (b.sizePx * chars(b.text) + k.sizePx * chars(k.text)) &&
+                                  std::abs(b.pos.y - k.pos.y) < 0.5f * (b.sizePx + k.sizePx);
+                EXPECT_FALSE(meet) << "trial " << trial << ": \"" << b.text << "\" at (" << b.pos.x << ", " << b.pos.y
+                                   << ") on \"" << k.text << "\" at (" << k.pos.x << ", " << k.pos.y << ")";
+            }
+    }
+    EXPECT_GT(basisDrawn, 300) << "basis labels are drawn where there is room";
 }
 
 // The keys and their negatives land where the core's projection and the view's camera say.
