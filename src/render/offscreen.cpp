@@ -30,21 +30,126 @@ GlObject renderbuffer(GLenum format, int w, int h, int samples) {
     return rb;
 }
 
+#ifndef __EMSCRIPTEN__
+// A multisampled texture (colour and depth alike, so that the two round a sample count the same
+// way, as framebuffer completeness wants).
+GlObject multisampledTexture(GLenum format, int w, int h, int samples) {
+    GlObject t = GlObject::create(GlKind::Texture);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, t.id());
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, format, w, h, GL_TRUE);
+    return t;
+}
+
+GlObject compileStage(GLenum stage, const std::string& body) {
+    GlObject sh(GlKind::Shader, glCreateShader(stage));
+    const char* texts[] = {kGlslHeader, body.c_str()};
+    glShaderSource(sh.id(), 2, texts, nullptr);
+    glCompileShader(sh.id());
+    GLint ok = 0;
+    glGetShaderiv(sh.id(), GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[1024] = {};
+        glGetShaderInfoLog(sh.id(), GLsizei(sizeof log), nullptr, log);
+        throw RenderError(std::string("the offscreen target's resolve shader failed to compile: ") + log);
+    }
+    return sh;
+}
+
+// One triangle over the viewport; each fragment the mean of its pixel's samples. The sum is
+// written out, sample by sample, with the count a constant: on llvmpipe a loop to a uniform
+// count made the 1080p resolve 37 ms instead of 23.
+GlObject resolveProgram(int samples) {
+    const std::string vert =
+        "void main() {\n"
+        "    gl_Position = vec4(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID & 2) * 2 - 1), 0.0, 1.0);\n"
+        "}\n";
+    std::string sum;
+    for (int i = 0; i < samples; ++i) sum += (i ? " + texelFetch(uColor, p, " : "texelFetch(uColor, p, ") + std::to_string(i) + ")";
+    const std::string frag = "uniform sampler2DMS uColor;\nout vec4 oColor;\nvoid main() {\n"
+                             "    ivec2 p = ivec2(gl_FragCoord.xy);\n    oColor = (" + sum + ") * (1.0 / " +
+                             std::to_string(samples) + ".0);\n}\n";
+    const GlObject v = compileStage(GL_VERTEX_SHADER, vert), f = compileStage(GL_FRAGMENT_SHADER, frag);
+    GlObject prog = GlObject::create(GlKind::Program);
+    glAttachShader(prog.id(), v.id());
+    glAttachShader(prog.id(), f.id());
+    glLinkProgram(prog.id());
+    GLint ok = 0;
+    glGetProgramiv(prog.id(), GL_LINK_STATUS, &ok);
+    if (!ok) throw RenderError("the offscreen target's resolve shader failed to link");
+    glDetachShader(prog.id(), v.id());
+    glDetachShader(prog.id(), f.id());
+    glUseProgram(prog.id());
+    glUniform1i(glGetUniformLocation(prog.id(), "uColor"), 0);
+    glUseProgram(0);
+    return prog;
+}
+
+// The state the resolve draw sets, put back as it was when it goes out of scope.
+class SavedDrawState {
+public:
+    SavedDrawState() {
+        glGetIntegerv(GL_CURRENT_PROGRAM, &program_);
+        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao_);
+        glGetIntegerv(GL_ACTIVE_TEXTURE, &activeTexture_);
+        glActiveTexture(GL_TEXTURE0);
+        glGetIntegerv(GL_TEXTURE_BINDING_2D_MULTISAMPLE, &texture_);
+        glGetIntegerv(GL_VIEWPORT, viewport_);
+        glGetBooleanv(GL_COLOR_WRITEMASK, colorMask_);
+        for (size_t i = 0; i < std::size(kCaps); ++i) enabled_[i] = glIsEnabled(kCaps[i]);
+    }
+    ~SavedDrawState() {
+        for (size_t i = 0; i < std::size(kCaps); ++i) (enabled_[i] ? glEnable : glDisable)(kCaps[i]);
+        glColorMask(colorMask_[0], colorMask_[1], colorMask_[2], colorMask_[3]);
+        glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
+        glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, GLuint(texture_));
+        glActiveTexture(GLenum(activeTexture_));
+        glBindVertexArray(GLuint(vao_));
+        glUseProgram(GLuint(program_));
+    }
+    SavedDrawState(const SavedDrawState&) = delete;
+    SavedDrawState& operator=(const SavedDrawState&) = delete;
+    static constexpr GLenum kCaps[] = {GL_BLEND, GL_DEPTH_TEST, GL_STENCIL_TEST, GL_SCISSOR_TEST, GL_CULL_FACE};
+
+private:
+    GLint program_ = 0, vao_ = 0, activeTexture_ = 0, texture_ = 0, viewport_[4] = {};
+    GLboolean colorMask_[4] = {}, enabled_[std::size(kCaps)] = {};
+};
+#endif
+
 } // namespace
 
 OffscreenTarget::OffscreenTarget(int width, int height, int samples)
     : width_(width), height_(height), samples_(samples) {
     GLint maxSamples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+#ifndef __EMSCRIPTEN__
+    GLint maxColor = 0, maxDepth = 0; // the multisampled textures' limits
+    glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &maxColor);
+    glGetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &maxDepth);
+    maxSamples = std::min({maxSamples, maxColor, maxDepth});
+#endif
     samples_ = std::clamp(samples_, 0, int(maxSamples));
     if (samples_ > 1) {
         msFbo_ = GlObject::create(GlKind::Framebuffer);
+        glBindFramebuffer(GL_FRAMEBUFFER, msFbo_.id());
+#ifdef __EMSCRIPTEN__
         msColor_ = renderbuffer(GL_RGBA8, width, height, samples_);
         msDepth_ = renderbuffer(kDepthFormat, width, height, samples_);
-        glBindFramebuffer(GL_FRAMEBUFFER, msFbo_.id());
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor_.id());
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msDepth_.id());
         checkComplete("multisampled", width_, height_);
+#else
+        msColor_ = multisampledTexture(GL_RGBA8, width, height, samples_);
+        GLint made = 0; // GL may give more samples than asked for: the resolve averages them all
+        glGetTexLevelParameteriv(GL_TEXTURE_2D_MULTISAMPLE, 0, GL_TEXTURE_SAMPLES, &made);
+        msDepth_ = multisampledTexture(kDepthFormat, width, height, samples_);
+        glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, msColor_.id(), 0);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE, msDepth_.id(), 0);
+        checkComplete("multisampled", width_, height_);
+        resolveProgram_ = resolveProgram(std::max(int(made), samples_));
+        resolveVao_ = GlObject::create(GlKind::VertexArray);
+#endif
     }
     fbo_ = GlObject::create(GlKind::Framebuffer);
     color_ = renderbuffer(GL_RGBA8, width, height, 0);
@@ -76,7 +181,18 @@ void OffscreenTarget::resolve() {
     if (samples_ > 1) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, msFbo_.id());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_.id());
+#ifdef __EMSCRIPTEN__
         glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+#else
+        const SavedDrawState saved;
+        for (const GLenum cap : SavedDrawState::kCaps) glDisable(cap);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glViewport(0, 0, width_, height_);
+        glUseProgram(resolveProgram_.id());
+        glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, msColor_.id()); // unit 0: SavedDrawState made it active
+        glBindVertexArray(resolveVao_.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+#endif
     }
     SLERPVIZ_GL_CHECK();
 }

@@ -17,3 +17,15 @@ add_executable(bench_render bench_render.cpp)
 pkg_check_modules(BDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 target_link_libraries(bench_render PRIVATE slerpviz_headless slerpviz_output slerpviz_render benchmark::benchmark PkgConfig::BDEFLATE
                       slerpviz_warnings)
+
+# The cold screenshot against bench_minimal_egl, CPU and wall time and peak memory, 9 pairs (see
+# cold_bench.py for --pairs, --more). Not part of `all`, never run by ctest.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_custom_target(bench_cold
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cold_bench.py --more $<TARGET_FILE:slerpviz> $<TARGET_FILE:bench_minimal_egl>
+    DEPENDS slerpviz bench_minimal_egl
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    USES_TERMINAL
+    COMMENT "cold slerpviz render against bench_minimal_egl")
+endif()
