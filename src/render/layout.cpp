@@ -85,18 +85,25 @@ float sceneRadius(const SceneState& s) {
     return std::sqrt(kGhostOut * kGhostOut + kGhostAside * kGhostAside) + kGhostScale * kModelRadius;
 }
 
+namespace {
+size_t codepoints(const std::string& text) {
+    size_t n = 0;
+    for (unsigned char c : text) n += (c & 0xc0) != 0x80;
+    return n;
+}
+} // namespace
+
+float estimatedTextWidthPx(const std::string& text, float px) {
+    return 0.55f * px * float(codepoints(text));
+}
+
 float fittedTextPx(float px, const std::string& text, float widthPx) {
-    size_t codepoints = 0;
-    for (unsigned char c : text) codepoints += (c & 0xc0) != 0x80;
-    return std::min(px, std::max(widthPx, 0.0f) / (0.55f * float(std::max<size_t>(codepoints, 12))));
+    const float atOnePx = estimatedTextWidthPx(text, 1.0f);
+    return std::min(px, std::max(widthPx, 0.0f) / std::max(atOnePx, 0.55f * 12.0f));
 }
 
 std::vector<std::string> wrappedLines(const std::string& text, float px, float widthPx) {
-    auto width = [&](const std::string& t) {
-        size_t codepoints = 0;
-        for (unsigned char c : t) codepoints += (c & 0xc0) != 0x80;
-        return 0.55f * px * float(codepoints);
-    };
+    auto width = [&](const std::string& t) { return estimatedTextWidthPx(t, px); };
     std::vector<std::string> lines;
     std::string cur;
     for (size_t a = 0; a < text.size();) {

@@ -82,8 +82,11 @@ inline constexpr float kS3NotePx = 13.0f;
 // The layout of s at that size: its UI scale, its panels (showUi and views), its graph, its
 // strip (SceneState::strip). Precondition: none (sizes below 1 count as 1).
 FrameLayout frameLayout(const SceneState& s, int width, int height);
-// The size, at most px, at which one line of text fits widthPx: DejaVu Sans averages ~0.55 em a
-// character (lines under 12 characters count as 12).
+// The width of one line of text at px, estimated: DejaVu Sans averages ~0.55 em a character (a
+// UTF-8 code point).
+float estimatedTextWidthPx(const std::string& text, float px);
+// The size, at most px, at which one line of text fits widthPx by that estimate (lines under 12
+// characters count as 12).
 float fittedTextPx(float px, const std::string& text, float widthPx);
 // text broken at spaces into lines that fit widthPx at px (same estimate); a word longer than
 // the width gets a line of its own.

@@ -151,14 +151,9 @@ void addS3Label(const S3Build& b, std::vector<TextItem>& labels, const glm::vec3
 }
 
 // Whether two centred labels' boxes come closer than a fifth of their size: widths by the
-// layout's estimate of DejaVu Sans (~0.55 em a character; U+2212, three bytes, is one).
+// layout's estimate (estimatedTextWidthPx).
 bool labelsTouch(const TextItem& a, const TextItem& b) {
-    const auto halfWidth = [](const TextItem& t) {
-        const auto chars = std::count_if(t.text.begin(), t.text.end(), [](char c) {
-            return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
-        });
-        return 0.5f * 0.55f * t.sizePx * float(chars);
-    };
+    const auto halfWidth = [](const TextItem& t) { return 0.5f * estimatedTextWidthPx(t.text, t.sizePx); };
     const float gap = 0.2f * std::max(a.sizePx, b.sizePx);
     return std::abs(a.pos.x - b.pos.x) < halfWidth(a) + halfWidth(b) + gap &&
            std::abs(a.pos.y - b.pos.y) < 0.5f * (a.sizePx + b.sizePx) + gap;
