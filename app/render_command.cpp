@@ -237,18 +237,17 @@ int renderVideo(Session& s, SceneState& scene, int width, int height, int frames
                 const std::string& webm, Progress& progress, Timing& timing) {
     OutputFile file(out);
     if (!file.ok()) return fail(kCmd, kExitCantCreate, file.error());
-    std::optional<OutputFile> scratch; // for a device or FIFO target: ffmpeg needs a seekable file
+    std::optional<ScratchFile> scratch; // for a device or FIFO target: ffmpeg needs a seekable file
     if (file.direct()) {
-        const char* tmp = std::getenv("TMPDIR");
-        scratch.emplace(std::string(tmp && *tmp ? tmp : "/tmp") + "/slerpviz-video-" +
-                        std::to_string(::getpid()));
+        scratch.emplace("slerpviz-video");
         if (!scratch->ok()) return fail(kCmd, kExitCantCreate, scratch->error());
     }
-    OutputFile& into = scratch ? *scratch : file;
-    const std::string encoded = std::filesystem::absolute(into.tempPath()).string();
+    const std::string encoded =
+        std::filesystem::absolute(scratch ? scratch->path() : file.tempPath()).string();
     const std::vector<std::string> args = ffmpegArgs(width, height, format, webm);
     ProgramPipe ffmpeg;
-    if (std::string e = ffmpeg.start(args, -1, into.descriptor()); !e.empty())
+    if (std::string e = ffmpeg.start(args, -1, scratch ? scratch->descriptor() : file.descriptor());
+        !e.empty())
         return fail(kCmd, kExitUnavailable, e);
     timing.toFfmpeg = true;
     Image img;
@@ -482,8 +481,8 @@ int buildLesson(const CLI::App& app, RenderPlan& plan) {
 int planOutputs(RenderPlan& plan) {
     const RenderOptions& o = plan.o;
     std::vector<std::string> inputs{o.scene.scenePath, plan.scene.modelPath, o.deckPath};
-    for (const DeckStep& step : plan.deck ? plan.deck->steps : std::vector<DeckStep>{})
-        inputs.push_back(step.scenePath);
+    if (plan.deck)
+        for (std::string& f : deckInputFiles(*plan.deck)) inputs.push_back(std::move(f));
     plan.firstNumber = plan.deck ? 1 : 0;
     plan.numberedFrames = o.frames > 0 && !plan.video;
     for (int i = 0; i < (plan.numberedFrames ? o.frames : 1); ++i) {

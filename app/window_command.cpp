@@ -90,7 +90,7 @@ int prepareLesson(const CLI::App& cli, WindowApp& app) {
     // A scripted run (--frames N: tests, screenshots) reads the saved settings but never writes
     // them, so that its --size is not every later window's size.
     app.scripted = o.frames > 0;
-    app.configDir = configDir();
+    app.configDir = configDir(&app.configProblem);
     if (auto w = loadWindowSettings(app.configDir)) {
         app.geometry = *w;
         if (w->editMode < kKeyEditModes) app.ui.editMode = KeyEditMode(w->editMode);
@@ -100,9 +100,20 @@ int prepareLesson(const CLI::App& cli, WindowApp& app) {
     app.scene.uiScale = app.geometry.uiScale;
     app.scene.theme = app.geometry.theme;
     if (int rc = buildScene(kCmd, cli, o.scene, app.scene, &app.ui.sceneRoom); rc >= 0) return rc;
+    // "save" writes back where the scene came from; any other existing file it asks about first.
+    if (!o.scene.scenePath.empty()) app.ui.scenePath = app.ui.sceneOrigin = o.scene.scenePath;
+    if (!app.scene.modelPath.empty()) app.ui.readOnlyInputs.push_back(app.scene.modelPath);
+    if (std::string e = outputClobbersInput(o.screenshotPath, {app.scene.modelPath}); !e.empty())
+        return fail(kCmd, kExitUsage, "--screenshot: " + e);
     if (!o.deckPath.empty()) {
         DeckLoad load = loadDeckFile(o.deckPath);
         if (!load.ok) return fail(kCmd, load.exitCode, load.error);
+        // Its steps' scene files and models: a screenshot never replaces one, nor does "save".
+        app.ui.readOnlyInputs = deckInputFiles(load.deck);
+        app.ui.readOnlyInputs.push_back(o.deckPath);
+        if (std::string e = outputClobbersInput(o.screenshotPath, app.ui.readOnlyInputs);
+            !e.empty())
+            return fail(kCmd, kExitUsage, "--screenshot: " + e);
         app.presenter.emplace(std::move(load.deck), o.autoSeconds);
         app.presenter->start(app.scene, app.ui, o.step);
     }

@@ -169,7 +169,8 @@ void saveSettings(WindowApp& app) {
     if (app.scene.theme != app.ui.sceneRoom.theme) app.geometry.theme = app.scene.theme;
     app.geometry.fullscreen = app.fullscreen;
     app.geometry.editMode = int(app.ui.editMode);
-    if (app.configDir.empty() || app.scripted) return;
+    if (app.scripted) return;
+    if (app.configDir.empty()) return note(kCmd, "window settings not saved: " + app.configProblem);
     if (std::string err = saveWindowSettings(app.configDir, app.geometry); !err.empty())
         note(kCmd, "window settings not saved: " + err);
     size_t iniSize = 0;

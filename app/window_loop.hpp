@@ -43,7 +43,8 @@ struct WindowApp {
     SceneState scene;
     UiState ui;
     std::optional<DeckPresenter> presenter;
-    std::string configDir;   // where the settings are saved; empty: nowhere
+    std::string configDir;   // where the settings are saved; empty: nowhere, and
+    std::string configProblem; // why (said when the window closes)
     WindowSettings geometry; // windowed position and size (kept while fullscreen), the room's
     bool scripted = false;   // --frames N: the saved settings are read, never written
 

@@ -2,6 +2,7 @@
 #include "window_settings.hpp"
 
 #include "io/files.hpp"
+#include "io/quote.hpp"
 #include "scene/scene_io.hpp"
 
 #include <nlohmann/json.hpp>
@@ -14,17 +15,34 @@
 
 namespace slerpviz {
 
-std::string configDir() {
+namespace {
+
+// An environment variable holding an absolute path; empty when unset, empty or relative.
+std::string absoluteEnv(const char* name) {
+    const char* v = std::getenv(name);
+    return v && v[0] == '/' ? std::string(v) : std::string();
+}
+
+} // namespace
+
+std::string configDir(std::string* problem) {
     std::filesystem::path dir;
-    if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x)
+    if (std::string x = absoluteEnv("XDG_CONFIG_HOME"); !x.empty())
         dir = std::filesystem::path(x) / "slerpviz";
-    else if (const char* h = std::getenv("HOME"); h && *h)
+    else if (std::string h = absoluteEnv("HOME"); !h.empty())
         dir = std::filesystem::path(h) / ".config" / "slerpviz";
-    else
+    if (dir.empty()) {
+        if (problem) *problem = "neither XDG_CONFIG_HOME nor HOME is an absolute path";
         return {};
+    }
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) return {};
+    if (ec || !std::filesystem::is_directory(dir)) {
+        if (problem)
+            *problem = "cannot make the folder " + shownPath(dir.string()) + " (" +
+                       (ec ? ec.message() : std::string("not a folder")) + ")";
+        return {};
+    }
     return dir.string();
 }
 
@@ -78,10 +96,10 @@ namespace {
 // ="/abs/path" (the two forms xdg-user-dirs writes; "$HOME" is the only variable it expands).
 std::string picturesDirFromUserDirs() {
     std::filesystem::path file;
-    const char* home = std::getenv("HOME");
-    if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x)
+    const std::string home = absoluteEnv("HOME");
+    if (std::string x = absoluteEnv("XDG_CONFIG_HOME"); !x.empty())
         file = std::filesystem::path(x) / "user-dirs.dirs";
-    else if (home && *home)
+    else if (!home.empty())
         file = std::filesystem::path(home) / ".config" / "user-dirs.dirs";
     else
         return {};
@@ -96,7 +114,7 @@ std::string picturesDirFromUserDirs() {
         if (end <= start + key.size() - 1) continue;
         std::string value = line.substr(start + key.size(), end - start - key.size());
         if (value.rfind("$HOME", 0) == 0) {
-            if (!home || !*home) return {};
+            if (home.empty()) return {};
             value = home + value.substr(5);
         }
         if (!value.empty() && value[0] == '/') return value;

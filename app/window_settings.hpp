@@ -28,9 +28,11 @@ struct WindowSettings {
     int editMode = 0;            // KeyEditMode as int
 };
 
-// The config directory (created when missing); empty when neither variable is set or it cannot
-// be created, in which case nothing is saved.
-std::string configDir();
+// The config directory (created when missing): $XDG_CONFIG_HOME/slerpviz, else
+// $HOME/.config/slerpviz; a relative value is ignored, as the XDG spec says. Empty when neither
+// gives one or it cannot be made, in which case nothing is saved and *problem (when given) says
+// why, for the note the window prints when it closes.
+std::string configDir(std::string* problem = nullptr);
 
 // Missing, unreadable or not a regular file: nullopt (defaults are used). Bad fields are
 // ignored one by one.

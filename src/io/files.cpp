@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cerrno>
 #include <climits>
 #include <csignal>
@@ -32,34 +33,38 @@ const char* kindOf(mode_t m) {
 InputFile readInputFile(const std::string& path, size_t maxBytes) {
     InputFile r;
     r.exitCode = 66;
-    // O_NONBLOCK: opening a FIFO with no writer would otherwise wait forever. It is refused below.
+    const std::string name = shownPath(path);
+    // O_NONBLOCK: opening a FIFO with no writer would otherwise wait forever (it is refused
+    // below), and it stays on for the reads: a "regular" file that blocks (/proc/kmsg, a tracing
+    // pipe) answers EAGAIN instead of holding the program.
     const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
     if (fd < 0) {
-        r.error = path + ": cannot open (" + std::strerror(errno) + ")";
+        r.error = name + ": cannot open (" + std::strerror(errno) + ")";
         return r;
     }
     struct stat st {};
     if (::fstat(fd, &st) != 0) {
-        r.error = path + ": cannot read (" + std::strerror(errno) + ")";
+        r.error = name + ": cannot read (" + std::strerror(errno) + ")";
         ::close(fd);
         return r;
     }
     if (!S_ISREG(st.st_mode)) {
-        r.error = path + ": is " + std::string(kindOf(st.st_mode)) + ", not a regular file";
+        r.error = name + ": is " + std::string(kindOf(st.st_mode)) + ", not a regular file";
         ::close(fd);
         return r;
     }
     if (size_t(st.st_size) > maxBytes) {
-        r.error = path + ": too large (" + std::to_string(st.st_size) + " bytes; at most " +
+        r.error = name + ": too large (" + std::to_string(st.st_size) + " bytes; at most " +
                   std::to_string(maxBytes) + ")";
         r.exitCode = 65;
         ::close(fd);
         return r;
     }
-    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
-    // Read to the end even if the size changed since fstat, but never past the cap.
+    // Read to the end even if the size changed since fstat, but never past the cap, and for at
+    // most kReadSeconds (a file that trickles, such as a kernel log with a writer).
     std::string bytes(size_t(st.st_size), '\0');
     size_t got = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kReadSeconds);
     for (;;) {
         if (got == bytes.size()) {
             if (bytes.size() > maxBytes) break;
@@ -67,17 +72,29 @@ InputFile readInputFile(const std::string& path, size_t maxBytes) {
         }
         const ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
         if (n < 0 && errno == EINTR) continue;
+        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+            r.error = name + ": reading it would wait for data (a kernel or device file, not a "
+                             "file with contents)";
+            ::close(fd);
+            return r;
+        }
         if (n < 0) {
-            r.error = path + ": read error (" + std::strerror(errno) + ")";
+            r.error = name + ": read error (" + std::strerror(errno) + ")";
             ::close(fd);
             return r;
         }
         if (n == 0) break;
         got += size_t(n);
+        if (std::chrono::steady_clock::now() > deadline) {
+            r.error = name + ": still reading after " + std::to_string(kReadSeconds) +
+                      " s; given up";
+            ::close(fd);
+            return r;
+        }
     }
     ::close(fd);
     if (got > maxBytes) {
-        r.error = path + ": too large (more than " + std::to_string(maxBytes) + " bytes)";
+        r.error = name + ": too large (more than " + std::to_string(maxBytes) + " bytes)";
         r.exitCode = 65;
         return r;
     }
@@ -148,6 +165,11 @@ void onInterrupt(int sig) {
 
 void installInterruptCleanup() {
     processUmask();
+    // A reader that goes away (EPIPE) and the file size limit (EFBIG, ulimit -f) become write
+    // errors, reported with 73 and cleaned up as any other, instead of a silent death that
+    // leaves a temporary. Children get the default back (ProgramPipe).
+    std::signal(SIGPIPE, SIG_IGN);
+    std::signal(SIGXFSZ, SIG_IGN);
     struct sigaction sa {};
     sa.sa_handler = onInterrupt;
     sigemptyset(&sa.sa_mask);

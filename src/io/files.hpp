@@ -13,6 +13,8 @@ namespace slerpviz {
 
 // Scene, settings and model files larger than this are refused (65): a lesson is kilobytes.
 inline constexpr size_t kMaxInputBytes = size_t(64) << 20;
+// ... and read for at most this long: a lesson is read in milliseconds, from any disk.
+inline constexpr int kReadSeconds = 10;
 
 struct InputFile {
     bool ok = false;
@@ -22,7 +24,9 @@ struct InputFile {
 };
 
 // Reads a whole regular file of at most maxBytes. Never blocks on a FIFO (opened non-blocking,
-// then refused), never reads a device: both are refused before any byte is read.
+// then refused), never reads a device: both are refused before any byte is read. A "regular"
+// file that would block (/proc/kmsg) is refused at its first empty read; a read that takes over
+// kReadSeconds is given up. Every file the program reads comes through here.
 InputFile readInputFile(const std::string& path, size_t maxBytes = kMaxInputBytes);
 
 // True when both names exist and are the same file (same device and inode: hard links and

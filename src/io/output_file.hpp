@@ -8,6 +8,13 @@
 // where the process may (root), its owner and group. A symbolic link at the target is followed:
 // the file it points to is replaced, the link stays. A hard-linked target gets a new inode: the
 // other names keep the old content (as editors that save atomically do).
+//
+// Links are followed as the kernel would (resolveOutputTarget): a name that is one of this
+// process's open descriptors (/dev/stdout, /dev/stderr, /dev/fd/N, /proc/self/fd/N) is written
+// through that descriptor, appending where it appends, as a shell's `>` to it would write; a
+// loop is refused (ELOOP); so is a link in a sticky world-writable folder (/tmp) owned by neither
+// the writer nor the folder's owner (the kernel's fs.protected_symlinks rule, which a link
+// resolved here in user space would otherwise escape).
 #pragma once
 
 #include <string>
@@ -67,9 +74,41 @@ private:
 // The whole of `bytes` through an OutputFile. Returns the error, empty on success.
 std::string writeFileAtomic(const std::string& path, std::string_view bytes, bool sync = true);
 
-// The regular file a name ends at after following symbolic links (at most 40), resolved against
-// each link's own directory; the name itself when it is not a link. The result may not exist yet
-// (a dangling link's target, created by the write as a shell's `>` would).
-std::string followLinks(const std::string& path);
+// Where an output name leads once its symbolic links are followed (at most 40), each resolved
+// against its own directory.
+struct OutputTarget {
+    // The file to write: the name itself when it is not a link. It may not exist yet (a dangling
+    // link's target, created by the write as a shell's `>` would).
+    std::string path;
+    // >= 0: the name is this process's open descriptor N (/dev/stdout, /proc/self/fd/N):
+    // written through it, never replaced.
+    int descriptor = -1;
+    // The name lies in /proc but is none of our descriptors (another process's, a /proc file):
+    // the kernel opens it and it is written in place (appended to, when a regular file), never
+    // replaced.
+    bool inProc = false;
+    // Non-empty: refused (a loop, or a link the kernel's protected_symlinks rule would refuse).
+    std::string error;
+};
+OutputTarget resolveOutputTarget(const std::string& path);
+
+// A scratch file of the process's own in the temporary folder ($TMPDIR when it is an absolute
+// path, else /tmp): a unique name made exclusively (mkostemp, so that nothing planted there can
+// redirect it), removed by the destructor or by the interrupt clean-up.
+class ScratchFile {
+public:
+    explicit ScratchFile(const std::string& stem); // "slerpviz-video" -> /tmp/slerpviz-video-XXXXXX
+    ~ScratchFile();
+    ScratchFile(const ScratchFile&) = delete;
+    ScratchFile& operator=(const ScratchFile&) = delete;
+    bool ok() const { return fd_ >= 0; }
+    const std::string& error() const { return error_; }
+    const std::string& path() const { return path_; }
+    int descriptor() const { return fd_; }
+
+private:
+    std::string path_, error_;
+    int fd_ = -1, slot_ = -1;
+};
 
 } // namespace slerpviz

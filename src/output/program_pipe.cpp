@@ -88,8 +88,9 @@ std::string ProgramPipe::start(const std::vector<std::string>& args, int stdoutF
         // Dies with slerpviz, whatever kills it (a signal between fork and registerChild too).
         ::prctl(PR_SET_PDEATHSIG, SIGKILL);
         if (::getppid() != parent) ::_exit(127);
-        // The interrupt clean-up is the parent's: the child dies of SIGINT/SIGTERM as usual.
-        for (int sig : {SIGPIPE, SIGINT, SIGTERM, SIGHUP}) std::signal(sig, SIG_DFL);
+        // The interrupt clean-up is the parent's: the child dies of SIGINT/SIGTERM as usual, and
+        // gets SIGPIPE and SIGXFSZ back (slerpviz ignores them, and ignoring is inherited).
+        for (int sig : {SIGPIPE, SIGXFSZ, SIGINT, SIGTERM, SIGHUP}) std::signal(sig, SIG_DFL);
         ::execvp(argv[0], argv.data());
         ::_exit(127);
     }

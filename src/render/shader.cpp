@@ -1,19 +1,21 @@
 // Loading, compiling and linking shader files, with errors that name file, stage and log.
 #include "shader.hpp"
 
-#include <fstream>
-#include <sstream>
+#include "io/files.hpp"
+
 #include <vector>
 
 namespace slerpviz {
 namespace {
 
+// Our shaders are a few KiB; a megabyte is no shader of ours.
+constexpr size_t kMaxShaderBytes = size_t(1) << 20;
+
+// Through the one bounded reader: SLERPVIZ_SHADER_DIR may hold a FIFO or name /dev/zero.
 std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw RenderError("cannot read shader file " + path);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
+    InputFile in = readInputFile(path, kMaxShaderBytes);
+    if (!in.ok) throw RenderError("cannot read shader file: " + in.error);
+    return std::move(in.bytes);
 }
 
 std::string trimLog(std::string log) {

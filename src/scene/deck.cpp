@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <set>
 #include <utility>
 
 namespace slerpviz {
@@ -315,6 +316,15 @@ const char* readoutsTabName(ReadoutsTab t) {
     return t == ReadoutsTab::Live          ? "live"
            : t == ReadoutsTab::Equivalence ? "equivalence"
                                            : "homework";
+}
+
+std::vector<std::string> deckInputFiles(const Deck& deck) {
+    std::vector<std::string> files;
+    std::set<std::string> seen;
+    for (const DeckStep& step : deck.steps)
+        for (const std::string* f : {&step.scenePath, &step.scene.modelPath})
+            if (!f->empty() && seen.insert(*f).second) files.push_back(*f);
+    return files;
 }
 
 } // namespace slerpviz

@@ -62,6 +62,10 @@ struct DeckLoad {
     int exitCode = 0; // 0 ok, 65 bad content, 66 a missing or unreadable deck or scene file
 };
 
+// The files a deck reads besides itself: each step's scene file and model, once each, in step
+// order. No output may be one of these (render --deck, the window's --screenshot and "save").
+std::vector<std::string> deckInputFiles(const Deck& deck);
+
 // Scene paths in the text are resolved against baseDir ("" or "." : the working directory).
 DeckLoad parseDeck(const std::string& jsonText, const std::string& baseDir);
 // Reads the file with readInputFile; scene paths are relative to the file's folder.

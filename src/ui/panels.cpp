@@ -7,6 +7,10 @@
 #include "scene/presets.hpp"
 #include "scene/scene_io.hpp"
 #include "render/layout.hpp"
+#include "io/files.hpp"
+#include "io/quote.hpp"
+
+#include <sys/stat.h>
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -327,6 +331,39 @@ void classroomSection(SceneState& s, UiState& ui) {
     }
 }
 
+// The panels' "save": never over a file the lesson reads; over an existing file other than the
+// scene's own only when asked twice (ui.replacePending).
+void saveScene(const SceneState& s, UiState& ui) {
+    const std::string& path = ui.scenePath;
+    if (path.empty()) return setStatus(ui, "save: type a file name first", true);
+    for (const std::string& in : ui.readOnlyInputs)
+        if (!in.empty() && sameFile(path, in))
+            return setStatus(ui,
+                             "save refused: " + shownPath(path) +
+                                 " is a file this lesson reads; type another name",
+                             true);
+    struct stat st {};
+    const bool other = !ui.filesLeaveAsDownloads && ::stat(path.c_str(), &st) == 0 &&
+                       !(!ui.sceneOrigin.empty() && sameFile(path, ui.sceneOrigin));
+    if (other && ui.replacePending != path) {
+        ui.replacePending = path;
+        return setStatus(ui,
+                         shownPath(path) +
+                             " already exists and is not this scene's file: press replace? to "
+                             "write over it, or type another name",
+                         true);
+    }
+    ui.replacePending.clear();
+    if (const std::string err = saveSceneFile(path, s, ui.sceneRoom); !err.empty())
+        return setStatus(ui, "save failed: " + err, true);
+    if (ui.filesLeaveAsDownloads) {
+        ui.downloads.push_back(path);
+        return setStatus(ui, "scene downloaded as " + path, false);
+    }
+    ui.sceneOrigin = path;
+    setStatus(ui, "saved scene to " + path, false);
+}
+
 void fileSection(SceneState& s, UiState& ui) {
     // The path field and its two buttons on one line, or the buttons below a full-width field.
     const float buttons = buttonWidth("save") + buttonWidth("load") + 2.0f * ImGui::GetStyle().ItemSpacing.x;
@@ -336,19 +373,10 @@ void fileSection(SceneState& s, UiState& ui) {
     ImGui::InputText("##scenepath", &ui.scenePath);
     noteRect(ui, "scene path");
     if (oneLine) ImGui::SameLine();
-    const bool save = ImGui::Button("save");
+    const bool asking = !ui.replacePending.empty() && ui.replacePending == ui.scenePath;
+    const bool save = ImGui::Button(asking ? "replace?###save" : "save###save");
     noteRect(ui, "save");
-    if (save) {
-        const std::string err = saveSceneFile(ui.scenePath, s, ui.sceneRoom);
-        if (!err.empty())
-            setStatus(ui, "save failed: " + err, true);
-        else if (!ui.filesLeaveAsDownloads)
-            setStatus(ui, "saved scene to " + ui.scenePath, false);
-        else {
-            ui.downloads.push_back(ui.scenePath);
-            setStatus(ui, "scene downloaded as " + ui.scenePath, false);
-        }
-    }
+    if (save) saveScene(s, ui);
     ImGui::SameLine();
     const bool load = ImGui::Button("load");
     noteRect(ui, "load");
@@ -489,6 +517,7 @@ bool openSceneFile(SceneState& s, UiState& ui, const std::string& path, const st
         std::clamp(s.selectedKey, 0, int(loaded.state.sequence.keys.size()) - 1);
     takeLesson(loaded, s);
     ui.sceneRoom = loaded.room;
+    ui.sceneOrigin = path;
     ui.fontRebuild = ui.fontRebuild || s.uiScale != before.uiScale || s.theme != before.theme;
     setStatus(ui, "loaded " + (shownAs.empty() ? path : shownAs), false);
     return true;

@@ -135,6 +135,13 @@ struct UiState {
 
     // Scene file box, and the CSV export beside it (the bytes of `slerpviz sample --scene`).
     std::string scenePath = "scene.json";
+    // The file the open scene came from (--scene, "load") or was last saved to: "save" writes
+    // over it without asking. Over any other existing file it asks first: the first press sets
+    // replacePending to that path, a second press with the same path replaces it.
+    std::string sceneOrigin;
+    std::string replacePending;
+    // Files the lesson reads that "save" never writes over (a deck, its steps' scenes, models).
+    std::vector<std::string> readOnlyInputs;
     // In a browser (the web build) files come and go through the page: "save" and the CSV
     // export write their file, then append its path to downloads (the page hands it to the
     // user and clears the list), and "load" sets requestFilePicker for the page's file picker.

@@ -32,3 +32,11 @@ target_link_libraries(nothing_lost_test PRIVATE slerpviz_test_support GTest::gte
 add_dependencies(nothing_lost_test slerpviz fault_inject fault_writer)
 gtest_discover_tests(nothing_lost_test PROPERTIES LABELS "cli;hardening" TIMEOUT 600 RUN_SERIAL TRUE
                      DISCOVERY_TIMEOUT 30)
+
+# Streams, links, signals and bounded reads (issue "Nothing lost, round 3"): the real executable.
+add_executable(streams_links_test streams_links_test.cpp)
+target_compile_definitions(streams_links_test PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
+  SLERPVIZ_SHADER_SRC="${PROJECT_SOURCE_DIR}/shaders")
+target_link_libraries(streams_links_test PRIVATE slerpviz_test_support GTest::gtest_main slerpviz_warnings)
+add_dependencies(streams_links_test slerpviz)
+gtest_discover_tests(streams_links_test PROPERTIES LABELS "cli;hardening" TIMEOUT 300 DISCOVERY_TIMEOUT 30)

@@ -72,6 +72,7 @@ protected:
         ::mkfifo((dir / "fifo.mtl").c_str(), 0600);
         std::ofstream(dir / "nofonts.conf") << "<?xml version=\"1.0\"?>\n<fontconfig></fontconfig>\n";
         std::ofstream(dir / "zero_mtl.obj") << "mtllib ../../../../../../../../dev/zero\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+        std::ofstream(dir / "deck_l.json") << R"({"format": "slerpviz-deck", "version": 1, "steps": [{"title": "one", "scene": "1.png"}]})";
     }
     void TearDown() override { fs::remove_all(dir); }
     fs::path dir;
@@ -95,6 +96,11 @@ TEST_P(CliBadInput, ExitCodeMessageAndNoHalfWrittenFile) {
         << "stderr should name the problem (\"" << c.message << "\"), got: " << r.err;
     // One line: the message, and no stack trace or sanitizer report.
     EXPECT_LE(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err.substr(0, 2000);
+    // Nothing that a terminal obeys: a name from a hostile file cannot retitle or clear it.
+    EXPECT_EQ(std::count_if(r.err.begin(), r.err.end(),
+                            [](char ch) { return (ch >= 0 && ch < 0x20 && ch != '\n') || ch == 0x7f; }),
+              0)
+        << "a control character reached the terminal: " << r.err.substr(0, 300);
     EXPECT_LE(r.err.size(), c.maxErrBytes) << "a value was echoed whole: " << r.err.substr(0, 300);
     EXPECT_EQ(readFile(dir / "l.json"), sceneWith(kTwoKeys)) << "an input was overwritten";
     EXPECT_EQ(readFile(dir / "1.png"), sceneWith(kTwoKeys)) << "an input was overwritten";
@@ -221,12 +227,26 @@ const BadInput kRenderCases[] = {
 #endif
 };
 
+// Streams, links, names from hostile files and bounded reading (issue "Nothing lost, round 3").
+const BadInput kStreamCases[] = {
+    // A "regular" file that blocks: refused at its first empty read (it hung), or not opened.
+    {"scene_proc_kmsg", {"sample", "--scene", "/proc/kmsg", "--out", "@DIR/precious.csv"}, 66, "/proc/kmsg"},
+    {"model_proc_kmsg", {"render", "--model", "/proc/kmsg", "--out", "@DIR/precious.png"}, 66, "/proc/kmsg"},
+    {"deck_proc_kmsg", {"render", "--deck", "/proc/kmsg", "--out", "@DIR/s_{02}.png"}, 66, "/proc/kmsg"},
+    // A file's name with an escape sequence (retitles a terminal) and a newline: quoted.
+    {"scene_name_escapes", {"sample", "--scene", "@DIR/\x1b]0;pwned\x07\x1b[2J\n.json", "--out", "-"}, 66, "\\x1b]0;pwned\\x07"},
+    {"scene_name_c1_csi", {"sample", "--scene", "@DIR/\xc2\x9b" "2J.json", "--out", "-"}, 66, "\\xc2\\x9b2J"},
+    // The window's screenshot over a deck step's scene file: refused as render refuses it.
+    {"window_screenshot_is_deck_scene", {"--deck", "@DIR/deck_l.json", "--frames", "1", "--screenshot", "@DIR/1.png"}, 64, "is the input file"},
+};
+
 std::string caseName(const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; }
 
 } // namespace
 
 INSTANTIATE_TEST_SUITE_P(Sample, CliBadInput, ::testing::ValuesIn(kSampleCases), caseName);
 INSTANTIATE_TEST_SUITE_P(Render, CliBadInput, ::testing::ValuesIn(kRenderCases), caseName);
+INSTANTIATE_TEST_SUITE_P(Streams, CliBadInput, ::testing::ValuesIn(kStreamCases), caseName);
 
 #if defined(__SANITIZE_ADDRESS__)
 // In the ASan + UBSan build (test.sh's second step) the table above runs against an instrumented

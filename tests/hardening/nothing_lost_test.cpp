@@ -30,17 +30,8 @@ namespace {
 
 const std::string kExe = SLERPVIZ_EXE;
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-bool onCi() {
-    const char* ci = std::getenv("CI");
-    return ci && std::string(ci) == "true";
-}
+std::string readFile(const fs::path& p) { return slerpviz::test::readWholeFile(p.string()); }
+using slerpviz::test::onCi;
 
 class NothingLost : public ::testing::Test {
 protected:

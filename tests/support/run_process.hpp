@@ -25,4 +25,10 @@ ProcessResult runShell(const std::string& command, const std::vector<std::string
 // s in single quotes for /bin/sh, quotes inside it escaped.
 std::string shellQuote(const std::string& s);
 
+// The whole file's bytes; empty when it cannot be read.
+std::string readWholeFile(const std::string& path);
+
+// CI=true: where a check that needs root or a namespace must fail instead of skipping.
+bool onCi();
+
 } // namespace slerpviz::test
