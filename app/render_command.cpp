@@ -47,6 +47,7 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <regex>
 #include <sstream>
@@ -347,9 +348,6 @@ struct RenderPlan {
     std::optional<FramePattern> pattern; // a numbered --out
     std::optional<Deck> deck;
     SceneState scene;
-    // The deck's images, each the step's scene at its stage with the room's flags applied.
-    std::vector<SceneState> slides;
-    std::vector<DeckView> slideViews;
     int firstNumber = 0;                        // slides count from 1, as the deck's "1 / 14" does
     bool numberedFrames = false;                // frames > 0 into a numbered --out
     std::vector<std::filesystem::path> folders; // a numbered --out's folders, made before drawing
@@ -440,26 +438,27 @@ int buildRenderScene(const CLI::App& app, RenderPlan& plan) {
     return -1;
 }
 
-// --deck: its slides, one a step and stage, the room's flags applied to each; the scene becomes
-// the first. Returns an exit code, -1 when done (or no deck).
+// A deck's slide: the view's scene with its band and the room's flags applied.
+SceneState slideScene(const CLI::App& app, const RenderOptions& o, const DeckView& v) {
+    SceneState sc = v.scene;
+    sc.slide = slideText(v);
+    applyRoomFlags(o.scene, sc);
+    if (o.noUi) sc.showUi = false;
+    if (app.count("--ticks")) sc.ticks = o.ticks;
+    if (!o.modelPath.empty()) sc.modelPath = o.modelPath;
+    return sc;
+}
+
+// --deck: one image a step and stage; the scene becomes the first slide. The slides themselves
+// are made one at a time as they are drawn (DeckWalk), never all held. Returns an exit code, -1
+// when done (or no deck).
 int buildSlides(const CLI::App& app, RenderPlan& plan) {
     const RenderOptions& o = plan.o;
     if (!plan.deck) return -1;
-    for (const DeckCursor& c : allCursors(*plan.deck)) {
-        DeckView v = deckViewAt(*plan.deck, c);
-        SceneState& sc = v.scene;
-        sc.slide = slideText(v);
-        applyRoomFlags(o.scene, sc);
-        if (o.noUi) sc.showUi = false;
-        if (app.count("--ticks")) sc.ticks = o.ticks;
-        if (!o.modelPath.empty()) sc.modelPath = o.modelPath;
-        if (o.scene.tab) v.tab = *o.scene.tab;
-        plan.slides.push_back(sc);
-        plan.slideViews.push_back(std::move(v));
-    }
-    plan.scene = plan.slides.front();
+    const size_t slides = cursorCount(*plan.deck); // bounded by the deck's limits (deck.hpp)
+    plan.scene = slideScene(app, o, *DeckWalk(*plan.deck).next());
     plan.scene.showUi = !o.noUi;
-    plan.o.frames = int(plan.slides.size());
+    plan.o.frames = int(slides);
     return -1;
 }
 
@@ -483,12 +482,24 @@ int planOutputs(RenderPlan& plan) {
     std::vector<std::string> inputs{o.scene.scenePath, plan.scene.modelPath, o.deckPath};
     if (plan.deck)
         for (std::string& f : deckInputFiles(*plan.deck)) inputs.push_back(std::move(f));
+    // Each input's file by its identity, once: a frame's name is then one stat and one look-up,
+    // where asking outputClobbersInput of every input for every frame was frames x steps stats
+    // (10,000 steps naming a scene: 4 min 20 s before the first slide).
+    std::map<std::pair<dev_t, ino_t>, std::string> inputFiles;
+    for (const std::string& in : inputs) {
+        struct stat st {};
+        if (!in.empty() && ::stat(in.c_str(), &st) == 0)
+            inputFiles.emplace(std::make_pair(st.st_dev, st.st_ino), in);
+    }
     plan.firstNumber = plan.deck ? 1 : 0;
     plan.numberedFrames = o.frames > 0 && !plan.video;
     for (int i = 0; i < (plan.numberedFrames ? o.frames : 1); ++i) {
         const std::string name = plan.frameName(i);
-        if (std::string e = outputClobbersInput(name, inputs); !e.empty())
-            return fail(kCmd, kExitUsage, e);
+        struct stat st {};
+        if (name != "-" && ::stat(name.c_str(), &st) == 0)
+            if (auto it = inputFiles.find({st.st_dev, st.st_ino}); it != inputFiles.end())
+                if (std::string e = outputClobbersInput(name, {it->second}); !e.empty())
+                    return fail(kCmd, kExitUsage, e);
         const std::filesystem::path folder = std::filesystem::path(name).parent_path();
         if (plan.numberedFrames && !folder.empty() &&
             (plan.folders.empty() || plan.folders.back() != folder))
@@ -579,11 +590,16 @@ int renderImageSequence(const CLI::App& app, RenderPlan& plan, Session& s,
     const RenderOptions& o = plan.o;
     FrameWriter writer(app.count("--encode-threads") ? o.encodeThreads : defaultEncodeThreads(),
                        imageFormat(plan.format));
+    std::optional<DeckWalk> slides;
+    if (plan.deck) slides.emplace(*plan.deck);
     for (int i = 0; i < o.frames; ++i) {
-        if (plan.deck) {
-            const DeckView& view = plan.slideViews[size_t(i)];
-            plan.scene = plan.slides[size_t(i)];
-            if (s.ui) s.ui->showReadouts(int(view.tab), view.homeworkAnswer);
+        if (slides) {
+            const DeckView* view = slides->next();
+            if (!view) break; // (cursorCount said how many there are)
+            plan.scene = slideScene(app, o, *view);
+            if (s.ui)
+                s.ui->showReadouts(int(o.scene.tab ? *o.scene.tab : view->tab),
+                                   view->homeworkAnswer);
         } else {
             plan.scene.h = hAt(i);
         }

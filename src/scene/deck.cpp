@@ -6,8 +6,11 @@
 #include "io/files.hpp"
 #include "io/quote.hpp"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <array>
+#include <map>
 #include <set>
 #include <utility>
 
@@ -108,8 +111,15 @@ bool isDeckFile(const std::string& path) {
     return j.is_object() && j.contains("format") && j["format"] == kDeckFormat;
 }
 
-SceneState stepScene(const json& j, const std::string& baseDir, const std::string& deckPath,
-                     std::string& scenePath) {
+// What the steps share while a deck is read: the deck's own folder and file, and the scene
+// files read so far by their file's identity (device, inode), so that steps naming one file
+// (by any spelling or link) read and parse it once.
+struct DeckReading {
+    std::string baseDir, deckPath;
+    std::map<std::pair<dev_t, ino_t>, SceneState> scenes;
+};
+
+SceneState stepScene(const json& j, DeckReading& reading, std::string& scenePath) {
     if (j.is_object()) {
         try {
             return readScene(j);
@@ -122,17 +132,25 @@ SceneState stepScene(const json& j, const std::string& baseDir, const std::strin
              std::string("expected a scene object or a scene file's path, got ") + j.type_name());
     const std::string given = j.get<std::string>();
     if (given.empty()) fail("scene", "empty path");
-    scenePath = resolve(baseDir, given);
-    if (!deckPath.empty() && sameFile(scenePath, deckPath))
+    scenePath = resolve(reading.baseDir, given);
+    if (!reading.deckPath.empty() && sameFile(scenePath, reading.deckPath))
         fail("scene", jsonString(given) + " is this deck itself, not a scene");
+    struct stat st {};
+    const bool known = ::stat(scenePath.c_str(), &st) == 0;
+    if (known)
+        if (auto it = reading.scenes.find({st.st_dev, st.st_ino}); it != reading.scenes.end())
+            return it->second;
     const SceneLoad l = loadSceneFile(scenePath);
-    if (l.ok) return l.state;
+    if (l.ok) {
+        if (known) reading.scenes.emplace(std::make_pair(st.st_dev, st.st_ino), l.state);
+        return l.state;
+    }
     if (l.exitCode == 65 && isDeckFile(scenePath))
         fail("scene", jsonString(given) + " is a lesson deck, not a scene (decks do not nest)");
     throw FieldError{"scene: " + l.error, l.exitCode};
 }
 
-DeckStep readStep(const json& o, const std::string& baseDir, const std::string& deckPath) {
+DeckStep readStep(const json& o, DeckReading& reading) {
     rejectUnknown(o,
                   {"title", "section", "caption", "scene", "show", "play", "tab", "homework_answer",
                    "reveal"},
@@ -141,7 +159,7 @@ DeckStep readStep(const json& o, const std::string& baseDir, const std::string& 
     if (o.contains("section")) s.section = oneLine(o["section"], "section");
     if (o.contains("caption")) s.caption = caption(o["caption"], "caption");
     if (!o.contains("scene")) fail("scene", "missing (a scene object, or a scene file's path)");
-    s.scene = stepScene(o["scene"], baseDir, deckPath, s.scenePath);
+    s.scene = stepScene(o["scene"], reading, s.scenePath);
     if (o.contains("show")) s.scene.views = viewList(o["show"], "show");
     if (o.contains("play")) applyPlay(play(o["play"], "play"), s.scene);
     if (o.contains("tab")) s.tab = tab(o["tab"], "tab");
@@ -162,6 +180,7 @@ Deck readDeck(const json& root, const std::string& baseDir, const std::string& d
     rejectUnknown(root, {"format", "version", "title", "steps"}, "");
     checkFormat(root, kDeckFormat, kDeckVersion);
     Deck d;
+    DeckReading reading{baseDir, deckPath, {}};
     if (root.contains("title")) d.title = oneLine(root["title"], "title");
     if (!root.contains("steps")) fail("steps", "missing (expected an array of at least one step)");
     const json& steps = root["steps"];
@@ -177,7 +196,7 @@ Deck readDeck(const json& root, const std::string& baseDir, const std::string& d
             const std::string title = oneLine(o["title"], "title");
             if (title.empty()) fail("title", "empty");
             step += " (" + jsonString(title) + ")";
-            d.steps.push_back(readStep(o, baseDir, deckPath));
+            d.steps.push_back(readStep(o, reading));
             d.steps.back().title = title;
         } catch (const FieldError& e) {
             throw FieldError{e.message.rfind(step, 0) == 0 ? e.message : step + ": " + e.message,
@@ -304,6 +323,28 @@ std::vector<DeckCursor> allCursors(const Deck& d) {
         for (int k = 0; k < d.steps[i].stageCount(); ++k)
             out.push_back({int(i), k});
     return out;
+}
+
+size_t cursorCount(const Deck& d) {
+    size_t n = 0;
+    for (const DeckStep& s : d.steps)
+        n += size_t(s.stageCount());
+    return n;
+}
+
+const DeckView* DeckWalk::next() {
+    if (deck_.steps.empty() || at_.step >= int(deck_.steps.size())) return nullptr;
+    const DeckStep& s = deck_.steps[size_t(at_.step)];
+    if (at_.stage >= 0 && at_.stage + 1 < s.stageCount()) {
+        applyStage(s.reveal[size_t(at_.stage)], view_);
+        ++at_.stage;
+        view_.cursor = at_;
+        return &view_;
+    }
+    at_ = {at_.stage < 0 ? 0 : at_.step + 1, 0};
+    if (at_.step >= int(deck_.steps.size())) return nullptr;
+    view_ = deckViewAt(deck_, at_);
+    return &view_;
 }
 
 std::optional<ReadoutsTab> readoutsTabNamed(const std::string& name) {

@@ -9,6 +9,7 @@
 #include "scene_io.hpp"
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -110,8 +111,27 @@ DeckView deckViewAt(const Deck& d, DeckCursor c);
 // the students' edits in a step applies only the new stage to its own copy.
 void applyStage(const RevealStage& r, DeckView& v);
 
-// Every (step, stage) in order, first to last: `render --deck` writes one image for each.
+// Every (step, stage) in order, first to last.
 std::vector<DeckCursor> allCursors(const Deck& d);
+// How many there are: the sum of the steps' stage counts.
+size_t cursorCount(const Deck& d);
+
+// Every (step, stage)'s view in order, first to last, each made from the one before: a step's
+// stage k is its stage k - 1 with reveal[k - 1] applied, so a walk costs one applyStage a stage
+// (deckViewAt(d, c) for each cursor would replay a step's stages from 0 each time: quadratic in
+// a step's stages). `render --deck` writes one image for each.
+class DeckWalk {
+public:
+    explicit DeckWalk(const Deck& d) : deck_(d) {}
+    // The next view (the first at the first call), or nullptr after the last; valid until the
+    // next call. Each equals deckViewAt(d, its cursor).
+    const DeckView* next();
+
+private:
+    const Deck& deck_;
+    DeckCursor at_{0, -1}; // the view's cursor; stage -1: none yet
+    DeckView view_;
+};
 
 // "live", "equivalence" or "homework", as the deck file and `--tab` name them.
 const char* readoutsTabName(ReadoutsTab t);

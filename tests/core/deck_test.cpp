@@ -327,6 +327,66 @@ TEST(DeckCursor, NextAndBackWalkStagesThenSteps) {
     EXPECT_EQ(c, (DeckCursor{0, 0}));
 }
 
+// What a walk's view and deckViewAt's must agree on (SceneState has no ==).
+void expectSameView(const DeckView& a, const DeckView& b) {
+    EXPECT_EQ(a.cursor, b.cursor);
+    EXPECT_EQ(a.counter, b.counter);
+    EXPECT_EQ(a.title, b.title);
+    EXPECT_EQ(a.caption, b.caption);
+    EXPECT_EQ(a.tab, b.tab);
+    EXPECT_EQ(a.homeworkAnswer, b.homeworkAnswer);
+    EXPECT_EQ(a.stageCount, b.stageCount);
+    EXPECT_EQ(a.scene.views, b.scene.views);
+    EXPECT_EQ(a.scene.methods, b.scene.methods);
+    EXPECT_EQ(a.scene.playing, b.scene.playing);
+    EXPECT_EQ(a.scene.sequence.keys.size(), b.scene.sequence.keys.size());
+}
+
+TEST(DeckWalk, EachViewIsDeckViewAtItsCursorInOrder) {
+    const DeckLoad lecture = loadDeckFile(kLessons + "/lecture.json");
+    ASSERT_TRUE(lecture.ok) << lecture.error;
+    for (const Deck& d : {loadedThreeSteps(), lecture.deck, Deck{}}) {
+        const std::vector<DeckCursor> order = allCursors(d);
+        EXPECT_EQ(cursorCount(d), order.size());
+        DeckWalk walk(d);
+        size_t n = 0;
+        for (const DeckView* v = walk.next(); v; v = walk.next(), ++n) {
+            ASSERT_LT(n, order.size());
+            EXPECT_EQ(v->cursor, order[n]);
+            expectSameView(*v, deckViewAt(d, order[n]));
+        }
+        EXPECT_EQ(n, order.size());
+        EXPECT_EQ(walk.next(), nullptr); // stays at the end
+    }
+}
+
+// 10^5 steps naming one scene file (by two spellings): the file is read once, and a walk over
+// every step and stage is linear (a step's stage k made from its stage k - 1). Measured in the
+// Release build: ~0.4 s load, the walk ~0.1 s.
+TEST(DeckWalk, AHundredThousandStepsNamingOneSceneLoadAndWalk) {
+    DeckFolder dir;
+    dir.write("s.json", sceneDoc(60).dump());
+    constexpr int kSteps = 100000;
+    std::string text = R"({"format": "slerpviz-deck", "version": 1, "steps": [)";
+    for (int i = 0; i < kSteps; ++i) {
+        if (i) text += ',';
+        text += R"({"title": "t)" + std::to_string(i) + R"(", "scene": ")" +
+                (i % 2 ? "./s.json" : "s.json") + '"';
+        if (i % 1000 == 0) text += R"(, "reveal": [{"tab": "equivalence"}, {"show": ["graph"]}])";
+        text += '}';
+    }
+    text += "]}";
+    const DeckLoad l = loadDeckFile(dir.write("deck.json", text));
+    ASSERT_TRUE(l.ok) << l.error;
+    ASSERT_EQ(l.deck.steps.size(), size_t(kSteps));
+    EXPECT_EQ(cursorCount(l.deck), size_t(kSteps + 2 * (kSteps / 1000)));
+    DeckWalk walk(l.deck);
+    size_t n = 0;
+    for (const DeckView* v = walk.next(); v; v = walk.next(), ++n)
+        if (n % 9973 == 0 || v->cursor.stage > 0) expectSameView(*v, deckViewAt(l.deck, v->cursor));
+    EXPECT_EQ(n, cursorCount(l.deck));
+}
+
 TEST(DeckCursor, FirstLastAndJumpAreClamped) {
     const Deck d = loadedThreeSteps();
     DeckCursor c;
