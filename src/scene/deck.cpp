@@ -181,6 +181,7 @@ Deck readDeck(const json& root, const std::string& baseDir, const std::string& d
     checkFormat(root, kDeckFormat, kDeckVersion);
     Deck d;
     DeckReading reading{baseDir, deckPath, {}};
+    size_t keys = 0; // in the steps' scenes so far
     if (root.contains("title")) d.title = oneLine(root["title"], "title");
     if (!root.contains("steps")) fail("steps", "missing (expected an array of at least one step)");
     const json& steps = root["steps"];
@@ -198,6 +199,10 @@ Deck readDeck(const json& root, const std::string& baseDir, const std::string& d
             step += " (" + jsonString(title) + ")";
             d.steps.push_back(readStep(o, reading));
             d.steps.back().title = title;
+            keys += d.steps.back().scene.sequence.keys.size();
+            if (keys > kMaxDeckKeys)
+                fail("scene", "the steps' scenes hold more than " + std::to_string(kMaxDeckKeys) +
+                                  " keys in all (the most a deck may have)");
         } catch (const FieldError& e) {
             throw FieldError{e.message.rfind(step, 0) == 0 ? e.message : step + ": " + e.message,
                              e.exitCode};
@@ -221,9 +226,12 @@ std::string stepNamed(std::string error) {
 }
 
 DeckLoad parse(const std::string& text, const std::string& baseDir, const std::string& deckPath) {
-    DeckLoad out = readDocument<DeckLoad>(text, "deck", [&](const json& root, DeckLoad& d) {
-        d.deck = readDeck(root, baseDir, deckPath);
-    });
+    DeckLoad out = readDocument<DeckLoad>(
+        text, "deck",
+        {{"steps", kMaxDeckSteps, "steps (the most a deck may have)"},
+         {"steps[].reveal", kMaxRevealStages, "reveal stages (the most a step may have)"},
+         {"steps[].scene.keys", kMaxKeys, "keys (the most a scene may have)"}},
+        [&](const json& root, DeckLoad& d) { d.deck = readDeck(root, baseDir, deckPath); });
     out.error = stepNamed(out.error);
     return out;
 }

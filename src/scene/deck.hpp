@@ -19,6 +19,13 @@ namespace slerpviz {
 inline constexpr const char* kDeckFormat = "slerpviz-deck";
 inline constexpr int kDeckVersion = 1;
 inline constexpr int kMaxCaptionLines = 2; // a caption sits under the title on a projector
+// A deck's limits (README: Lesson decks), refused (65) before the cost: steps and a step's reveal
+// stages as the file is parsed, keys as the steps' scenes are read. A lecture has tens of steps
+// and a few stages a step; 10^5 steps load in ~2 s. The keys of all the steps' scenes together:
+// each step holds its own scene, so 10^5 steps naming one 10^5-key file would be 10^10 keys.
+inline constexpr size_t kMaxDeckSteps = 100000;
+inline constexpr size_t kMaxRevealStages = 100;
+inline constexpr size_t kMaxDeckKeys = 1000000;
 
 // The readouts panel's tabs, in the panel's order (ReadoutsTab::Live is tab 0).
 enum class ReadoutsTab { Live, Equivalence, Homework };

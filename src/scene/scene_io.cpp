@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -334,9 +335,12 @@ namespace {
 // The JSON parser keeps the last of two equal keys; a strict loader refuses them. A SAX pass
 // before the real parse tracks where it is (objects' keys, arrays' indices) to name the
 // duplicate's path. As a SAX handler rather than a parse callback: the callback parser made
-// reading a 100,000-key scene 8x slower (2.05 s vs 0.26 s); this pass adds ~0.1 s.
-class DuplicateKeyCheck : public nlohmann::json_sax<json> {
+// reading a 100,000-key scene 8x slower (2.05 s vs 0.26 s); this pass adds ~0.1 s. The same pass
+// refuses what would cost out of proportion before the document is built: nesting past
+// kMaxJsonDepth, arrays past their limits.
+class DocumentCheck : public nlohmann::json_sax<json> {
 public:
+    explicit DocumentCheck(std::initializer_list<ArrayLimit> limits) : limits_(limits) {}
     std::string found; // "keys[1].time: duplicate key (given twice)"; empty: none
 
     bool null() override { return value(); }
@@ -346,10 +350,7 @@ public:
     bool number_float(number_float_t, const string_t&) override { return value(); }
     bool string(string_t&) override { return value(); }
     bool binary(binary_t&) override { return value(); }
-    bool start_object(std::size_t) override {
-        frames_.push_back({true, {}, 0});
-        return true;
-    }
+    bool start_object(std::size_t) override { return open(true); }
     bool key(string_t& k) override {
         Frame& f = frames_.back();
         // Objects in a scene have a handful of keys: a linear search beats a set.
@@ -362,10 +363,7 @@ public:
         return true;
     }
     bool end_object() override { return end(); }
-    bool start_array(std::size_t) override {
-        frames_.push_back({false, {}, 0});
-        return true;
-    }
+    bool start_array(std::size_t) override { return open(false); }
     bool end_array() override { return end(); }
     bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
         return false; // the real parse reports it, with its position
@@ -376,18 +374,57 @@ private:
         bool object;
         std::vector<std::string> keys; // objects: keys so far, the current one last
         size_t index;                   // arrays: the current element
+        const ArrayLimit* limit;        // arrays: the limit on its elements, if any
     };
+    bool open(bool object) {
+        if (frames_.size() >= size_t(kMaxJsonDepth)) {
+            found = clipped(path()) + ": nested more than " + std::to_string(kMaxJsonDepth) +
+                    " deep (a scene or deck nests at most 7 levels)";
+            return false;
+        }
+        const ArrayLimit* limit = object ? nullptr : limitHere();
+        frames_.push_back({object, {}, 0, limit});
+        return true;
+    }
+    // The limit on an array starting here: its path, indices as [], against the limits'.
+    const ArrayLimit* limitHere() const {
+        if (limits_.size() == 0) return nullptr;
+        std::string p;
+        for (const Frame& f : frames_) {
+            if (f.object) {
+                if (!p.empty()) p += '.';
+                p += f.keys.back();
+            } else {
+                p += "[]";
+            }
+        }
+        for (const ArrayLimit& l : limits_)
+            if (p == l.path) return &l;
+        return nullptr;
+    }
     bool value() {
-        if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+        if (frames_.empty() || frames_.back().object) return true;
+        Frame& f = frames_.back();
+        if (++f.index > (f.limit ? f.limit->max : SIZE_MAX)) {
+            found =
+                arrayPath() + ": more than " + std::to_string(f.limit->max) + " " + f.limit->what;
+            return false;
+        }
         return true;
     }
     bool end() {
         frames_.pop_back();
         return value();
     }
-    std::string path() const {
+    // The path of the array being read (the innermost frame), without its element's index.
+    std::string arrayPath() const {
+        std::string p = path(frames_.size() - 1);
+        return p.empty() ? "(document)" : p;
+    }
+    std::string path(size_t depth) const {
         std::string p;
-        for (const Frame& f : frames_) {
+        for (size_t i = 0; i < depth; ++i) {
+            const Frame& f = frames_[i];
             if (f.object) {
                 if (!p.empty()) p += '.';
                 p += clipped(f.keys.back());
@@ -397,8 +434,13 @@ private:
                 p += ']';
             }
         }
+        return p;
+    }
+    std::string path() const {
+        const std::string p = path(frames_.size());
         return p.empty() ? "(document)" : p;
     }
+    std::initializer_list<ArrayLimit> limits_;
     std::vector<Frame> frames_;
 };
 
@@ -418,12 +460,13 @@ std::string lineColumn(const std::string& text, size_t byte) {
 
 } // namespace
 
-std::string strict::parseJson(const std::string& text, json& root) {
+std::string strict::parseJson(const std::string& text, json& root,
+                              std::initializer_list<ArrayLimit> limits) {
     try {
-        DuplicateKeyCheck dup;
-        json::sax_parse(text, &dup, nlohmann::detail::input_format_t::json, /*strict=*/true,
+        DocumentCheck check(limits);
+        json::sax_parse(text, &check, nlohmann::detail::input_format_t::json, /*strict=*/true,
                         /*ignore_comments=*/false);
-        if (!dup.found.empty()) return dup.found;
+        if (!check.found.empty()) return check.found;
         root = json::parse(text);
     } catch (const json::parse_error& e) {
         // e.what() is "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
@@ -448,9 +491,9 @@ void applyPlay(const PlayChange& c, SceneState& s) {
 }
 
 SceneLoad parseScene(const std::string& text) {
-    return strict::readDocument<SceneLoad>(text, "scene", [](const json& root, SceneLoad& out) {
-        out.state = strict::readScene(root, &out.room);
-    });
+    return strict::readDocument<SceneLoad>(
+        text, "scene", {{"keys", kMaxKeys, "keys (the most a scene may have)"}},
+        [](const json& root, SceneLoad& out) { out.state = strict::readScene(root, &out.room); });
 }
 
 void takeLesson(const SceneLoad& load, SceneState& s) {

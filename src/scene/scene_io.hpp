@@ -16,6 +16,15 @@ namespace slerpviz {
 inline constexpr const char* kSceneFormat = "slerpviz-scene";
 inline constexpr int kSceneVersion = 1;
 
+// Limits that keep a file's cost in proportion to its size, refused (65) before that cost is
+// paid (README: Scene files, Limits; the schemas state the same numbers, SchemaAgreement holds
+// them to these). Keys: 10^5 render in ~2 s (the curves are sampled by the pixel, not by the
+// key); a lesson has tens. Depth: a deck nests 7 levels (deck, steps, step, scene, keys, key,
+// quat); past 32 is no scene or deck, and a 60 MB file of brackets was 66 s and 3.3 GB before
+// it was refused.
+inline constexpr size_t kMaxKeys = 100000;
+inline constexpr int kMaxJsonDepth = 32;
+
 // The room settings a scene file names (view.ui_scale, view.theme, or the old
 // view.high_contrast: true), with their values; nullopt where it names none. They belong to the
 // room (window.json, flags): a file changes them only where it says so; the rest of a scene is

@@ -30,10 +30,20 @@ struct FieldError {
 [[noreturn]] void fail(const std::string& where, const std::string& what);
 void check(const std::string& where, const std::string& problem); // fail() unless problem is empty
 
-// Parses text into root, refusing duplicate keys. Empty on success; otherwise the message
-// ("invalid JSON: parse error at line 3, column 5: …", "keys[1].time: duplicate key (given
-// twice)").
-std::string parseJson(const std::string& text, json& root);
+// An array the document may hold at most `max` elements of: path as JSON paths are written, an
+// array's index as [] ("keys", "steps[].reveal"); what its elements are called ("keys").
+struct ArrayLimit {
+    const char* path;
+    size_t max;
+    const char* what;
+};
+
+// Parses text into root, refusing duplicate keys, nesting deeper than kMaxJsonDepth and arrays
+// longer than their limit, all before the document is built. Empty on success; otherwise the
+// message ("invalid JSON: parse error at line 3, column 5: …", "keys[1].time: duplicate key
+// (given twice)", "keys: more than 100000 keys (the most a scene may have)").
+std::string parseJson(const std::string& text, json& root,
+                      std::initializer_list<ArrayLimit> limits = {});
 
 // root must be an object whose "format" is `format` and "version" is `version`.
 void checkFormat(const json& root, const char* format, int version);
@@ -75,13 +85,15 @@ E choice(const json& j, const std::string& where,
 SceneState readScene(const json& root, RoomFields* room = nullptr);
 
 // The loaders' frame, for a result with ok, error and exitCode (SceneLoad, DeckLoad): parse
-// text strictly, then read(root, result), which fills the result or throws FieldError.
+// text strictly (within limits), then read(root, result), which fills the result or throws
+// FieldError.
 template <class Result, class Read>
-Result readDocument(const std::string& text, const char* what, Read read) {
+Result readDocument(const std::string& text, const char* what,
+                    std::initializer_list<ArrayLimit> limits, Read read) {
     Result out;
     out.exitCode = 65;
     json root;
-    out.error = parseJson(text, root);
+    out.error = parseJson(text, root, limits);
     if (!out.error.empty()) return out;
     try {
         read(root, out);

@@ -387,6 +387,55 @@ TEST(DeckWalk, AHundredThousandStepsNamingOneSceneLoadAndWalk) {
     EXPECT_EQ(n, cursorCount(l.deck));
 }
 
+// Each limit: at it loads, past it is refused (65) naming the step and the field. Steps and
+// stages past their limits are refused as the JSON is parsed (the deck is never built); the keys
+// of all the steps' scenes together as they are read: 11 steps naming one file of 10^5 keys
+// would be 1.1 M keys held (the file is read once).
+TEST(Deck, StepsStagesAndKeysWithinTheirLimits) {
+    auto deckOf = [](size_t steps, const std::string& step) {
+        std::string t = R"({"format": "slerpviz-deck", "version": 1, "steps": [)";
+        for (size_t i = 0; i < steps; ++i)
+            t += (i ? "," : "") + step;
+        return t + "]}";
+    };
+    const std::string inlineStep = R"({"title": "t", "scene": )" + sceneDoc(30).dump();
+    DeckLoad l = parseDeck(deckOf(kMaxDeckSteps + 1, inlineStep + "}"), "");
+    EXPECT_EQ(l.exitCode, 65);
+    EXPECT_EQ(l.error, "steps: more than 100000 steps (the most a deck may have)");
+
+    std::string stages = R"(, "reveal": [)";
+    for (size_t i = 0; i < kMaxRevealStages; ++i)
+        stages += std::string(i ? "," : "") + R"({"tab": "live"})";
+    l = parseDeck(deckOf(2, inlineStep + stages + "]}"), "");
+    EXPECT_TRUE(l.ok) << l.error;
+    l = parseDeck(deckOf(2, inlineStep + stages + R"(, {"tab": "live"}]})"), "");
+    EXPECT_EQ(l.exitCode, 65);
+    EXPECT_EQ(l.error, "step 1: reveal: more than 100 reveal stages (the most a step may have)");
+
+    auto sceneOf = [](size_t keys) {
+        std::string t = R"({"format": "slerpviz-scene", "version": 1, "keys": [)";
+        for (size_t i = 0; i < keys; ++i)
+            t += std::string(i ? "," : "") + R"({"time": )" + std::to_string(i) +
+                 R"(, "quat": [1,0,0,0]})";
+        return t + "]}";
+    };
+    l = parseDeck(deckOf(1, R"({"title": "t", "scene": )" + sceneOf(kMaxKeys + 1) + "}"), "");
+    EXPECT_EQ(l.exitCode, 65);
+    EXPECT_EQ(l.error, "step 1: scene.keys: more than 100000 keys (the most a scene may have)");
+
+    DeckFolder dir;
+    dir.write("big.json", sceneOf(kMaxKeys));
+    const std::string named = R"({"title": "t", "scene": "big.json"})";
+    l = loadDeckFile(dir.write("ten.json", deckOf(kMaxDeckKeys / kMaxKeys, named)));
+    EXPECT_TRUE(l.ok) << l.error;
+    l = loadDeckFile(dir.write("eleven.json", deckOf(kMaxDeckKeys / kMaxKeys + 1, named)));
+    EXPECT_EQ(l.exitCode, 65);
+    EXPECT_NE(l.error.find("eleven.json: step 11 (\"t\"): scene: the steps' scenes hold more than "
+                           "1000000 keys in all (the most a deck may have)"),
+              std::string::npos)
+        << l.error;
+}
+
 TEST(DeckCursor, FirstLastAndJumpAreClamped) {
     const Deck d = loadedThreeSteps();
     DeckCursor c;

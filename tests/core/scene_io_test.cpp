@@ -420,15 +420,18 @@ TEST(SceneFile, DuplicateKeysAreRefusedWithTheirPath) {
     EXPECT_TRUE(parseScene(validDoc().dump()).ok);
 }
 
-// A value nested 100,000 deep where a number belongs is an error, not a stack overflow while
-// the message is made; a 5 MB string is quoted by its first ~80 characters.
+// A value nested 100,000 deep where a number belongs is refused by the depth limit before the
+// document is built (no stack overflow, no 3 GB of nested arrays); a 5 MB string is quoted by its
+// first ~80 characters.
 TEST(SceneFile, HugeOrDeepValuesGiveShortMessages) {
     std::string deep = R"({"format": "slerpviz-scene", "version": )";
     deep += std::string(100000, '[') + "1" + std::string(100000, ']') + "}";
     const SceneLoad d = parseScene(deep);
     EXPECT_FALSE(d.ok);
     EXPECT_EQ(d.exitCode, 65);
-    EXPECT_NE(d.error.find("version: unsupported version an array"), std::string::npos) << d.error.substr(0, 200);
+    EXPECT_NE(d.error.find("nested more than 32 deep"), std::string::npos)
+        << d.error.substr(0, 200);
+    EXPECT_EQ(d.error.rfind("version[0][0]", 0), 0u) << d.error.substr(0, 200); // where it is
     EXPECT_LT(d.error.size(), 200u);
 
     json big = validDoc();
@@ -445,6 +448,40 @@ TEST(SceneFile, HugeOrDeepValuesGiveShortMessages) {
     EXPECT_FALSE(k.ok);
     EXPECT_NE(k.error.find("unknown field"), std::string::npos);
     EXPECT_LT(k.error.size(), 200u);
+}
+
+// n keys 10 ms apart, as a scene file's "keys" text.
+std::string keysText(size_t n) {
+    std::string t = "[";
+    for (size_t i = 0; i < n; ++i)
+        t += std::string(i ? "," : "") + R"({"time": )" + std::to_string(0.01 * double(i)) +
+             R"(, "quat": [1, 0, 0, 0]})";
+    return t + "]";
+}
+
+// kMaxKeys keys load; one more is refused by the pass before the document is built, naming the
+// array and the limit. The depth limit: 32 levels are refused, 31 reach the reader.
+TEST(SceneFile, KeysAndNestingWithinTheirLimits) {
+    const std::string head = R"({"format": "slerpviz-scene", "version": 1, "keys": )";
+    const SceneLoad at = parseScene(head + keysText(kMaxKeys) + "}");
+    EXPECT_TRUE(at.ok) << at.error;
+    EXPECT_EQ(at.state.sequence.keys.size(), kMaxKeys);
+    const SceneLoad past = parseScene(head + keysText(kMaxKeys + 1) + "}");
+    EXPECT_FALSE(past.ok);
+    EXPECT_EQ(past.exitCode, 65);
+    EXPECT_EQ(past.error, "keys: more than 100000 keys (the most a scene may have)");
+
+    auto nested = [&](int levels) { // the root object and levels - 1 arrays as "h"
+        return parseScene(R"({"format": "slerpviz-scene", "version": 1, "keys": )" + keysText(2) +
+                          R"(, "h": )" + std::string(size_t(levels - 1), '[') +
+                          std::string(size_t(levels - 1), ']') + "}");
+    };
+    EXPECT_NE(nested(kMaxJsonDepth).error.find("h: expected a number"), std::string::npos)
+        << nested(kMaxJsonDepth).error;
+    const SceneLoad deep = nested(kMaxJsonDepth + 1);
+    EXPECT_EQ(deep.exitCode, 65);
+    EXPECT_EQ(deep.error.find("h[0]"), 0u) << deep.error;
+    EXPECT_NE(deep.error.find(": nested more than 32 deep"), std::string::npos) << deep.error;
 }
 
 TEST(SceneFile, ViewsAndTheS3ViewRoundTrip) {

@@ -191,6 +191,21 @@ struct Prober {
             }
         if (node.value("minProperties", 0) == 1) expect(ptr, json::object(), false);
         if (node.value("minItems", 0) == 1) expect(ptr, json::array(), false);
+        if (node.contains("maxItems") && exists && base[ptr].is_array() && !base[ptr].empty())
+            maxItems(ptr, node["maxItems"], [&](size_t) { return base[ptr][0]; });
+    }
+
+    // An array of n items loads, of n + 1 is refused naming it; item(i) makes the i-th.
+    void maxItems(const json::json_pointer& ptr, size_t n,
+                  const std::function<json(size_t)>& item) {
+        json doc = base;
+        json& a = doc[ptr];
+        a = json::array();
+        for (size_t i = 0; i < n; ++i)
+            a.push_back(item(i));
+        check(doc, ptr, std::to_string(n) + " items", true);
+        a.push_back(item(n));
+        check(doc, ptr, std::to_string(n + 1) + " items", false);
     }
 
     void leaf(const json& node, const json::json_pointer& ptr, bool onlyAccept) {
@@ -264,13 +279,19 @@ TEST(SchemaAgreement, SceneSchemasBoundsEnumsAndFieldsAreTheLoaders) {
     const json& root = schemas.file("scene.schema.json");
     p.walk(root, root, json::json_pointer(), false);
     EXPECT_GE(p.probes, 100); // the walk reached the fields (measured: 104)
+    // The walk leaves keys out (times must increase): their count, with times 10 ms apart.
+    p.maxItems(json::json_pointer("/keys"), root["properties"]["keys"]["maxItems"], [](size_t i) {
+        return json{{"time", 0.01 * double(i)}, {"quat", {1, 0, 0, 0}}};
+    });
 }
 
 TEST(SchemaAgreement, DeckSchemasBoundsEnumsAndFieldsAreTheLoaders) {
     Schemas schemas;
-    json deck = {{"format", "slerpviz-deck"},
-                 {"version", 1},
-                 {"steps", {{{"title", "one"}, {"scene", minimalScene()}}}}};
+    json deck = {
+        {"format", "slerpviz-deck"},
+        {"version", 1},
+        {"steps",
+         {{{"title", "one"}, {"scene", minimalScene()}, {"reveal", {{{"tab", "live"}}}}}}}};
     Prober p{schemas, deck, [](const json& d) {
                  const DeckLoad l = parseDeck(d.dump(), "");
                  return Loaded{l.ok, l.exitCode, l.error};

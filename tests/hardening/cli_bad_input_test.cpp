@@ -40,6 +40,9 @@ std::string readFile(const fs::path& p) {
     return ss.str();
 }
 
+// The big inputs of kCostCases, made in the case's folder only for the case that names them.
+void makeCostInputs(const fs::path& dir, const std::string& caseName);
+
 class CliBadInput : public ::testing::TestWithParam<BadInput> {
 protected:
     void SetUp() override {
@@ -73,6 +76,7 @@ protected:
         std::ofstream(dir / "nofonts.conf") << "<?xml version=\"1.0\"?>\n<fontconfig></fontconfig>\n";
         std::ofstream(dir / "zero_mtl.obj") << "mtllib ../../../../../../../../dev/zero\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
         std::ofstream(dir / "deck_l.json") << R"({"format": "slerpviz-deck", "version": 1, "steps": [{"title": "one", "scene": "1.png"}]})";
+        makeCostInputs(dir, GetParam().name);
     }
     void TearDown() override { fs::remove_all(dir); }
     fs::path dir;
@@ -131,8 +135,14 @@ const BadInput kSampleCases[] = {
     {"steps_zero", {"sample", "--steps", "0", "--out", "-"}, 64, "--steps"},
     {"steps_not_number", {"sample", "--steps", "ten", "--out", "-"}, 64, "--steps"},
     {"unknown_method", {"sample", "--method", "warp", "--out", "-"}, 64, "unknown method 'warp'"},
-    {"zero_quaternion", {"sample", "--p", "0,0,0,0", "--out", "@DIR/precious.csv"}, 65, "zero-length quaternion"},
-    {"nan_quaternion", {"sample", "--p", "nan,0,0,0", "--out", "@DIR/precious.csv"}, 65, "not a finite number"},
+    {"zero_quaternion",
+     {"sample", "--p", "0,0,0,0", "--out", "@DIR/precious.csv"},
+     65,
+     "zero-length quaternion"},
+    {"nan_quaternion",
+     {"sample", "--p", "nan,0,0,0", "--out", "@DIR/precious.csv"},
+     65,
+     "not a finite number"},
     {"inf_quaternion", {"sample", "--q", "1,inf,0,0", "--out", "-"}, 65, "not a finite number"},
     {"three_numbers", {"sample", "--q", "1,2,3", "--out", "-"}, 65, "needs 4 numbers"},
     {"zero_axis", {"sample", "--q", "0,0,0@90", "--out", "-"}, 65, "zero-length rotation axis"},
@@ -141,8 +151,14 @@ const BadInput kSampleCases[] = {
     {"overflow_number", {"sample", "--q", "1e999,0,0,0", "--out", "-"}, 65, "out of range"},
     {"missing_scene", {"sample", "--scene", "@DIR/nope.json", "--out", "-"}, 66, "cannot open"},
     {"directory_scene", {"sample", "--scene", "@DIR/adir", "--out", "-"}, 66, "is a directory"},
-    {"truncated_scene", {"sample", "--scene", "@DIR/truncated.json", "--out", "@DIR/precious.csv"}, 65, "invalid JSON"},
-    {"zero_quat_scene", {"sample", "--scene", "@DIR/zero.json", "--out", "-"}, 65, "keys[0].quat: zero-length quaternion"},
+    {"truncated_scene",
+     {"sample", "--scene", "@DIR/truncated.json", "--out", "@DIR/precious.csv"},
+     65,
+     "invalid JSON"},
+    {"zero_quat_scene",
+     {"sample", "--scene", "@DIR/zero.json", "--out", "-"},
+     65,
+     "keys[0].quat: zero-length quaternion"},
     {"out_under_file", {"sample", "--out", "/dev/null/x.csv"}, 73, "/dev/null/x.csv"},
     {"out_is_directory", {"sample", "--out", "@DIR/adir"}, 73, "adir"},
     {"out_missing_dir", {"sample", "--out", "@DIR/no/such/dir/x.csv"}, 73, "x.csv"},
@@ -151,25 +167,73 @@ const BadInput kSampleCases[] = {
     {"window_unknown_method", {"--method", "warp"}, 64, "unknown method 'warp'"},
     {"window_zero_quaternion", {"--q", "0,0,0,0"}, 65, "zero-length quaternion"},
     // One --size parser: the same format and message, each command's own range.
-    {"window_size_small", {"--size", "100x100"}, 64, "--size '100x100': must be 200x150 to 8192x8192"},
-    {"render_size_small_same_parser", {"render", "--size", "10x10", "--out", "@DIR/a.png"}, 64, "--size '10x10': must be 16x16 to 8192x8192"},
+    {"window_size_small",
+     {"--size", "100x100"},
+     64,
+     "--size '100x100': must be 200x150 to 8192x8192"},
+    {"render_size_small_same_parser",
+     {"render", "--size", "10x10", "--out", "@DIR/a.png"},
+     64,
+     "--size '10x10': must be 16x16 to 8192x8192"},
     // Reading: only regular files of at most 64 MiB; never a hang on a FIFO or a read of /dev/zero.
-    {"scene_fifo", {"sample", "--scene", "@DIR/fifo.json", "--out", "@DIR/precious.csv"}, 66, "is a FIFO, not a regular file"},
-    {"scene_dev_zero", {"sample", "--scene", "/dev/zero", "--out", "@DIR/precious.csv"}, 66, "is a character device"},
-    {"scene_dev_urandom", {"sample", "--scene", "/dev/urandom", "--out", "-"}, 66, "is a character device"},
+    {"scene_fifo",
+     {"sample", "--scene", "@DIR/fifo.json", "--out", "@DIR/precious.csv"},
+     66,
+     "is a FIFO, not a regular file"},
+    {"scene_dev_zero",
+     {"sample", "--scene", "/dev/zero", "--out", "@DIR/precious.csv"},
+     66,
+     "is a character device"},
+    {"scene_dev_urandom",
+     {"sample", "--scene", "/dev/urandom", "--out", "-"},
+     66,
+     "is a character device"},
     {"scene_too_large", {"sample", "--scene", "@DIR/huge.json", "--out", "-"}, 65, "too large"},
-    {"scene_duplicate_key", {"sample", "--scene", "@DIR/dup.json", "--out", "-"}, 65, "h: duplicate key"},
-    {"scene_deep_version", {"sample", "--scene", "@DIR/deep.json", "--out", "-"}, 65, "unsupported version an array"},
-    {"scene_5mb_format", {"sample", "--scene", "@DIR/longformat.json", "--out", "-"}, 65, "(5242880 bytes)"},
-    {"key_times_huge", {"sample", "--scene", "@DIR/times_huge.json", "--out", "@DIR/precious.csv"}, 65, "keys[0].time: must be in [-1e6, 1e6] s"},
-    {"key_times_denormal", {"sample", "--scene", "@DIR/times_tiny.json", "--out", "-"}, 65, "keys[1].time: too close"},
-    {"key_times_far", {"sample", "--scene", "@DIR/times_far.json", "--out", "-"}, 65, "keys[0].time: must be in"},
-    {"long_rotation_flag", {"sample", "--p", std::string(100 * 1024, '7'), "--out", "-"}, 65, "(102400 bytes)"},
-    {"long_method_flag", {"sample", "--method", std::string(100 * 1024, 'm'), "--out", "-"}, 64, "(102400 bytes)"},
+    {"scene_duplicate_key",
+     {"sample", "--scene", "@DIR/dup.json", "--out", "-"},
+     65,
+     "h: duplicate key"},
+    {"scene_deep_version",
+     {"sample", "--scene", "@DIR/deep.json", "--out", "-"},
+     65,
+     "deep.json: version[0][0]"},
+    {"scene_5mb_format",
+     {"sample", "--scene", "@DIR/longformat.json", "--out", "-"},
+     65,
+     "(5242880 bytes)"},
+    {"key_times_huge",
+     {"sample", "--scene", "@DIR/times_huge.json", "--out", "@DIR/precious.csv"},
+     65,
+     "keys[0].time: must be in [-1e6, 1e6] s"},
+    {"key_times_denormal",
+     {"sample", "--scene", "@DIR/times_tiny.json", "--out", "-"},
+     65,
+     "keys[1].time: too close"},
+    {"key_times_far",
+     {"sample", "--scene", "@DIR/times_far.json", "--out", "-"},
+     65,
+     "keys[0].time: must be in"},
+    {"long_rotation_flag",
+     {"sample", "--p", std::string(100 * 1024, '7'), "--out", "-"},
+     65,
+     "(102400 bytes)"},
+    {"long_method_flag",
+     {"sample", "--method", std::string(100 * 1024, 'm'), "--out", "-"},
+     64,
+     "(102400 bytes)"},
     // Output equal to an input (also through a symbolic link): refused, the input kept.
-    {"sample_out_is_scene", {"sample", "--scene", "@DIR/l.json", "--out", "@DIR/l.json"}, 64, "is the input file"},
-    {"sample_out_is_scene_via_dot", {"sample", "--scene", "@DIR/l.json", "--out", "@DIR/./l.json"}, 64, "is the input file"},
-    {"window_screenshot_is_scene", {"--scene", "@DIR/1.png", "--frames", "1", "--screenshot", "@DIR/1.png"}, 64, "is the input file"},
+    {"sample_out_is_scene",
+     {"sample", "--scene", "@DIR/l.json", "--out", "@DIR/l.json"},
+     64,
+     "is the input file"},
+    {"sample_out_is_scene_via_dot",
+     {"sample", "--scene", "@DIR/l.json", "--out", "@DIR/./l.json"},
+     64,
+     "is the input file"},
+    {"window_screenshot_is_scene",
+     {"--scene", "@DIR/1.png", "--frames", "1", "--screenshot", "@DIR/1.png"},
+     64,
+     "is the input file"},
 };
 
 const BadInput kRenderCases[] = {
@@ -242,11 +306,65 @@ const BadInput kStreamCases[] = {
 
 std::string caseName(const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; }
 
+// ---- cost bounded by the input's size (issue 28): each limit, just past it ----------------------
+
+// n items of `item` (its {} replaced by the index) between head and tail, written to dir/name.
+void writeRepeated(const fs::path& file, const std::string& head, const std::string& item, size_t n,
+                   const std::string& tail) {
+    std::ofstream out(file, std::ios::binary);
+    out << head;
+    const size_t at = item.find("{}");
+    for (size_t i = 0; i < n; ++i)
+        out << (i ? "," : "")
+            << (at == std::string::npos
+                    ? item
+                    : item.substr(0, at) + std::to_string(i) + item.substr(at + 2));
+    out << tail;
+}
+
+void makeCostInputs(const fs::path& dir, const std::string& caseName) {
+    const std::string deckHead = R"({"format": "slerpviz-deck", "version": 1, "steps": [)";
+    const std::string step = R"({"title": "t", "scene": "l.json"})";
+    if (caseName == "cost_keys")
+        writeRepeated(dir / "keys.json", R"({"format": "slerpviz-scene", "version": 1, "keys": [)",
+                      R"({"time": {}, "quat": [1,0,0,0]})", 100001, "]}");
+    if (caseName == "cost_deck_steps")
+        writeRepeated(dir / "steps.json", deckHead, step, 100001, "]}");
+    if (caseName == "cost_reveal_stages")
+        writeRepeated(dir / "stages.json",
+                      deckHead + R"({"title": "t", "scene": "l.json", "reveal": [)",
+                      R"({"tab": "live"})", 101, "]}]}");
+    if (caseName == "cost_nesting_60mb") // refused at the 33rd bracket, not after 66 s and 3.3 GB
+        std::ofstream(dir / "brackets.json")
+            << R"({"format": "slerpviz-scene", "version": )" << std::string(30 << 20, '[')
+            << std::string(30 << 20, ']') << "}";
+}
+
+const BadInput kCostCases[] = {
+    {"cost_keys",
+     {"sample", "--scene", "@DIR/keys.json", "--out", "@DIR/precious.csv"},
+     65,
+     "keys.json: keys: more than 100000 keys (the most a scene may have)"},
+    {"cost_deck_steps",
+     {"render", "--deck", "@DIR/steps.json", "--out", "@DIR/s_{}.png"},
+     65,
+     "steps.json: steps: more than 100000 steps (the most a deck may have)"},
+    {"cost_reveal_stages",
+     {"render", "--deck", "@DIR/stages.json", "--out", "@DIR/s_{}.png"},
+     65,
+     "stages.json: step 1: reveal: more than 100 reveal stages (the most a step may have)"},
+    {"cost_nesting_60mb",
+     {"render", "--scene", "@DIR/brackets.json", "--out", "@DIR/precious.png"},
+     65,
+     "brackets.json: version[0][0]"},
+};
+
 } // namespace
 
 INSTANTIATE_TEST_SUITE_P(Sample, CliBadInput, ::testing::ValuesIn(kSampleCases), caseName);
 INSTANTIATE_TEST_SUITE_P(Render, CliBadInput, ::testing::ValuesIn(kRenderCases), caseName);
 INSTANTIATE_TEST_SUITE_P(Streams, CliBadInput, ::testing::ValuesIn(kStreamCases), caseName);
+INSTANTIATE_TEST_SUITE_P(Cost, CliBadInput, ::testing::ValuesIn(kCostCases), caseName);
 
 #if defined(__SANITIZE_ADDRESS__)
 // In the ASan + UBSan build (test.sh's second step) the table above runs against an instrumented

@@ -5,12 +5,18 @@
 // figures measured are in README's Performance section.
 #include "run_process.hpp"
 
+#include "scene/deck.hpp"
+#include "scene/scene_io.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -65,6 +71,30 @@ TEST(CliCost, AHundredThousandStepDeckIsPlannedInLinearTime) {
     std::ifstream in(s.dir / scene);
     const std::string kept((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_EQ(kept, kTwoKeyScene) << "the input was overwritten";
+}
+
+// README's table of limits (Scene files: Limits) states each constant's value, and names them
+// all: a limit changed in the code and not in the README fails here.
+TEST(CliCost, ReadmesLimitsAreTheCodes) {
+    const std::map<std::string, size_t> limits = {
+        {"kMaxKeys", slerpviz::kMaxKeys},
+        {"kMaxJsonDepth", size_t(slerpviz::kMaxJsonDepth)},
+        {"kMaxDeckSteps", slerpviz::kMaxDeckSteps},
+        {"kMaxRevealStages", slerpviz::kMaxRevealStages},
+        {"kMaxDeckKeys", slerpviz::kMaxDeckKeys},
+    };
+    std::ifstream in(SLERPVIZ_README_PATH);
+    ASSERT_TRUE(in) << SLERPVIZ_README_PATH;
+    std::map<std::string, size_t> stated;
+    const std::regex row(R"(^\| [^|]*\(`(k[A-Za-z]+)`\) \| ([0-9]+) \|)");
+    bool inLimits = false;
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("**Limits.**", 0) == 0) inLimits = true;
+        std::smatch m;
+        if (inLimits && std::regex_search(line, m, row)) stated[m[1]] = std::stoul(m[2]);
+        if (inLimits && line.rfind("**Schema.**", 0) == 0) break;
+    }
+    EXPECT_EQ(stated, limits);
 }
 
 } // namespace
