@@ -54,13 +54,17 @@ TEST(CliCost, AHundredThousandStepDeckIsPlannedInLinearTime) {
     s.write(scene, kTwoKeyScene);
     // Each step spells the file its own way (a/../b/../x), so that the inputs are 10^5 names.
     constexpr int kFolders = 317; // 317^2 > 10^5
+    auto folder = [](int i) { // (appended: GCC 12's -Wrestrict misreads "d" + to_string(i))
+        std::string f = "d";
+        f += std::to_string(i);
+        return f;
+    };
     for (int i = 0; i < kFolders; ++i)
-        fs::create_directory(s.dir / ("d" + std::to_string(i)));
+        fs::create_directory(s.dir / folder(i));
     std::string deck = R"({"format": "slerpviz-deck", "version": 1, "steps": [)";
     for (int i = 0; i < kSteps; ++i)
-        deck += std::string(i ? "," : "") + R"({"title": "t", "scene": "d)" +
-                std::to_string(i % kFolders) + "/../d" + std::to_string(i / kFolders) + "/../" +
-                scene + "\"}";
+        deck += std::string(i ? "," : "") + R"({"title": "t", "scene": ")" + folder(i % kFolders) +
+                "/../" + folder(i / kFolders) + "/../" + scene + "\"}";
     deck += "]}";
     const std::string path = s.write("deck.json", deck);
     const auto r = runProcess({SLERPVIZ_EXE, "render", "--deck", path, "--no-ui", "--size", "16x16",
