@@ -367,7 +367,9 @@ TEST_F(PanelsTest, RawNonUnitEntryIsNormalisedByTheButton) {
 }
 
 TEST_F(PanelsTest, SaveAndLoadButtonsRoundTripAndKeepStateOnError) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "slerpviz_ui_test";
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("slerpviz_ui_test_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     ui.scenePath = (dir / "saved.json").string();
     applyPreset(scene, ui, 5);
@@ -390,6 +392,66 @@ TEST_F(PanelsTest, SaveAndLoadButtonsRoundTripAndKeepStateOnError) {
     EXPECT_NE(ui.status.find("load failed"), std::string::npos);
     EXPECT_EQ(scene.methods, before.methods);
     EXPECT_DOUBLE_EQ(scene.q().x, before.q().x);
+}
+
+// "save" writes over the scene's own file at once, over any other existing file only when
+// pressed a second time (it wrote ./scene.json over anything of that name), and never over a
+// file the lesson reads (a deck, its steps' scenes).
+TEST_F(PanelsTest, SaveAsksBeforeReplacingAnotherFileAndNeverWritesTheLessonsInputs) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("slerpviz_ui_save_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    auto text = [](const fs::path& p) {
+        std::ifstream in(p);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    clickWidget("header file");
+    ASSERT_TRUE(ui.widgetRects.count("save")) << "Scene file section did not open";
+
+    std::ofstream(dir / "other.json") << "precious";
+    ui.scenePath = (dir / "other.json").string();
+    clickWidget("save");
+    EXPECT_TRUE(ui.statusIsError);
+    EXPECT_NE(ui.status.find("already exists"), std::string::npos) << ui.status;
+    EXPECT_EQ(text(dir / "other.json"), "precious");
+    clickWidget("save"); // asked, and pressed again: replaced
+    EXPECT_FALSE(ui.statusIsError) << ui.status;
+    EXPECT_EQ(text(dir / "other.json").rfind("{", 0), 0u);
+    EXPECT_EQ(ui.sceneOrigin, ui.scenePath);
+
+    // Loaded from a file: saved back into it without a question.
+    std::ofstream(dir / "lesson.json") << text(dir / "other.json");
+    ui.scenePath = (dir / "lesson.json").string();
+    clickWidget("load");
+    ASSERT_FALSE(ui.statusIsError) << ui.status;
+    scene.h = 0.125;
+    clickWidget("save");
+    EXPECT_FALSE(ui.statusIsError) << ui.status;
+    EXPECT_NE(text(dir / "lesson.json").find("0.125"), std::string::npos);
+
+    // A new name asks nothing; a changed name cancels a pending question.
+    std::ofstream(dir / "third.json") << "precious";
+    ui.scenePath = (dir / "third.json").string();
+    clickWidget("save");
+    ui.scenePath = (dir / "new.json").string();
+    clickWidget("save");
+    EXPECT_FALSE(ui.statusIsError) << ui.status;
+    EXPECT_TRUE(fs::exists(dir / "new.json"));
+    ui.scenePath = (dir / "third.json").string();
+    clickWidget("save");
+    EXPECT_EQ(text(dir / "third.json"), "precious") << "one press after the name changed back";
+
+    // A file the lesson reads: refused however often save is pressed.
+    std::ofstream(dir / "deck.json") << "the deck";
+    ui.readOnlyInputs = {(dir / "deck.json").string()};
+    ui.scenePath = (dir / "deck.json").string();
+    clickWidget("save");
+    clickWidget("save");
+    EXPECT_TRUE(ui.statusIsError);
+    EXPECT_NE(ui.status.find("a file this lesson reads"), std::string::npos) << ui.status;
+    EXPECT_EQ(text(dir / "deck.json"), "the deck");
+    fs::remove_all(dir);
 }
 
 TEST_F(PanelsTest, FontsAreRasterisedAtTheScaledSize) {

@@ -79,3 +79,39 @@ TEST_F(ScreenshotFolder, NamesDoNotOverwriteEachOther) {
 }
 
 } // namespace
+
+namespace {
+
+using ConfigFolder = ScreenshotFolder;
+
+// XDG: "a relative path ... should be considered invalid and ignored": $HOME/.config then, and
+// nothing is made in the working folder (it was: ./rel/slerpviz).
+TEST_F(ConfigFolder, ARelativeXdgConfigHomeIsIgnored) {
+    const fs::path cwd = fs::current_path();
+    fs::create_directories(dir / "work");
+    fs::current_path(dir / "work");
+    ::setenv("XDG_CONFIG_HOME", "rel", 1);
+    std::string problem;
+    const std::string got = slerpviz::configDir(&problem);
+    fs::current_path(cwd);
+    EXPECT_EQ(got, (dir / "home" / ".config" / "slerpviz").string()) << problem;
+    EXPECT_FALSE(fs::exists(dir / "work" / "rel"));
+    // Both relative: nowhere, and the reason is given.
+    ::setenv("HOME", "home", 1);
+    EXPECT_EQ(slerpviz::configDir(&problem), "");
+    EXPECT_NE(problem.find("absolute"), std::string::npos) << problem;
+}
+
+// A file where the folder should be: no folder, and a reason naming it for the closing note
+// (the settings were dropped silently).
+TEST_F(ConfigFolder, AFileInTheWayIsSaid) {
+    std::ofstream(dir / "afile") << "x";
+    ::setenv("XDG_CONFIG_HOME", (dir / "afile").c_str(), 1);
+    std::string problem;
+    EXPECT_EQ(slerpviz::configDir(&problem), "");
+    EXPECT_NE(problem.find("cannot make the folder " + (dir / "afile" / "slerpviz").string()),
+              std::string::npos)
+        << problem;
+}
+
+} // namespace

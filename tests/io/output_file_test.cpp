@@ -162,5 +162,69 @@ TEST_F(OutputFileTest, HardLinksKeepTheOldContent) {
     EXPECT_EQ(read(b), "old"); // as README says: the other name keeps the old inode
 }
 
+// The video's scratch file: a fresh regular file of ours, mode 0600, under a unique name made
+// exclusively in $TMPDIR (planted names there cannot redirect it), removed when done; a relative
+// TMPDIR is not used (it would land in the working folder).
+TEST_F(OutputFileTest, ScratchFilesAreUniqueFreshAndRemoved) {
+    const char* old = std::getenv("TMPDIR");
+    const std::string saved = old ? old : "";
+    ::setenv("TMPDIR", dir.c_str(), 1);
+    std::string first, second;
+    {
+        ScratchFile a("slerpviz-video"), b("slerpviz-video");
+        ASSERT_TRUE(a.ok()) << a.error();
+        ASSERT_TRUE(b.ok()) << b.error();
+        first = a.path();
+        second = b.path();
+        EXPECT_NE(first, second);
+        EXPECT_EQ(first.rfind(path("slerpviz-video-"), 0), 0u) << first;
+        struct stat st {};
+        ASSERT_EQ(::lstat(first.c_str(), &st), 0);
+        EXPECT_TRUE(S_ISREG(st.st_mode));
+        EXPECT_EQ(st.st_mode & 07777, 0600u);
+        EXPECT_EQ(st.st_size, 0);
+        EXPECT_EQ(::write(a.descriptor(), "abc", 3), 3);
+    }
+    EXPECT_FALSE(std::filesystem::exists(first));
+    EXPECT_FALSE(std::filesystem::exists(second));
+    ::setenv("TMPDIR", "relative", 1);
+    {
+        ScratchFile c("slerpviz-video");
+        ASSERT_TRUE(c.ok()) << c.error();
+        EXPECT_EQ(c.path().rfind("/tmp/slerpviz-video-", 0), 0u) << c.path();
+    }
+    ::setenv("TMPDIR", path("no/such").c_str(), 1);
+    ScratchFile d("slerpviz-video");
+    EXPECT_FALSE(d.ok());
+    EXPECT_NE(d.error().find("set TMPDIR to a writable folder"), std::string::npos) << d.error();
+    if (old) ::setenv("TMPDIR", saved.c_str(), 1); else ::unsetenv("TMPDIR");
+}
+
+// An output named by our own descriptor shares its open file description: appending where it
+// appends, and a read-only one is refused by name.
+TEST_F(OutputFileTest, OurOwnDescriptorsAreWrittenThrough) {
+    const std::string p = path("log.txt");
+    put(p, "before\n");
+    const int fd = ::open(p.c_str(), O_WRONLY | O_APPEND);
+    ASSERT_GE(fd, 0);
+    {
+        OutputFile f("/proc/self/fd/" + std::to_string(fd));
+        ASSERT_TRUE(f.ok()) << f.error();
+        EXPECT_TRUE(f.direct());
+        EXPECT_TRUE(f.write("after\n"));
+        EXPECT_EQ(f.commit(), "");
+    }
+    ::close(fd);
+    EXPECT_EQ(read(p), "before\nafter\n");
+    EXPECT_EQ(temporaries(), 0);
+    const int ro = ::open(p.c_str(), O_RDONLY);
+    OutputFile r("/dev/fd/" + std::to_string(ro));
+    EXPECT_FALSE(r.ok());
+    EXPECT_NE(r.error().find("open for reading only"), std::string::npos) << r.error();
+    ::close(ro);
+    const OutputTarget t = resolveOutputTarget("/dev/stdout");
+    EXPECT_EQ(t.descriptor, 1);
+}
+
 } // namespace
 } // namespace slerpviz::test

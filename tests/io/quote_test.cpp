@@ -28,5 +28,24 @@ TEST(Quote, ControlCharactersAreEscapedAndUtf8IsNotCut) {
     EXPECT_EQ(c.find('\xc3'), std::string::npos) << c;
 }
 
+// C1 controls (CSI is U+009B, C2 9B in UTF-8) are escaped like C0 ones; other UTF-8 is kept.
+TEST(Quote, C1ControlsAreEscaped) {
+    EXPECT_EQ(clipped("a\xc2\x9b" "2J"), "a\\xc2\\x9b2J");
+    EXPECT_EQ(clipped("\xc2\xa9"), "\xc2\xa9"); // the copyright sign, U+00A9: printable
+}
+
+// File names: as they are when ordinary, quoted when they hold a control or are long.
+TEST(Quote, ShownPathQuotesOnlyWhatCouldHarmTheTerminal) {
+    EXPECT_EQ(shownPath("lessons/default.json"), "lessons/default.json");
+    EXPECT_EQ(shownPath("caf\xc3\xa9.json"), "caf\xc3\xa9.json");
+    EXPECT_EQ(shownPath("a\x1b]0;x\x07.json"), "'a\\x1b]0;x\\x07.json'");
+    EXPECT_EQ(shownPath("x\ny"), "'x\\x0ay'");
+    EXPECT_EQ(shownPath("\xc2\x9b" "2J"), "'\\xc2\\x9b2J'");
+    EXPECT_EQ(shownPath(""), "''");
+    const std::string longName(300, 'n');
+    EXPECT_EQ(shownPath(longName), quotedValue(longName));
+    EXPECT_EQ(shownPath(std::string(160, 'n')), std::string(160, 'n'));
+}
+
 } // namespace
 } // namespace slerpviz
