@@ -1,8 +1,24 @@
 # Tests: GoogleTest under CTest. Labels: core (pure math, always runs), schema (the JSON Schemas,
-# python3), cli, gl (needs a headless context), golden, ui, app (needs Xvfb), fuzz. `ctest -L core`
-# runs the core alone.
+# python3), cli, output (the PNG deflater and the frame writer: no GL, built with the renderer),
+# gl (needs a headless context), golden, ui, app (needs Xvfb), hardening, install, web, fuzz.
+# Every test has at least one label, so that `-L` slices see them all; `ctest -L core` runs the
+# core alone.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# Timeouts. Each TIMEOUT below is at least 5x what its test takes on an idle 2-core machine, so
+# that a busy laptop (load 5-15) stays green; a sanitizer build is 3-10x slower again, so there
+# every timeout is SLERPVIZ_TEST_TIME_SCALE times longer (6 by default; 1 otherwise). The tests
+# write TIMEOUT ${SLERPVIZ_TIMEOUT_<seconds>}, the idle-machine figure's bound, never a literal.
+if(SLERPVIZ_SANITIZE)
+  set(_time_scale 6)
+else()
+  set(_time_scale 1)
+endif()
+set(SLERPVIZ_TEST_TIME_SCALE ${_time_scale} CACHE STRING "factor on every test's TIMEOUT")
+foreach(_seconds 30 60 120 300 600 900 1800)
+  math(EXPR SLERPVIZ_TIMEOUT_${_seconds} "${_seconds} * ${SLERPVIZ_TEST_TIME_SCALE}")
+endforeach()
 
 set(test_dirs support io core cli schema)
 if(SLERPVIZ_WITH_GL)

@@ -11,12 +11,12 @@ target_compile_definitions(slerpviz_ui_tests PRIVATE
   SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
   SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(slerpviz_ui_tests slerpviz)
-gtest_discover_tests(slerpviz_ui_tests PROPERTIES LABELS ui TIMEOUT 60 DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(slerpviz_ui_tests PROPERTIES LABELS ui TIMEOUT ${SLERPVIZ_TIMEOUT_60} DISCOVERY_TIMEOUT 30)
 
 # ImGuiDrawDiff alone: what changed between two ImGui frames, and drawing within a rectangle.
 add_executable(imgui_diff_tests imgui_diff_test.cpp)
 target_link_libraries(imgui_diff_tests PRIVATE slerpviz_imgui_diff PkgConfig::IMGUI GTest::gtest_main slerpviz_warnings)
-gtest_discover_tests(imgui_diff_tests PROPERTIES LABELS ui TIMEOUT 30 DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(imgui_diff_tests PROPERTIES LABELS ui TIMEOUT ${SLERPVIZ_TIMEOUT_30} DISCOVERY_TIMEOUT 30)
 
 # The window tests tap keys through XTest on the window's Xvfb (libxtst-dev in .ci/deps.sh).
 pkg_check_modules(APPTEST_X11 REQUIRED IMPORTED_TARGET x11 xtst)
@@ -30,7 +30,7 @@ target_compile_definitions(slerpviz_app_tests PRIVATE
 add_dependencies(slerpviz_app_tests slerpviz)
 # One Xvfb per test process; RUN_SERIAL keeps two servers from racing for a display number on
 # the shared 2-core machines and keeps the timings of the other tests honest.
-gtest_discover_tests(slerpviz_app_tests PROPERTIES LABELS app TIMEOUT 120 RUN_SERIAL TRUE
+gtest_discover_tests(slerpviz_app_tests PROPERTIES LABELS app TIMEOUT ${SLERPVIZ_TIMEOUT_120} RUN_SERIAL TRUE
                      DISCOVERY_TIMEOUT 30)
 
 # Where the window's S key saves (app/window_settings.cpp, GLFW-free): XDG's pictures folder.
@@ -38,4 +38,4 @@ add_executable(window_settings_tests window_settings_test.cpp
                ${PROJECT_SOURCE_DIR}/app/window_settings.cpp)
 target_include_directories(window_settings_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(window_settings_tests PRIVATE slerpviz_scene GTest::gtest_main slerpviz_warnings)
-gtest_discover_tests(window_settings_tests PROPERTIES LABELS ui TIMEOUT 30 DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(window_settings_tests PROPERTIES LABELS ui TIMEOUT ${SLERPVIZ_TIMEOUT_30} DISCOVERY_TIMEOUT 30)

@@ -5,4 +5,4 @@ target_link_libraries(slerpviz_cli_tests PRIVATE slerpviz_test_support slerpviz_
 target_compile_definitions(slerpviz_cli_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
   SLERPVIZ_TEST_WITH_GL=$<BOOL:${SLERPVIZ_WITH_GL}> SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(slerpviz_cli_tests slerpviz)
-gtest_discover_tests(slerpviz_cli_tests PROPERTIES LABELS cli TIMEOUT 60)
+gtest_discover_tests(slerpviz_cli_tests PROPERTIES LABELS cli TIMEOUT ${SLERPVIZ_TIMEOUT_60})

@@ -21,5 +21,5 @@ target_link_libraries(slerpviz_core_tests PRIVATE slerpviz_core slerpviz_scene G
 target_compile_definitions(slerpviz_core_tests PRIVATE SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            SLERPVIZ_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
 gtest_discover_tests(slerpviz_core_tests
-  PROPERTIES LABELS core TIMEOUT 60
+  PROPERTIES LABELS core TIMEOUT ${SLERPVIZ_TIMEOUT_60}
   DISCOVERY_TIMEOUT 30)

@@ -15,5 +15,5 @@ foreach(name rotation scene)
   add_test(NAME fuzz_${name}_run
            COMMAND sh -c "mkdir -p ${scratch} && exec $<TARGET_FILE:fuzz_${name}> -max_total_time=${SLERPVIZ_FUZZ_SECONDS} -max_len=4096 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash_${name}- ${scratch} ${corpus}")
   set_tests_properties(fuzz_${name}_replay fuzz_${name}_run PROPERTIES LABELS fuzz)
-  set_tests_properties(fuzz_${name}_run PROPERTIES TIMEOUT 300)
+  set_tests_properties(fuzz_${name}_run PROPERTIES TIMEOUT ${SLERPVIZ_TIMEOUT_300})
 endforeach()

@@ -12,7 +12,7 @@ target_link_libraries(soak_test PRIVATE slerpviz_headless slerpviz_output slerpv
                       slerpviz_test_support GTest::gtest_main slerpviz_warnings)
 add_test(NAME soak_2000_frames COMMAND soak_test)
 # Skipped (no context, off CI) shows as skipped, not passed (tests/support/skip_report.hpp).
-set_tests_properties(soak_2000_frames PROPERTIES LABELS "gl;hardening" TIMEOUT 900
+set_tests_properties(soak_2000_frames PROPERTIES LABELS "gl;hardening" TIMEOUT ${SLERPVIZ_TIMEOUT_900}
                      SKIP_REGULAR_EXPRESSION "SLERPVIZ_TESTS_SKIPPED")
 
 # Nothing lost: devices, FIFOs, full disks (private mount namespaces), odd names, signals, a stuck
@@ -30,7 +30,7 @@ target_compile_definitions(nothing_lost_test PRIVATE SLERPVIZ_EXE="$<TARGET_FILE
   FAULT_INJECT_LIB="$<TARGET_FILE:fault_inject>" FAULT_WRITER="$<TARGET_FILE:fault_writer>")
 target_link_libraries(nothing_lost_test PRIVATE slerpviz_test_support GTest::gtest_main slerpviz_warnings)
 add_dependencies(nothing_lost_test slerpviz fault_inject fault_writer)
-gtest_discover_tests(nothing_lost_test PROPERTIES LABELS "cli;hardening" TIMEOUT 600 RUN_SERIAL TRUE
+gtest_discover_tests(nothing_lost_test PROPERTIES LABELS "cli;hardening" TIMEOUT ${SLERPVIZ_TIMEOUT_600} RUN_SERIAL TRUE
                      DISCOVERY_TIMEOUT 30)
 
 # Streams, links, signals and bounded reads (issue "Nothing lost, round 3"): the real executable.
@@ -39,7 +39,7 @@ target_compile_definitions(streams_links_test PRIVATE SLERPVIZ_EXE="$<TARGET_FIL
   SLERPVIZ_SHADER_SRC="${PROJECT_SOURCE_DIR}/shaders")
 target_link_libraries(streams_links_test PRIVATE slerpviz_test_support GTest::gtest_main slerpviz_warnings)
 add_dependencies(streams_links_test slerpviz)
-gtest_discover_tests(streams_links_test PROPERTIES LABELS "cli;hardening" TIMEOUT 300 DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(streams_links_test PROPERTIES LABELS "cli;hardening" TIMEOUT ${SLERPVIZ_TIMEOUT_300} DISCOVERY_TIMEOUT 30)
 
 # Cost bounded by the input's size: the documented limits' maxima read, planned and drawn within
 # a stated memory (ulimit -v) and CTest's generous TIMEOUT, on the real executable.
@@ -49,4 +49,4 @@ target_compile_definitions(cost_test PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpvi
 target_link_libraries(cost_test PRIVATE slerpviz_scene slerpviz_test_support GTest::gtest_main
                       slerpviz_warnings)
 add_dependencies(cost_test slerpviz)
-gtest_discover_tests(cost_test PROPERTIES LABELS "cli;hardening" TIMEOUT 300 DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(cost_test PROPERTIES LABELS "cli;hardening" TIMEOUT ${SLERPVIZ_TIMEOUT_300} DISCOVERY_TIMEOUT 30)

@@ -19,7 +19,7 @@ endif()
 foreach(backend ${_backends})
   add_test(NAME render_gl_${backend} COMMAND render_gl_tests)
   set_tests_properties(render_gl_${backend} PROPERTIES
-    ENVIRONMENT "SLERPVIZ_TEST_BACKEND=${backend}" LABELS "gl;golden" TIMEOUT 300
+    ENVIRONMENT "SLERPVIZ_TEST_BACKEND=${backend}" LABELS "gl;golden" TIMEOUT ${SLERPVIZ_TIMEOUT_300}
     # Skipped tests (no context, off CI) show as skipped, not passed (tests/support/skip_report.hpp).
     SKIP_REGULAR_EXPRESSION "SLERPVIZ_TESTS_SKIPPED")
 endforeach()
@@ -30,24 +30,24 @@ target_link_libraries(render_cli_tests PRIVATE slerpviz_test_support slerpviz_co
 target_compile_definitions(render_cli_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
   SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SLERPVIZ_HAVE_OSMESA=$<BOOL:${SLERPVIZ_HAVE_OSMESA}>)
 add_dependencies(render_cli_tests slerpviz)
-gtest_discover_tests(render_cli_tests PROPERTIES LABELS gl TIMEOUT 120)
+gtest_discover_tests(render_cli_tests PROPERTIES LABELS gl TIMEOUT ${SLERPVIZ_TIMEOUT_120})
 
 # The PNG encoder's deflater (no GL): decoded by stb_image's and libdeflate's inflate.
 add_executable(row_deflate_tests row_deflate_test.cpp)
 target_link_libraries(row_deflate_tests PRIVATE slerpviz_output GTest::gtest_main PkgConfig::TSTB PkgConfig::TDEFLATE
                       slerpviz_warnings)
-gtest_discover_tests(row_deflate_tests PROPERTIES TIMEOUT 120)
+gtest_discover_tests(row_deflate_tests PROPERTIES LABELS output TIMEOUT ${SLERPVIZ_TIMEOUT_120})
 
 # FrameWriter alone (no GL): names, failures, recycled images, partial re-encoding.
 add_executable(frame_writer_tests frame_writer_test.cpp)
 target_link_libraries(frame_writer_tests PRIVATE slerpviz_output GTest::gtest_main PkgConfig::TSTB slerpviz_warnings)
-gtest_discover_tests(frame_writer_tests PROPERTIES TIMEOUT 60 DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(frame_writer_tests PROPERTIES LABELS output TIMEOUT ${SLERPVIZ_TIMEOUT_60} DISCOVERY_TIMEOUT 30)
 
 # ProgramPipe alone (what render hands ffmpeg its frames through): POSIX programs stand in for
 # ffmpeg.
 add_executable(program_pipe_tests program_pipe_test.cpp)
 target_link_libraries(program_pipe_tests PRIVATE slerpviz_output GTest::gtest_main slerpviz_warnings)
-gtest_discover_tests(program_pipe_tests PROPERTIES LABELS cli TIMEOUT 60 DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(program_pipe_tests PROPERTIES LABELS cli TIMEOUT ${SLERPVIZ_TIMEOUT_60} DISCOVERY_TIMEOUT 30)
 
 # `render --theme`: light background and dark text (the built executable, a PNG decoded here).
 add_executable(theme_render_tests theme_render_test.cpp)
@@ -55,13 +55,13 @@ target_link_libraries(theme_render_tests PRIVATE slerpviz_test_support GTest::gt
 target_compile_definitions(theme_render_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
   SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(theme_render_tests slerpviz)
-gtest_discover_tests(theme_render_tests PROPERTIES LABELS gl TIMEOUT 120)
+gtest_discover_tests(theme_render_tests PROPERTIES LABELS gl TIMEOUT ${SLERPVIZ_TIMEOUT_120})
 
 # The font: DejaVu Sans through fontconfig, its fallbacks and refusals (no GL). Label install: what
 # a copy on another machine needs to find.
 add_executable(font_lookup_tests font_lookup_test.cpp)
 target_link_libraries(font_lookup_tests PRIVATE slerpviz_frame GTest::gtest_main slerpviz_warnings)
-gtest_discover_tests(font_lookup_tests PROPERTIES LABELS install TIMEOUT 60 DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(font_lookup_tests PROPERTIES LABELS install TIMEOUT ${SLERPVIZ_TIMEOUT_60} DISCOVERY_TIMEOUT 30)
 
 # README's command-line examples run as written (label gl: render needs a context).
 add_executable(readme_examples_tests readme_examples_test.cpp)
@@ -69,4 +69,4 @@ target_link_libraries(readme_examples_tests PRIVATE slerpviz_test_support GTest:
 target_compile_definitions(readme_examples_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
   SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(readme_examples_tests slerpviz)
-gtest_discover_tests(readme_examples_tests PROPERTIES LABELS "gl;cli" TIMEOUT 120)
+gtest_discover_tests(readme_examples_tests PROPERTIES LABELS "gl;cli" TIMEOUT ${SLERPVIZ_TIMEOUT_120})

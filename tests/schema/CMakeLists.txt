@@ -14,4 +14,4 @@ add_test(NAME schema_validate
          COMMAND ${SLERPVIZ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validate.py
                  ${PROJECT_SOURCE_DIR}/assets/schema ${PROJECT_SOURCE_DIR}/assets
                  ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(schema_validate PROPERTIES LABELS schema TIMEOUT 60)
+set_tests_properties(schema_validate PROPERTIES LABELS schema TIMEOUT ${SLERPVIZ_TIMEOUT_60})
