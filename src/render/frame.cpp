@@ -9,6 +9,7 @@
 #include "palette.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -24,12 +25,18 @@ std::vector<double> hValues(double h0, double h1, int steps) {
     return v;
 }
 
-std::vector<double> traceHValues(const SceneState& s) {
+std::vector<double> traceHValues(const SceneState& s, int heightPx) {
     double h0 = 0, h1 = 1;
     hRange(s, h0, h1);
-    const int steps =
-        int(std::min<size_t>(size_t(kTraceSteps) * (s.sequence.keys.size() - 1), kMaxTraceSteps));
-    return hValues(h0, h1, steps);
+    const size_t byPixels =
+        std::max<size_t>(kTraceSteps, size_t(std::ceil(kSamplesPerPx * M_PI * double(heightPx))));
+    const size_t steps = std::min(
+        {size_t(kTraceSteps) * (s.sequence.keys.size() - 1), size_t(kMaxTraceSteps), byPixels});
+    return hValues(h0, h1, int(steps));
+}
+
+int plotSampleBudget(float widthPx) {
+    return std::max(kGraphSteps, int(std::ceil(kSamplesPerPx * std::max(widthPx, 0.0f))));
 }
 
 TickSpan tickSpan(const SceneState& s) {
@@ -166,12 +173,12 @@ glm::vec3 axisTip(const PreparedOrientation& at, Method m, double h, const Vec3d
     return toVec3f(rotateVector(q, axis) * scale);
 }
 
-MethodTrace buildTrace(const SceneState& s, Method m, const Vec3d& axis) {
+MethodTrace buildTrace(const SceneState& s, Method m, const Vec3d& axis, int heightPx) {
     MethodTrace t;
     t.method = m;
     t.color = curveColor(s, m);
     const PreparedOrientation at(s, m); // once: a trace has kTraceSteps points per segment
-    for (double h : traceHValues(s))
+    for (double h : traceHValues(s, heightPx))
         t.path.push_back(axisTip(at, m, h, axis));
     for (double h : tickHValues(s)) {
         t.tickH.push_back(h);
@@ -199,7 +206,9 @@ Curve buildProgressCurve(const SceneState& s, Method m, double h0, double h1) {
     return c;
 }
 
-Curve buildCurve(const SceneState& s, Method m, double h0, double h1) {
+// samples: the plot's budget (plotSampleBudget); a sequence with more segments than that is
+// sampled evenly, each sample from the right (its keys are then closer than a pixel).
+Curve buildCurve(const SceneState& s, Method m, double h0, double h1, int samples) {
     Curve c;
     if (s.isTwoKey()) {
         for (const Sample& smp :
@@ -219,6 +228,13 @@ Curve buildCurve(const SceneState& s, Method m, double h0, double h1) {
         const PreparedSequence seq(s.sequence, sequenceOptions(s, m)); // once for all samples
         const auto& keys = s.sequence.keys;
         const double span = s.tMax() - s.tMin();
+        if (keys.size() - 1 > size_t(samples) / 2) {
+            for (double t : hValues(s.tMin(), s.tMax(), samples)) {
+                c.x.push_back(t);
+                c.omega.push_back(seq.speed(t, t < s.tMax() ? +1 : -1));
+            }
+            return c;
+        }
         for (size_t i = 0; i + 1 < keys.size(); ++i) {
             const double a = keys[i].time, b = keys[i + 1].time;
             // At least 8 a segment, but 1 when there are thousands (the graph stays ~linear).
@@ -351,14 +367,15 @@ double buildPlotCurves(Plot& pl, double h0, double h1) {
         for (double w : c.closedForm)
             if (std::isfinite(w)) maxOmega = std::max(maxOmega, w * pl.yScale);
     };
+    const int samples = plotSampleBudget(pl.g.plot.width());
     for (Method m : pl.shown) {
         pl.curves.push_back(pl.progress ? buildProgressCurve(s, m, h0, h1)
-                                        : buildCurve(s, m, h0, h1));
+                                        : buildCurve(s, m, h0, h1, samples));
         grow(pl.curves.back());
     }
     if (const std::optional<SceneState> ref =
             pl.progress ? std::nullopt : referenceScene(s, &pl.referenceName)) {
-        pl.reference = buildCurve(*ref, Method::Slerp, h0, h1);
+        pl.reference = buildCurve(*ref, Method::Slerp, h0, h1, samples);
         grow(*pl.reference);
     }
     pl.anyClosedForm = std::any_of(pl.curves.begin(), pl.curves.end(),
@@ -718,9 +735,11 @@ void sampleComponents(ComponentsPlot& c) {
     const SceneState& s = c.s;
     double h0 = 0, h1 = 1;
     hRange(s, h0, h1);
-    c.hs = hValues(h0, h1,
-                   s.isTwoKey() ? kGraphSteps
-                                : std::max(kGraphSteps, 8 * int(s.sequence.keys.size())));
+    const int perKey = int(std::min<size_t>(8 * s.sequence.keys.size(), size_t(INT_MAX)));
+    c.hs = hValues(
+        h0, h1,
+        s.isTwoKey() ? kGraphSteps
+                     : std::min(std::max(kGraphSteps, perKey), plotSampleBudget(c.g.plot.width())));
     double maxAbs = 1.0;
     for (Method m : c.shown) {
         const PreparedOrientation at(s, m);
@@ -867,11 +886,11 @@ void addTraces(FrameData& f, const SceneState& s) {
     if (!f.showSphere) return;
     const Vec3d axis = unitTraceAxis(s);
     for (Method m : shownMethods(s))
-        f.traces.push_back(buildTrace(s, m, axis));
+        f.traces.push_back(buildTrace(s, m, axis, f.height));
     if (const std::optional<SceneState> pw = referenceScene(s, nullptr)) {
         // Thin and faint: the corners SQUAD rounds (piecewise SLERP through the same keys), or
         // the other arc of q vs -q (SLERP the long way when the short one is shown, and back).
-        const MethodTrace ref = buildTrace(*pw, Method::Slerp, axis);
+        const MethodTrace ref = buildTrace(*pw, Method::Slerp, axis, f.height);
         glm::vec4 c = methodColor(Method::Slerp, s.theme);
         c.a = 0.45f;
         f.lines3d.push_back({ref.path, c, 1.2f * f.pxScale, 0.35f});

@@ -29,6 +29,13 @@ inline constexpr int kGraphSteps = 200;
 // (64 segments' worth: past that a segment is a few pixels long and the cost would be the
 // rasteriser's, ~30 KB a key and method).
 inline constexpr int kMaxTraceSteps = 64 * kTraceSteps;
+// A long sequence's curves are sampled in proportion to the pixels they are drawn on, not to
+// its keys (times the methods): at most this many samples a pixel of a plot's width (the graph,
+// the component curves), and of a great circle's length on the sphere for a trace (pi times the
+// image's height, which bounds the sphere's diameter) and the S^3 paths. Past a pixel apart
+// samples show nothing more, while each costs the rasteriser its quad: 10^4 keys with all ten
+// methods and every view drew 3.2 M segments in 25 s and 2.3 GB.
+inline constexpr float kSamplesPerPx = 2.0f;
 
 struct Polyline {
     std::vector<glm::vec3> points; // world units (3D) or pixels with z = 0 (2D)

@@ -23,9 +23,14 @@ inline glm::vec4 towardsWhite(glm::vec4 c, float t) {
 std::vector<double> hValues(double h0, double h1, int steps);
 
 // Where a trace samples q(h): over the whole h range (hRange), kTraceSteps intervals for two
-// keys; for sequences as many a segment, up to kMaxTraceSteps. The S^2 trace and the S^3 path
-// share it, so that they show the same samples.
-std::vector<double> traceHValues(const SceneState& s);
+// keys; for sequences as many a segment, up to kMaxTraceSteps and up to kSamplesPerPx a pixel of
+// a great circle in an image heightPx high. The S^2 trace and the S^3 path share it, so that
+// they show the same samples.
+std::vector<double> traceHValues(const SceneState& s, int heightPx);
+
+// Samples a plot's curve may have over a plot widthPx wide (kSamplesPerPx a pixel; at least
+// kGraphSteps).
+int plotSampleBudget(float widthPx);
 
 // The span the ticks mark, in h (time for sequences): [0, 1] for two keys, also when
 // extrapolating (a tick is a share of the way from p to q, wherever the trace runs on), the key

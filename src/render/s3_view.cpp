@@ -47,10 +47,10 @@ struct S3Projector {
 
 // q(h) of method m at the S^2 trace's samples (traceHValues), raw (LERP's is not unit: the
 // central projection draws its chord).
-std::vector<Quatd> pathOf(const SceneState& s, Method m) {
+std::vector<Quatd> pathOf(const SceneState& s, Method m, int heightPx) {
     const PreparedOrientation at(s, m);
     std::vector<Quatd> xs;
-    for (double h : traceHValues(s))
+    for (double h : traceHValues(s, heightPx))
         xs.push_back(at.at(h));
     return xs;
 }
@@ -114,7 +114,7 @@ void addS3Reference(S3Build& b) {
     if (const std::optional<SceneState> ref = referenceScene(b.s, nullptr)) {
         glm::vec4 c = methodColor(Method::Slerp, b.s.theme);
         c.a = 0.45f;
-        b.proj.addPath(v.lines, pathOf(*ref, Method::Slerp), {{}, c, 1.2f * px, 0.35f});
+        b.proj.addPath(v.lines, pathOf(*ref, Method::Slerp, b.f.height), {{}, c, 1.2f * px, 0.35f});
     }
 }
 
@@ -127,7 +127,7 @@ std::vector<Marker> addS3Paths(S3Build& b) {
     std::vector<Marker> current;
     for (Method m : b.shown) {
         const glm::vec4 c = curveColor(b.s, m);
-        b.proj.addPath(v.lines, pathOf(b.s, m), {{}, c, 2.6f * px, 0.35f});
+        b.proj.addPath(v.lines, pathOf(b.s, m, b.f.height), {{}, c, 2.6f * px, 0.35f});
         const PreparedOrientation at(b.s, m);
         v.ticks.emplace_back();
         for (double h : tickH)
@@ -266,7 +266,7 @@ bool isShown(const S3Build& b, Method m) {
 // Form 5's largest distance from the great circle of p and q, in S^3.
 double form5Departure(const S3Build& b) {
     double off = 0.0;
-    for (const Quatd& x : pathOf(b.s, Method::Form5)) {
+    for (const Quatd& x : pathOf(b.s, Method::Form5, b.f.height)) {
         const double a = dot4(x, b.home.axes[0]), c = dot4(x, b.home.axes[1]);
         off = std::max(off, std::sqrt(std::max(0.0, 1.0 - a * a - c * c)));
     }

@@ -45,8 +45,8 @@ const std::string kTwoKeyScene =
     R"( {"time": 1, "quat": [0,0,0,1]}]})";
 
 // 10^5 steps, each naming one scene file by a name of its own, which the last slide's name also
-// names: `render --deck` must refuse (64) before drawing. Every frame name was checked against every step's
-// scene (10^5 x 10^5 stats: hours; 10,000 steps took 4 min 20 s); now one stat a name.
+// names: `render --deck` must refuse (64) before drawing. Every frame name was checked against
+// every step's scene (10^5 x 10^5 stats: hours; 10,000 steps took 4 min 20 s); now one stat a name.
 TEST(CliCost, AHundredThousandStepDeckIsPlannedInLinearTime) {
     Scratch s;
     constexpr int kSteps = 100000;
@@ -54,7 +54,7 @@ TEST(CliCost, AHundredThousandStepDeckIsPlannedInLinearTime) {
     s.write(scene, kTwoKeyScene);
     // Each step spells the file its own way (a/../b/../x), so that the inputs are 10^5 names.
     constexpr int kFolders = 317; // 317^2 > 10^5
-    auto folder = [](int i) { // (appended: GCC 12's -Wrestrict misreads "d" + to_string(i))
+    auto folder = [](int i) {     // (appended: GCC 12's -Wrestrict misreads "d" + to_string(i))
         std::string f = "d";
         f += std::to_string(i);
         return f;

@@ -32,6 +32,39 @@ S3Frame<double> viewFrame(const SceneState& s) {
     return rotatedFrame(s3FrameFor(keys), s.s3View.rotation);
 }
 
+// Every point of a frame's lines (the traces, the S^3 paths, the graph and component curves,
+// grids and dashes): what the rasteriser pays for, a quad each.
+size_t linePoints(const FrameData& f) {
+    size_t n = 0;
+    for (const auto* lines : {&f.lines3d, &f.overlay.lines, &f.s3.lines, &f.sphereGrid, &f.axes})
+        for (const Polyline& l : *lines)
+            n += l.points.size();
+    return n;
+}
+
+// A long sequence's curves are sampled by the pixel (kSamplesPerPx), not by the key: with all ten
+// methods and every view at 1280x720, 10^5 keys draw no more points than 10^4, both under 40 a
+// column of the image and method (measured: 133,402 points for either; before, 3.7 M and 34 M,
+// 80,000 and 800,000 component samples a method: 10^4 keys rendered in 25 s and 2.3 GB).
+TEST(S3View, ALongSequencesCurvesCostThePixelsNotTheKeys) {
+    auto frameOf = [](size_t n) {
+        SceneState s;
+        s.sequence.keys.clear();
+        for (size_t i = 0; i < n; ++i)
+            s.sequence.keys.push_back(
+                {0.01 * double(i), fromAxisAngleDeg({0.3, 0.2, 1.0}, 40.0 * double(i))});
+        s.methods.assign(kMethods.begin(), kMethods.end());
+        s.views = {};
+        s.views.s3 = s.views.components = true; // scene and graph are on by default
+        s.h = 0.5 * s.tMax();
+        return buildFrame(s, 1280, 720);
+    };
+    const size_t tenThousand = linePoints(frameOf(10000));
+    const size_t hundredThousand = linePoints(frameOf(100000));
+    EXPECT_LE(hundredThousand, tenThousand + tenThousand / 20) << tenThousand;
+    EXPECT_LE(tenThousand, size_t(40 * 1280 * kMethods.size())) << hundredThousand;
+}
+
 TEST(S3View, SlerpAndNlerpTicksShareTheUnitCircleAndOnlyNlerpsBunch) {
     const SceneState s = s3Scene({Method::Slerp, Method::Nlerp});
     const FrameData f = buildFrame(s, 1280, 720);
