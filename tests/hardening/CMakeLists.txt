@@ -26,11 +26,18 @@ add_executable(fault_writer fault_writer.cpp ${PROJECT_SOURCE_DIR}/app/window_se
 target_include_directories(fault_writer PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(fault_writer PRIVATE slerpviz_scene slerpviz_warnings)
 add_executable(nothing_lost_test nothing_lost_test.cpp)
-target_compile_definitions(nothing_lost_test PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
-  FAULT_INJECT_LIB="$<TARGET_FILE:fault_inject>" FAULT_WRITER="$<TARGET_FILE:fault_writer>")
+target_compile_definitions(nothing_lost_test PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>")
 target_link_libraries(nothing_lost_test PRIVATE slerpviz_test_support GTest::gtest_main slerpviz_warnings)
-add_dependencies(nothing_lost_test slerpviz fault_inject fault_writer)
+add_dependencies(nothing_lost_test slerpviz)
 gtest_discover_tests(nothing_lost_test PROPERTIES LABELS "cli;hardening" TIMEOUT ${SLERPVIZ_TIMEOUT_600} RUN_SERIAL TRUE
+                     DISCOVERY_TIMEOUT 30)
+# Injected failures, one test a writer and not serial: CTest spreads them beside the others.
+add_executable(fault_injection_test fault_injection_test.cpp)
+target_compile_definitions(fault_injection_test PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
+  FAULT_INJECT_LIB="$<TARGET_FILE:fault_inject>" FAULT_WRITER="$<TARGET_FILE:fault_writer>")
+target_link_libraries(fault_injection_test PRIVATE slerpviz_test_support GTest::gtest_main slerpviz_warnings)
+add_dependencies(fault_injection_test slerpviz fault_inject fault_writer)
+gtest_discover_tests(fault_injection_test PROPERTIES LABELS "cli;hardening" TIMEOUT ${SLERPVIZ_TIMEOUT_600}
                      DISCOVERY_TIMEOUT 30)
 
 # Streams, links, signals and bounded reads (issue "Nothing lost, round 3"): the real executable.

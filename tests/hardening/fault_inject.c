@@ -4,6 +4,8 @@
  * child such as ffmpeg or the shell is untouched).
  *   SLERPVIZ_FAULT=write:3:ENOSPC    the third write to a regular file fails with ENOSPC
  *   SLERPVIZ_FAULT_FIRED=/path       created when the fault fired (the test's "did it happen")
+ *   SLERPVIZ_FAULT_DIR=/dir          only files under /dir count (Mesa's shader cache, written by
+ *                                    the same process, would take the faults meant for the output)
  */
 #define _GNU_SOURCE
 #include <dlfcn.h>
@@ -46,9 +48,27 @@ static void decide(void) {
     enabled = 1;
 }
 
+static const char* faultDir(void) {
+    const char* d = getenv("SLERPVIZ_FAULT_DIR");
+    return d && *d ? d : NULL;
+}
+
+static int under(const char* path) {
+    const char* d = faultDir();
+    return !d || (path && strncmp(path, d, strlen(d)) == 0);
+}
+
+/* A regular file (under SLERPVIZ_FAULT_DIR when set). */
 static int regular(int fd) {
     struct stat st;
-    return fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) return 0;
+    if (!faultDir()) return 1;
+    char link[64], path[4096];
+    snprintf(link, sizeof link, "/proc/self/fd/%d", fd);
+    const ssize_t n = readlink(link, path, sizeof path - 1);
+    if (n <= 0) return 0;
+    path[n] = '\0';
+    return under(path);
 }
 
 /* True when this call is the one that fails. */
@@ -79,7 +99,7 @@ ssize_t write(int fd, const void* buf, size_t n) {
 int fsync(int fd) {
     static int (*real)(int);
     if (!real) real = (int (*)(int))dlsym(RTLD_NEXT, "fsync");
-    if (fires("fsync")) {
+    if (regular(fd) && fires("fsync")) {
         errno = err;
         return -1;
     }
@@ -100,7 +120,7 @@ int close(int fd) {
 int rename(const char* from, const char* to) {
     static int (*real)(const char*, const char*);
     if (!real) real = (int (*)(const char*, const char*))dlsym(RTLD_NEXT, "rename");
-    if (fires("rename")) {
+    if ((under(from) || under(to)) && fires("rename")) {
         errno = err;
         return -1;
     }
