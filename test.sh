@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite with CTest; exits non-zero on any
 # failure. This is what CI runs:
-#   1. the Release build (preset $SLERPVIZ_PRESET, default "release"): every test, the web build's
-#      in headless Chromium included (label web: it builds preset "web" with emscripten);
+#   1. the Release build (preset $SLERPVIZ_PRESET, default "release") and the web build (preset
+#      "web", emscripten, with the browser driver pinned by tests/web/package-lock.json): every
+#      test, the web page's in headless Chromium included (label web);
 #   2. the same suite again under AddressSanitizer + UndefinedBehaviorSanitizer (preset "asan"),
 #      built without OSMesa (SLERPVIZ_WITH_OSMESA=OFF): the configuration of Mesa 25.1 and later,
 #      whose cases (--backend osmesa refused with 69, EGL alone) run there, while step 1 tests both;
@@ -21,6 +22,9 @@ step() { printf '\n=== test.sh: %s ===\n' "$*"; }
 step "build ($preset)"
 cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset"
+# The web site and its browser driver, for the web tests of step 1 (a build, not a test).
+step "build (web: emscripten, and the browser driver from tests/web/package-lock.json)"
+tests/web/build_site.sh "$PWD" || { rc=$?; [ "$rc" = 77 ] || exit "$rc"; echo "test.sh: the web tests will be skipped"; }
 step "tests ($preset)"
 ctest --preset "$preset" -j2
 

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# CTest fixture of the web tests (label "web"): builds the web site (preset "web", emscripten) and
-# installs the browser driver (puppeteer-core, no browser download: Debian's chromium is used)
-# and a PNG reader (pngjs) from npm into build/web/node. Exits 77 (skipped) when emscripten,
-# chromium or node is missing, except under CI, where a missing tool is a failure.
+# A step of ./test.sh before the tests (not a test: a build is not a test): builds the web site
+# (preset "web", emscripten, into build/web) and installs the browser driver (puppeteer-core, no
+# browser download: Debian's chromium is used) and a PNG reader (pngjs) into build/web/node,
+# exactly the versions of tests/web/package-lock.json (npm ci). They are installed again only
+# when the lock file changed, so a second run needs no network; npm's cache (~/.npm) serves a
+# reinstall offline. Exits 77 when emscripten, chromium or node is missing (the web tests then
+# skip), except under CI, where a missing tool is a failure.
 #   build_site.sh SOURCE_DIR
 set -euo pipefail
 src="$1"
@@ -17,9 +20,10 @@ cd "$src"
 cmake --preset web >/dev/null
 cmake --build --preset web
 node_dir="$src/build/web/node"
-if ! [ -d "$node_dir/node_modules/puppeteer-core" ] || ! [ -d "$node_dir/node_modules/pngjs" ]; then
+lock="$src/tests/web/package-lock.json"
+if ! cmp -s "$lock" "$node_dir/installed-lock.json" || ! [ -d "$node_dir/node_modules/puppeteer-core" ]; then
   mkdir -p "$node_dir"
-  # The versions the tests were written against; no browser is downloaded by puppeteer-core.
-  (cd "$node_dir" && [ -f package.json ] || echo '{"private": true}' > package.json)
-  npm install --prefix "$node_dir" --no-audit --no-fund --silent puppeteer-core@24 pngjs@7
+  cp "$src/tests/web/package.json" "$lock" "$node_dir/"
+  npm ci --prefix "$node_dir" --no-audit --no-fund --silent --prefer-offline
+  cp "$lock" "$node_dir/installed-lock.json"
 fi

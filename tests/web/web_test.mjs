@@ -19,11 +19,12 @@ import path from 'node:path';
 import { createRequire } from 'node:module';
 
 const [siteDir, exe, sourceDir, outDir, nodeModules] = process.argv.slice(2);
-// No site (its fixture was skipped: no emscripten or chromium here): skipped, except under CI.
+// No site (./test.sh's web step builds it; it was skipped: no emscripten or chromium here):
+// skipped, except under CI.
 const chromium = process.env.SLERPVIZ_CHROMIUM || '/usr/bin/chromium';
 for (const needed of [path.join(siteDir, 'slerpviz.wasm'), chromium, path.join(nodeModules, 'puppeteer-core')]) {
   if (!fs.existsSync(needed)) {
-    console.log(`web test: ${needed} is missing (the web_site fixture builds the site and installs puppeteer-core)`);
+    console.log(`web test: ${needed} is missing (tests/web/build_site.sh builds the site and installs puppeteer-core; ./test.sh runs it)`);
     process.exit(process.env.CI ? 1 : 77);
   }
 }
