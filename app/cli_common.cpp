@@ -4,8 +4,8 @@
 #include "io/quote.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
-#include <regex>
 
 namespace slerpviz {
 
@@ -91,12 +91,35 @@ std::string sizeFlagHelp(const SizeRule& r) {
            std::to_string(r.defaultH) + r.defaultNote + ")";
 }
 
+namespace {
+void skipBlanks(const std::string& s, size_t& i) {
+    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i])))
+        ++i;
+}
+// 1 to 5 digits at i (so no overflow), else -1; i moves past every digit there.
+int dimensionAt(const std::string& s, size_t& i) {
+    const size_t from = i;
+    int v = 0;
+    for (; i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); ++i)
+        if (i - from < 5) v = 10 * v + (s[i] - '0');
+    return i > from && i - from <= 5 ? v : -1;
+}
+} // namespace
+
 std::string parseSizeFlag(const std::string& text, const SizeRule& r, int& w, int& h) {
-    static const std::regex re(R"(^\s*(\d{1,5})\s*[xX]\s*(\d{1,5})\s*$)");
-    std::smatch m;
-    if (!std::regex_match(text, m, re))
+    // "W x H", blanks allowed around the numbers, read in one pass: libstdc++'s std::regex
+    // recursed once a character and overflowed the stack on a --size of 40,000 blanks.
+    size_t i = 0;
+    skipBlanks(text, i);
+    const int a = dimensionAt(text, i);
+    skipBlanks(text, i);
+    const bool x = i < text.size() && (text[i] == 'x' || text[i] == 'X');
+    if (x) ++i;
+    skipBlanks(text, i);
+    const int b = x && a >= 0 ? dimensionAt(text, i) : -1;
+    skipBlanks(text, i);
+    if (a < 0 || b < 0 || i != text.size())
         return "--size " + quotedValue(text) + ": expected WxH, e.g. 1280x720";
-    const int a = std::stoi(m[1]), b = std::stoi(m[2]); // at most 5 digits: no overflow
     if (a < r.minW || b < r.minH || a > r.maxSide || b > r.maxSide)
         return "--size " + quotedValue(text) + ": must be " + std::to_string(r.minW) + "x" +
                std::to_string(r.minH) + " to " + std::to_string(r.maxSide) + "x" +
@@ -144,7 +167,7 @@ bool parseMethodFlags(const std::vector<std::string>& names, std::vector<Method>
 std::string parseViewsFlag(const std::string& text, ViewSet& views) {
     std::string error;
     const std::optional<ViewSet> v = viewsFromList(text, views, error);
-    if (!v) return "--views '" + text + "': " + error;
+    if (!v) return "--views " + quotedValue(text) + ": " + error;
     views = *v;
     return "";
 }

@@ -1,7 +1,7 @@
 // Frame patterns (see frame_pattern.hpp).
 #include "frame_pattern.hpp"
 
-#include <regex>
+#include <cctype>
 
 namespace slerpviz {
 
@@ -11,31 +11,53 @@ std::string FramePattern::at(long long i) const {
     return prefix + num + suffix;
 }
 
+namespace {
+// The number at i: "%d" / "%04d" / "%4d" (ffmpeg pads both with zeros) or "{}" / "{04}". Its end
+// (one past the 'd' or '}') and its digits, or 0 when there is none at i.
+size_t numberEndAt(const std::string& name, size_t i, std::string& digits) {
+    if (name[i] != '%' && name[i] != '{') return 0;
+    const char close = name[i] == '%' ? 'd' : '}';
+    size_t j = i + 1;
+    while (j < name.size() && std::isdigit(static_cast<unsigned char>(name[j])))
+        ++j;
+    if (j == name.size() || name[j] != close) return 0;
+    digits = name.substr(i + 1, j - i - 1);
+    return j + 1;
+}
+} // namespace
+
 std::optional<FramePattern> parseFramePattern(const std::string& name, std::string& error) {
     error.clear();
-    // "%%", a printf number "%d" / "%04d" / "%4d" (ffmpeg pads both with zeros), or "{}" / "{04}".
-    static const std::regex re(R"(%%|%(\d*)d|\{(\d*)\})");
+    // One pass from the left, as a regex search for "%%|%(\d*)d|\{(\d*)\}" would go (libstdc++'s
+    // std::regex recursed once a character: a 40,000-digit "{000...}" overflowed the stack).
+    // Each digit is read once: a run that is no number ends at a character that is no '%' or '{'.
     std::optional<FramePattern> found;
     bool printfStyle = false;
     size_t at = 0, end = 0;
-    for (auto it = std::sregex_iterator(name.begin(), name.end(), re); it != std::sregex_iterator();
-         ++it) {
-        const std::smatch& m = *it;
-        if (m.str() == "%%") continue;
+    for (size_t i = 0; i < name.size();) {
+        if (name.compare(i, 2, "%%") == 0) {
+            i += 2;
+            continue;
+        }
+        std::string digits;
+        const size_t e = numberEndAt(name, i, digits);
+        if (e == 0) {
+            ++i;
+            continue;
+        }
         if (found) {
             error = "one frame number a name, not two";
             return std::nullopt;
         }
-        printfStyle = m[1].matched;
-        const std::string digits = printfStyle ? m[1].str() : m[2].str();
+        printfStyle = name[i] == '%';
         // More than 2 digits is a width over 9 whatever they say ("{0004}" included).
         if (digits.size() > 2 || (!digits.empty() && std::stoi(digits) > kMaxNumberWidth)) {
             error = "the number's width must be at most 9 digits ({09}, %09d)";
             return std::nullopt;
         }
         found = FramePattern{{}, {}, digits.empty() ? 0 : std::stoi(digits)};
-        at = size_t(m.position());
-        end = at + size_t(m.length());
+        at = i;
+        end = i = e;
     }
     if (!found) return std::nullopt;
     found->prefix = name.substr(0, at);

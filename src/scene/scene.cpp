@@ -1,6 +1,8 @@
 // Orientation of the object for a scene: the two-key case and sequences share one path.
 #include "scene.hpp"
 
+#include "io/quote.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -139,7 +141,7 @@ std::optional<ViewSet> viewsFromNames(const std::vector<std::string>& names, con
         if (!n.panel()) v.*n.member = false;
     for (const std::string& name : names) {
         if (!turnOnView(v, name, false)) {
-            error = "unknown view '" + name + "' (expected " + viewNameList(false) + ")";
+            error = "unknown view " + quotedValue(name) + " (expected " + viewNameList(false) + ")";
             return std::nullopt;
         }
     }
@@ -158,7 +160,7 @@ std::optional<ViewSet> viewsFromList(const std::string& commaList, const ViewSet
         const size_t first = name.find_first_not_of(" \t"), last = name.find_last_not_of(" \t");
         name = first == std::string::npos ? "" : name.substr(first, last - first + 1);
         if (name.empty()) {
-            error = "empty view name in '" + commaList + "' (expected a comma-separated list of " +
+            error = "empty view name in " + quotedValue(commaList) + " (expected a comma-separated list of " +
                     viewNameList(false) + ")";
             return std::nullopt;
         }

@@ -6,3 +6,9 @@ target_compile_definitions(slerpviz_cli_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FIL
   SLERPVIZ_TEST_WITH_GL=$<BOOL:${SLERPVIZ_WITH_GL}> SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(slerpviz_cli_tests slerpviz)
 gtest_discover_tests(slerpviz_cli_tests PROPERTIES LABELS cli TIMEOUT ${SLERPVIZ_TIMEOUT_60})
+
+# The frame-pattern parser alone (app/frame_pattern.cpp, no GL): against the regex it replaced.
+add_executable(frame_pattern_tests frame_pattern_test.cpp ${PROJECT_SOURCE_DIR}/app/frame_pattern.cpp)
+target_include_directories(frame_pattern_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(frame_pattern_tests PRIVATE GTest::gtest_main slerpviz_warnings)
+gtest_discover_tests(frame_pattern_tests PROPERTIES LABELS cli TIMEOUT ${SLERPVIZ_TIMEOUT_60})

@@ -366,6 +366,23 @@ INSTANTIATE_TEST_SUITE_P(Render, CliBadInput, ::testing::ValuesIn(kRenderCases),
 INSTANTIATE_TEST_SUITE_P(Streams, CliBadInput, ::testing::ValuesIn(kStreamCases), caseName);
 INSTANTIATE_TEST_SUITE_P(Cost, CliBadInput, ::testing::ValuesIn(kCostCases), caseName);
 
+// Crashes and hangs (issue 28): values 40,000 characters long (libstdc++'s recursive std::regex
+// overflowed the stack on them: exit 139).
+const std::string kBlanks40k(40000, ' '), kZeros40k(40000, '0');
+const BadInput kCrashCases[] = {
+    {"size_40000_blanks", {"render", "--size", kBlanks40k, "--out", "@DIR/precious.png"}, 64, "(40000 bytes): expected WxH"},
+    {"window_size_40000_blanks", {"--size", kBlanks40k}, 64, "(40000 bytes): expected WxH"},
+    {"size_40000_digits", {"render", "--size", "1" + kZeros40k + "x16", "--out", "@DIR/a.png"}, 64, "(40004 bytes): expected WxH"},
+    {"size_blanks_between", {"render", "--size", "64x" + kBlanks40k + "48x", "--out", "@DIR/a.png"}, 64, "(40006 bytes): expected WxH"},
+    {"pattern_40000_digit_braces", {"render", "--frames", "2", "--out", "@DIR/f_{" + kZeros40k + "}.png"}, 64, "at most 9 digits"},
+    {"pattern_40000_digit_printf", {"render", "--frames", "2", "--out", "@DIR/f_%" + kZeros40k + "d.png"}, 64, "at most 9 digits"},
+    {"deck_pattern_40000_digits", {"render", "--deck", "@DIR/l.json", "--out", "@DIR/s_{" + kZeros40k + "}.png"}, 64, "at most 9 digits"},
+    {"views_100kb", {"render", "--views", std::string(100 * 1024, 'v'), "--out", "@DIR/a.png"}, 64, "(102400 bytes)"},
+    {"views_100kb_empty_name", {"render", "--views", std::string(100 * 1024, ','), "--out", "@DIR/a.png"}, 64, "(102400 bytes)"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Crash, CliBadInput, ::testing::ValuesIn(kCrashCases), caseName);
+
 #if defined(__SANITIZE_ADDRESS__)
 // In the ASan + UBSan build (test.sh's second step) the table above runs against an instrumented
 // executable: every case there is then also a check for memory errors and undefined behaviour
