@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace slerpviz {
 
@@ -24,7 +27,26 @@ void setProgressLineOpen(bool open) {
     progressLineOpen = open;
 }
 
+namespace {
+// A number too large for a double ("1e400") is a bad flag value (64), like any text that is no
+// number: CLI11 reads it through strtold and would hand on an infinity, which the flags' checks
+// then called a non-finite number (65). "inf" itself is no overflow and still meets those checks.
+std::string overflowCheck(const std::string& text) {
+    errno = 0;
+    const double v = std::strtod(text.c_str(), nullptr);
+    if (errno == ERANGE && std::isinf(v))
+        return quotedValue(text) + " is out of range (a number of magnitude at most 1.8e308)";
+    return {};
+}
+
+void checkNumbersFit(CLI::App& app) {
+    for (CLI::Option* o : app.get_options())
+        if (o->get_type_name() == "FLOAT") o->check(CLI::Validator(overflowCheck, ""));
+}
+} // namespace
+
 int parseCli(CLI::App& app, int argc, char** argv) {
+    checkNumbersFit(app);
     app.set_version_flag("--version", std::string("slerpviz ") + SLERPVIZ_VERSION);
     app.add_flag("--quiet", quietNotes,
                  "no notes on stderr (a normalised rotation, a setting not saved)");

@@ -367,7 +367,8 @@ INSTANTIATE_TEST_SUITE_P(Streams, CliBadInput, ::testing::ValuesIn(kStreamCases)
 INSTANTIATE_TEST_SUITE_P(Cost, CliBadInput, ::testing::ValuesIn(kCostCases), caseName);
 
 // Crashes and hangs (issue 28): values 40,000 characters long (libstdc++'s recursive std::regex
-// overflowed the stack on them: exit 139).
+// overflowed the stack on them: exit 139), and numbers too large for a double (an infinity, then
+// called non-finite: 65 where a bad flag value is 64).
 const std::string kBlanks40k(40000, ' '), kZeros40k(40000, '0');
 const BadInput kCrashCases[] = {
     {"size_40000_blanks", {"render", "--size", kBlanks40k, "--out", "@DIR/precious.png"}, 64, "(40000 bytes): expected WxH"},
@@ -379,6 +380,12 @@ const BadInput kCrashCases[] = {
     {"deck_pattern_40000_digits", {"render", "--deck", "@DIR/l.json", "--out", "@DIR/s_{" + kZeros40k + "}.png"}, 64, "at most 9 digits"},
     {"views_100kb", {"render", "--views", std::string(100 * 1024, 'v'), "--out", "@DIR/a.png"}, 64, "(102400 bytes)"},
     {"views_100kb_empty_name", {"render", "--views", std::string(100 * 1024, ','), "--out", "@DIR/a.png"}, 64, "(102400 bytes)"},
+    {"h_overflow", {"render", "--h", "1e400", "--out", "@DIR/precious.png"}, 64, "--h: '1e400' is out of range"},
+    {"window_h_overflow", {"--h", "-1e400"}, 64, "--h: '-1e400' is out of range"},
+    {"report_h_overflow", {"report", "--h", "1e400"}, 64, "--h: '1e400' is out of range"},
+    {"h_40000_digits", {"render", "--h", "1" + kZeros40k, "--out", "@DIR/a.png"}, 64, "(40001 bytes) is out of range"},
+    {"yaw_overflow", {"render", "--yaw", "1e400", "--out", "@DIR/a.png"}, 64, "--yaw: '1e400' is out of range"},
+    {"ui_scale_overflow", {"render", "--ui-scale", "1e99999", "--out", "@DIR/a.png"}, 64, "--ui-scale: '1e99999' is out of range"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Crash, CliBadInput, ::testing::ValuesIn(kCrashCases), caseName);
