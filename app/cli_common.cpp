@@ -1,6 +1,7 @@
 // Shared CLI plumbing for the subcommands.
 #include "cli_common.hpp"
 
+#include "io/output_file.hpp"
 #include "io/quote.hpp"
 
 #include <algorithm>
@@ -53,19 +54,34 @@ int parseCli(CLI::App& app, int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
-        std::fputs(app.help().c_str(), stdout);
-        return kExitOk;
+        return printOut(app.get_name(), app.help());
     } catch (const CLI::CallForVersion&) {
-        std::printf("slerpviz %s\n", SLERPVIZ_VERSION);
-        return kExitOk;
+        return printOut(app.get_name(), std::string("slerpviz ") + SLERPVIZ_VERSION + "\n");
     } catch (const CLI::CallForAllHelp&) {
-        std::fputs(app.help("", CLI::AppFormatMode::All).c_str(), stdout);
-        return kExitOk;
+        return printOut(app.get_name(), app.help("", CLI::AppFormatMode::All));
     } catch (const CLI::ParseError& e) {
         std::fprintf(stderr, "%s: %s (see --help)\n", app.get_name().c_str(), e.what());
         return kExitUsage;
     }
     return -1;
+}
+
+int standardOutputFailed(const std::string& who, const std::string& why) {
+    endProgressLine();
+    std::fprintf(stderr, "%s: standard output: write failed (%s)\n", who.c_str(), why.c_str());
+    return kExitCantCreate;
+}
+
+int printOut(const std::string& who, const std::string& text) {
+    // Through the one writer, as `--out -` is: its error is "-: write failed (no space left on
+    // device)", in the words it gives every output.
+    std::fflush(stdout); // anything stdio holds goes first
+    const std::string e = writeFileAtomic("-", text, false);
+    if (e.empty()) return kExitOk;
+    const size_t open = e.find('('), close = e.rfind(')');
+    return standardOutputFailed(who, open != std::string::npos && close > open
+                                         ? e.substr(open + 1, close - open - 1)
+                                         : e);
 }
 
 void setActivity(const char* what) {

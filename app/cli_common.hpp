@@ -20,6 +20,13 @@ namespace slerpviz {
 // now (0 after --help or --version, 64 on bad flags).
 int parseCli(CLI::App& app, int argc, char** argv);
 
+// Text for standard output (--help, --version), written now through OutputFile("-"). A failed
+// write (a full disk, a closed stdout, a reader gone) is "<who>: standard output: write failed
+// (no space left on device)" on stderr and 73, as for an `--out -` that cannot be written; else 0.
+int printOut(const std::string& who, const std::string& text);
+// That message, with the reason given; returns 73.
+int standardOutputFailed(const std::string& who, const std::string& why);
+
 // What the command is doing now ("drawing frame 3 of 60"), for the message main prints when
 // memory runs out: "slerpviz render: out of memory while drawing ...". A string literal or a
 // buffer that lives as long as the activity.

@@ -8,6 +8,7 @@
 #include "io/files.hpp"
 #include "io/quote.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -41,9 +42,12 @@ std::string commandList(const char* andAlso = nullptr) {
     return slerpviz::orList(names);
 }
 
-void printUsage(std::FILE* out) {
+std::string usageText() {
+    std::string out;
     auto line = [&](const char* first, const char* usage, const char* what) {
-        std::fprintf(out, "%s slerpviz %-19s %s\n", first, usage, what);
+        char buf[256];
+        std::snprintf(buf, sizeof buf, "%s slerpviz %-19s %s\n", first, usage, what);
+        out += buf;
     };
     const char* first = "usage:";
     for (const Command& c : kCommands) {
@@ -52,8 +56,8 @@ void printUsage(std::FILE* out) {
     }
     line(first, "help [COMMAND]", "this list, or the options of one command");
     line(first, "--version", "the version (also after a command)");
-    std::fputs(
-        "Run 'slerpviz help COMMAND' or 'slerpviz COMMAND --help' for a command's options.\n", out);
+    return out +
+           "Run 'slerpviz help COMMAND' or 'slerpviz COMMAND --help' for a command's options.\n";
 }
 
 const Command* commandNamed(const char* name) {
@@ -64,18 +68,12 @@ const Command* commandNamed(const char* name) {
 
 int run(int argc, char** argv) {
     if (argc == 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
-        printUsage(stdout);
-        return slerpviz::kExitOk;
+        return slerpviz::printOut("slerpviz", usageText());
     }
-    if (argc == 2 && std::strcmp(argv[1], "--version") == 0) {
-        std::printf("slerpviz %s\n", SLERPVIZ_VERSION);
-        return slerpviz::kExitOk;
-    }
+    if (argc == 2 && std::strcmp(argv[1], "--version") == 0)
+        return slerpviz::printOut("slerpviz", std::string("slerpviz ") + SLERPVIZ_VERSION + "\n");
     if (argc >= 2 && std::strcmp(argv[1], "help") == 0) {
-        if (argc == 2) {
-            printUsage(stdout);
-            return slerpviz::kExitOk;
-        }
+        if (argc == 2) return slerpviz::printOut("slerpviz help", usageText());
         const Command* c = commandNamed(argv[2]);
         if (!c) {
             std::fprintf(stderr, "slerpviz help: unknown command %s (commands: %s)\n",
@@ -97,6 +95,19 @@ int run(int argc, char** argv) {
     return slerpviz::runWindowCommand(argc, argv);
 }
 
+// Whatever else went to standard output through stdio (the window's status line and moves) must
+// have got there too: a command that succeeded but lost its text is 73.
+int checkStandardOutput(const char* command, int rc) {
+    errno = 0;
+    const bool lost = std::ferror(stdout) != 0;
+    if (std::fflush(stdout) == 0 && !lost) return rc;
+    if (rc != slerpviz::kExitOk) return rc; // the command failed, and said why
+    // After an earlier failure errno tells of something else.
+    return slerpviz::standardOutputFailed("slerpviz " + slerpviz::clipped(command),
+                                          lost || !errno ? "an earlier write failed"
+                                                         : std::strerror(errno));
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -104,7 +115,7 @@ int main(int argc, char** argv) {
     slerpviz::installInterruptCleanup();
     const char* command = argc >= 2 && argv[1][0] != '-' ? argv[1] : "window";
     try {
-        return run(argc, argv);
+        return checkStandardOutput(command, run(argc, argv));
     } catch (const std::bad_alloc&) {
         std::fprintf(stderr, "slerpviz %s: out of memory while %s\n",
                      slerpviz::clipped(command).c_str(), slerpviz::currentActivity());

@@ -390,6 +390,28 @@ const BadInput kCrashCases[] = {
 
 INSTANTIATE_TEST_SUITE_P(Crash, CliBadInput, ::testing::ValuesIn(kCrashCases), caseName);
 
+// Text on a standard output that cannot take it (a full disk, a closed descriptor): 73 with a
+// line on stderr, as for an `--out -` that cannot be written; it was 0 and nothing said.
+TEST(CliStandardOutput, AFailedWriteIs73) {
+    using slerpviz::test::runShell;
+    using slerpviz::test::shellQuote;
+    const std::string exe = shellQuote(SLERPVIZ_EXE);
+    for (const char* args : {"--help", "-h", "help", "help render", "--version", "render --help",
+                             "sample --help", "report --help", "report --version"}) {
+        const auto full = runShell(exe + " " + args + " > /dev/full");
+        EXPECT_EQ(full.exitCode, 73) << args << ": " << full.err;
+        EXPECT_NE(full.err.find("standard output: write failed (no space left on device)"),
+                  std::string::npos)
+            << args << ": " << full.err;
+        EXPECT_EQ(std::count(full.err.begin(), full.err.end(), '\n'), 1) << full.err;
+        const auto closed = runShell(exe + " " + args + " >&-");
+        EXPECT_EQ(closed.exitCode, 73) << args << ": " << closed.err;
+        EXPECT_NE(closed.err.find("standard output: write failed"), std::string::npos) << closed.err;
+        const auto fine = runShell(exe + " " + args + " > /dev/null");
+        EXPECT_EQ(fine.exitCode, 0) << args << ": " << fine.err;
+    }
+}
+
 #if defined(__SANITIZE_ADDRESS__)
 // In the ASan + UBSan build (test.sh's second step) the table above runs against an instrumented
 // executable: every case there is then also a check for memory errors and undefined behaviour
