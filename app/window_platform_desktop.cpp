@@ -48,6 +48,10 @@ int openWindow(WindowApp& app, int samples) {
         }
     app.window = glfwCreateWindow(g.width, g.height, "slerpviz: SLERP vs LERP", nullptr, nullptr);
     if (!app.window) return 0;
+    // No smaller than --size allows (the window manager is asked; it may ignore the request, and
+    // any size it gives is drawn: frameLayout leaves out the panels that would not fit).
+    glfwSetWindowSizeLimits(app.window, kMinWindowWidth, kMinWindowHeight, GLFW_DONT_CARE,
+                            GLFW_DONT_CARE);
     glfwMakeContextCurrent(app.window);
     pinGlLibraries(); // the driver GLX loaded for this context
     return gladLoadGL(glfwGetProcAddress);

@@ -156,12 +156,14 @@ FrameLayout frameLayout(const SceneState& s, int width, int height) {
     // readouts above the graph; portrait, both panels above the graph, which spans the bottom.
     const float rightW = landscape ? 0.38f * w : 0.30f * w;
     const float controlsCap = landscape ? 0.34f * w : 0.30f * w;
-    l.panelScale = l.textScale;
-    if (controls) l.panelScale = std::min(l.panelScale, controlsCap / (kMinControlsEm * kPanelFontPx));
-    if (readouts) l.panelScale = std::min(l.panelScale, (rightW - m) / (kMinReadoutsEm * kPanelFontPx));
-    l.panelScale = std::min(l.panelScale, kMaxPanelFontPx / kPanelFontPx);
+    float fitScale = l.textScale;
+    if (controls) fitScale = std::min(fitScale, controlsCap / (kMinControlsEm * kPanelFontPx));
+    if (readouts) fitScale = std::min(fitScale, (rightW - m) / (kMinReadoutsEm * kPanelFontPx));
+    fitScale = std::min(fitScale, kMaxPanelFontPx / kPanelFontPx);
     // Half-pixel steps of the font: a window being resized does not rebuild the atlas every frame.
-    l.panelScale = std::max(std::floor(l.panelScale * 32.0f) / 32.0f, 1.0f / 32.0f);
+    // kMinPanelFontPx is a whole number of them: a fit of at least it is never rounded below it.
+    const float minScale = kMinPanelFontPx / kPanelFontPx;
+    l.panelScale = std::max(std::floor(fitScale * 32.0f) / 32.0f, minScale);
     const float em = kPanelFontPx * l.panelScale;
     const float controlsW = std::min(20.0f * em, controlsCap);
 
@@ -194,13 +196,21 @@ FrameLayout frameLayout(const SceneState& s, int width, int height) {
             (graph ? l.graph : l.components) = place;
         }
     }
-    if (controls) l.controls = {m, top + m, m + controlsW, landscape ? h - m : graphTop - m};
-    const float panelsBottom = landscape && !plots ? h - m : graphTop - m;
-    if (readouts) l.readouts = {w - rightW, top + m, w - m, panelsBottom};
+    // Panels that cannot be drawn at kMinPanelFontPx are left out (both: their widths are fitted
+    // together), as is one shorter than kMinPanelEm; what the rest gets follows as if hidden.
+    const bool panelsFit = fitScale >= minScale;
+    const float panelsTop = top + m, minPanelH = kMinPanelEm * em;
+    const float controlsBottom = landscape ? h - m : graphTop - m;
+    const float readoutsBottom = landscape && !plots ? h - m : graphTop - m;
+    const bool showControls = controls && panelsFit && controlsBottom - panelsTop >= minPanelH;
+    const bool showReadouts = readouts && panelsFit && readoutsBottom - panelsTop >= minPanelH;
+    if (showControls) l.controls = {m, panelsTop, m + controlsW, controlsBottom};
+    if (showReadouts) l.readouts = {w - rightW, panelsTop, w - m, readoutsBottom};
 
     // The scene's room: between the panels (and beside the graph's column in landscape).
-    l.scene.x0 = controls ? l.controls.x1 + m : 0.0f;
-    l.scene.x1 = landscape ? (plots || readouts ? w - rightW - m : w) : (readouts ? l.readouts.x0 - m : w);
+    l.scene.x0 = showControls ? l.controls.x1 + m : 0.0f;
+    l.scene.x1 = landscape ? (plots || showReadouts ? w - rightW - m : w)
+                           : (showReadouts ? l.readouts.x0 - m : w);
     l.scene.y0 = top;
     l.scene.y1 = landscape || !plots ? h : graphTop - m;
     // The strip's band: 0.12 h a row (one row alone 0.17 h), at most 0.36 h, at the room's foot.

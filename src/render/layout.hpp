@@ -36,6 +36,13 @@ inline constexpr float kMinControlsEm = 15.0f, kMinReadoutsEm = 17.0f;
 // The panels' font at most (a 8192 px high image would ask for 182 px): ImGui bakes every glyph
 // into one texture, which at that size would take hundreds of megabytes.
 inline constexpr float kMaxPanelFontPx = 96.0f;
+// The panels' font at least, and the height a panel needs (its title bar, a tab bar or header and
+// a line), in ems of that font: a panel that would be smaller is left out and the scene takes its
+// place. So every picture from 16x16 up has panels that can be drawn: below ~3 px ImGui's style
+// sizes, which it floors to whole pixels, reach 0 (the scrollbar's 14 px at 1/16 of the size: its
+// assertion aborted 64x64 renders), and text is no longer letters. 3 px keeps UI scale 0.5 at 240
+// px high.
+inline constexpr float kMinPanelFontPx = 3.0f, kMinPanelEm = 5.0f;
 
 struct RectPx {
     float x0 = 0, y0 = 0, x1 = 0, y1 = 0; // pixels, origin top-left, y down
@@ -54,9 +61,10 @@ struct FrameLayout {
     int width = 1, height = 1;
     float pxScale = 1.0f;    // height / 720, at least 0.42: line widths and markers
     float textScale = 1.0f;  // pxScale * uiScale: the graph's and the scene's text
-    float panelScale = 1.0f; // the panels' text: textScale, capped where their columns would not fit
-    RectPx controls;         // the controls panel (empty: hidden)
-    RectPx readouts;         // the readouts panel (empty: hidden)
+    float panelScale = 1.0f; // the panels' text: textScale, capped where their columns would not
+                             // fit (at least kMinPanelFontPx / kPanelFontPx)
+    RectPx controls;         // the controls panel (empty: hidden, or too small: kMinPanelFontPx)
+    RectPx readouts;         // the readouts panel (empty: hidden, or too small)
     RectPx graph;            // the graph panel (empty: hidden)
     RectPx components;       // the component curves' panel (empty: hidden); shares the graph's place
     RectPx strip;            // the band of object copies below the sphere (empty: none)

@@ -45,28 +45,12 @@ unsigned nextCodePoint(const std::string& s, size_t& i) {
     return cp;
 }
 
-} // namespace
-
-FontAtlas bakeFont(const std::string& ttfPath, float pixelSize) {
-    std::ifstream in(ttfPath, std::ios::binary);
-    if (!in) throw std::runtime_error("cannot read font " + ttfPath + " (install fonts-dejavu-core or set SLERPVIZ_FONT)");
-    const std::vector<unsigned char> ttf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    stbtt_fontinfo info;
-    if (ttf.empty() || !stbtt_InitFont(&info, ttf.data(), stbtt_GetFontOffsetForIndex(ttf.data(), 0))) {
-        throw std::runtime_error("font " + ttfPath + " is not a TrueType font");
-    }
-    FontAtlas a;
-    a.pixelSize = pixelSize;
-    // ~500 glyphs of up to ~pixelSize^2 each: a square side of 24 pixelSize has room to spare.
-    a.width = 64;
-    while (a.width < int(24.0f * pixelSize) && a.width < 4096) a.width *= 2;
-    a.height = a.width;
-    a.pixels.assign(size_t(a.width) * size_t(a.height), 0);
-    a.packed.resize(sizeof(stbtt_packedchar) * size_t(glyphCount()));
-    auto* chars = reinterpret_cast<stbtt_packedchar*>(a.packed.data());
-
+// Packs every range's glyphs at pixelSize into a's pixels; false when they do not all fit.
+bool packGlyphs(const std::vector<unsigned char>& ttf, float pixelSize, FontAtlas& a,
+                stbtt_packedchar* chars) {
     stbtt_pack_context pc;
-    if (!stbtt_PackBegin(&pc, a.pixels.data(), a.width, a.height, 0, 1, nullptr)) throw std::runtime_error("font atlas: out of memory");
+    if (!stbtt_PackBegin(&pc, a.pixels.data(), a.width, a.height, 0, 1, nullptr))
+        throw std::runtime_error("font atlas: out of memory");
     stbtt_pack_range ranges[kRangeCount];
     int base = 0;
     for (int i = 0; i < kRangeCount; ++i) {
@@ -80,7 +64,36 @@ FontAtlas bakeFont(const std::string& ttfPath, float pixelSize) {
     stbtt_PackSetOversampling(&pc, 1, 1);
     const int ok = stbtt_PackFontRanges(&pc, ttf.data(), 0, ranges, kRangeCount);
     stbtt_PackEnd(&pc);
-    if (!ok) throw std::runtime_error("font " + ttfPath + ": glyphs do not fit the atlas");
+    return ok != 0;
+}
+
+} // namespace
+
+FontAtlas bakeFont(const std::string& ttfPath, float pixelSize) {
+    std::ifstream in(ttfPath, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot read font " + ttfPath + " (install fonts-dejavu-core or set SLERPVIZ_FONT)");
+    const std::vector<unsigned char> ttf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    stbtt_fontinfo info;
+    if (ttf.empty() || !stbtt_InitFont(&info, ttf.data(), stbtt_GetFontOffsetForIndex(ttf.data(), 0))) {
+        throw std::runtime_error("font " + ttfPath + " is not a TrueType font");
+    }
+    FontAtlas a;
+    a.pixelSize = pixelSize;
+    // ~500 glyphs of up to ~pixelSize^2 each: a square side of 24 pixelSize has room to spare,
+    // except below ~3 px, where each glyph's padding and rounding outweigh it (a graph label fitted
+    // into a 52x150 picture: 'glyphs do not fit the atlas', exit 70); then the side is doubled.
+    a.width = 64;
+    while (a.width < int(24.0f * pixelSize) && a.width < 4096)
+        a.width *= 2;
+    a.packed.resize(sizeof(stbtt_packedchar) * size_t(glyphCount()));
+    auto* chars = reinterpret_cast<stbtt_packedchar*>(a.packed.data());
+    for (;; a.width *= 2) {
+        a.height = a.width;
+        a.pixels.assign(size_t(a.width) * size_t(a.height), 0);
+        if (packGlyphs(ttf, pixelSize, a, chars)) break;
+        if (a.width >= 4096)
+            throw std::runtime_error("font " + ttfPath + ": glyphs do not fit the atlas");
+    }
     int ascent = 0, descent = 0, gap = 0;
     stbtt_GetFontVMetrics(&info, &ascent, &descent, &gap);
     a.ascent = float(ascent) * stbtt_ScaleForPixelHeight(&info, pixelSize);

@@ -295,7 +295,7 @@ void homeworkTab(const ReadoutNumbers& n, SceneState& s, UiState& ui) {
 } // namespace
 
 void drawReadoutsWindow(SceneState& s, UiState& ui, const RectPx& r) {
-    if (r.width() < 50.0f || r.height() < 50.0f) return; // hidden (empty) or too small to hold anything
+    if (r.empty()) return; // hidden, or too small to hold anything (frameLayout: kMinPanelEm)
     ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0));
     ImGui::SetNextWindowSize(ImVec2(r.x1 - r.x0, r.y1 - r.y0));
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |

@@ -438,6 +438,20 @@ public:
         }
         XSync(dpy_, False);
     }
+    // Resized by the client itself: with no window manager on Xvfb, the window's minimum size
+    // (WM_NORMAL_HINTS) is not enforced, as a window manager that ignores it would not.
+    void resize(Window w, unsigned width, unsigned height) {
+        XResizeWindow(dpy_, w, width, height);
+        XSync(dpy_, False);
+    }
+    // The minimum size the window asks the window manager for (0x0: none).
+    std::pair<int, int> minSize(Window w) {
+        XSizeHints hints{};
+        long supplied = 0;
+        if (!XGetWMNormalHints(dpy_, w, &hints, &supplied) || !(hints.flags & PMinSize))
+            return {0, 0};
+        return {hints.min_width, hints.min_height};
+    }
     // Sent after the taps on the same connection, so the window gets it after every one of them.
     void close(Window w) {
         XEvent ev{};
@@ -627,6 +641,18 @@ TEST_F(WindowTest, POnASequenceSetsTheFirstKeyAndTheScreenshotIsAJpeg) {
     EXPECT_EQ(h, 400);
 }
 
+// The first PNG to appear in folder within `seconds` (the S key's screenshot); empty if none.
+fs::path waitForScreenshot(const fs::path& folder, double seconds) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < until) {
+        std::error_code ec;
+        for (const auto& e : fs::directory_iterator(folder, ec))
+            if (e.path().extension() == ".png") return e.path();
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return {};
+}
+
 // The S key: a PNG in $XDG_PICTURES_DIR/slerpviz (made when missing), its path said on stdout and
 // in the toast (PanelsTest.TheToastShowsOverTheScene).
 TEST_F(WindowTest, SKeySavesIntoThePicturesFolder) {
@@ -645,13 +671,7 @@ TEST_F(WindowTest, SKeySavesIntoThePicturesFolder) {
         ASSERT_NE(w, Window(0)) << "no window appeared: " << readText(dir / "out.txt");
         x.focus(w);
         x.tap(XK_s, 1, 30, 30);
-        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-        while (saved.empty() && std::chrono::steady_clock::now() < until) {
-            std::error_code ec;
-            for (const auto& e : fs::directory_iterator(pictures / "slerpviz", ec))
-                if (e.path().extension() == ".png") saved = e.path();
-            std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        }
+        saved = waitForScreenshot(pictures / "slerpviz", 30);
         x.close(w);
     }
     ASSERT_EQ(waitForLine(dir / "rc.txt", 60), "0") << readText(dir / "out.txt");
@@ -665,6 +685,49 @@ TEST_F(WindowTest, SKeySavesIntoThePicturesFolder) {
     for (const auto& e : fs::directory_iterator(dir))
         EXPECT_NE(e.path().extension(), ".png")
             << "a screenshot in the working directory: " << e.path();
+}
+
+// Issue 28: resized below its minimum (by a window manager that ignores it), to 70x70 and then
+// 60x300, the window went down on ImGui's scrollbar assertion with the lesson's unsaved edits.
+// It asks for a minimum of 200x150 (--size's), keeps running at any size it gets, takes keys
+// there, saves a screenshot of the size it has, and closes with its state.
+TEST_F(WindowTest, ResizedBelowItsMinimumItKeepsRunningAndItsState) {
+    REQUIRE_XVFB();
+    SceneState s;
+    s.h = 0.2;
+    s.ticks = 20; // a Page Down is 1/20
+    ASSERT_EQ(saveSceneFile((dir / "small.json").string(), s), "");
+    const fs::path pictures = dir / "Pictures";
+    ::setenv("XDG_PICTURES_DIR", pictures.c_str(), 1);
+    const std::string display = startWindowInBackground(dir, "--scene small.json --size 640x400");
+    ::unsetenv("XDG_PICTURES_DIR");
+    ASSERT_FALSE(display.empty()) << "xvfb-run did not start: " << readText(dir / "out.txt");
+    ::setenv("XAUTHORITY", (dir / "Xauthority").c_str(), 1);
+    fs::path saved;
+    {
+        XClient x(display);
+        ASSERT_TRUE(x.open()) << "cannot open " << display;
+        const Window w = x.waitForWindow("slerpviz: SLERP vs LERP", 60);
+        ASSERT_NE(w, Window(0)) << "no window appeared: " << readText(dir / "out.txt");
+        EXPECT_EQ(x.minSize(w), std::make_pair(200, 150));
+        x.focus(w);
+        for (const auto& [width, height] : {std::pair{70u, 70u}, std::pair{60u, 300u}}) {
+            x.resize(w, width, height);
+            std::this_thread::sleep_for(std::chrono::milliseconds(700)); // frames at that size
+            x.tap(XK_Page_Down, 1, 30, 30);
+        }
+        x.tap(XK_s, 1, 30, 30);
+        saved = waitForScreenshot(pictures / "slerpviz", 30);
+        x.close(w);
+    }
+    ASSERT_EQ(waitForLine(dir / "rc.txt", 60), "0") << readText(dir / "out.txt");
+    ASSERT_FALSE(saved.empty()) << "no screenshot: " << readText(dir / "out.txt");
+    const auto png = readPng(saved);
+    EXPECT_EQ(png.w, 60);
+    EXPECT_EQ(png.h, 300);
+    const SceneLoad closed = loadSceneFile((dir / "final.json").string());
+    ASSERT_TRUE(closed.ok) << closed.error << "\n" << readText(dir / "out.txt");
+    EXPECT_NEAR(closed.state.h, 0.3, 1e-9) << "the two Page Downs at 70x70 and 60x300";
 }
 
 } // namespace

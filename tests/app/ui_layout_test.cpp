@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -207,6 +208,61 @@ TEST(FrameLayout, TextFollowsTheUiScaleRelativeToTheWindow) {
             EXPECT_LT(lay.panelScale, float(scale) * 1.5f);
         EXPECT_GE(lay.controls.width(), kMinControlsEm * ImGui::GetFontSize() - 1.0f) << scale;
     }
+}
+
+} // namespace
+} // namespace slerpviz
+
+namespace slerpviz {
+namespace {
+
+// Issue 28: below ~70x100 the panels' font fell to 1 or 2 px and ImGui's scrollbar, which its
+// style scaling floors to whole pixels, to 0 px; ImGui's assertion then aborted the render (134)
+// and the window. Every size from the smallest image (16x16) over that corner, panels on, with
+// the views that add rooms (the S^3 view, the components, a strip), a slide's title band and UI
+// scales 0.5 and 4: the panels that are drawn are at least kMinPanelFontPx and kMinPanelEm, lie
+// in the picture, and ImGui draws them (a failed assertion aborts this test).
+TEST(PanelsLayout, EverySmallSizeDrawsOrLeavesOutItsPanels) {
+    PanelsAtSize imgui;
+    int drawn = 0, leftOut = 0;
+    for (int variant = 0; variant < 4; ++variant) {
+        SceneState s;
+        if (variant == 1) {
+            s.views.s3 = s.views.components = true;
+            s.strip = 3;
+        }
+        if (variant == 2)
+            s.slide = {"Step one: a title", "1 / 3", "a caption\nof two lines", false};
+        s.uiScale = variant == 3 ? 4.0 : variant == 1 ? 0.5 : 1.0;
+        UiState ui;
+        ui.status = "screenshot saved: /home/teacher/slerpviz-20261217-101500.png";
+        // The default at every size up to 80 px wide (where the assertion was) and every fourth
+        // width on to 240 (panels fit from ~135 px), the variants at every sixth size: ~2 s.
+        const int step = variant == 0 ? 1 : 6;
+        for (int w = 16; w <= 240; w += w < 80 ? step : std::max(step, 4))
+            for (int h = 16; h <= 160; h += step) {
+                const FrameLayout lay = frameLayout(s, w, h);
+                const RectPx picture{0, 0, float(w), float(h)};
+                const float em = kPanelFontPx * lay.panelScale;
+                for (const RectPx* r : {&lay.controls, &lay.readouts}) {
+                    if (r->empty()) {
+                        ++leftOut;
+                        continue;
+                    }
+                    ++drawn;
+                    EXPECT_GE(em, kMinPanelFontPx) << w << "x" << h << " variant " << variant;
+                    EXPECT_GE(r->height(), kMinPanelEm * em) << w << "x" << h;
+                    EXPECT_TRUE(picture.contains(*r)) << w << "x" << h;
+                }
+                EXPECT_FALSE(lay.controls.meets(lay.readouts)) << w << "x" << h;
+                EXPECT_TRUE(std::isfinite(lay.sceneZoom) && lay.sceneZoom > 0) << w << "x" << h;
+                imgui.frames(s, ui, {w, h});
+                if (HasFailure()) return; // one size of the failure is enough
+            }
+    }
+    // The corner holds both outcomes: panels drawn small, and panels left out.
+    EXPECT_GT(drawn, 100);
+    EXPECT_GT(leftOut, 100);
 }
 
 } // namespace

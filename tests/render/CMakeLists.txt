@@ -4,7 +4,7 @@
 pkg_check_modules(TSTB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(TDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
-add_executable(render_gl_tests gl_env.cpp damage_test.cpp geometry_test.cpp golden_test.cpp imgui_draw_gl_test.cpp line_mesh_test.cpp raw_readback_test.cpp renderer_test.cpp s3_view_test.cpp
+add_executable(render_gl_tests gl_env.cpp damage_test.cpp geometry_test.cpp golden_test.cpp imgui_draw_gl_test.cpp line_mesh_test.cpp raw_readback_test.cpp renderer_test.cpp s3_view_test.cpp small_sizes_test.cpp
                sequence_render_test.cpp)
 target_link_libraries(render_gl_tests PRIVATE slerpviz_headless slerpviz_output slerpviz_render slerpviz_scene GTest::gtest_main
                       PkgConfig::TSTB PkgConfig::TDEFLATE slerpviz_test_support slerpviz_warnings)

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <stb_image.h>
 
 #include <unistd.h>
 
@@ -283,6 +284,34 @@ TEST_F(RenderCli, Mp4HasEveryFrameAndLeavesNothingBehind) {
     fs::remove(dir / "probe.txt");
     for (const auto& e : fs::directory_iterator(dir))
         EXPECT_EQ(e.path().filename(), "a.mp4") << "left behind: " << e.path();
+}
+
+// Issue 28: small pictures with their panels on (the default). ImGui's scrollbar assertion aborted
+// every width up to 68 at heights up to 100 (134), and a video so aborted left its temporary.
+// The layout leaves out panels too small to draw (kMinPanelFontPx); the sweep over every size is
+// PanelsLayout.EverySmallSizeDrawsOrLeavesOutItsPanels (ui) and SmallSizes.* (gl), in-process.
+TEST_F(RenderCli, SmallPicturesWithPanelsRender) {
+    requireGl();
+    for (const char* size : {"16x16", "64x64", "68x100", "80x16", "16x110", "52x150", "130x90"}) {
+        const CliRun r = render(std::string("--size ") + size + " --out " + out("small.png"));
+        ASSERT_EQ(r.code, 0) << size << ": " << r.err;
+        int w = 0, h = 0, n = 0; // decoded whole: a valid PNG of that size
+        unsigned char* px = stbi_load((dir / "small.png").c_str(), &w, &h, &n, 3);
+        ASSERT_NE(px, nullptr) << size << ": " << stbi_failure_reason();
+        stbi_image_free(px);
+        EXPECT_EQ(std::to_string(w) + "x" + std::to_string(h), size);
+    }
+    const CliRun views =
+        render("--size 40x90 --views scene,s3,components --strip 3 --out " + out("v.jpg"));
+    EXPECT_EQ(views.code, 0) << views.err;
+    if (std::system("command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1") ==
+        0) {
+        const CliRun video = render("--size 64x64 --frames 3 --out " + out("v.mp4"));
+        EXPECT_EQ(video.code, 0) << video.err;
+    }
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos)
+            << "left behind: " << e.path();
 }
 
 // ffmpeg failing (here a stand-in that exits at once) is exit 73, the user's file stays as it
