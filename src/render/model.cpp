@@ -10,6 +10,8 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -45,6 +47,40 @@ private:
     std::filesystem::path dir_;
 };
 
+// The OBJ's faces against the model's limits, on its text (one pass, no allocation), before
+// tinyobjloader pays for them. Empty when within; else what is past, with the line.
+std::string checkFaces(const std::string& text) {
+    size_t triangles = 0, line = 1;
+    for (size_t i = 0; i < text.size(); ++line) {
+        const size_t end = std::min(text.find('\n', i), text.size());
+        size_t j = i;
+        while (j < end && (text[j] == ' ' || text[j] == '\t'))
+            ++j;
+        if (j + 1 < end && text[j] == 'f' && (text[j + 1] == ' ' || text[j + 1] == '\t')) {
+            size_t corners =
+                0; // whitespace-separated tokens after "f", as tinyobjloader reads them
+            for (j += 1; j < end;) {
+                while (j < end && std::isspace(static_cast<unsigned char>(text[j])))
+                    ++j;
+                if (j == end) break;
+                ++corners;
+                while (j < end && !std::isspace(static_cast<unsigned char>(text[j])))
+                    ++j;
+            }
+            if (corners > kMaxFaceVertices)
+                return "line " + std::to_string(line) + ": a face of " + std::to_string(corners) +
+                       " vertices (at most " + std::to_string(kMaxFaceVertices) + " a face)";
+            if (corners >= 3) triangles += corners - 2;
+            if (triangles > kMaxModelTriangles)
+                return "line " + std::to_string(line) + ": more than " +
+                       std::to_string(kMaxModelTriangles) +
+                       " triangles (a face of n vertices makes n - 2; the most a model may have)";
+        }
+        i = end + 1;
+    }
+    return {};
+}
+
 } // namespace
 
 std::string defaultModelPath() {
@@ -64,6 +100,9 @@ ModelLoad loadObjModel(const std::string& path) {
     // would hang tinyobjloader's ifstream, /dev/zero exhaust memory), then parsed from memory.
     const InputFile obj = readInputFile(path);
     if (!obj.ok) return fail(obj.exitCode == 66 ? ModelFailure::Missing : ModelFailure::Invalid, "model " + obj.error);
+
+    if (const std::string e = checkFaces(obj.bytes); !e.empty())
+        return fail(ModelFailure::Invalid, "model " + path + ": " + e);
 
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;

@@ -53,7 +53,7 @@ gtest_discover_tests(streams_links_test PROPERTIES LABELS "cli;hardening" TIMEOU
 add_executable(cost_test cost_test.cpp)
 target_compile_definitions(cost_test PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
   SLERPVIZ_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
-target_link_libraries(cost_test PRIVATE slerpviz_scene slerpviz_test_support GTest::gtest_main
-                      slerpviz_warnings)
+target_link_libraries(cost_test PRIVATE slerpviz_scene slerpviz_frame slerpviz_test_support
+                      GTest::gtest_main slerpviz_warnings)
 add_dependencies(cost_test slerpviz)
 gtest_discover_tests(cost_test PROPERTIES LABELS "cli;hardening" TIMEOUT ${SLERPVIZ_TIMEOUT_300} DISCOVERY_TIMEOUT 30)

@@ -308,14 +308,15 @@ std::string caseName(const ::testing::TestParamInfo<BadInput>& i) { return i.par
 
 // ---- cost bounded by the input's size (issue 28): each limit, just past it ----------------------
 
-// n items of `item` (its {} replaced by the index) between head and tail, written to dir/name.
+// n items of `item` (its {} replaced by the index), sep between them, between head and tail,
+// written to file.
 void writeRepeated(const fs::path& file, const std::string& head, const std::string& item, size_t n,
-                   const std::string& tail) {
+                   const std::string& tail, const char* sep = ",") {
     std::ofstream out(file, std::ios::binary);
     out << head;
     const size_t at = item.find("{}");
     for (size_t i = 0; i < n; ++i)
-        out << (i ? "," : "")
+        out << (i ? sep : "")
             << (at == std::string::npos
                     ? item
                     : item.substr(0, at) + std::to_string(i) + item.substr(at + 2));
@@ -334,6 +335,12 @@ void makeCostInputs(const fs::path& dir, const std::string& caseName) {
         writeRepeated(dir / "stages.json",
                       deckHead + R"({"title": "t", "scene": "l.json", "reveal": [)",
                       R"({"tab": "live"})", 101, "]}]}");
+    if (caseName == "cost_model_triangles") // 1,000,001 triangles: refused before tinyobjloader
+        writeRepeated(dir / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "f 1 2 3", 1000001, "\n",
+                      "\n");
+    if (caseName == "cost_face_vertices") // one face of 10^6 vertices: was over 2 minutes
+        writeRepeated(dir / "face.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf ", "1 2 3", 333334, "\n",
+                      " ");
     if (caseName == "cost_nesting_60mb") // refused at the 33rd bracket, not after 66 s and 3.3 GB
         std::ofstream(dir / "brackets.json")
             << R"({"format": "slerpviz-scene", "version": )" << std::string(30 << 20, '[')
@@ -341,6 +348,15 @@ void makeCostInputs(const fs::path& dir, const std::string& caseName) {
 }
 
 const BadInput kCostCases[] = {
+    {"cost_model_triangles",
+     {"render", "--model", "@DIR/tri.obj", "--out", "@DIR/precious.png"},
+     65,
+     "tri.obj: line 1000004: more than 1000000 triangles (a face of n vertices makes n - 2; the "
+     "most a model may have)"},
+    {"cost_face_vertices",
+     {"render", "--model", "@DIR/face.obj", "--out", "@DIR/precious.png"},
+     65,
+     "face.obj: line 4: a face of 1000002 vertices (at most 256 a face)"},
     {"cost_keys",
      {"sample", "--scene", "@DIR/keys.json", "--out", "@DIR/precious.csv"},
      65,

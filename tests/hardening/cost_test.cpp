@@ -5,6 +5,7 @@
 // figures measured are in README's Performance section.
 #include "run_process.hpp"
 
+#include "render/model.hpp"
 #include "scene/deck.hpp"
 #include "scene/scene_io.hpp"
 
@@ -12,6 +13,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -21,6 +23,8 @@
 
 namespace fs = std::filesystem;
 using slerpviz::test::runProcess;
+using slerpviz::test::runShell;
+using slerpviz::test::shellQuote;
 
 namespace {
 
@@ -77,6 +81,67 @@ TEST(CliCost, AHundredThousandStepDeckIsPlannedInLinearTime) {
     EXPECT_EQ(kept, kTwoKeyScene) << "the input was overwritten";
 }
 
+// `render` of file (FLAGS) under ulimit -v kib: its exit code and stderr.
+slerpviz::test::ProcessResult renderUnder(size_t kib, const std::string& flags) {
+    return runShell("ulimit -v " + std::to_string(kib) + " && exec " + shellQuote(SLERPVIZ_EXE) +
+                    " render " + flags);
+}
+
+// The documented maxima render within a stated memory (address space, ulimit -v) and CTest's
+// generous TIMEOUT. Measured (Release, the 2-core machine, README Performance): kMaxKeys keys
+// with all ten methods and every view, panels, 1280x720: 3.0 s, 291 MiB resident, and it needs
+// 0.8 GB of address space (llvmpipe's threads and the GL libraries' mappings); before the
+// curves were sampled by the pixel, 10^5 keys took over 6 GB. kMaxModelTriangles triangles (a
+// sphere of 1000 x 500 quads): 8 s, 627 MiB, 1.3 GB of address space.
+TEST(CliCost, TheDocumentedMaximaRenderWithinTheirMemory) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "ASan reserves terabytes of address space: ulimit -v cannot apply";
+#else
+    Scratch s;
+    {
+        std::ofstream out(s.dir / "keys.json");
+        out << R"({"format": "slerpviz-scene", "version": 1, "methods": ["lerp", "nlerp", "slerp", )"
+               R"("euler", "form1", "form2", "form3", "form4", "form5", "nlerp-retimed"], "view": )"
+               R"({"views": ["scene", "s3", "graph", "components"]}, "keys": [)";
+        for (size_t i = 0; i < slerpviz::kMaxKeys; ++i) {
+            const double a = 0.7 * double(i);
+            out << (i ? "," : "") << R"({"time": )" << 0.01 * double(i) << R"(, "quat": [)"
+                << std::cos(a) << ", " << 0.6 * std::sin(a) << ", " << 0.48 * std::sin(a) << ", "
+                << 0.64 * std::sin(a) << "]}";
+        }
+        out << "]}";
+    }
+    auto r = renderUnder(1500000, "--scene " + shellQuote((s.dir / "keys.json").string()) +
+                                      " --out " + shellQuote((s.dir / "keys.png").string()));
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_GT(fs::file_size(s.dir / "keys.png"), 1000u);
+
+    {
+        // A sphere of 1000 x 500 quads, two triangles each: kMaxModelTriangles.
+        constexpr int kRows = 500, kColumns = 1000;
+        static_assert(size_t(2 * kRows * kColumns) == slerpviz::kMaxModelTriangles);
+        std::ofstream out(s.dir / "sphere.obj");
+        for (int i = 0; i <= kRows; ++i)
+            for (int j = 0; j <= kColumns; ++j) {
+                const double th = M_PI * i / kRows, ph = 2 * M_PI * j / kColumns;
+                out << "v " << std::sin(th) * std::cos(ph) << ' ' << std::sin(th) * std::sin(ph)
+                    << ' ' << std::cos(th) << '\n';
+            }
+        for (int i = 0; i < kRows; ++i)
+            for (int j = 0; j < kColumns; ++j) {
+                const int a = i * (kColumns + 1) + j + 1, b = a + 1, c = a + kColumns + 1,
+                          d = c + 1;
+                out << "f " << a << ' ' << c << ' ' << b << "\nf " << b << ' ' << c << ' ' << d
+                    << '\n';
+            }
+    }
+    r = renderUnder(2000000, "--model " + shellQuote((s.dir / "sphere.obj").string()) + " --out " +
+                                 shellQuote((s.dir / "model.png").string()));
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_GT(fs::file_size(s.dir / "model.png"), 1000u);
+#endif
+}
+
 // README's table of limits (Scene files: Limits) states each constant's value, and names them
 // all: a limit changed in the code and not in the README fails here.
 TEST(CliCost, ReadmesLimitsAreTheCodes) {
@@ -86,6 +151,8 @@ TEST(CliCost, ReadmesLimitsAreTheCodes) {
         {"kMaxDeckSteps", slerpviz::kMaxDeckSteps},
         {"kMaxRevealStages", slerpviz::kMaxRevealStages},
         {"kMaxDeckKeys", slerpviz::kMaxDeckKeys},
+        {"kMaxModelTriangles", slerpviz::kMaxModelTriangles},
+        {"kMaxFaceVertices", slerpviz::kMaxFaceVertices},
     };
     std::ifstream in(SLERPVIZ_README_PATH);
     ASSERT_TRUE(in) << SLERPVIZ_README_PATH;
