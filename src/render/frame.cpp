@@ -945,7 +945,7 @@ void addSlideBand(FrameData& f, const SceneState& s, const FrameLayout& lay) {
                                lay.slideTitlePx,
                                TextAlign::Right});
     float y = m + 1.35f * lay.slideTitlePx + 0.6f * lay.slideCaptionPx;
-    for (const std::string& line : slideCaptionLines(s.slide)) {
+    for (const std::string& line : lay.slideCaption) {
         f.overlay.texts.push_back(
             {line, {lay.slide.x0 + 2.0f * m, y}, band.text, lay.slideCaptionPx, TextAlign::Left});
         y += 1.3f * lay.slideCaptionPx;

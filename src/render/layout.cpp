@@ -176,8 +176,16 @@ FrameLayout frameLayout(const SceneState& s, int width, int height) {
         l.slideTitlePx = fit((s.slide.large ? 40.0f : 24.0f) * l.textScale, s.slide.title + "    " + s.slide.counter);
         float caption = 17.0f * l.textScale;
         for (const std::string& line : lines) caption = fit(caption, line);
+        caption = std::max(caption, kMinCaptionPx * l.textScale);
         l.slideCaptionPx = lines.empty() ? 0.0f : caption;
-        top = std::min(m + 1.35f * l.slideTitlePx + 1.3f * l.slideCaptionPx * float(lines.size()) + m, 0.3f * h);
+        for (const std::string& line : lines)
+            for (std::string& part : wrappedLines(line, caption, w - 2.0f * m))
+                l.slideCaption.push_back(std::move(part));
+        // Wrapped lines may take more of the height than two would (0.3 of it).
+        const float cap = (l.slideCaption.size() > lines.size() ? 0.45f : 0.3f) * h;
+        top = std::min(m + 1.35f * l.slideTitlePx +
+                           1.3f * l.slideCaptionPx * float(l.slideCaption.size()) + m,
+                       cap);
         l.slide = {0.0f, 0.0f, w, top};
     }
 

@@ -71,6 +71,9 @@ struct FrameLayout {
     RectPx scene;            // the free room: the sphere, ghosts and labels are framed inside it
     RectPx slide;            // a lesson step's title band across the top (empty: no step)
     float slideTitlePx = 0, slideCaptionPx = 0; // its fonts
+    // The caption's lines as drawn: its own, each wrapped at blanks where it would not fit the
+    // band at kMinCaptionPx (a caption is never drawn smaller, nor cut).
+    std::vector<std::string> slideCaption;
     glm::vec2 sceneCenterPx{0.0f};
     float sceneZoom = 1.0f;  // the lens zoom that frames sceneRadius() at the default distance
     // The S^3 view's room (empty: hidden): beside the scene's (the room split in two along its
@@ -99,6 +102,11 @@ float fittedTextPx(float px, const std::string& text, float widthPx);
 // text broken at spaces into lines that fit widthPx at px (same estimate); a word longer than
 // the width gets a line of its own.
 std::vector<std::string> wrappedLines(const std::string& text, float px, float widthPx);
+// A step's caption is drawn at 17 px at 720 px (times the text scale), shrunk to fit the width
+// but never below this: 14 px at 720 px is read from the back of a lecture room on a projector
+// (the panels' own text is 16 px). A line too long for the width there wraps onto more lines.
+inline constexpr float kMinCaptionPx = 14.0f;
+
 // The caption's lines (split at '\n'; none when empty).
 std::vector<std::string> slideCaptionLines(const SlideText& t);
 // Rows of the strip: 1 side by side (strip 1), else one per shown method up to kMaxStripRows.

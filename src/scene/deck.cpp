@@ -49,6 +49,19 @@ std::string caption(const json& j, const std::string& where) {
     if (lines > kMaxCaptionLines)
         fail(where, "at most " + std::to_string(kMaxCaptionLines) + " lines, got " +
                         std::to_string(lines));
+    size_t line = 1, chars = 0; // code points: UTF-8 bytes that do not continue one
+    for (size_t i = 0; i <= s.size(); ++i) {
+        if (i == s.size() || s[i] == '\n') {
+            if (chars > kMaxCaptionLineChars)
+                fail(where, "line " + std::to_string(line) + " has " + std::to_string(chars) +
+                                " characters, at most " + std::to_string(kMaxCaptionLineChars) +
+                                " (legible across the picture; break it with \\n, or shorten it)");
+            ++line;
+            chars = 0;
+        } else if ((static_cast<unsigned char>(s[i]) & 0xC0) != 0x80) {
+            ++chars;
+        }
+    }
     return s;
 }
 
@@ -160,7 +173,12 @@ DeckStep readStep(const json& o, DeckReading& reading) {
     if (o.contains("caption")) s.caption = caption(o["caption"], "caption");
     if (!o.contains("scene")) fail("scene", "missing (a scene object, or a scene file's path)");
     s.scene = stepScene(o["scene"], reading, s.scenePath);
-    if (o.contains("show")) s.scene.views = viewList(o["show"], "show");
+    if (o.contains("show")) {
+        // As a scene's view.views: an empty list would be a blank slide.
+        if (o["show"].is_array() && o["show"].empty())
+            fail("show", "no view named (expected a list of " + viewNameList(true) + ")");
+        s.scene.views = viewList(o["show"], "show");
+    }
     if (o.contains("play")) applyPlay(play(o["play"], "play"), s.scene);
     if (o.contains("tab")) s.tab = tab(o["tab"], "tab");
     if (o.contains("homework_answer"))

@@ -19,6 +19,11 @@ namespace slerpviz {
 inline constexpr const char* kDeckFormat = "slerpviz-deck";
 inline constexpr int kDeckVersion = 1;
 inline constexpr int kMaxCaptionLines = 2; // a caption sits under the title on a projector
+// A caption's line, in characters (code points): at the smallest size a caption is drawn
+// (layout.hpp's kMinCaptionPx, 14 px at 720 px; ~0.55 em a character) 100 characters fill 770
+// px, which a 4:3 picture leaves at UI scale 1; a longer line would wrap onto more lines than
+// a step's band holds. The lecture's longest is 69.
+inline constexpr size_t kMaxCaptionLineChars = 100;
 // A deck's limits (README: Lesson decks), refused (65) before the cost: steps and a step's reveal
 // stages as the file is parsed, keys as the steps' scenes are read. A lecture has tens of steps
 // and a few stages a step; 10^5 steps load in ~2 s. The keys of all the steps' scenes together:

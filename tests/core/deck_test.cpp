@@ -436,6 +436,34 @@ TEST(Deck, StepsStagesAndKeysWithinTheirLimits) {
         << l.error;
 }
 
+// A caption line of kMaxCaptionLineChars characters (code points: é is two bytes) loads; one
+// more is refused naming the step, the field and the line; so is a step's empty "show", as a
+// scene's empty view.views is (it would be a blank slide).
+TEST(Deck, CaptionLinesAreShortAndAStepShowsSomething) {
+    auto deckWith = [](const json& stepFields) {
+        json step = {{"title", "t"}, {"scene", sceneDoc(30)}};
+        step.update(stepFields);
+        return json{{"format", "slerpviz-deck"}, {"version", 1}, {"steps", {step}}}.dump();
+    };
+    std::string e100;
+    for (size_t i = 0; i < kMaxCaptionLineChars; ++i)
+        e100 += "\xC3\xA9";
+    EXPECT_TRUE(parseDeck(deckWith({{"caption", "short\n" + e100}}), "").ok);
+    DeckLoad l = parseDeck(deckWith({{"caption", "short\n" + e100 + "x"}}), "");
+    EXPECT_EQ(l.exitCode, 65);
+    EXPECT_EQ(l.error.rfind("step 1 (\"t\"): caption: line 2 has 101 characters, at most 100", 0),
+              0u)
+        << l.error;
+    l = parseDeck(deckWith({{"reveal", {{{"caption", std::string(5 << 20, 'x')}}}}}), "");
+    EXPECT_EQ(l.exitCode, 65);
+    EXPECT_NE(l.error.find("reveal[0].caption: line 1 has 5242880 characters"), std::string::npos)
+        << l.error.substr(0, 300);
+    l = parseDeck(deckWith({{"show", json::array()}}), "");
+    EXPECT_EQ(l.exitCode, 65);
+    EXPECT_EQ(l.error.rfind("step 1 (\"t\"): show: no view named (expected a list of", 0), 0u)
+        << l.error;
+}
+
 TEST(DeckCursor, FirstLastAndJumpAreClamped) {
     const Deck d = loadedThreeSteps();
     DeckCursor c;

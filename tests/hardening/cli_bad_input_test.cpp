@@ -341,6 +341,13 @@ void makeCostInputs(const fs::path& dir, const std::string& caseName) {
     if (caseName == "cost_face_vertices") // one face of 10^6 vertices: was over 2 minutes
         writeRepeated(dir / "face.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf ", "1 2 3", 333334, "\n",
                       " ");
+    if (caseName == "deck_show_empty")
+        std::ofstream(dir / "noshow.json")
+            << deckHead << R"({"title": "t", "scene": "l.json", "show": []}]})";
+    if (caseName == "cost_caption_5mb") // was 22 s and 2.1 GB, drawn at 3 px
+        std::ofstream(dir / "caption.json")
+            << deckHead << R"({"title": "t", "scene": "l.json", "caption": ")"
+            << std::string(5 << 20, 'x') << "\"}]}";
     if (caseName == "cost_nesting_60mb") // refused at the 33rd bracket, not after 66 s and 3.3 GB
         std::ofstream(dir / "brackets.json")
             << R"({"format": "slerpviz-scene", "version": )" << std::string(30 << 20, '[')
@@ -348,6 +355,14 @@ void makeCostInputs(const fs::path& dir, const std::string& caseName) {
 }
 
 const BadInput kCostCases[] = {
+    {"cost_caption_5mb",
+     {"render", "--deck", "@DIR/caption.json", "--out", "@DIR/s_{}.png"},
+     65,
+     "caption.json: step 1 (\"t\"): caption: line 1 has 5242880 characters, at most 100"},
+    {"deck_show_empty",
+     {"render", "--deck", "@DIR/noshow.json", "--out", "@DIR/s_{}.png"},
+     65,
+     "noshow.json: step 1 (\"t\"): show: no view named"},
     {"cost_model_triangles",
      {"render", "--model", "@DIR/tri.obj", "--out", "@DIR/precious.png"},
      65,

@@ -151,6 +151,7 @@ TEST(CliCost, ReadmesLimitsAreTheCodes) {
         {"kMaxDeckSteps", slerpviz::kMaxDeckSteps},
         {"kMaxRevealStages", slerpviz::kMaxRevealStages},
         {"kMaxDeckKeys", slerpviz::kMaxDeckKeys},
+        {"kMaxCaptionLineChars", slerpviz::kMaxCaptionLineChars},
         {"kMaxModelTriangles", slerpviz::kMaxModelTriangles},
         {"kMaxFaceVertices", slerpviz::kMaxFaceVertices},
     };

@@ -3,7 +3,9 @@
 // should and meet where they should, and h = 0 shows the object at p.
 #include "gl_env.hpp"
 
+#include "render/layout.hpp"
 #include "render/palette.hpp"
+#include "scene/deck.hpp"
 
 #include <glm/geometric.hpp>
 
@@ -46,6 +48,38 @@ FrameData tracesOnly(FrameData f) {
     f.ghosts.clear();
     f.overlay = {};
     return f;
+}
+
+// A step's caption at its longest (two lines of kMaxCaptionLineChars characters) is never drawn
+// below kMinCaptionPx (times the text scale): where it does not fit the band's width there, its
+// lines wrap at blanks, and every word is still drawn (it shrank to 3 px at a 5 MB caption, and
+// to 8 px for these at 4:3 and UI scale 2).
+TEST(RenderGeometry, ALongCaptionWrapsAtTheLeastLegibleSizeAndLosesNoWord) {
+    std::string line; // kMaxCaptionLineChars characters: words of 9 letters, then a blank
+    for (size_t i = 0; line.size() + 10 < kMaxCaptionLineChars; ++i)
+        line += "word" + std::to_string(10000 + i) + " ";
+    line += std::string(kMaxCaptionLineChars - line.size(), 'x');
+    struct Size {
+        int w, h;
+        double uiScale;
+    };
+    for (const Size z :
+         {Size{1280, 720, 1.0}, Size{960, 720, 2.0}, Size{720, 1280, 1.5}, Size{1920, 1080, 4.0}}) {
+        SceneState s;
+        s.uiScale = z.uiScale;
+        s.slide = {"A step", "1 / 1", line + "\n" + line, false};
+        const FrameLayout lay = frameLayout(s, z.w, z.h);
+        SCOPED_TRACE(std::to_string(z.w) + "x" + std::to_string(z.h) + " scale " +
+                     std::to_string(z.uiScale));
+        EXPECT_GE(lay.slideCaptionPx, kMinCaptionPx * lay.textScale - 1e-3f);
+        std::string drawn;
+        for (const std::string& l : lay.slideCaption) {
+            EXPECT_LE(estimatedTextWidthPx(l, lay.slideCaptionPx), float(z.w)) << l;
+            drawn += (drawn.empty() ? "" : " ") + l;
+        }
+        EXPECT_EQ(drawn, line + " " + line); // every word, in order
+        EXPECT_LE(lay.slide.y1, 0.45f * float(z.h));
+    }
 }
 
 TEST(RenderGeometry, TicksCarryTheMethodColour) {
