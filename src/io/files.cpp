@@ -179,6 +179,22 @@ void installInterruptCleanup() {
         if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
         ::sigaction(sig, &sa, nullptr);
     }
+    // A crash (an assertion's abort, a bad access) removes the temporaries too before the process
+    // dies of it, on a stack of its own so that a stack overflow can be cleaned up after. Under
+    // AddressSanitizer the bad accesses stay its own, for its report. (A browser has no signals.)
+#ifndef __EMSCRIPTEN__
+    static char altStack[1 << 16];
+    stack_t ss {};
+    ss.ss_sp = altStack;
+    ss.ss_size = sizeof altStack;
+    ::sigaltstack(&ss, nullptr);
+    sa.sa_flags = SA_ONSTACK | SA_RESETHAND;
+#if defined(__SANITIZE_ADDRESS__)
+    for (int sig : {SIGABRT}) ::sigaction(sig, &sa, nullptr);
+#else
+    for (int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) ::sigaction(sig, &sa, nullptr);
+#endif
+#endif
 }
 
 int createRegisteredTemporary(std::string& tmpl, int flags, int* slot) {

@@ -42,7 +42,8 @@ std::string outputClobbersInput(const std::string& output, const std::vector<std
 mode_t processUmask();
 
 // Removes every registered temporary and kills every registered child when SIGINT, SIGTERM or
-// SIGHUP arrives, then dies of that signal as it would have. Installed by main at start-up.
+// SIGHUP arrives, or the process crashes (SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL), then dies of
+// that signal as it would have. Installed by main at start-up.
 void installInterruptCleanup();
 
 // Registration for that clean-up: running it is async-signal-safe, registering thread-safe.

@@ -175,11 +175,18 @@ TEST_F(NothingLost, AStuckFfmpegIsStopped) {
     EXPECT_NE(runShell("pgrep -f '^sleep 600'").exitCode, 0) << "the stuck child was left running";
 }
 
-// SIGINT and SIGTERM mid-sequence: the process dies of the signal, and leaves no temporary and
-// the old file as it was (the video is replaced only when whole).
+// SIGINT, SIGTERM and a crash mid-sequence: the process dies of the signal, and leaves no
+// temporary and the old file as it was (the video is replaced only when whole).
 TEST_F(NothingLost, InterruptedRendersLeaveNothingBehind) {
-    for (int sig : {SIGTERM, SIGINT}) {
+    // A crash mid-video too (an assertion's abort left x.mp4.tmp-*); under ASan a SIGSEGV is
+    // ASan's to report, so only the abort is sent there.
+#if defined(__SANITIZE_ADDRESS__)
+    for (int sig : {SIGTERM, SIGINT, SIGABRT}) {
+#else
+    for (int sig : {SIGTERM, SIGINT, SIGABRT, SIGSEGV}) {
+#endif
         for (const std::string out : {"v.mp4", "v.gif", "f_{04}.png"}) {
+            if ((sig == SIGABRT || sig == SIGSEGV) && out != "v.mp4") continue;
             const fs::path sub = dir / (std::to_string(sig) + "_" + out.substr(0, 1) + out.substr(out.size() - 3));
             fs::create_directories(sub);
             const fs::path target = sub / out;
