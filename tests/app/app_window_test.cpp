@@ -425,18 +425,22 @@ public:
         XSetInputFocus(dpy_, w, RevertToParent, CurrentTime);
         XSync(dpy_, False);
     }
-    // n taps of keysym: down for downMs, then up for upMs.
+    // n taps of keysym: down for downMs, then up for upMs. Each event is a round trip (XSync),
+    // so that the server stamps it when it is sent: flushed alone, the events of a busy machine
+    // queued in the socket and the server stamped several presses with the same millisecond,
+    // and GLFW 3.3's X11 backend drops a press whose time equals the last press of that key (its
+    // filter of the input method's duplicates): WindowTest.QuickKeyTapsEachStepHOnce saw 9 steps
+    // for 10 taps in 3 runs of 8 at load 4. A physical key's events carry their own times.
     void tap(KeySym sym, int n, int downMs, int upMs) {
         const KeyCode code = XKeysymToKeycode(dpy_, sym);
         for (int i = 0; i < n; ++i) {
             XTestFakeKeyEvent(dpy_, code, True, CurrentTime);
-            XFlush(dpy_);
+            XSync(dpy_, False);
             std::this_thread::sleep_for(std::chrono::milliseconds(downMs));
             XTestFakeKeyEvent(dpy_, code, False, CurrentTime);
-            XFlush(dpy_);
+            XSync(dpy_, False);
             std::this_thread::sleep_for(std::chrono::milliseconds(upMs));
         }
-        XSync(dpy_, False);
     }
     // Resized by the client itself: with no window manager on Xvfb, the window's minimum size
     // (WM_NORMAL_HINTS) is not enforced, as a window manager that ignores it would not.
