@@ -45,3 +45,13 @@ foreach(dir IN LISTS test_dirs)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The mutation list (tests/mutation/mutants.txt) still applies to the sources: each edit's `from`
+# text occurs exactly once, so that `tests/mutation/run.py` runs as README says (it was 27
+# mutants, 2 stale, after the code they edit moved). The run itself rebuilds per mutant: by hand.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME mutation_list_applies
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/mutation/run.py --check)
+  set_tests_properties(mutation_list_applies PROPERTIES LABELS core TIMEOUT ${SLERPVIZ_TIMEOUT_30})
+endif()
