@@ -51,6 +51,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(src/io)
 add_subdirectory(src/core)
 add_subdirectory(src/scene)
+add_subdirectory(src/font)
 
 if(SLERPVIZ_WITH_GL)
   find_package(glfw3 3.3 REQUIRED)

@@ -23,7 +23,7 @@ add_library(slerpviz_frame STATIC
 target_include_directories(slerpviz_frame PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(slerpviz_frame
   PUBLIC slerpviz_scene slerpviz_core
-  PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB slerpviz_warnings)
+  PRIVATE slerpviz_font_check tinyobjloader::tinyobjloader PkgConfig::STB slerpviz_warnings)
 if(TARGET Fontconfig::Fontconfig)
   target_link_libraries(slerpviz_frame PRIVATE Fontconfig::Fontconfig)
   target_compile_definitions(slerpviz_frame PRIVATE SLERPVIZ_HAVE_FONTCONFIG)

@@ -1,16 +1,16 @@
-// Asking fontconfig for DejaVu Sans, and checking that stb_truetype can read what it answers.
+// Asking fontconfig for DejaVu Sans, and checking that stb_truetype can read what it answers
+// (font/truetype_check.hpp).
 // Without fontconfig (the web build), the font is the copy packaged with the data.
 #include "font_lookup.hpp"
 
+#include "font/truetype_check.hpp"
 #include "io/data_dir.hpp"
 #include "io/files.hpp"
 
 #ifdef SLERPVIZ_HAVE_FONTCONFIG
 #include <fontconfig/fontconfig.h>
 #endif
-#include <stb_truetype.h>
 
-#include <cstdint>
 #include <cstdlib>
 #include <strings.h>
 
@@ -23,28 +23,13 @@ constexpr const char* kWhatToDo =
     "install fonts-dejavu-core, or set SLERPVIZ_FONT to a TrueType (.ttf) file";
 #endif
 
-std::uint32_t be32(const std::string& b, size_t at) {
-    return std::uint32_t(std::uint8_t(b[at])) << 24 | std::uint32_t(std::uint8_t(b[at + 1])) << 16 |
-           std::uint32_t(std::uint8_t(b[at + 2])) << 8 | std::uint32_t(std::uint8_t(b[at + 3]));
-}
-
-// Empty when stb_truetype can read the file's first font, else why not. stb_truetype trusts the
-// table directory, so a truncated file is refused here first: every table must lie in the file.
+// Empty when stb_truetype can read the file's first font for every code point baked, else why
+// not: it trusts every offset and count in the file (font/truetype_check.hpp).
 std::string unreadableBecause(const std::string& path) {
     const InputFile in = readInputFile(path);
     if (!in.ok) return in.error;
-    const std::string& b = in.bytes;
-    const auto* data = reinterpret_cast<const unsigned char*>(b.data());
-    const bool sfnt = b.size() >= 12 && stbtt_GetFontOffsetForIndex(data, 0) == 0;
-    const size_t tables = sfnt ? size_t(std::uint8_t(b[4])) << 8 | std::uint8_t(b[5]) : 0;
-    bool inside = sfnt && b.size() >= 12 + 16 * tables;
-    for (size_t i = 0; inside && i < tables; ++i) {
-        const size_t entry = 12 + 16 * i;
-        inside = std::uint64_t(be32(b, entry + 8)) + be32(b, entry + 12) <= b.size();
-    }
-    stbtt_fontinfo info;
-    if (!inside || !stbtt_InitFont(&info, data, 0))
-        return path + ": not a TrueType font stb_truetype can read";
+    if (std::string why = trueTypeProblem(in.bytes); !why.empty())
+        return path + ": not a TrueType font stb_truetype can read (" + why + ")";
     return {};
 }
 

@@ -14,6 +14,7 @@ namespace {
 // Baked code point ranges: ASCII, Latin-1 (degree sign, middle dot), Greek (omega, Omega, theta),
 // general punctuation (dashes), super/subscripts, arrows and mathematical operators (minus, the
 // square root, not equal, approx): what lesson captions write.
+// All inside bakedCodePoints() (font/truetype_check.hpp), which the font is checked for.
 struct Range {
     int first, count;
 };

@@ -7,4 +7,4 @@ target_include_directories(slerpviz_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)
 get_target_property(_imgui_inc PkgConfig::IMGUI INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(slerpviz_ui SYSTEM PUBLIC ${_imgui_inc})
 target_link_libraries(slerpviz_ui PUBLIC PkgConfig::IMGUI slerpviz_scene slerpviz_core slerpviz_frame
-                      PRIVATE slerpviz_warnings)
+                      PRIVATE slerpviz_font_check slerpviz_warnings)

@@ -4,6 +4,7 @@
 // bright rooms) and high contrast.
 #include "panels.hpp"
 
+#include "font/truetype_check.hpp"
 #include "render/font_lookup.hpp"
 #include "render/layout.hpp"
 #include "render/palette.hpp"
@@ -12,6 +13,7 @@
 
 #include <cstdlib>
 #include <new>
+#include <vector>
 
 namespace slerpviz {
 
@@ -21,9 +23,13 @@ namespace {
 constexpr float kBaseFontPx = kPanelFontPx;
 
 // Latin-1, Greek (Omega, theta, omega), general punctuation (the dash, the bullet),
-// super/subscripts (the ^-1 of p^-1), arrows and mathematical operators (minus, approx, <=).
-const ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x206F, 0x2070, 0x209F,
-                                0x2190, 0x21FF, 0x2200, 0x22FF, 0};
+// super/subscripts (the ^-1 of p^-1), arrows and mathematical operators (minus, approx, <=): the
+// code points the font check reads for (font/truetype_check.hpp), as ImGui's list.
+const ImWchar* glyphRanges() {
+    static const std::vector<unsigned> list = bakedCodePointList();
+    static const std::vector<ImWchar> ranges(list.begin(), list.end());
+    return ranges.data();
+}
 
 } // namespace
 
@@ -44,7 +50,7 @@ bool loadFonts(float scale) {
         ImFontConfig cfg;
         cfg.OversampleH = 2;
         cfg.OversampleV = 1;
-        if (io.Fonts->AddFontFromFileTTF(font.c_str(), px, &cfg, kGlyphRanges)) return true;
+        if (io.Fonts->AddFontFromFileTTF(font.c_str(), px, &cfg, glyphRanges())) return true;
     }
     ImFontConfig cfg;
     cfg.SizePixels = 13.0f * (scale > 0.0f ? scale : 1.0f);

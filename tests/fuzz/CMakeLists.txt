@@ -17,3 +17,24 @@ foreach(name rotation scene)
   set_tests_properties(fuzz_${name}_replay fuzz_${name}_run PROPERTIES LABELS fuzz)
   set_tests_properties(fuzz_${name}_run PROPERTIES TIMEOUT ${SLERPVIZ_TIMEOUT_300})
 endforeach()
+
+# The font check, and both stb_truetype copies on what it lets through (compiled in: the sanitizers
+# see their reads). Seeds: patches of DejaVu Sans (corpus/font).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FUZZ_STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(FUZZ_IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_executable(fuzz_font fuzz_font.cpp fuzz_font_stb.cpp fuzz_font_imgui.cpp)
+target_compile_options(fuzz_font PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_font PRIVATE -fsanitize=fuzzer,address,undefined)
+# Headers only (the implementations are compiled here); third-party, so SYSTEM.
+get_target_property(_fuzz_stb_inc PkgConfig::FUZZ_STB INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(_fuzz_imgui_inc PkgConfig::FUZZ_IMGUI INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(fuzz_font SYSTEM PRIVATE ${_fuzz_stb_inc} ${_fuzz_imgui_inc})
+target_link_libraries(fuzz_font PRIVATE slerpviz_font_check slerpviz_warnings)
+set(_font_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/font)
+add_test(NAME fuzz_font_replay COMMAND fuzz_font -runs=0 ${_font_corpus})
+set(_font_scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch_font)
+add_test(NAME fuzz_font_run
+         COMMAND sh -c "mkdir -p ${_font_scratch} && exec $<TARGET_FILE:fuzz_font> -max_total_time=${SLERPVIZ_FUZZ_SECONDS} -max_len=4096 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash_font- ${_font_scratch} ${_font_corpus}")
+set_tests_properties(fuzz_font_replay fuzz_font_run PROPERTIES LABELS fuzz)
+set_tests_properties(fuzz_font_run PROPERTIES TIMEOUT ${SLERPVIZ_TIMEOUT_300})

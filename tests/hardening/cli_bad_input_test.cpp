@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #ifndef SLERPVIZ_HAVE_OSMESA
@@ -441,6 +442,75 @@ TEST(CliStandardOutput, AFailedWriteIs73) {
         const auto fine = runShell(exe + " " + args + " > /dev/null");
         EXPECT_EQ(fine.exitCode, 0) << args << ": " << fine.err;
     }
+}
+
+// A damaged TrueType file (issue 28): stb_truetype trusts every offset in it, and a loca entry
+// past glyf or random bytes in glyf crashed render and the window (139). Checked first, it is
+// "no usable font", 69, from $SLERPVIZ_FONT or from fontconfig, before anything is written.
+// (font_check_tests: 24 seeded corruptions, each refused or harmless to both stb copies.)
+TEST(CliDamagedFont, IsNoUsableFont69) {
+    using slerpviz::test::runProcess;
+    std::ifstream in("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", std::ios::binary);
+    const std::string font((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(font.size(), 100000u) << "DejaVuSans.ttf missing (fonts-dejavu-core)";
+    auto be32 = [&](size_t at) {
+        return std::uint32_t(std::uint8_t(font[at])) << 24 |
+               std::uint32_t(std::uint8_t(font[at + 1])) << 16 |
+               std::uint32_t(std::uint8_t(font[at + 2])) << 8 |
+               std::uint32_t(std::uint8_t(font[at + 3]));
+    };
+    size_t loca = 0, glyf = 0;
+    for (size_t i = 0; i < (size_t(std::uint8_t(font[4])) << 8 | std::uint8_t(font[5])); ++i) {
+        if (font.compare(12 + 16 * i, 4, "loca") == 0) loca = be32(12 + 16 * i + 8);
+        if (font.compare(12 + 16 * i, 4, "glyf") == 0) glyf = be32(12 + 16 * i + 8);
+    }
+    ASSERT_TRUE(loca && glyf);
+    const fs::path dir =
+        fs::temp_directory_path() / ("slerpviz_font69_" + std::to_string(::getpid()));
+    fs::create_directories(dir / "fonts");
+    std::string pastGlyf = font, noisyGlyf = font;
+    for (size_t g = 30; g < 90; ++g) // DejaVu's loca is long (4 bytes an entry)
+        pastGlyf.replace(loca + 4 * g, 4, std::string("\x7f\xff\x00\x00", 4));
+    std::mt19937 rng(28);
+    for (int i = 0; i < 2000; ++i)
+        noisyGlyf[glyf + rng() % 500000] = char(rng());
+    std::ofstream(dir / "past.ttf", std::ios::binary) << pastGlyf;
+    std::ofstream(dir / "noisy.ttf", std::ios::binary) << noisyGlyf;
+    std::ofstream(dir / "fonts/DejaVuSans.ttf", std::ios::binary) << pastGlyf;
+    std::ofstream(dir / "fonts.conf")
+        << "<?xml version=\"1.0\"?>\n<fontconfig><dir>" << (dir / "fonts").string()
+        << "</dir><cachedir>" << (dir / "cache").string() << "</cachedir></fontconfig>\n";
+    std::ofstream(dir / "precious.png") << "precious\n";
+    const std::string out = (dir / "precious.png").string();
+    struct Case {
+        std::vector<std::string> args, env;
+        const char* message;
+    } cases[] = {
+        {{"render", "--out", out},
+         {"SLERPVIZ_FONT=" + (dir / "past.ttf").string()},
+         "past.ttf: not a TrueType font stb_truetype can read (loca: glyph 29 lies past the end of "
+         "glyf)"},
+        {{"render", "--out", out},
+         {"SLERPVIZ_FONT=" + (dir / "noisy.ttf").string()},
+         "noisy.ttf: not a TrueType font stb_truetype can read (glyf: glyph"},
+        {{"--frames", "1", "--screenshot", out},
+         {"SLERPVIZ_FONT=" + (dir / "noisy.ttf").string(), "DISPLAY=:9999"},
+         "slerpviz window: no usable font (SLERPVIZ_FONT)"},
+        {{"render", "--out", out},
+         {"FONTCONFIG_FILE=" + (dir / "fonts.conf").string()},
+         "no usable font: "},
+    };
+    for (const Case& c : cases) {
+        std::vector<std::string> argv{SLERPVIZ_EXE};
+        argv.insert(argv.end(), c.args.begin(), c.args.end());
+        const auto r = runProcess(argv, c.env);
+        EXPECT_EQ(r.signal, 0) << r.err;
+        EXPECT_EQ(r.exitCode, 69) << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_EQ(readFile(dir / "precious.png"), "precious\n");
+    }
+    fs::remove_all(dir);
 }
 
 #if defined(__SANITIZE_ADDRESS__)

@@ -63,6 +63,14 @@ add_executable(font_lookup_tests font_lookup_test.cpp)
 target_link_libraries(font_lookup_tests PRIVATE slerpviz_frame GTest::gtest_main slerpviz_warnings)
 gtest_discover_tests(font_lookup_tests PROPERTIES LABELS install TIMEOUT ${SLERPVIZ_TIMEOUT_60} DISCOVERY_TIMEOUT 30)
 
+# The font check against 24 seeded corruptions of DejaVu Sans: refused, or baked by both stb
+# copies (the renderer's and ImGui's) without a crash (no GL).
+add_executable(font_check_tests font_check_test.cpp)
+target_link_libraries(font_check_tests PRIVATE slerpviz_font_check slerpviz_frame PkgConfig::IMGUI
+                      GTest::gtest_main slerpviz_warnings)
+target_include_directories(font_check_tests SYSTEM PRIVATE ${_render_imgui_inc})
+gtest_discover_tests(font_check_tests PROPERTIES LABELS "install;hardening" TIMEOUT ${SLERPVIZ_TIMEOUT_60} DISCOVERY_TIMEOUT 30)
+
 # README's command-line examples run as written (label gl: render needs a context).
 add_executable(readme_examples_tests readme_examples_test.cpp)
 target_link_libraries(readme_examples_tests PRIVATE slerpviz_test_support GTest::gtest_main slerpviz_warnings)
