@@ -10,6 +10,7 @@
 #include "panels_fixture.hpp"
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -70,6 +71,15 @@ protected:
         PanelsTest::SetUp();
         ImGui::GetIO().DisplaySize = ImVec2(1600, 1380);
         frame();
+    }
+    // A folder of this process's own, empty: "save" asks before it replaces a file that is not
+    // the scene's own, so a file left by an earlier run (or the other build's tests) must not be.
+    static std::filesystem::path freshDir() {
+        const std::filesystem::path d = std::filesystem::temp_directory_path() /
+                                        ("slerpviz_ui_keyframes_" + std::to_string(::getpid()));
+        std::filesystem::remove_all(d);
+        std::filesystem::create_directories(d);
+        return d;
     }
     void loadLesson() {
         SceneLoad l = loadSceneFile(kLesson);
@@ -250,8 +260,7 @@ TEST_F(KeyframesTest, EditedSequenceRoundTripsThroughTheSceneFile) {
 }
 
 TEST_F(KeyframesTest, ExportedCsvIsSquadByShoemakesFormulaAndTheSampleCommandsBytes) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "slerpviz_ui_keyframes";
-    std::filesystem::create_directories(dir);
+    const std::filesystem::path dir = freshDir();
     loadLesson();
     ui.csvPath = (dir / "squad.csv").string();
     ui.scenePath = (dir / "squad.json").string();
@@ -283,9 +292,20 @@ TEST_F(KeyframesTest, ExportedCsvIsSquadByShoemakesFormulaAndTheSampleCommandsBy
     EXPECT_EQ(slurp(out), csv);
 }
 
+// A SQUAD sequence is one curve whatever the methods listed: the CSV holds it once (a CSV that
+// wrote it once a method passed the test above, whose lesson lists one method).
+TEST_F(KeyframesTest, ASquadCsvHoldsTheCurveOnceWhateverTheMethods) {
+    loadLesson();
+    ASSERT_EQ(scene.sequenceKind, SequenceMethod::Squad);
+    const std::string one = sceneCsv(scene, 20);
+    scene.methods = {Method::Slerp, Method::Nlerp, Method::Lerp};
+    const std::string three = sceneCsv(scene, 20);
+    EXPECT_EQ(three, one);
+    EXPECT_EQ(csvRows(three).size(), 22u); // header + 21 samples
+}
+
 TEST_F(KeyframesTest, ExportedPiecewiseSlerpJumpsInOmegaAtTheKeys) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "slerpviz_ui_keyframes";
-    std::filesystem::create_directories(dir);
+    const std::filesystem::path dir = freshDir();
     loadLesson();
     clickWidget("sequence piecewise");
     ui.csvPath = (dir / "piecewise.csv").string();

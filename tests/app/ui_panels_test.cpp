@@ -523,6 +523,12 @@ TEST(Arcball, DragAcrossTheDiscTurnsTheFrontPointTowardsTheMouse) {
     const glm::dvec3 right = glm::normalize(glm::cross(glm::dvec3(0, 0, 1), back));
     const Vec3d moved = rotateVector(q, back);
     EXPECT_NEAR(glm::dot(moved, right), 0.5, 1e-6);
+    // A drag up the screen (pixel y falls) turns it up, about the camera's right axis, as far.
+    const glm::dvec3 up = glm::cross(back, right);
+    const Quatd v = arcballDelta(cam, d, d.centerPx, d.centerPx - glm::vec2(0.0f, 0.5f * d.radiusPx));
+    EXPECT_NEAR(rotationAngleBetween(v, Quatd(1, 0, 0, 0)) * 180.0 / M_PI, 30.0, 1e-3);
+    EXPECT_NEAR(glm::dot(rotateVector(v, back), up), 0.5, 1e-6);
+    EXPECT_NEAR(glm::dot(rotateVector(v, back), right), 0.0, 1e-6);
 }
 
 // A drag in the S^3 view turns it in 4D: what is drawn at the centre (the image of -pole) moves
