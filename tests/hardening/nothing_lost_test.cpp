@@ -159,7 +159,10 @@ TEST_F(NothingLost, OutputNamesAreNotFfmpegSyntax) {
 TEST_F(NothingLost, AStuckFfmpegIsStopped) {
     fs::create_directories(dir / "bin");
     for (const char* tool : {"ffmpeg", "ffprobe"}) {
-        std::ofstream(dir / "bin" / tool) << "#!/bin/sh\nexec sleep 600\n";
+        // Its pid in a file of this test's: the check below looks at this child, not at every
+        // process on the machine (pgrep -f '^sleep 600' would see another checkout's).
+        std::ofstream(dir / "bin" / tool) << "#!/bin/sh\necho $$ >> " << (dir / "stuck.pids").string()
+                                          << "\nexec sleep 600\n";
         fs::permissions(dir / "bin" / tool, fs::perms::owner_all);
     }
     std::ofstream(dir / "v.mp4") << "old video";
@@ -172,7 +175,16 @@ TEST_F(NothingLost, AStuckFfmpegIsStopped) {
     EXPECT_NE(r.err.find("stopped reading frames"), std::string::npos) << r.err;
     EXPECT_EQ(readFile(dir / "v.mp4"), "old video");
     EXPECT_EQ(temporaries(), 0);
-    EXPECT_NE(runShell("pgrep -f '^sleep 600'").exitCode, 0) << "the stuck child was left running";
+    std::ifstream pids(dir / "stuck.pids");
+    int started = 0;
+    for (pid_t pid; pids >> pid; ++started) {
+        // Gone, or a zombie waiting for the container's init (dead: no longer running).
+        const std::string stat = readFile("/proc/" + std::to_string(pid) + "/stat");
+        const size_t paren = stat.rfind(')');
+        const char state = paren == std::string::npos || paren + 2 >= stat.size() ? 'X' : stat[paren + 2];
+        EXPECT_TRUE(state == 'X' || state == 'Z') << "the stuck child " << pid << " was left running";
+    }
+    EXPECT_GE(started, 1) << "the stand-in ffmpeg never ran";
 }
 
 // SIGINT, SIGTERM and a crash mid-sequence: the process dies of the signal, and leaves no
