@@ -5,6 +5,7 @@
 
 #include "io/data_dir.hpp"
 #include "io/files.hpp"
+#include "io/quote.hpp"
 
 #include <tiny_obj_loader.h>
 
@@ -98,11 +99,12 @@ ModelLoad loadObjModel(const std::string& path) {
     };
     // The OBJ and its material files are read by us (regular files of bounded size only: a FIFO
     // would hang tinyobjloader's ifstream, /dev/zero exhaust memory), then parsed from memory.
+    const std::string shown = shownPath(path); // a hostile name quoted, as readInputFile does
     const InputFile obj = readInputFile(path);
     if (!obj.ok) return fail(obj.exitCode == 66 ? ModelFailure::Missing : ModelFailure::Invalid, "model " + obj.error);
 
     if (const std::string e = checkFaces(obj.bytes); !e.empty())
-        return fail(ModelFailure::Invalid, "model " + path + ": " + e);
+        return fail(ModelFailure::Invalid, "model " + shown + ": " + e);
 
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
@@ -111,10 +113,13 @@ ModelLoad loadObjModel(const std::string& path) {
     BoundedMaterialReader mtl(std::filesystem::path(path).parent_path());
     std::istringstream objText(obj.bytes);
     const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &objText, &mtl, true);
-    if (!mtl.refused.empty()) return fail(ModelFailure::Invalid, "model " + path + ": material file " + mtl.refused);
+    if (!mtl.refused.empty())
+        return fail(ModelFailure::Invalid, "model " + shown + ": material file " + mtl.refused);
     if (!ok) {
         while (!err.empty() && err.back() == '\n') err.pop_back();
-        return fail(ModelFailure::Invalid, "model " + path + ": not a valid OBJ file" + (err.empty() ? "" : " (" + err + ")"));
+        return fail(ModelFailure::Invalid,
+                    "model " + shown + ": not a valid OBJ file" +
+                        (err.empty() ? "" : " (" + clipped(err, 2 * kQuoteMax) + ")"));
     }
     const size_t nv = attrib.vertices.size() / 3;
     const glm::vec3 defaultColor{0.80f, 0.80f, 0.82f};
@@ -124,9 +129,14 @@ ModelLoad loadObjModel(const std::string& path) {
             glm::vec3 p[3];
             for (int k = 0; k < 3; ++k) {
                 const int vi = idx[f + size_t(k)].vertex_index;
-                if (vi < 0 || size_t(vi) >= nv) return fail(ModelFailure::Invalid, "model " + path + ": a face refers to a vertex that does not exist");
+                if (vi < 0 || size_t(vi) >= nv)
+                    return fail(ModelFailure::Invalid,
+                                "model " + shown +
+                                    ": a face refers to a vertex that does not exist");
                 p[k] = {attrib.vertices[3 * size_t(vi)], attrib.vertices[3 * size_t(vi) + 1], attrib.vertices[3 * size_t(vi) + 2]};
-                if (!std::isfinite(p[k].x) || !std::isfinite(p[k].y) || !std::isfinite(p[k].z)) return fail(ModelFailure::Invalid, "model " + path + ": a vertex is not a finite number");
+                if (!std::isfinite(p[k].x) || !std::isfinite(p[k].y) || !std::isfinite(p[k].z))
+                    return fail(ModelFailure::Invalid,
+                                "model " + shown + ": a vertex is not a finite number");
             }
             glm::vec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
             const float len = glm::length(n);
@@ -140,7 +150,8 @@ ModelLoad loadObjModel(const std::string& path) {
             for (int k = 0; k < 3; ++k) r.mesh.vertices.push_back({p[k], n, c});
         }
     }
-    if (r.mesh.vertices.empty()) return fail(ModelFailure::Invalid, "model " + path + ": contains no faces");
+    if (r.mesh.vertices.empty())
+        return fail(ModelFailure::Invalid, "model " + shown + ": contains no faces");
 
     glm::vec3 lo = r.mesh.vertices[0].pos, hi = lo;
     for (const MeshVertex& v : r.mesh.vertices) {
@@ -150,7 +161,7 @@ ModelLoad loadObjModel(const std::string& path) {
     const glm::vec3 centre = 0.5f * (lo + hi);
     float radius = 0.0f;
     for (const MeshVertex& v : r.mesh.vertices) radius = std::max(radius, glm::length(v.pos - centre));
-    if (!(radius > 0.0f)) return fail(ModelFailure::Invalid, "model " + path + ": has no extent");
+    if (!(radius > 0.0f)) return fail(ModelFailure::Invalid, "model " + shown + ": has no extent");
     const float k = kModelRadius / radius;
     for (MeshVertex& v : r.mesh.vertices) v.pos = (v.pos - centre) * k;
     r.ok = true;

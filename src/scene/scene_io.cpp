@@ -458,6 +458,25 @@ std::string lineColumn(const std::string& text, size_t byte) {
     return "line " + std::to_string(line) + ", column " + std::to_string(col);
 }
 
+// nlohmann's message, its echo of the input clipped and escaped: it quotes the last token read
+// ("...; last read: '...'[; expected ...]") or a number too large ("number overflow parsing
+// '...'") raw, whole (100 KB of digits) and with C1 controls (CSI) as they are; it escapes only
+// those below 0x20.
+std::string parserMessage(const std::string& what) {
+    for (const std::string echo : {"last read: '", "parsing '"}) {
+        const size_t at = what.find(echo);
+        if (at == std::string::npos) continue;
+        const size_t from = at + echo.size();
+        size_t to = what.rfind("'; expected ");
+        if (to == std::string::npos || to < from) to = what.rfind('\'');
+        if (to == std::string::npos || to < from) to = what.size();
+        return clipped(what.substr(0, at), at) + echo.substr(0, echo.size() - 1) +
+               quotedValue(what.substr(from, to - from)) +
+               clipped(what.substr(std::min(to + 1, what.size())), what.size());
+    }
+    return clipped(what, what.size());
+}
+
 } // namespace
 
 std::string strict::parseJson(const std::string& text, json& root,
@@ -472,14 +491,17 @@ std::string strict::parseJson(const std::string& text, json& root,
         // e.what() is "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
         std::string what = e.what();
         const size_t colon = what.find("] ");
-        std::string error = "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2));
+        std::string error =
+            "invalid JSON: " +
+            parserMessage(colon == std::string::npos ? what : what.substr(colon + 2));
         if (what.find("line") == std::string::npos) error += " (" + lineColumn(text, e.byte) + ")";
         return error;
     } catch (const json::exception& e) {
         // e.g. out_of_range.406 "number overflow parsing '1e999'": not a parse_error, no position.
         const std::string what = e.what();
         const size_t colon = what.find("] ");
-        return "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2));
+        return "invalid JSON: " +
+               parserMessage(colon == std::string::npos ? what : what.substr(colon + 2));
     }
     return {};
 }

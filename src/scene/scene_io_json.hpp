@@ -8,6 +8,7 @@
 #include "scene_io.hpp"
 
 #include "io/files.hpp"
+#include "io/quote.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -121,7 +122,7 @@ template <class Result, class Parse> Result loadDocumentFile(const std::string& 
         return out;
     }
     out = parse(in.bytes);
-    if (!out.ok) out.error = path + ": " + out.error;
+    if (!out.ok) out.error = shownPath(path) + ": " + out.error; // quoted if hostile
     return out;
 }
 

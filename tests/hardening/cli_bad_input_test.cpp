@@ -342,6 +342,23 @@ void makeCostInputs(const fs::path& dir, const std::string& caseName) {
     if (caseName == "cost_face_vertices") // one face of 10^6 vertices: was over 2 minutes
         writeRepeated(dir / "face.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf ", "1 2 3", 333334, "\n",
                       " ");
+    // Names and text from hostile files, in the scene, deck and model messages and the JSON
+    // parser's echo: escaped, never raw (an escape sequence retitles and clears a terminal).
+    if (caseName == "name_scene_escape")
+        std::ofstream(dir / "\x1b]0;pwned\x07.json") << "{\"format\": ";
+    if (caseName == "name_deck_step_scene") {
+        std::ofstream(dir / "\x1b[2J.json")
+            << R"({"format":"slerpviz-scene","version":1,"keys":[{"time":0,"quat":[0,0,0,0]},{"time":1,"quat":[1,0,0,0]}]})";
+        std::ofstream(dir / "hostile.json")
+            << deckHead << R"({"title": "t", "scene": "\u001b[2J.json"}]})";
+    }
+    if (caseName == "name_model_escape")
+        std::ofstream(dir / "\x1b]2;x\x07.obj") << "v 1 2\nf 1 2 99\n";
+    if (caseName == "json_echo_c1")
+        std::ofstream(dir / "c1.json") << "{\"format\": \"ab\xc2\x9b"
+                                          "2J\n\"}";
+    if (caseName == "json_echo_number")
+        std::ofstream(dir / "digits.json") << "{\"format\": 1" << std::string(100000, '1') << "}";
     if (caseName == "deck_show_empty")
         std::ofstream(dir / "noshow.json")
             << deckHead << R"({"title": "t", "scene": "l.json", "show": []}]})";
@@ -356,6 +373,26 @@ void makeCostInputs(const fs::path& dir, const std::string& caseName) {
 }
 
 const BadInput kCostCases[] = {
+    {"name_scene_escape",
+     {"sample", "--scene", "@DIR/\x1b]0;pwned\x07.json", "--out", "-"},
+     65,
+     "\\x1b]0;pwned\\x07.json': invalid JSON"},
+    {"name_deck_step_scene",
+     {"render", "--deck", "@DIR/hostile.json", "--out", "@DIR/s_{}.png"},
+     65,
+     "\\x1b[2J.json': keys[0].quat: zero-length quaternion"},
+    {"name_model_escape",
+     {"render", "--model", "@DIR/\x1b]2;x\x07.obj", "--out", "@DIR/precious.png"},
+     65,
+     "\\x1b]2;x\\x07.obj': a face refers"},
+    {"json_echo_c1",
+     {"sample", "--scene", "@DIR/c1.json", "--out", "-"},
+     65,
+     "last read: '\"ab\\xc2\\x9b2J<U+000A>'"},
+    {"json_echo_number",
+     {"sample", "--scene", "@DIR/digits.json", "--out", "-"},
+     65,
+     "number overflow parsing '1111"},
     {"cost_caption_5mb",
      {"render", "--deck", "@DIR/caption.json", "--out", "@DIR/s_{}.png"},
      65,
