@@ -1,6 +1,6 @@
 // trueTypeProblem(): stb_truetype's reads of a font, made with bounds (see truetype_check.hpp).
-// Each check names the stb_truetype function whose read it guards (v1.26, and ImGui's v1.20,
-// which read these tables the same way).
+// Each check names the stb_truetype function whose read it guards: libstb's v1.26, and the v1.20
+// ImGui ships as imstb_truetype.h, which read these tables the same way but for one assertion.
 #include "truetype_check.hpp"
 
 #include <cstdint>
@@ -132,8 +132,8 @@ size_t pickedSubtable(const Span& c, std::string& problem) {
     return picked;
 }
 
-// stbtt_FindGlyphIndex for one code point, each read checked; -1 when a read would leave the
-// cmap table.
+// stbtt_FindGlyphIndex for one code point, each read checked: the glyph, or -1 when a read
+// would leave the cmap table, -2 for a format it does not read, -3 where v1.20 asserts.
 long glyphOf(const Span& c, size_t map, unsigned cp) {
     const unsigned format = c.u16(map);
     if (format == 0) {
@@ -173,8 +173,12 @@ long glyphOf(const Span& c, size_t map, unsigned cp) {
         s += 1;
         if (s < 0 || size_t(s) >= segs) return -1;
         const size_t item = size_t(s);
+        // v1.20 (ImGui's imstb_truetype.h) asserts that the segment found ends at or past cp (a
+        // table without its final 0xFFFF segment, or with a bad search header, does not); v1.26
+        // returns 0.
+        if (cp > endAt(item)) return -3;
         const unsigned start = c.u16(map + 14 + 2 * segs + 2 + 2 * item);
-        if (cp < start || cp > endAt(item)) return 0;
+        if (cp < start) return 0;
         const size_t rangeOffsetAt = map + 14 + 6 * segs + 2 + 2 * item;
         const unsigned offset = c.u16(rangeOffsetAt);
         if (offset == 0)
@@ -325,6 +329,9 @@ std::string trueTypeProblem(std::string_view file, const std::vector<CodePointRa
     for (const CodePointRange& r : ranges)
         for (unsigned cp = r.first; cp <= r.last; ++cp) {
             const long g = glyphOf(f.cmap, map, cp);
+            if (g == -3)
+                return "cmap: the search for U+" + hex(cp) +
+                       " ends at a segment below it (stb_truetype asserts)";
             if (g == -2)
                 return "cmap: a subtable of format " + std::to_string(f.cmap.u16(map)) +
                        ", which stb_truetype does not read";

@@ -1,12 +1,14 @@
-// Whether stb_truetype can be handed a font file: its own copy (render/text.cpp) and ImGui's
-// (the panels) both trust every offset and count in the file, so a damaged font (a loca offset
-// past the glyf table, a cmap subtable past its table) made them read out of bounds or abort on
-// an assertion. This checks, with bounds, every byte they read for the code points the program
-// bakes, before either sees the file. Plain C++ (no stb, no GL), so the fuzz tree builds it.
+// Whether stb_truetype can be handed a font file. It trusts every offset and count in the file, so
+// a damaged font (a loca offset past the glyf table, a cmap subtable past its table) made it read
+// out of bounds (139). It bakes the renderer's text (render/text.cpp) and the panels' (ImGui,
+// which Debian builds against the same libstb, v1.26); ImGui's own copy, imstb_truetype.h v1.20,
+// which an ImGui built from its source compiles, reads the same and is held to it too. This
+// checks, with bounds, every byte they read for the code points the program bakes, before either
+// bake sees the file. Plain C++ (no stb, no GL), so the fuzz tree builds it.
 //
 // Why not FreeType: FreeType would read a damaged font safely, but the glyphs are rasterised by
-// the two stb copies (ImGui 1.86 as Debian builds it has no FreeType backend), so a font
-// FreeType accepts could still crash them; what must hold is what stb reads.
+// stb_truetype (Debian's ImGui 1.86 has no FreeType backend, and the renderer's atlas is stb's),
+// so a font FreeType accepts could still crash it; what must hold is what stb reads.
 #pragma once
 
 #include <string>

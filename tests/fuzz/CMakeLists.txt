@@ -18,7 +18,7 @@ foreach(name rotation scene)
   set_tests_properties(fuzz_${name}_run PROPERTIES TIMEOUT ${SLERPVIZ_TIMEOUT_300})
 endforeach()
 
-# The font check, and both stb_truetype copies on what it lets through (compiled in: the sanitizers
+# The font check, and stb_truetype v1.26 and v1.20 on what it lets through (compiled in: the sanitizers
 # see their reads). Seeds: patches of DejaVu Sans (corpus/font).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FUZZ_STB REQUIRED IMPORTED_TARGET stb)

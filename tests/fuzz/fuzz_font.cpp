@@ -1,8 +1,9 @@
 // libFuzzer target: the font check (font/truetype_check.hpp), and for every font it lets through,
-// the two stb_truetype copies the program bakes with (stb's v1.26 as the renderer's, ImGui's
-// v1.20), compiled in here so that the sanitizers see their reads. An input that begins like a
-// TrueType font is the font; any other is a list of 5-byte patches (a 32-bit offset, modulo the
-// size, and a byte) applied to DejaVu Sans, so that the mutations land in a whole font's tables.
+// stb_truetype as the program bakes with it (libstb's v1.26) and as ImGui ships it
+// (imstb_truetype.h, v1.20), compiled in here so that the sanitizers see their reads. An input that
+// begins like a TrueType font is the font; any other is a list of 5-byte patches (a 32-bit offset,
+// modulo the size, and a byte) applied to DejaVu Sans, so that the mutations land in a whole font's
+// tables.
 #include "font/truetype_check.hpp"
 #include "fuzz_font_stb.hpp"
 

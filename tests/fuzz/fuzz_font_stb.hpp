@@ -1,4 +1,5 @@
-// The two stb_truetype copies, each in its own translation unit (their names are the same).
+// The two stb_truetype versions (libstb's, ImGui's bundled one), each in its own translation unit
+// (their names are the same).
 #pragma once
 
 #include <string>

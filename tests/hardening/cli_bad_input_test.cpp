@@ -484,7 +484,7 @@ TEST(CliStandardOutput, AFailedWriteIs73) {
 // A damaged TrueType file (issue 28): stb_truetype trusts every offset in it, and a loca entry
 // past glyf or random bytes in glyf crashed render and the window (139). Checked first, it is
 // "no usable font", 69, from $SLERPVIZ_FONT or from fontconfig, before anything is written.
-// (font_check_tests: 24 seeded corruptions, each refused or harmless to both stb copies.)
+// (font_check_tests: 24 seeded corruptions, each refused or harmless to both bakes.)
 TEST(CliDamagedFont, IsNoUsableFont69) {
     using slerpviz::test::runProcess;
     std::ifstream in("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", std::ios::binary);

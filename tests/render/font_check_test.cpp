@@ -1,7 +1,7 @@
 // The font check (font/truetype_check.hpp) against damaged copies of DejaVu Sans: 24 seeded
 // corruptions of its tables (loca offsets, glyph outlines, cmap, the metrics, the directory, a
-// cut) are each refused, or, when the check lets one pass, baked by both stb_truetype copies
-// the program uses (the renderer's bakeFont and ImGui's atlas) without a crash. Before the
+// cut) are each refused, or, when the check lets one pass, baked without a crash the two ways the
+// program bakes (the renderer's bakeFont and ImGui's atlas, both through libstb). Before the
 // check, a loca offset past glyf and random bytes in glyf crashed both (139).
 #include "font/truetype_check.hpp"
 #include "render/text.hpp"
@@ -12,6 +12,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -115,10 +116,9 @@ std::string corrupted(const std::string& font, int k, std::mt19937& rng) {
     return b;
 }
 
-// The program's two stb_truetype copies bake the font as it would: the renderer's (v1.26) and
-// ImGui's (in libimgui), for the code points the check read for.
-void bakeBoth(const std::string& path, const std::string& bytes) {
-    (void)bakeFont(path, 16.0f);
+// The program's two bakes of the font: the renderer's atlas and ImGui's (its own packing, 2x
+// oversampling), for the code points the check read for; Debian's libimgui calls libstb.
+void bakeWithImGui(const std::string& bytes) {
     ImGuiContext* ctx = ImGui::CreateContext();
     const std::vector<unsigned> list = bakedCodePointList();
     const std::vector<ImWchar> ranges(list.begin(), list.end());
@@ -129,6 +129,10 @@ void bakeBoth(const std::string& path, const std::string& bytes) {
                                                16.0f, &cfg, ranges.data());
     ImGui::GetIO().Fonts->Build();
     ImGui::DestroyContext(ctx);
+}
+void bakeBoth(const std::string& path, const std::string& bytes) {
+    (void)bakeFont(path, 16.0f);
+    bakeWithImGui(bytes);
 }
 
 TEST(FontCheck, DejaVuSansPassesAndIsBaked) {
@@ -153,7 +157,7 @@ TEST(FontCheck, DamagedCopiesAreRefusedOrBakeWithoutACrash) {
             ++refused;
             continue;
         }
-        // Let through: it must then be harmless to both copies of stb_truetype.
+        // Let through: it must then be harmless to both bakes.
         const fs::path path = dir / ("passed_" + std::to_string(k) + ".ttf");
         std::ofstream(path, std::ios::binary) << bad;
         SCOPED_TRACE("corruption " + std::to_string(k) + " passed the check");
@@ -161,6 +165,29 @@ TEST(FontCheck, DamagedCopiesAreRefusedOrBakeWithoutACrash) {
     }
     fs::remove_all(dir);
     EXPECT_GE(refused, 20) << "most of these damage what stb_truetype reads";
+}
+
+// DejaVu's format-4 cmap made the one stb_truetype picks (the last record pointed at it), with
+// every segment ending by U+1FFF: the search for U+2000 ends at a segment below it. libstb's v1.26
+// returns 0 there; ImGui's imstb_truetype.h (v1.20, what an ImGui built from source compiles)
+// asserts (a test program with it aborted, 134). Refused (fuzz_font compiles that copy too).
+TEST(FontCheck, AFormat4CmapEndingBelowTheBakedCodePointsIsRefused) {
+    std::string b = slurp(kDejaVu);
+    ASSERT_FALSE(b.empty());
+    const Table cmap = table(b, "cmap");
+    const size_t records = be(b, cmap.at + 2, 2);
+    std::uint32_t format4 = 0;
+    for (size_t r = 0; r < records; ++r)
+        if (const std::uint32_t at = be(b, cmap.at + 4 + 8 * r + 4, 4); be(b, cmap.at + at, 2) == 4)
+            format4 = at;
+    ASSERT_NE(format4, 0u);
+    put(b, cmap.at + 4 + 8 * (records - 1) + 4, 4, format4);
+    EXPECT_EQ(trueTypeProblem(b), "") << "format 4 as DejaVu has it is read";
+    const size_t sub = cmap.at + format4, segs = be(b, sub + 6, 2) / 2;
+    for (size_t i = 0; i < segs; ++i)
+        put(b, sub + 14 + 2 * i, 2, std::min<std::uint32_t>(be(b, sub + 14 + 2 * i, 2), 0x1fff));
+    EXPECT_EQ(trueTypeProblem(b), "cmap: the search for U+2000 ends at a segment below it "
+                                  "(stb_truetype asserts)");
 }
 
 // Every byte of the directory and of the tables the check reads, cut at every length up to the
