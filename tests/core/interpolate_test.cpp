@@ -97,6 +97,30 @@ void expectFloatAccuracy(const char* what, const std::vector<Pair<float>>& pairs
     EXPECT_LE(a.coreNorm, Tol<float>::norm) << what;
 }
 
+// The short-arc choice, form by form: with p.q < 0, each of forms 1-4 goes the short way (from p
+// by h of the angle between p and -q) when asked, and the long way (h of the angle between p and
+// q) when the path is as given. A form that skipped the flip was caught by the sweep above only.
+TEST(LectureForms, EachTakesTheShortArcOnlyWhenAsked) {
+    const auto pairs = randomPairs<double>(500, 7);
+    int checked = 0;
+    for (auto [p, q] : pairs) {
+        if (dot4(p, q) > -0.05) continue; // long and short arcs well apart
+        const double shortArc = std::acos(std::clamp(-dot4(p, q), -1.0, 1.0));
+        const double longArc = M_PI - shortArc;
+        for (int f = 0; f < 4; ++f) {
+            const Method m = Method(int(Method::Form1) + f);
+            for (double h : {0.25, 0.5, 0.75}) {
+                const Quatd s = interpolate(m, p, q, h, InterpOptions{Path::Shortest});
+                const Quatd g = interpolate(m, p, q, h, InterpOptions{Path::AsGiven});
+                EXPECT_NEAR(dot4(s, p), std::cos(h * shortArc), 1e-9) << methodName(m) << " h " << h;
+                EXPECT_NEAR(dot4(g, p), std::cos(h * longArc), 1e-9) << methodName(m) << " h " << h;
+            }
+        }
+        ++checked;
+    }
+    EXPECT_GT(checked, 100);
+}
+
 TEST(SlerpAccuracy, FloatRandomPairs) { expectFloatAccuracy("random pairs", randomPairs<float>(kPairs, 2)); }
 
 TEST(SlerpAccuracy, FloatNearIdenticalPairs) {
