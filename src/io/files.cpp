@@ -182,18 +182,18 @@ void installInterruptCleanup() {
     // A crash (an assertion's abort, a bad access) removes the temporaries too before the process
     // dies of it, on a stack of its own so that a stack overflow can be cleaned up after. Under
     // AddressSanitizer the bad accesses stay its own, for its report. (A browser has no signals.)
-#ifndef __EMSCRIPTEN__
+#if defined(__SANITIZE_ADDRESS__)
+    // ASan has its own alternate stack and handlers: the abort only, on the stack it is on.
+    sa.sa_flags = SA_RESETHAND;
+    ::sigaction(SIGABRT, &sa, nullptr);
+#elif !defined(__EMSCRIPTEN__)
     static char altStack[1 << 16];
     stack_t ss {};
     ss.ss_sp = altStack;
     ss.ss_size = sizeof altStack;
     ::sigaltstack(&ss, nullptr);
     sa.sa_flags = SA_ONSTACK | SA_RESETHAND;
-#if defined(__SANITIZE_ADDRESS__)
-    for (int sig : {SIGABRT}) ::sigaction(sig, &sa, nullptr);
-#else
     for (int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) ::sigaction(sig, &sa, nullptr);
-#endif
 #endif
 }
 
