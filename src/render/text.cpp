@@ -1,10 +1,11 @@
 // stb_truetype atlas baking and text layout.
 #include "text.hpp"
 
+#include "io/files.hpp"
+
 #include <stb_truetype.h>
 
 #include <cstring>
-#include <fstream>
 #include <iterator>
 #include <stdexcept>
 
@@ -71,9 +72,13 @@ bool packGlyphs(const std::vector<unsigned char>& ttf, float pixelSize, FontAtla
 } // namespace
 
 FontAtlas bakeFont(const std::string& ttfPath, float pixelSize) {
-    std::ifstream in(ttfPath, std::ios::binary);
-    if (!in) throw std::runtime_error("cannot read font " + ttfPath + " (install fonts-dejavu-core or set SLERPVIZ_FONT)");
-    const std::vector<unsigned char> ttf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // Through the one bounded reader (the file was checked when it was looked up, and may have
+    // been replaced by a FIFO or a device since).
+    const InputFile in = readInputFile(ttfPath);
+    if (!in.ok)
+        throw std::runtime_error("cannot read font: " + in.error +
+                                 " (install fonts-dejavu-core or set SLERPVIZ_FONT)");
+    const std::vector<unsigned char> ttf(in.bytes.begin(), in.bytes.end());
     stbtt_fontinfo info;
     if (ttf.empty() || !stbtt_InitFont(&info, ttf.data(), stbtt_GetFontOffsetForIndex(ttf.data(), 0))) {
         throw std::runtime_error("font " + ttfPath + " is not a TrueType font");
