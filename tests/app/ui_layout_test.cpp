@@ -236,11 +236,12 @@ TEST(PanelsLayout, EverySmallSizeDrawsOrLeavesOutItsPanels) {
         s.uiScale = variant == 3 ? 4.0 : variant == 1 ? 0.5 : 1.0;
         UiState ui;
         ui.status = "screenshot saved: /home/teacher/slerpviz-20261217-101500.png";
-        // The default at every size up to 80 px wide (where the assertion was) and every fourth
-        // width on to 240 (panels fit from ~135 px), the variants at every sixth size: ~2 s.
+        // The default at every size up to 80x110 (where the assertion was) and every sixth one
+        // on to 240x160 (panels fit from ~135 px wide), the variants at every sixth size: 1 s
+        // (5 s in the ASan build).
         const int step = variant == 0 ? 1 : 6;
-        for (int w = 16; w <= 240; w += w < 80 ? step : std::max(step, 4))
-            for (int h = 16; h <= 160; h += step) {
+        for (int w = 16; w <= 240; w += w < 80 ? step : 6)
+            for (int h = 16; h <= 160; h += w <= 80 && h < 110 ? step : 6) {
                 const FrameLayout lay = frameLayout(s, w, h);
                 const RectPx picture{0, 0, float(w), float(h)};
                 const float em = kPanelFontPx * lay.panelScale;

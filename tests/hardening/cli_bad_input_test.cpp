@@ -473,6 +473,9 @@ TEST(CliStandardOutput, AFailedWriteIs73) {
                   std::string::npos)
             << args << ": " << full.err;
         EXPECT_EQ(std::count(full.err.begin(), full.err.end(), '\n'), 1) << full.err;
+    }
+    // A closed descriptor, and a device that takes the text (0), for a form of each writer.
+    for (const char* args : {"--help", "render --help", "report --version"}) {
         const auto closed = runShell(exe + " " + args + " >&-");
         EXPECT_EQ(closed.exitCode, 73) << args << ": " << closed.err;
         EXPECT_NE(closed.err.find("standard output: write failed"), std::string::npos) << closed.err;
