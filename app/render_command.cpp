@@ -49,6 +49,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -509,14 +510,30 @@ int planOutputs(RenderPlan& plan) {
     return -1;
 }
 
-// The model read, then the output's folders made. Returns an exit code, -1 when both are done.
+// The model file a scene shows: its own, else the default.
+std::string modelFileOf(const SceneState& scene) {
+    return scene.modelPath.empty() ? defaultModelPath() : scene.modelPath;
+}
+
+// The model read, and a deck's steps' other models checked (each step shows its own: one that
+// is not a valid OBJ is refused before any slide is written), then the output's folders made.
+// Returns an exit code, -1 when both are done.
 int readModelAndMakeFolders(const RenderPlan& plan, ModelLoad& model) {
     setActivity("reading the model");
-    const std::string& path = plan.scene.modelPath;
-    model = loadObjModel(path.empty() ? defaultModelPath() : path);
-    if (!model.ok)
-        return fail(kCmd, model.failure == ModelFailure::Missing ? kExitNoInput : kExitDataErr,
-                    model.error);
+    auto refused = [](const ModelLoad& m, const std::string& step) {
+        return fail(kCmd, m.failure == ModelFailure::Missing ? kExitNoInput : kExitDataErr,
+                    step + m.error);
+    };
+    model = loadObjModel(modelFileOf(plan.scene));
+    if (!model.ok) return refused(model, "");
+    std::set<std::string> checked{modelFileOf(plan.scene)};
+    for (size_t i = 0; plan.deck && plan.o.modelPath.empty() && i < plan.deck->steps.size(); ++i) {
+        const DeckStep& step = plan.deck->steps[i];
+        if (!checked.insert(modelFileOf(step.scene)).second) continue;
+        if (const ModelLoad m = loadObjModel(modelFileOf(step.scene)); !m.ok)
+            return refused(m, shownPath(plan.o.deckPath) + ": step " + std::to_string(i + 1) +
+                                  " (\"" + clipped(step.title) + "\"): ");
+    }
     for (const std::filesystem::path& folder : plan.folders) {
         std::error_code ec;
         std::filesystem::create_directories(folder, ec);
@@ -591,11 +608,19 @@ int renderImageSequence(const CLI::App& app, RenderPlan& plan, Session& s,
                        imageFormat(plan.format));
     std::optional<DeckWalk> slides;
     if (plan.deck) slides.emplace(*plan.deck);
+    std::string modelShown = modelFileOf(plan.scene); // the renderer's
     for (int i = 0; i < o.frames; ++i) {
         if (slides) {
             const DeckView* view = slides->next();
             if (!view) break; // (cursorCount said how many there are)
             plan.scene = slideScene(app, o, *view);
+            if (const std::string file = modelFileOf(plan.scene); file != modelShown) {
+                const ModelLoad m = loadObjModel(file); // checked before the first slide
+                if (!m.ok) throw RenderError(m.error);
+                s.renderer->setModel(m.mesh);
+                s.frames->forgetDrawn();
+                modelShown = file;
+            }
             if (s.ui)
                 s.ui->showReadouts(int(o.scene.tab ? *o.scene.tab : view->tab),
                                    view->homeworkAnswer);

@@ -70,6 +70,7 @@ int startRenderer(WindowApp& app) {
         const ModelLoad model = loadObjModel(path.empty() ? defaultModelPath() : path);
         if (!model.ok) throw RenderError(model.error);
         app.renderer = std::make_unique<Renderer>(RendererConfig{}, model.mesh);
+        app.modelShown = path;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "slerpviz window: cannot set up the renderer: %s\n", e.what());
         return kExitSoftware;
@@ -105,9 +106,28 @@ void runUi(WindowApp& app, double dt, int fbW, int fbH) {
     ImGui::Render();
 }
 
+// The scene's model, when it names another than the renderer has (a deck's step shows its own,
+// and so does a scene loaded in the panels): loaded once; one that cannot be read is said in the
+// status line, and the model shown stays.
+void showScenesModel(WindowApp& app) {
+    const std::string& path = app.scene.modelPath;
+    if (path == app.modelShown) return;
+    app.modelShown = path; // tried once
+    const ModelLoad model = loadObjModel(path.empty() ? defaultModelPath() : path);
+    if (!model.ok) {
+        app.ui.status = model.error;
+        app.ui.statusIsError = true;
+        std::fprintf(stderr, "slerpviz window: %s\n", model.error.c_str());
+        return;
+    }
+    app.renderer->setModel(model.mesh);
+    app.canvas.drawn.reset(); // drawn whole: the frames' comparison cannot see the model
+}
+
 // The scene and the panels into the back buffer. False (app.exitCode set) when drawing failed.
 bool drawFrame(WindowApp& app, int fbW, int fbH) {
     try {
+        showScenesModel(app);
         const int w = std::max(fbW, 1), h = std::max(fbH, 1);
         drawWindowFrame(app.canvas, *app.renderer, *app.panelsGl, buildFrame(app.scene, w, h), w, h);
     } catch (const std::exception& e) {

@@ -52,6 +52,7 @@ struct WindowApp {
     GLFWwindow* window = nullptr;
     std::string iniPath; // the panels' layout (imgui.ini), read and written by us
     std::unique_ptr<Renderer> renderer;
+    std::string modelShown; // the renderer's model: the scene's modelPath it was loaded for
     std::unique_ptr<ImGuiDrawGl> panelsGl; // the panels' renderer (the headless images' too)
     RedrawCanvas canvas;
     bool fullscreen = false;

@@ -35,6 +35,8 @@ public:
     // Draws the scene at its current h and reads it into img (GL's rows: bottomUp), whose storage
     // is reused; an img that holds an earlier frame of this sequence is only brought up to date.
     void renderInto(SceneState& scene, Image& img);
+    // The next frame is drawn whole (the renderer's model was replaced: nothing to compare).
+    void forgetDrawn() { drawn_.reset(); }
     const Phases& phases() const { return phases_; }
 
 private:

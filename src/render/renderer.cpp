@@ -106,17 +106,22 @@ Renderer::Renderer(const RendererConfig& config, const MeshData& model)
     flatProgram_ = buildProgram(dir, "flat");
     markerProgram_ = buildProgram(dir, "marker");
     overlayProgram_ = buildProgram(dir, "overlay");
-    model_ = uploadMesh(model.vertices);
-    std::vector<glm::vec3> positions;
-    positions.reserve(model.vertices.size());
-    for (const MeshVertex& v : model.vertices) positions.push_back(v.pos);
-    modelHull_ = hullOf(positions);
+    setModel(model);
     const IndexedMesh cap = sphereCapMesh();
     sphereCap_ = uploadMesh(cap.vertices, cap.indices);
     dynVao_ = GlObject::create(GlKind::VertexArray);
     dynVbo_ = GlObject::create(GlKind::Buffer);
     atlasFor(14.0f); // fail early (RenderError) when the font is missing
     SLERPVIZ_GL_CHECK();
+}
+
+void Renderer::setModel(const MeshData& model) {
+    model_ = uploadMesh(model.vertices);
+    std::vector<glm::vec3> positions;
+    positions.reserve(model.vertices.size());
+    for (const MeshVertex& v : model.vertices)
+        positions.push_back(v.pos);
+    modelHull_ = hullOf(positions);
 }
 
 Renderer::Mesh Renderer::uploadMesh(const std::vector<MeshVertex>& v, const std::vector<GLuint>& indices) {

@@ -50,6 +50,10 @@ public:
     std::optional<std::vector<PixelRect>> drawOver(const FrameData* previous, const FrameData& next,
                                                    const SceneOverlay* over = nullptr);
 
+    // Replaces the model (a lesson deck's steps show each its own). drawOver() cannot see the
+    // change: the frame after it must be drawn whole (its `previous` null).
+    void setModel(const MeshData& model);
+
     // The model's hull points (what a frame's object can touch: see damage.hpp).
     const ModelHull& modelHull() const { return modelHull_; }
 

@@ -130,7 +130,18 @@ bool isDeckFile(const std::string& path) {
 struct DeckReading {
     std::string baseDir, deckPath;
     std::map<std::pair<dev_t, ino_t>, SceneState> scenes;
+    std::set<std::string> models; // model files found readable
 };
+
+// A step's model must be there when the deck is read (66 naming the step), not when the step
+// is reached in front of the class: each step shows its own. Read once a name (bounded, as the
+// renderer reads it; whether it is a valid OBJ is the renderer's to say).
+void checkModel(const std::string& path, DeckReading& reading) {
+    if (path.empty() || reading.models.count(path)) return;
+    const InputFile in = readInputFile(path);
+    if (!in.ok) throw FieldError{"model: " + in.error, in.exitCode};
+    reading.models.insert(path);
+}
 
 SceneState stepScene(const json& j, DeckReading& reading, std::string& scenePath) {
     if (j.is_object()) {
@@ -173,6 +184,7 @@ DeckStep readStep(const json& o, DeckReading& reading) {
     if (o.contains("caption")) s.caption = caption(o["caption"], "caption");
     if (!o.contains("scene")) fail("scene", "missing (a scene object, or a scene file's path)");
     s.scene = stepScene(o["scene"], reading, s.scenePath);
+    checkModel(s.scene.modelPath, reading);
     if (o.contains("show")) {
         // As a scene's view.views: an empty list would be a blank slide.
         if (o["show"].is_array() && o["show"].empty())
@@ -198,7 +210,7 @@ Deck readDeck(const json& root, const std::string& baseDir, const std::string& d
     rejectUnknown(root, {"format", "version", "title", "steps"}, "");
     checkFormat(root, kDeckFormat, kDeckVersion);
     Deck d;
-    DeckReading reading{baseDir, deckPath, {}};
+    DeckReading reading{baseDir, deckPath, {}, {}};
     size_t keys = 0; // in the steps' scenes so far
     if (root.contains("title")) d.title = oneLine(root["title"], "title");
     if (!root.contains("steps")) fail("steps", "missing (expected an array of at least one step)");

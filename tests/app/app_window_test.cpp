@@ -178,6 +178,35 @@ TEST_F(WindowTest, MissingSceneFileExits66BeforeOpeningAWindow) {
     EXPECT_EQ(r.rc, 66) << r.out;
 }
 
+// Each deck step shows its own model in the window too (it kept the opening step's): the
+// unattended mode moves from step 1 to step 2 after 1 s (60 frames), and step 2 names a
+// tetrahedron in one deck and no model in the other; the screenshots at frame 75 differ.
+TEST_F(WindowTest, EachDeckStepShowsItsOwnModel) {
+    REQUIRE_XVFB();
+    std::ofstream(dir / "tet.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                                      "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+    const std::string scene = R"({"format": "slerpviz-scene", "version": 1, "keys": [{"time": 0,)"
+                              R"( "quat": [1,0,0,0]}, {"time": 1, "quat": [0.7071,0,0,0.7071]}])";
+    for (const char* model : {"tet.obj", ""})
+        std::ofstream(dir / (std::string(*model ? "tet" : "plane") + ".json"))
+            << R"({"format": "slerpviz-deck", "version": 1, "steps": [{"title": "one", "scene": )"
+            << scene << R"(}}, {"title": "two", "scene": )" << scene << R"(, "model": ")" << model
+            << R"("}}]})";
+    for (const char* deck : {"tet", "plane"}) {
+        const RunResult r = window(std::string("--deck ") + deck +
+                                   ".json --auto 1 --frames 75 "
+                                   "--size 320x240 --screenshot " +
+                                   deck + ".png");
+        ASSERT_EQ(r.rc, 0) << r.out;
+        EXPECT_NE(r.out.find("step 2 / 2"), std::string::npos) << r.out;
+    }
+    std::ifstream a(dir / "tet.png", std::ios::binary), b(dir / "plane.png", std::ios::binary);
+    const std::string tet((std::istreambuf_iterator<char>(a)), {}),
+        plane((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_FALSE(tet.empty());
+    EXPECT_NE(tet, plane) << "step 2 did not show its model";
+}
+
 TEST_F(WindowTest, ScreenshotWithoutFramesIsAUsageError) {
     const RunResult r = runShell(quote(SLERPVIZ_EXE) + " --screenshot x.png", dir);
     EXPECT_EQ(r.rc, 64) << r.out;

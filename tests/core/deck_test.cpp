@@ -464,6 +464,23 @@ TEST(Deck, CaptionLinesAreShortAndAStepShowsSomething) {
         << l.error;
 }
 
+// A step's model must be readable when the deck is read (66 naming the step, whichever step it
+// is: only the opening step's was read, when the window opened at it), not later.
+TEST(Deck, AStepsMissingModelIsRefusedAtLoad) {
+    DeckFolder dir;
+    json scene = sceneDoc(30);
+    json deck = {{"format", "slerpviz-deck"}, {"version", 1}, {"steps", json::array()}};
+    deck["steps"].push_back({{"title", "one"}, {"scene", scene}});
+    scene["model"] = (dir.path / "nope.obj").string();
+    deck["steps"].push_back({{"title", "two"}, {"scene", scene}});
+    const DeckLoad l = loadDeckFile(dir.write("deck.json", deck.dump()));
+    EXPECT_EQ(l.exitCode, 66);
+    EXPECT_NE(l.error.find("deck.json: step 2 (\"two\"): model: "), std::string::npos) << l.error;
+    EXPECT_NE(l.error.find("nope.obj: cannot open"), std::string::npos) << l.error;
+    dir.write("nope.obj", "v 0 0 0\n");
+    EXPECT_TRUE(loadDeckFile(dir.write("deck.json", deck.dump())).ok);
+}
+
 TEST(DeckCursor, FirstLastAndJumpAreClamped) {
     const Deck d = loadedThreeSteps();
     DeckCursor c;

@@ -359,6 +359,10 @@ void makeCostInputs(const fs::path& dir, const std::string& caseName) {
                                           "2J\n\"}";
     if (caseName == "json_echo_number")
         std::ofstream(dir / "digits.json") << "{\"format\": 1" << std::string(100000, '1') << "}";
+    if (caseName == "deck_step_model_missing" || caseName == "window_deck_step_model_missing")
+        std::ofstream(dir / "nomodel.json")
+            << deckHead << step
+            << R"(, {"title": "two", "scene": {"format": "slerpviz-scene", "version": 1, "keys": [{"time": 0, "quat": [1,0,0,0]}, {"time": 1, "quat": [0,0,0,1]}], "model": "nope.obj"}}]})";
     if (caseName == "deck_show_empty")
         std::ofstream(dir / "noshow.json")
             << deckHead << R"({"title": "t", "scene": "l.json", "show": []}]})";
@@ -373,6 +377,15 @@ void makeCostInputs(const fs::path& dir, const std::string& caseName) {
 }
 
 const BadInput kCostCases[] = {
+    {"deck_step_model_missing",
+     {"render", "--deck", "@DIR/nomodel.json", "--out", "@DIR/s_{}.png"},
+     66,
+     "nomodel.json: step 2 (\"two\"): model: nope.obj: cannot open"},
+    {"window_deck_step_model_missing",
+     {"--deck", "@DIR/nomodel.json", "--step", "2"},
+     66,
+     "nomodel.json: step 2 (\"two\"): model: nope.obj: cannot open",
+     {"DISPLAY=:9999"}},
     {"name_scene_escape",
      {"sample", "--scene", "@DIR/\x1b]0;pwned\x07.json", "--out", "-"},
      65,

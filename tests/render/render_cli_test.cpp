@@ -372,6 +372,43 @@ TEST_F(RenderCli, DeckWritesOneImageAStepAndStage) {
     EXPECT_FALSE(fs::exists(dir / after));
 }
 
+// Each step shows its own model (only the first step's was shown, on every slide): a deck whose
+// step 2 names a tetrahedron and a deck whose step 2 names none draw the same step 1 and step 3
+// (the default airplane, back after the tetrahedron) and a different step 2; each step 2 is the
+// picture of its own scene rendered alone with that model.
+TEST_F(RenderCli, EachDeckStepShowsItsOwnModel) {
+    requireGl();
+    std::ofstream(dir / "tet.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                                      "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+    auto deckWith = [&](const std::string& name, const std::string& model) {
+        nlohmann::json scene = {{"format", "slerpviz-scene"},
+                                {"version", 1},
+                                {"keys",
+                                 {{{"time", 0}, {"quat", {1, 0, 0, 0}}},
+                                  {{"time", 1}, {"axis", {0, 0, 1}}, {"angle_deg", 90}}}}};
+        nlohmann::json two = scene;
+        two["model"] = model;
+        const nlohmann::json deck = {{"format", "slerpviz-deck"},
+                                     {"version", 1},
+                                     {"steps",
+                                      {{{"title", "one"}, {"scene", scene}},
+                                       {{"title", "two"}, {"scene", two}},
+                                       {{"title", "three"}, {"scene", scene}}}}};
+        std::ofstream(dir / name) << deck.dump();
+        return out(name);
+    };
+    const std::string tet = (dir / "tet.obj").string();
+    const CliRun a = render("--deck " + deckWith("a.json", tet) +
+                            " --no-ui --msaa 0 --size 160x120 --out " + out("a_{}.png"));
+    ASSERT_EQ(a.code, 0) << a.err;
+    const CliRun b = render("--deck " + deckWith("b.json", "") +
+                            " --no-ui --msaa 0 --size 160x120 --out " + out("b_{}.png"));
+    ASSERT_EQ(b.code, 0) << b.err;
+    EXPECT_EQ(slurp(dir / "a_1.png"), slurp(dir / "b_1.png"));
+    EXPECT_NE(slurp(dir / "a_2.png"), slurp(dir / "b_2.png")) << "step 2 did not show its model";
+    EXPECT_EQ(slurp(dir / "a_3.png"), slurp(dir / "b_3.png")) << "step 3 kept step 2's model";
+}
+
 TEST_F(RenderCli, BadDecksAreTheSceneFilesCodes) {
     {
         std::ofstream bad(dir / "bad.json");
