@@ -3,8 +3,10 @@
 // ImGui ships as imstb_truetype.h, which read these tables the same way but for one assertion.
 #include "truetype_check.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
-#include <set>
+#include <map>
 
 namespace slerpviz {
 
@@ -223,8 +225,9 @@ std::string glyphBytes(const Font& f, unsigned g, Span& out) {
 }
 
 // A simple glyph's outline (stbtt__GetGlyphShapeTT): end points, instructions, flags and
-// coordinates inside its bytes.
-std::string checkOutline(const Span& g, int contours, const std::string& name) {
+// coordinates inside its bytes; bound is the largest |x| or |y| of its points as stb stores them
+// (16 bits).
+std::string checkOutline(const Span& g, int contours, const std::string& name, double& bound) {
     const size_t endPts = g.begin + 10;
     if (!g.holds(endPts, 2 * size_t(contours) + 2)) return name + ": its contours run past it";
     long previous = -1;
@@ -257,6 +260,21 @@ std::string checkOutline(const Span& g, int contours, const std::string& name) {
         coordinateBytes += (flag & 4) ? 1 : (flag & 32) ? 0 : 2; // y
     }
     if (!g.holds(at, coordinateBytes)) return name + ": its coordinates run past it";
+    bound = 0;
+    for (int axis = 0; axis < 2; ++axis) { // x, then y: each a run of deltas
+        const unsigned shortBit = axis ? 4 : 2, sameBit = axis ? 32 : 16;
+        long v = 0;
+        for (std::uint8_t flag : flags) {
+            if (flag & shortBit) {
+                const long d = long(g.u8(at++));
+                v += (flag & sameBit) ? d : -d;
+            } else if (!(flag & sameBit)) {
+                v += g.s16(at);
+                at += 2;
+            }
+            bound = std::max(bound, std::abs(double(std::int16_t(std::uint16_t(v & 0xffff)))));
+        }
+    }
     // A contour starting off the curve takes its next point as well.
     unsigned first = 0;
     for (unsigned e : ends) {
@@ -266,27 +284,47 @@ std::string checkOutline(const Span& g, int contours, const std::string& name) {
     return {};
 }
 
+// A component: its glyph and the matrix stb applies to that glyph's points (x' = m (a x + c y +
+// e), y' = n (b x + d y + f), m and n the lengths of (a, b) and (c, d)).
+struct Component {
+    unsigned glyph;
+    double a = 1, b = 0, c = 0, d = 1, e = 0, f = 0;
+};
+
 // A composite glyph's components (stbtt__GetGlyphShapeTT's compound branch).
 std::string checkComponents(const Span& g, const Font& f, const std::string& name,
-                            std::vector<unsigned>& parts) {
+                            std::vector<Component>& parts) {
     size_t at = g.begin + 10;
     for (bool more = true; more;) {
         if (!g.holds(at, 4)) return name + ": its components run past it";
-        const unsigned flags = g.u16(at), part = g.u16(at + 2);
+        const unsigned flags = g.u16(at);
+        Component p{unsigned(g.u16(at + 2))};
         at += 4;
         if (!(flags & 2)) return name + ": a component placed by matching points";
-        at += (flags & 1) ? 4 : 2;
-        at += (flags & 8) ? 2 : (flags & 0x40) ? 4 : (flags & 0x80) ? 8 : 0;
-        if (!g.holds(g.begin, at - g.begin)) return name + ": its components run past it";
-        if (part >= f.numGlyphs) return name + ": a component past the glyph count";
-        parts.push_back(part);
+        const size_t args = (flags & 1) ? 4 : 2;
+        const size_t scales = (flags & 8) ? 2 : (flags & 0x40) ? 4 : (flags & 0x80) ? 8 : 0;
+        if (!g.holds(at, args + scales)) return name + ": its components run past it";
+        p.e = (flags & 1) ? g.s16(at) : double(std::int8_t(g.u8(at)));
+        p.f = (flags & 1) ? g.s16(at + 2) : double(std::int8_t(g.u8(at + 1)));
+        at += args;
+        auto f2dot14 = [&](size_t i) { return g.s16(at + 2 * i) / 16384.0; };
+        if (flags & 8)
+            p.a = p.d = f2dot14(0);
+        else if (flags & 0x40)
+            p.a = f2dot14(0), p.d = f2dot14(1);
+        else if (flags & 0x80)
+            p.a = f2dot14(0), p.b = f2dot14(1), p.c = f2dot14(2), p.d = f2dot14(3);
+        at += scales;
+        if (p.glyph >= f.numGlyphs) return name + ": a component past the glyph count";
+        parts.push_back(p);
         more = flags & 0x20;
     }
     return {};
 }
 
-// Glyph g and, depth first, its components.
-std::string checkGlyph(const Font& f, unsigned g, int depth, std::set<unsigned>& done) {
+// Glyph g and, depth first, its components. done: each glyph checked, with the largest |x| or
+// |y| of its points as stb makes them.
+std::string checkGlyph(const Font& f, unsigned g, int depth, std::map<unsigned, double>& done) {
     if (depth > kMaxCompositeDepth)
         return "glyf: components nested deeper than " + std::to_string(kMaxCompositeDepth) +
                " (or in a loop)";
@@ -294,7 +332,7 @@ std::string checkGlyph(const Font& f, unsigned g, int depth, std::set<unsigned>&
     const std::string name = "glyf: glyph " + std::to_string(g);
     Span bytes;
     if (std::string e = glyphBytes(f, g, bytes); !e.empty()) return e;
-    if (bytes.begin == bytes.end) return done.insert(g), std::string();
+    if (bytes.begin == bytes.end) return done[g] = 0, std::string();
     if (!bytes.holds(bytes.begin, 10)) return name + ": shorter than its header";
     // The box (stbtt_GetGlyphBox) sizes each glyph's place in the atlas.
     const int x0 = bytes.s16(bytes.begin + 2), y0 = bytes.s16(bytes.begin + 4);
@@ -303,15 +341,26 @@ std::string checkGlyph(const Font& f, unsigned g, int depth, std::set<unsigned>&
     if (x0 > x1 || y0 > y1 || x0 < -limit || y0 < -limit || x1 > limit || y1 > limit)
         return name + ": its box is out of order or beyond 4 em";
     const int contours = bytes.s16(bytes.begin);
+    double bound = 0;
     if (contours > 0) {
-        if (std::string e = checkOutline(bytes, contours, name); !e.empty()) return e;
+        if (std::string e = checkOutline(bytes, contours, name, bound); !e.empty()) return e;
     } else if (contours < 0) {
-        std::vector<unsigned> parts;
+        std::vector<Component> parts;
         if (std::string e = checkComponents(bytes, f, name, parts); !e.empty()) return e;
-        for (unsigned p : parts)
-            if (std::string e = checkGlyph(f, p, depth + 1, done); !e.empty()) return e;
+        for (const Component& p : parts) {
+            if (std::string e = checkGlyph(f, p.glyph, depth + 1, done); !e.empty()) return e;
+            // stb turns each transformed point back into 16 bits: a float out of that range is
+            // undefined behaviour (UBSan in fuzz_font: 32996 outside 'short').
+            const double from = done[p.glyph];
+            const double m = std::hypot(p.a, p.b), n = std::hypot(p.c, p.d);
+            const double x = m * ((std::abs(p.a) + std::abs(p.c)) * from + std::abs(p.e));
+            const double y = n * ((std::abs(p.b) + std::abs(p.d)) * from + std::abs(p.f));
+            if (x >= 32767.0 || y >= 32767.0)
+                return name + ": a component scaled or moved past 16-bit coordinates";
+            bound = std::max({bound, x, y});
+        }
     }
-    done.insert(g);
+    done[g] = bound;
     return {};
 }
 
@@ -325,7 +374,7 @@ std::string trueTypeProblem(std::string_view file, const std::vector<CodePointRa
     std::string problem;
     const size_t map = pickedSubtable(f.cmap, problem);
     if (map == 0) return problem;
-    std::set<unsigned> done;
+    std::map<unsigned, double> done;
     for (const CodePointRange& r : ranges)
         for (unsigned cp = r.first; cp <= r.last; ++cp) {
             const long g = glyphOf(f.cmap, map, cp);

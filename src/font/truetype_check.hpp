@@ -38,8 +38,10 @@ std::vector<unsigned> bakedCodePointList();
 // the outline's contours, flags and coordinates inside the glyph's bytes, end points increasing,
 // a contour that starts off the curve at least two points long (stb reads the next point), its
 // box ordered and within 4 em of the origin (ImGui's atlas grows with every box), composites
-// with x/y offsets only (point matching is an assertion in stb), inside their bytes, and at most
-// kMaxCompositeDepth deep (stb recurses into each component; a loop never ended).
+// with x/y offsets only (point matching is an assertion in stb), inside their bytes, at most
+// kMaxCompositeDepth deep (stb recurses into each component; a loop never ended), and whose
+// scaled and moved points still fit the 16 bits stb stores them in (a float out of range there
+// is undefined behaviour).
 std::string trueTypeProblem(std::string_view file, const std::vector<CodePointRange>& ranges);
 inline std::string trueTypeProblem(std::string_view file) {
     return trueTypeProblem(file, bakedCodePoints());
