@@ -139,7 +139,7 @@ TEST_F(InstalledCopy, ReadsItsOwnDataAndNothingElse) {
     fs::remove(prefix / "share/slerpviz/shaders/mesh.vert");
     r = run(exe + " render --size 64x48 --out a.png");
     EXPECT_EQ(r.exitCode, 70) << r.err;
-    EXPECT_NE(r.err.find("cannot read shader file " +
+    EXPECT_NE(r.err.find("cannot read shader file: " +
                          (prefix / "share/slerpviz/shaders/mesh.vert").string()),
               std::string::npos)
         << r.err;
