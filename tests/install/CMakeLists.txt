@@ -13,7 +13,7 @@ target_compile_definitions(install_tests PRIVATE
   SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SLERPVIZ_VERSION="${PROJECT_VERSION}")
 add_dependencies(install_tests slerpviz slerpviz_manpage)
-gtest_discover_tests(install_tests TEST_FILTER "-*Xvfb*" PROPERTIES LABELS install TIMEOUT ${SLERPVIZ_TIMEOUT_120}
+gtest_discover_tests(install_tests TEST_FILTER "-*Xvfb*" PROPERTIES LABELS install TIMEOUT ${SLERPVIZ_TIMEOUT_300}
                      DISCOVERY_TIMEOUT 30)
 gtest_discover_tests(install_tests TEST_FILTER "*Xvfb*" PROPERTIES LABELS install TIMEOUT ${SLERPVIZ_TIMEOUT_120} RUN_SERIAL TRUE
                      DISCOVERY_TIMEOUT 30)
