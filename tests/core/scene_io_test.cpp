@@ -466,7 +466,8 @@ TEST(SceneFile, KeysAndNestingWithinTheirLimits) {
     const SceneLoad at = parseScene(head + keysText(kMaxKeys) + "}");
     EXPECT_TRUE(at.ok) << at.error;
     EXPECT_EQ(at.state.sequence.keys.size(), kMaxKeys);
-    const SceneLoad past = parseScene(head + keysText(kMaxKeys + 1) + "}");
+    // Counted before the keys are read: zeros will do.
+    const SceneLoad past = parseScene(head + json(std::vector<int>(kMaxKeys + 1, 0)).dump() + "}");
     EXPECT_FALSE(past.ok);
     EXPECT_EQ(past.exitCode, 65);
     EXPECT_EQ(past.error, "keys: more than 100000 keys (the most a scene may have)");

@@ -195,12 +195,27 @@ struct Prober {
             maxItems(ptr, node["maxItems"], [&](size_t) { return base[ptr][0]; });
     }
 
-    // An array of n items loads, of n + 1 is refused naming it; item(i) makes the i-th.
+    // Past an array's maxItems. A long one (the limits on keys, steps, stages) is counted as the
+    // JSON is parsed, before its items are read: n + 1 zeros must be refused saying "more than
+    // n", which holds the loader's limit to the schema's exactly (and costs the test nothing:
+    // n valid steps took 58 s under ASan; the loads at the limits are tested apart). A short one
+    // (a quaternion's 4): n items of item(i) load, n + 1 are refused naming the array.
     void maxItems(const json::json_pointer& ptr, size_t n,
                   const std::function<json(size_t)>& item) {
         json doc = base;
         json& a = doc[ptr];
         a = json::array();
+        if (n > 16) {
+            a = json(std::vector<int>(n + 1, 0));
+            ++probes;
+            const Loaded l = load(doc);
+            EXPECT_FALSE(l.ok) << ptr.to_string() << ": " << n + 1 << " items taken";
+            EXPECT_NE(l.error.find(fieldName(ptr) + ": more than " + std::to_string(n) + " "),
+                      std::string::npos)
+                << ptr.to_string() << ": the schema's maxItems is " << n << ", the loader says "
+                << l.error;
+            return;
+        }
         for (size_t i = 0; i < n; ++i)
             a.push_back(item(i));
         check(doc, ptr, std::to_string(n) + " items", true);
