@@ -69,7 +69,7 @@ add_executable(font_check_tests font_check_test.cpp)
 target_link_libraries(font_check_tests PRIVATE slerpviz_font_check slerpviz_frame PkgConfig::IMGUI
                       GTest::gtest_main slerpviz_warnings)
 target_include_directories(font_check_tests SYSTEM PRIVATE ${_render_imgui_inc})
-gtest_discover_tests(font_check_tests PROPERTIES LABELS "install;hardening" TIMEOUT ${SLERPVIZ_TIMEOUT_60} DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(font_check_tests PROPERTIES LABELS hardening TIMEOUT ${SLERPVIZ_TIMEOUT_60} DISCOVERY_TIMEOUT 30)
 
 # README's command-line examples run as written (label gl: render needs a context).
 add_executable(readme_examples_tests readme_examples_test.cpp)
@@ -77,4 +77,4 @@ target_link_libraries(readme_examples_tests PRIVATE slerpviz_test_support GTest:
 target_compile_definitions(readme_examples_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
   SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(readme_examples_tests slerpviz)
-gtest_discover_tests(readme_examples_tests PROPERTIES LABELS "gl;cli" TIMEOUT ${SLERPVIZ_TIMEOUT_120})
+gtest_discover_tests(readme_examples_tests PROPERTIES LABELS gl TIMEOUT ${SLERPVIZ_TIMEOUT_120})
