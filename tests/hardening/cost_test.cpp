@@ -81,8 +81,9 @@ TEST(CliCost, AHundredThousandStepDeckIsPlannedInLinearTime) {
     EXPECT_EQ(kept, kTwoKeyScene) << "the input was overwritten";
 }
 
-// `render` of file (FLAGS) under ulimit -v kib: its exit code and stderr.
-slerpviz::test::ProcessResult renderUnder(size_t kib, const std::string& flags) {
+// `render` of file (FLAGS) under ulimit -v kib: its exit code and stderr. (Unused under ASan,
+// which reserves terabytes of address space: the test that calls it is skipped there.)
+[[maybe_unused]] slerpviz::test::ProcessResult renderUnder(size_t kib, const std::string& flags) {
     return runShell("ulimit -v " + std::to_string(kib) + " && exec " + shellQuote(SLERPVIZ_EXE) +
                     " render " + flags);
 }
