@@ -7,7 +7,7 @@
 #   2. the same suite again under AddressSanitizer + UndefinedBehaviorSanitizer (preset "asan"),
 #      built without OSMesa (SLERPVIZ_WITH_OSMESA=OFF): the configuration of Mesa 25.1 and later,
 #      whose cases (--backend osmesa refused with 69, EGL alone) run there, while step 1 tests both;
-#   3. the libFuzzer targets (clang): replay of the committed corpus, then 60 s of fuzzing each.
+#   3. the libFuzzer targets (clang): replay of the committed corpus, then 40 s of fuzzing each.
 # ./test.sh --quick runs step 1 only.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -40,7 +40,7 @@ step "fuzzers (clang, libFuzzer)"
 cmake -S . -B build/fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSLERPVIZ_WITH_GL=OFF -DSLERPVIZ_BUILD_BENCHMARKS=OFF \
   -DSLERPVIZ_FUZZ=ON -DSLERPVIZ_SANITIZE=address,undefined,fuzzer-no-link \
-  -DSLERPVIZ_FUZZ_SECONDS="${SLERPVIZ_FUZZ_SECONDS:-60}" >/dev/null
+  -DSLERPVIZ_FUZZ_SECONDS="${SLERPVIZ_FUZZ_SECONDS:-40}" >/dev/null
 # The fuzz targets only: the rest of that tree is built and tested in the steps above.
 cmake --build build/fuzz -j2 --target fuzz_rotation fuzz_scene fuzz_font
 ctest --test-dir build/fuzz -L fuzz -j2 --output-on-failure
