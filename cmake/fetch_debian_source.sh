@@ -4,7 +4,7 @@
 # source package of the same version as the installed -dev package, through apt-get source.
 # The user's apt configuration is left alone: the deb-src entries (the same Debian archives the
 # machine's own apt sources name), apt's state and its cache live in a private folder inside
-# the build tree.
+# the build tree; the downloaded package is cached in ~/.cache/slerpviz (XDG_CACHE_HOME).
 #   fetch_debian_source.sh DEV_PACKAGE CHECK_FILE OUT_DIR  ->  OUT_DIR/src/ (CHECK_FILE in it)
 # e.g. fetch_debian_source.sh libimgui-dev imgui.cpp build/web/imgui-source
 set -euo pipefail
@@ -21,6 +21,24 @@ if [ -z "$version" ] || [ -z "$source" ]; then
   echo "fetch_debian_source: $dev is not installed (run ./.ci/deps.sh)" >&2
   exit 1
 fi
+
+# The downloaded source package (.dsc and its tarballs) is kept in the user's cache, outside the
+# build tree: a second build, or one after `rm -rf build`, unpacks it from there with no network.
+cache="${XDG_CACHE_HOME:-$HOME/.cache}/slerpviz/debian-source/${source}_${version}"
+unpack_cached() {
+  rm -rf "$out/download" "$out/src"
+  mkdir -p "$out/download"
+  local dsc
+  dsc="$(find "$cache" -maxdepth 1 -name '*.dsc' | head -n 1)"
+  [ -n "$dsc" ] || return 1
+  # --no-check: apt verified these files against the archive's signed index when it fetched them.
+  dpkg-source --no-check -x "$dsc" "$out/download/$source-src" >/dev/null || return 1
+  [ -f "$out/download/$source-src/$check" ] || return 1
+  mv "$out/download/$source-src" "$out/src"
+  rm -rf "$out/download"
+  echo "fetch_debian_source: $source $version in $out/src (from $cache)"
+}
+if [ -f "$cache/complete" ] && unpack_cached; then exit 0; fi
 
 # deb-src twins of the machine's Debian entries: one-line sources.list files and deb822 .sources.
 list="$work/etc/sources.list"
@@ -46,14 +64,13 @@ apt_opts=(
   -o APT::Sandbox::User="$(id -un)" -q
 )
 apt-get "${apt_opts[@]}" update >/dev/null
-rm -rf "$out/download" "$out/src"
-mkdir -p "$out/download"
-(cd "$out/download" && apt-get "${apt_opts[@]}" source "$source=$version" >/dev/null)
-dir="$(find "$out/download" -mindepth 1 -maxdepth 1 -type d -name "$source-*" | head -n 1)"
-if [ -z "$dir" ] || ! [ -f "$dir/$check" ]; then
+rm -rf "$cache"
+# No writable cache (a read-only home): the build tree keeps it instead.
+mkdir -p "$cache" 2>/dev/null || { cache="$out/package"; rm -rf "$cache"; mkdir -p "$cache"; }
+(cd "$cache" && apt-get "${apt_opts[@]}" source --download-only "$source=$version" >/dev/null)
+touch "$cache/complete"
+if ! unpack_cached; then
   echo "fetch_debian_source: apt-get source $source=$version gave no $check" >&2
+  rm -rf "$cache"
   exit 1
 fi
-mv "$dir" "$out/src"
-rm -rf "$out/download"
-echo "fetch_debian_source: $source $version in $out/src"
