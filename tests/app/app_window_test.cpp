@@ -144,20 +144,32 @@ TEST_F(WindowTest, ScreenshotShowsPanelsAndScene) {
         colours.insert(unsigned(img.px[i]) << 16 | unsigned(img.px[i + 1]) << 8 | img.px[i + 2]);
     EXPECT_GT(colours.size(), 500u) << "image is (nearly) uniform";
 
-    // Controls column (frameLayout's controls: x in [8, 328]): mostly the panel background, with text.
-    int panel = 0, total = 0, bright = 0;
-    for (int y = 60; y < 700; y += 2)
-        for (int x = 12; x < 320; x += 2) {
-            ++total;
-            panel += near(img.at(x, y), kPanelR, kPanelG, kPanelB, 4);
-            bright += img.at(x, y)[0] > 150 || img.at(x, y)[1] > 150;
+    // Each panel's rectangle, as the one layout places it, holds a panel: mostly its background,
+    // with text (bright pixels); the graph's holds its plot (bright axes, labels and curves) on a
+    // background other than the scene's. A panel drawn elsewhere, or not at all, fails here.
+    const FrameLayout lay = frameLayout(SceneState{}, 1280, 720);
+    auto inside = [&](const RectPx& box, const char* what, bool panelBackground) {
+        ASSERT_FALSE(box.empty()) << what << " has no place in the layout";
+        int panel = 0, total = 0, bright = 0, sceneBg = 0;
+        for (int y = int(box.y0) + 4; y < int(box.y1) - 4; y += 2)
+            for (int x = int(box.x0) + 4; x < int(box.x1) - 4; x += 2) {
+                ++total;
+                panel += near(img.at(x, y), kPanelR, kPanelG, kPanelB, 4);
+                sceneBg += near(img.at(x, y), kBgR, kBgG, kBgB, 2);
+                bright += img.at(x, y)[0] > 150 || img.at(x, y)[1] > 150;
+            }
+        if (panelBackground) {
+            EXPECT_GT(panel, total * 3 / 10) << "no ImGui window in the " << what;
         }
-    EXPECT_GT(panel, total * 3 / 10) << "no ImGui window in the controls column";
-    EXPECT_GT(bright, total / 200) << "no text in the controls column";
+        EXPECT_GT(bright, total / 200) << "no text in the " << what;
+        EXPECT_LT(sceneBg, total / 2) << "the " << what << " is the scene's background";
+    };
+    inside(lay.controls, "controls panel", true);
+    inside(lay.readouts, "readouts panel", true);
+    inside(lay.graph, "graph", false);
 
     // Scene: around the scene's centre (frameLayout) the object and axes differ from the
     // background; far in the bottom-left corner of the scene area it is background.
-    const FrameLayout lay = frameLayout(SceneState{}, 1280, 720);
     int object = 0, box = 0;
     for (int y = int(lay.sceneCenterPx.y) - 60; y < int(lay.sceneCenterPx.y) + 60; ++y)
         for (int x = int(lay.sceneCenterPx.x) - 60; x < int(lay.sceneCenterPx.x) + 60; ++x) {
