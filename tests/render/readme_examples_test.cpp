@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -73,6 +74,33 @@ bool looksLike(const fs::path& p, std::string& why) {
     if (ext == ".json") return b.rfind("{", 0) == 0;
     why = "no check for " + ext;
     return false;
+}
+
+// A PNG's width and height from its IHDR chunk; {0, 0} when it is none.
+std::pair<int, int> pngSize(const fs::path& p) {
+    const std::string b = slurp(p);
+    if (b.size() < 24 || b.compare(12, 4, "IHDR") != 0) return {0, 0};
+    auto be32 = [&](size_t at) {
+        int v = 0;
+        for (size_t i = 0; i < 4; ++i) v = v << 8 | static_cast<unsigned char>(b[at + i]);
+        return v;
+    };
+    return {be32(16), be32(20)};
+}
+
+// The integer after a flag in a command line ("--frames 30" -> 30), -1 when the flag is absent.
+int intFlag(const std::string& command, const std::string& flag) {
+    std::smatch m;
+    if (!std::regex_search(command, m, std::regex(flag + R"( (\d+))"))) return -1;
+    return std::stoi(m[1].str());
+}
+
+// What the command says its picture is: --size WxH, else render's default 1280x720.
+std::pair<int, int> sizeOf(const std::string& command) {
+    std::smatch m;
+    if (std::regex_search(command, m, std::regex(R"(--size (\d+)x(\d+))")))
+        return {std::stoi(m[1].str()), std::stoi(m[2].str())};
+    return {1280, 720};
 }
 
 // The value of --out in a command line (single quotes taken off), empty when none.
@@ -144,11 +172,35 @@ TEST(ReadmeExamples, RunAsWritten) {
                     continue;
                 ++found;
                 EXPECT_TRUE(looksLike(f.path(), why)) << why;
+                if (f.path().extension() == ".png") {
+                    EXPECT_EQ(pngSize(f.path()), sizeOf(e.command)) << f.path();
+                }
             }
             EXPECT_GE(found, 2) << "the frames of " << out;
+            // --frames N makes N pictures (a deck: one a slide, as many as it has).
+            if (const int n = intFlag(e.command, "--frames"); n > 0) {
+                EXPECT_EQ(found, n) << "the frames of " << out;
+            }
         } else {
             ASSERT_TRUE(fs::exists(dir / "work" / out)) << out;
             EXPECT_TRUE(looksLike(dir / "work" / out, why)) << why;
+            // The picture is the size the command asks for.
+            if (fs::path(out).extension() == ".png") {
+                EXPECT_EQ(pngSize(dir / "work" / out), sizeOf(e.command)) << out;
+            }
+            // A CSV: one row a step (steps + 1 samples) for each method named.
+            if (fs::path(out).extension() == ".csv") {
+                const std::string csv = slurp(dir / "work" / out);
+                const int steps = intFlag(e.command, "--steps");
+                int methods = 0;
+                for (size_t at = 0; (at = e.command.find("--method ", at)) != std::string::npos; ++at)
+                    ++methods;
+                if (steps > 0 && methods > 0) {
+                    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + (steps + 1) * methods)
+                        << out << ": a header and " << steps + 1 << " rows for each of " << methods
+                        << " methods";
+                }
+            }
         }
     }
     EXPECT_GE(windows, 2);
