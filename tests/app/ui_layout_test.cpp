@@ -172,6 +172,45 @@ TEST(FrameLayout, SceneRoomHoldsTheSphereAndGhostsAndNothingCoversIt) {
     EXPECT_EQ(checked, 4 * 4 * 2 * kPresetCount);
 }
 
+// With the S^3 view beside the S^2 scene, the room is halved across its longer side, so each view
+// gets the rounder half and the larger sphere: the other cut gives both halves a shorter side.
+// (A wide room split into two tall strips would draw each sphere at half the room's height.)
+TEST(FrameLayout, TheS3ViewSharesTheRoomAcrossItsLongerSide) {
+    int checked = 0;
+    const Size sizes[] = {{1024, 768}, {1920, 1080}, {768, 1024}, {390, 844}, {1200, 400}};
+    for (const Size z : sizes)
+        for (const bool panels : {true, false}) {
+            SceneState s = presetScene(0);
+            s.showUi = panels;
+            s.views.s3 = false;
+            const RectPx room = frameLayout(s, z.w, z.h).scene; // the room without the S^3 view
+            s.views.s3 = true;
+            const FrameLayout lay = frameLayout(s, z.w, z.h);
+            const std::string at = where(z, 1.0, panels ? "panels" : "no panels");
+            ASSERT_FALSE(lay.scene.empty()) << at;
+            ASSERT_FALSE(lay.s3.empty()) << at;
+            const bool wide = room.width() >= room.height();
+            // The two halves tile the room, side by side when it is wide, one over the other when tall.
+            if (wide) {
+                EXPECT_FLOAT_EQ(lay.scene.x1, lay.s3.x0) << at;
+                EXPECT_FLOAT_EQ(lay.scene.y0, lay.s3.y0) << at;
+                EXPECT_FLOAT_EQ(lay.scene.y1, lay.s3.y1) << at;
+            } else {
+                EXPECT_FLOAT_EQ(lay.scene.y1, lay.s3.y0) << at;
+                EXPECT_FLOAT_EQ(lay.scene.x0, lay.s3.x0) << at;
+                EXPECT_FLOAT_EQ(lay.scene.x1, lay.s3.x1) << at;
+            }
+            const float shortSide = std::min(lay.s3.width(), lay.s3.height());
+            const float otherCut = wide ? std::min(room.width(), 0.5f * room.height())
+                                        : std::min(0.5f * room.width(), room.height());
+            EXPECT_GE(shortSide + 0.5f, otherCut) << at;
+            EXPECT_NEAR(lay.s3.width() * lay.s3.height(), 0.5f * room.width() * room.height(),
+                        1e-3f * room.width() * room.height()) << at;
+            ++checked;
+        }
+    EXPECT_EQ(checked, 10);
+}
+
 // Text follows the UI scale, the same at every window size: the graph's labels and the key
 // labels at scale 2 are twice their size at scale 1, and at 1080p 1.5 times their size at 720p;
 // the panels' font (as built) likewise, as long as the panels fit.
