@@ -11,13 +11,13 @@ target_link_libraries(cli_bad_input_test PRIVATE slerpviz_test_support GTest::gt
 add_dependencies(cli_bad_input_test slerpviz)
 gtest_discover_tests(cli_bad_input_test PROPERTIES LABELS cli TIMEOUT ${SLERPVIZ_TIMEOUT_120} DISCOVERY_TIMEOUT 30)
 
-# Soak: 2,000 headless frames in one process (label gl: needs a context; a failure on CI if none).
+# Soak: 2,000 headless frames in one process (500 under the sanitizers) (label gl: needs a context; a failure on CI if none).
 add_executable(soak_test soak_test.cpp)
 target_link_libraries(soak_test PRIVATE slerpviz_headless slerpviz_output slerpviz_render slerpviz_scene
                       slerpviz_test_support GTest::gtest_main slerpviz_warnings)
-add_test(NAME soak_2000_frames COMMAND soak_test)
+add_test(NAME soak COMMAND soak_test)
 # Skipped (no context, off CI) shows as skipped, not passed (tests/support/skip_report.hpp).
-set_tests_properties(soak_2000_frames PROPERTIES LABELS "gl;hardening" TIMEOUT ${SLERPVIZ_TIMEOUT_900}
+set_tests_properties(soak PROPERTIES LABELS "gl;hardening" TIMEOUT ${SLERPVIZ_TIMEOUT_900}
                      SKIP_REGULAR_EXPRESSION "SLERPVIZ_TESTS_SKIPPED")
 
 # Nothing lost: devices, FIFOs, full disks (private mount namespaces), odd names, signals, a stuck

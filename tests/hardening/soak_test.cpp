@@ -1,4 +1,4 @@
-// Soak: one process draws 2,000 headless frames (scene and ImGui panels) while h and the visible
+// Soak: one process draws 2,000 headless frames (500 under the sanitizers) (scene and ImGui panels) while h and the visible
 // methods change every frame. Resident memory must not grow past a small bound after warm-up, and
 // GL must raise no error. What a teacher's hour-long session in front of a class does, compressed.
 #include "context/context.hpp"
@@ -41,7 +41,19 @@ bool onCi() {
     return ci && std::string(ci) == "true";
 }
 
-constexpr int kW = 320, kH = 240, kFrames = 2000, kWarmup = 200;
+#if defined(__SANITIZE_ADDRESS__)
+// Under ASan the memory bounds are not asserted (its quarantine grows RSS by design; LSan checks
+// leaks at exit), so what the frames buy there is every preset, method and pair drawn under the
+// sanitizers: 500 frames draw each preset twice and each method alone and in pairs, in a quarter of
+// the 116 s the 2,000 took (the longest test of the ASan run).
+constexpr int kFrames = 500;
+#else
+constexpr int kFrames = 2000;
+#endif
+constexpr int kW = 320, kH = 240, kWarmup = 200;
+// A new preset every kFrames / 20 frames: each one twice in either run.
+constexpr int kPresetPeriod = kFrames / 20;
+static_assert(kFrames / kPresetPeriod >= 2 * kPresetCount, "every preset drawn twice");
 
 // A context and a renderer of the default model; skipped (failed on CI) without a context.
 class Soak : public ::testing::Test {
@@ -61,7 +73,7 @@ protected:
     std::unique_ptr<Renderer> renderer;
 };
 
-TEST_F(Soak, TwoThousandFramesWithoutGrowthOrGlError) {
+TEST_F(Soak, FramesWithPanelsWithoutGrowthOrGlError) {
     OffscreenTarget target(kW, kH, 4);
     SceneState scene = presetScene(1);
     HeadlessUi ui(scene, "");
@@ -69,8 +81,8 @@ TEST_F(Soak, TwoThousandFramesWithoutGrowthOrGlError) {
     long afterWarmup = 0, peak = 0;
     for (int i = 0; i < kFrames; ++i) {
         // h sweeps back and forth; the method set cycles through every single method and pairs,
-        // and every 100 frames a different preset (keys, path, options) comes in.
-        if (i % 100 == 0) scene = presetScene((i / 100) % kPresetCount);
+        // and every kPresetPeriod frames a different preset (keys, path, options) comes in.
+        if (i % kPresetPeriod == 0) scene = presetScene((i / kPresetPeriod) % kPresetCount);
         scene.h = 0.5 + 0.5 * std::sin(i * 0.05);
         const Method m = kMethods[size_t(i) % kMethods.size()];
         const Method m2 = kMethods[size_t(i / 9) % kMethods.size()];
@@ -108,7 +120,7 @@ TEST_F(Soak, TwoThousandFramesWithoutGrowthOrGlError) {
 // redrawn, the panels' changes too; partial readback into recycled images) and the FrameWriter
 // (PNG encoding on a worker, atomic writes). Memory stays flat, GL raises no error, and the last
 // frame written equals a whole draw of the same scene.
-TEST_F(Soak, TwoThousandSequenceFramesThroughTheFrameWriter) {
+TEST_F(Soak, SequenceFramesThroughTheFrameWriter) {
     OffscreenTarget target(kW, kH, 0);
     SceneState scene = presetScene(1);
     HeadlessUi ui(scene, "");
@@ -141,7 +153,8 @@ TEST_F(Soak, TwoThousandSequenceFramesThroughTheFrameWriter) {
         }
         EXPECT_EQ(writer.finish(), "");
     }
-    // Frame 1999 (f3.png) against the same scene drawn whole by a fresh sequence.
+    static_assert((kFrames - 1) % 4 == 3, "the last frame is f3.png");
+    // The last frame (f3.png) against the same scene drawn whole by a fresh sequence.
     Image whole;
     FrameSequence fresh(*renderer, target, &ui);
     fresh.renderInto(scene, whole);
