@@ -79,6 +79,14 @@ void drawWindowFrame(RedrawCanvas& canvas, Renderer& renderer, ImGuiDrawGl& pane
     }
 }
 
+void drawBlackFrame(int width, int height) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
+
 void reportRedraws(const RedrawCanvas& c) {
     if (!std::getenv("SLERPVIZ_TIMING") || c.frames == 0) return;
     std::fprintf(stderr, "slerpviz: %d of %d frames redrawn in part, %.1f %% of their pixels\n", c.partialFrames,

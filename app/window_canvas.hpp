@@ -40,6 +40,10 @@ void setUpRedrawCanvas(RedrawCanvas& canvas, bool changesOnly);
 void drawWindowFrame(RedrawCanvas& canvas, Renderer& renderer, ImGuiDrawGl& panels, FrameData&& f,
                      int width, int height);
 
+// The black-out (B): the window's framebuffer cleared to black and nothing drawn. The canvas
+// keeps the frame it holds, so the picture comes back as a redraw of what changed since.
+void drawBlackFrame(int width, int height);
+
 // With SLERPVIZ_TIMING set: "slerpviz: N of M frames redrawn in part, X % of their pixels".
 void reportRedraws(const RedrawCanvas& canvas);
 

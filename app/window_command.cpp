@@ -116,6 +116,8 @@ int prepareLesson(const CLI::App& cli, WindowApp& app) {
             return fail(kCmd, kExitUsage, "--screenshot: " + e);
         app.presenter.emplace(std::move(load.deck), o.autoSeconds);
         app.presenter->start(app.scene, app.ui, o.step);
+    } else {
+        app.ui.savedScene = app.scene; // what Ctrl+Q compares with (a deck's steps: nothing)
     }
     if (o.scene.tab) app.ui.selectTab = int(*o.scene.tab);
     if (cli.count("--size")) {
@@ -134,7 +136,8 @@ int runWindowCommand(int argc, char** argv) {
         "Mouse: drag to orbit, drag the object to rotate the selected key, wheel to zoom;\n"
         "in the S3 view a drag turns it in 4D, a right drag orbits, the wheel zooms.\n"
         "Keys: 1-9 presets, arrows and PageUp/PageDown step h, Home/End first/last key, "
-        "space play/pause, H panels, R view, S screenshot, F11 fullscreen, Esc leave it.\n"
+        "space or P play/pause, H panels, Q the S3 view, C component curves, B or . black-out, "
+        "R view, S screenshot, F11 fullscreen, Esc leave it, Ctrl+Q quit.\n"
         "With no display use `slerpviz render` instead.\n" +
             std::string(kRotationFormsHelp),
         "slerpviz"};

@@ -9,6 +9,7 @@
 #include <backends/imgui_impl_glfw.h>
 
 #include <algorithm>
+#include <vector>
 
 namespace slerpviz {
 
@@ -26,15 +27,36 @@ static_assert(kModShift == GLFW_MOD_SHIFT && kModCtrl == GLFW_MOD_CONTROL &&
 
 namespace {
 
-// Every press and auto-repeat goes into ui.pendingKeys (the window's user pointer is the UiState),
-// so that a tap released within the same frame still counts once; ImGui's own callback then sees
-// the key too (text fields, navigation). Installed after ImGui_ImplGlfw_InitForOpenGL(window,
-// true), in place of the callback that installed, which is why it calls ImGui's itself.
+// Every press and auto-repeat goes into ui.pendingKeys (the window's user pointer is the
+// KeyInput), so that a tap released within the same frame still counts once; every event waits
+// in forImGui for ImGui (feedImGuiKeys). Installed after ImGui_ImplGlfw_InitForOpenGL(window,
+// true), in place of the callbacks that installed.
 void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods) {
-    ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
-    if (action == GLFW_RELEASE || key == GLFW_KEY_UNKNOWN) return;
-    if (auto* ui = static_cast<UiState*>(glfwGetWindowUserPointer(window)))
-        ui->pendingKeys.push_back({key, action == GLFW_REPEAT, mods});
+    auto* in = static_cast<KeyInput*>(glfwGetWindowUserPointer(window));
+    if (!in) return;
+    in->forImGui.push_back({false, key, scancode, action, mods, 0});
+    if (action == GLFW_RELEASE || key == GLFW_KEY_UNKNOWN || !in->ui) return;
+    in->ui->pendingKeys.push_back({key, action == GLFW_REPEAT, mods});
+}
+
+void charCallback(GLFWwindow* window, unsigned codepoint) {
+    if (auto* in = static_cast<KeyInput*>(glfwGetWindowUserPointer(window)))
+        in->forImGui.push_back({true, 0, 0, 0, 0, codepoint});
+}
+
+// Keys whose state ImGui 1.86 reads: those of io.KeyMap (Tab, the arrows, Enter, Backspace, A
+// for Ctrl+A, ...) and the modifiers. A change of any other (a letter typed) changes nothing
+// ImGui sees, so it holds nothing back.
+bool imguiReads(const ImGuiIO& io, int key) {
+    switch (key) {
+    case GLFW_KEY_LEFT_CONTROL: case GLFW_KEY_RIGHT_CONTROL: case GLFW_KEY_LEFT_SHIFT:
+    case GLFW_KEY_RIGHT_SHIFT: case GLFW_KEY_LEFT_ALT: case GLFW_KEY_RIGHT_ALT:
+    case GLFW_KEY_LEFT_SUPER: case GLFW_KEY_RIGHT_SUPER: return true;
+    default: break;
+    }
+    for (int mapped : io.KeyMap)
+        if (mapped == key && key >= 0) return true;
+    return false;
 }
 
 // A press that starts a drag in the S^3 view: a left drag turns it in 4D, a right drag orbits
@@ -90,9 +112,34 @@ void continueDrag(const ViewInput& v, SceneState& s, const ImVec2& mouse, int fb
 
 } // namespace
 
-void installKeyCallback(GLFWwindow* window, UiState& ui) {
-    glfwSetWindowUserPointer(window, &ui);
+void installKeyCallback(GLFWwindow* window, KeyInput& in) {
+    in.window = window;
+    glfwSetWindowUserPointer(window, &in);
     glfwSetKeyCallback(window, keyCallback);
+    glfwSetCharCallback(window, charCallback);
+}
+
+size_t feedImGuiKeys(KeyInput& in) {
+    const ImGuiIO& io = ImGui::GetIO();
+    std::vector<int> changed; // keys ImGui reads that changed this frame
+    bool text = false;
+    size_t given = 0;
+    while (!in.forImGui.empty()) {
+        const ImGuiKeyEvent& e = in.forImGui.front();
+        const bool counts = !e.isChar && e.action != GLFW_REPEAT && imguiReads(io, e.key);
+        if (counts && (text || std::find(changed.begin(), changed.end(), e.key) != changed.end()))
+            break;
+        if (e.isChar && !changed.empty()) break;
+        if (counts) changed.push_back(e.key);
+        text = text || e.isChar;
+        if (e.isChar)
+            ImGui_ImplGlfw_CharCallback(in.window, e.codepoint);
+        else
+            ImGui_ImplGlfw_KeyCallback(in.window, e.key, e.scancode, e.action, e.mods);
+        in.forImGui.pop_front();
+        ++given;
+    }
+    return given;
 }
 
 void handleViewMouse(ViewInput& v, SceneState& s, UiState& ui, int fbW, int fbH) {

@@ -7,6 +7,8 @@
 
 #include <imgui.h>
 
+#include <deque>
+
 struct GLFWwindow;
 
 namespace slerpviz {
@@ -18,9 +20,32 @@ struct ViewInput {
     ImVec2 last{0, 0};
 };
 
-// Makes every key press and auto-repeat of `window` reach ui.pendingKeys (and ImGui). Call after
-// ImGui_ImplGlfw_InitForOpenGL(window, true); ui must outlive the window's callbacks.
-void installKeyCallback(GLFWwindow* window, UiState& ui);
+// The keyboard's events on their way to the shortcuts and to ImGui. The shortcuts get every press
+// at once (ui->pendingKeys). ImGui 1.86 reads Enter, Escape, Backspace, the arrows ... from
+// io.KeysDown at the start of a frame, so a tap pressed and released between two frames (a 12 ms
+// Enter at 80-160 ms a frame) would never be seen down: its events wait here instead, and each
+// frame hands ImGui as many as it can see, at most one change of a key a frame, text after the
+// key changes before it (feedImGuiKeys). ImGui 1.87's io.AddKeyEvent trickles its queue so.
+struct ImGuiKeyEvent {
+    bool isChar = false;
+    int key = 0, scancode = 0, action = 0, mods = 0; // a key's (GLFW's codes)
+    unsigned codepoint = 0;                          // a character's
+};
+struct KeyInput {
+    GLFWwindow* window = nullptr; // set by installKeyCallback
+    UiState* ui = nullptr;
+    std::deque<ImGuiKeyEvent> forImGui; // oldest first
+};
+
+// Makes every key press and auto-repeat of `window` reach in.ui->pendingKeys, and every key
+// event and character reach in.forImGui. Call after ImGui_ImplGlfw_InitForOpenGL(window, true)
+// (it replaces ImGui's key and character callbacks); `in` must outlive the window's callbacks.
+void installKeyCallback(GLFWwindow* window, KeyInput& in);
+
+// Before ImGui_ImplGlfw_NewFrame: the waiting events ImGui can tell apart this frame, in order,
+// stopping before a second change of one key, before a key change after text, and before text
+// after a change of a key that ImGui uses (io.KeyMap, the modifiers). Returns how many it gave.
+size_t feedImGuiKeys(KeyInput& in);
 
 // Orbit (left drag off the object, or right drag anywhere), arcball on the selected key (left
 // drag on the object), zoom (wheel), the S^3 view's drags; only when ImGui does not want the

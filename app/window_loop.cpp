@@ -55,7 +55,8 @@ void startImGui(WindowApp& app) {
             note(kCmd, ini.error + " (ignored)");
     }
     ImGui_ImplGlfw_InitForOpenGL(app.window, true);
-    installKeyCallback(app.window, app.ui);
+    app.keys.ui = &app.ui;
+    installKeyCallback(app.window, app.keys);
 }
 
 // The renderers (the panels' with their fonts, the scene's with its model). Returns an exit
@@ -92,6 +93,7 @@ double advanceClock(WindowApp& app) {
 // ImGui's frame: the panels, the mouse over the view, the deck's presenter; ends in
 // ImGui::Render().
 void runUi(WindowApp& app, double dt, int fbW, int fbH) {
+    feedImGuiKeys(app.keys);
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     app.ui.fullscreen = app.fullscreen;
@@ -129,6 +131,10 @@ bool drawFrame(WindowApp& app, int fbW, int fbH) {
     try {
         showScenesModel(app);
         const int w = std::max(fbW, 1), h = std::max(fbH, 1);
+        if (app.ui.blackout) {
+            drawBlackFrame(w, h);
+            return true;
+        }
         drawWindowFrame(app.canvas, *app.renderer, *app.panelsGl, buildFrame(app.scene, w, h), w, h);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "slerpviz window: drawing failed: %s\n", e.what());
@@ -173,6 +179,13 @@ void applyUiRequests(WindowApp& app) {
         togglePlatformFullscreen(app);
         app.ui.requestFullscreenToggle = false;
     }
+    if (app.ui.requestQuit) glfwSetWindowShouldClose(app.window, GLFW_TRUE); // Ctrl+Q
+}
+
+// The test hook's slow frame (WindowApp::minFrameSeconds): sleeps out the rest of it.
+void padFrame(const WindowApp& app, double frameStart) {
+    const double left = app.minFrameSeconds - (glfwGetTime() - frameStart);
+    if (left > 0.0) ::usleep(useconds_t(left * 1e6));
 }
 
 // ---- shutdown -----------------------------------------------------------------------------------
@@ -222,12 +235,15 @@ bool initWindowApp(WindowApp& app) {
     if ((o.fullscreen || (app.geometry.fullscreen && !o.windowed)) && app.exitCode == kExitOk)
         togglePlatformFullscreen(app);
     app.lastTime = glfwGetTime();
+    if (const char* ms = std::getenv("SLERPVIZ_TEST_FRAME_MS"); ms && *ms)
+        app.minFrameSeconds = std::clamp(std::atof(ms), 0.0, 10000.0) / 1000.0;
     return true;
 }
 
 bool stepWindowFrame(WindowApp& app) {
     if (app.exitCode != kExitOk || glfwWindowShouldClose(app.window)) return false;
     ++app.frame;
+    const double frameStart = glfwGetTime();
     glfwPollEvents();
     if (glfwGetWindowAttrib(app.window, GLFW_ICONIFIED)) {
         glfwWaitEvents(); // minimised: sleep until something happens
@@ -248,6 +264,7 @@ bool stepWindowFrame(WindowApp& app) {
     takeScreenshot(app, lastFrame, fbW, fbH);
     applyUiRequests(app);
     glfwSwapBuffers(app.window);
+    padFrame(app, frameStart);
     return !lastFrame;
 }
 

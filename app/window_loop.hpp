@@ -57,7 +57,11 @@ struct WindowApp {
     RedrawCanvas canvas;
     bool fullscreen = false;
     ViewInput view;
+    KeyInput keys; // the keyboard's events for the shortcuts and for ImGui
     double lastTime = 0.0; // glfwGetTime() at the frame before
+    // SLERPVIZ_TEST_FRAME_MS=N (a hidden hook for the app tests): every frame lasts at least N ms,
+    // as on a slow projector PC, so that the tests' key taps fall several into one frame.
+    double minFrameSeconds = 0.0;
     int frame = 0;         // frames begun
     int exitCode = 0;      // kExitOk until something fails
 };

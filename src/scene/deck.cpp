@@ -334,7 +334,15 @@ void applyStage(const RevealStage& r, DeckView& v) {
     applyPlay(r.play, v.scene);
 }
 
-SlideText slideText(const DeckView& v) { return {v.title, v.counter, v.caption, false}; }
+SlideText slideText(const DeckView& v) {
+    // While the step has reveals still to come the counter says how many, so that the presenter
+    // sees from the screen whether the next click reveals more or goes on to the next step. In
+    // words: a dot or ring a stage was too small to see at the counter's size.
+    std::string counter = v.counter;
+    if (const int left = v.stageCount - 1 - v.cursor.stage; left > 0)
+        counter += " \u00B7 " + std::to_string(left) + " more"; // a middle dot between
+    return {v.title, counter, v.caption, false};
+}
 
 DeckView deckViewAt(const Deck& d, DeckCursor c) {
     DeckView v;

@@ -114,6 +114,8 @@ struct DeckView {
 };
 
 // The band of a view's step (title, counter, caption) as the window and `render --deck` draw it.
+// Its counter is the view's, followed by the number of reveals still to come in the step, if
+// any ("3 / 12 · 2 more").
 SlideText slideText(const DeckView& v);
 
 // Always starts from the step's own scene (DeckStep::scene), so a step is shown the same however

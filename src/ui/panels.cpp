@@ -26,20 +26,6 @@ using namespace uidetail;
 
 namespace {
 
-// Steps of the arrow keys: one tick of the trace (1/ticks of the range), or 1/20 without ticks.
-double hStep(const SceneState& s) {
-    double lo, hi;
-    hRange(s, lo, hi);
-    const double unit = s.isTwoKey() ? 1.0 : (s.tMax() - s.tMin());
-    return unit / double(s.ticks > 0 ? s.ticks : 20) * (hi > lo ? 1.0 : 0.0);
-}
-
-void clampH(SceneState& s) {
-    double lo, hi;
-    hRange(s, lo, hi);
-    s.h = std::clamp(s.h, lo, hi);
-}
-
 void keysSection(SceneState& s, UiState& ui) {
     int mode = int(ui.editMode);
     ImGui::RadioButton("axis-angle", &mode, int(KeyEditMode::AxisAngle));
@@ -274,7 +260,7 @@ void classroomSection(SceneState& s, UiState& ui) {
     const char* fullLabel = ui.fullscreen ? "windowed (F11)" : "fullscreen (F11)";
     if (ImGui::Button(fullLabel)) ui.requestFullscreenToggle = true;
     sameLineIfFits(buttonWidth("hide panels (H)"));
-    if (ImGui::Button("hide panels (H)")) s.showUi = false;
+    if (ImGui::Button("hide panels (H)")) togglePanels(s, ui);
     sameLineIfFits(buttonWidth("screenshot (S)"));
     if (ImGui::Button("screenshot (S)")) ui.requestScreenshot = true;
     int graph = int(s.graphMode);
@@ -356,6 +342,7 @@ void saveScene(const SceneState& s, UiState& ui) {
     ui.replacePending.clear();
     if (const std::string err = saveSceneFile(path, s, ui.sceneRoom); !err.empty())
         return setStatus(ui, "save failed: " + err, true);
+    if (ui.savedScene) ui.savedScene = s; // nothing unsaved any more
     if (ui.filesLeaveAsDownloads) {
         ui.downloads.push_back(path);
         return setStatus(ui, "scene downloaded as " + path, false);
@@ -414,95 +401,6 @@ void presetsSection(SceneState& s, UiState& ui) {
     }
 }
 
-// Shortcuts a key press gives in a deck (ui.deckActive): true when it was a deck key.
-bool deckShortcut(UiState& ui, const KeyPress& k) {
-    auto request = [&](PresenterAction a, int slide = 0) {
-        if (!k.repeat) ui.presenterRequests.push_back({a, slide});
-        ui.deckDigits.clear();
-    };
-    switch (k.key) {
-    case kKeyPageDown:
-    case kKeySpace:
-    case kKeyRight: request(PresenterAction::Next); return true;
-    case kKeyPageUp:
-    case kKeyLeft: request(PresenterAction::Back); return true;
-    case kKeyHome: request(PresenterAction::First); return true;
-    case kKeyEnd: request(PresenterAction::Last); return true;
-    case kKeyEnter:
-    case kKeyKpEnter:
-        if (!ui.deckDigits.empty()) request(PresenterAction::JumpTo, std::stoi(ui.deckDigits));
-        return true;
-    default: break;
-    }
-    if (k.key >= kKeyDigit0 && k.key <= kKeyDigit9) {
-        // Six digits are more slides than any deck has, and stoi cannot overflow on them.
-        if (!k.repeat && ui.deckDigits.size() < 6) ui.deckDigits += char('0' + (k.key - kKeyDigit0));
-        return true;
-    }
-    return false;
-}
-
-// The window's own shortcuts: true when k is one of their keys (whether or not it acted).
-bool windowShortcut(SceneState& s, UiState& ui, const KeyPress& k) {
-    switch (k.key) {
-    case kKeyPageDown:
-    case kKeyRight:
-    case kKeyUp: s.h += hStep(s); clampH(s); return true;
-    case kKeyPageUp:
-    case kKeyLeft:
-    case kKeyDown: s.h -= hStep(s); clampH(s); return true;
-    default: break;
-    }
-    const bool once = !k.repeat; // only the h steps repeat while a key is held
-    switch (k.key) {
-    case kKeyHome:
-    case kKeyEnd:
-        // The first or last key: p or q (0 or 1, not the extrapolated range's ends), or the
-        // sequence's first or last key time.
-        if (once && k.key == kKeyHome) s.h = s.isTwoKey() ? 0.0 : s.tMin();
-        if (once && k.key == kKeyEnd) s.h = s.isTwoKey() ? 1.0 : s.tMax();
-        return true;
-    case kKeyH:
-        if (!once) return true;
-        // Panels a lesson step hides come out with H (a student asks "what if"); else H toggles.
-        if (s.showUi && !s.views.controls && !s.views.readouts)
-            s.views.controls = s.views.readouts = true;
-        else
-            s.showUi = !s.showUi;
-        return true;
-    case kKeyR: ui.requestResetView = ui.requestResetView || once; return true;
-    case kKeyS: ui.requestScreenshot = ui.requestScreenshot || once; return true;
-    case kKeySpace: if (once) s.playing = !s.playing; return true;
-    // A request per press: F11 twice in one frame is back where it was. Esc leaves fullscreen
-    // only when the window is fullscreen once this frame's requests are done.
-    case kKeyF11: if (once) ui.requestFullscreenToggle = !ui.requestFullscreenToggle; return true;
-    case kKeyEscape:
-        if (once && ui.fullscreen != ui.requestFullscreenToggle) ui.requestFullscreenToggle = !ui.requestFullscreenToggle;
-        return true;
-    default: break;
-    }
-    if (k.key < kKeyDigit1 || k.key >= kKeyDigit1 + kPresetCount) return false;
-    if (once) applyPreset(s, ui, k.key - kKeyDigit1);
-    return true;
-}
-
-// One key press: the presenter's deck keys first (when a deck is open), then the window's own,
-// which forget a slide number being typed.
-void handleKey(SceneState& s, UiState& ui, const KeyPress& k) {
-    if (ui.deckActive && deckShortcut(ui, k)) return;
-    if (windowShortcut(s, ui, k)) ui.deckDigits.clear();
-}
-
-// Every queued press handled once, in order, then forgotten: none is left for a later frame,
-// also when shortcuts are off or a text field has the keyboard.
-void handleShortcuts(SceneState& s, UiState& ui) {
-    const ImGuiIO& io = ImGui::GetIO();
-    if (ui.keyboardShortcuts && !io.WantTextInput)
-        for (const KeyPress& k : ui.pendingKeys)
-            if (!(k.mods & (kModCtrl | kModAlt | kModSuper))) handleKey(s, ui, k);
-    ui.pendingKeys.clear();
-}
-
 } // namespace
 
 bool openSceneFile(SceneState& s, UiState& ui, const std::string& path, const std::string& shownAs) {
@@ -518,6 +416,8 @@ bool openSceneFile(SceneState& s, UiState& ui, const std::string& path, const st
     takeLesson(loaded, s);
     ui.sceneRoom = loaded.room;
     ui.sceneOrigin = path;
+    ui.savedScene = s;
+    ui.leftDeck = ui.deckActive;
     ui.fontRebuild = ui.fontRebuild || s.uiScale != before.uiScale || s.theme != before.theme;
     setStatus(ui, "loaded " + (shownAs.empty() ? path : shownAs), false);
     return true;
@@ -536,6 +436,7 @@ void applyPreset(SceneState& s, UiState& ui, int index) {
     next.playing = s.playing;
     s = next;
     ui.lastPreset = index;
+    ui.leftDeck = ui.deckActive; // DeckPresenter says so, and the next deck key returns
     if (std::string_view(presetName(index)).rfind("homework", 0) == 0) {
         // The homework preset is about r = p^-1 q: the Homework tab opens with it filled in.
         const AxisAngle aa = toAxisAngle(inverseUnit(s.p()) * alignForPath(s.p(), s.q(), s.path));
@@ -583,6 +484,24 @@ void advancePlayback(SceneState& s, UiState& ui, double dtSec) {
         break;
     }
     s.h = std::clamp(h, lo, hi);
+}
+
+bool hasUnsavedEdits(const SceneState& s, const UiState& ui) {
+    if (!ui.savedScene) return false;
+    // What moves by itself (h while playing) or is the room's is no edit of the lesson.
+    auto lesson = [](SceneState x) {
+        x.h = 0.0;
+        x.playing = false;
+        x.camera = CameraState{};
+        x.s3View = S3ViewState{};
+        x.uiScale = 1.0;
+        x.theme = Theme::Dark;
+        x.showUi = true;
+        x.slide = SlideText{};
+        x.selectedKey = 0;
+        return sceneToJson(x);
+    };
+    return lesson(s) != lesson(*ui.savedScene);
 }
 
 void showToast(UiState& ui, std::string text, bool isError) {

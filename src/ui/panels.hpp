@@ -15,6 +15,7 @@
 #include "scene/scene_io.hpp"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,12 @@ enum ShortcutKey : int {
     kKeyDigit0 = 48, // '0'..'9' are 48..57: '1'..'9' presets; with a deck, digits of a slide number
     kKeyDigit1 = 49,
     kKeyDigit9 = 57,
+    kKeyPeriod = 46, // black-out, as B
+    kKeyB = 66,      // black-out: the screen blank, a second press returns
+    kKeyC = 67,      // the component curves on / off
     kKeyH = 72,      // hide/show panels
+    kKeyP = 80,      // play / pause (also in a deck, where space goes on)
+    kKeyQ = 81,      // the S^3 (quaternion) view on / off; with Ctrl: quit
     kKeyR = 82,      // reset the view
     kKeyS = 83,      // screenshot
     kKeySpace = 32,  // play / pause (deck: next)
@@ -49,6 +55,9 @@ enum ShortcutKey : int {
     kKeyHome = 268,
     kKeyEnd = 269,
     kKeyF11 = 300,      // fullscreen
+    kKeyKp0 = 320,      // the keypad's digits 0..9 (320..329), as the digits
+    kKeyKp9 = 329,
+    kKeyKpDecimal = 330, // the keypad's '.', as '.'
     kKeyKpEnter = 335,  // the keypad's Enter, as Enter
 };
 
@@ -64,7 +73,8 @@ struct KeyPress {
 };
 
 // What a presenter asked of a lesson deck (the slides of src/scene/deck.*), while ui.deckActive.
-enum class PresenterAction { Next, Back, First, Last, JumpTo };
+// StopTour: the first key or click of the unattended mode (--auto) ends the tour, and only that.
+enum class PresenterAction { Next, Back, First, Last, JumpTo, StopTour };
 struct PresenterRequest {
     PresenterAction action = PresenterAction::Next;
     int slide = 0; // JumpTo only: the number typed, as typed (1 = the first slide; not clamped)
@@ -101,26 +111,55 @@ struct UiState {
     // and auto-repeat (so a press released in the same frame is still here); drawPanels hands each
     // to the shortcuts exactly once and empties the queue, also when shortcuts are off or a text
     // field has the keyboard (io.WantTextInput: the field gets the keys through ImGui's own
-    // callback, and no shortcut fires). Presses with Ctrl, Alt or Super are not shortcuts.
+    // callback, and no shortcut fires, except a deck's PageDown / PageUp: the clicker's keys
+    // always reach the deck, and the field lets go). Presses with Alt or Super are not
+    // shortcuts, nor with Ctrl except Ctrl+Q. The keypad's digits, '.' and Enter are the digits,
+    // '.' and Enter.
     //   step h forward: PageDown, Right, Up (repeats too)    back: PageUp, Left, Down (repeats too)
     //   Home / End: h to the first / last key's time (0 / 1 for p and q)
-    //   space play/pause; 1..9 presets; H panels; R reset view; S screenshot; F11 fullscreen;
-    //   Esc leaves fullscreen (only when fullscreen, or F11 just asked for it)
+    //   space or P play/pause; 1..9 presets; H panels; R reset view; S screenshot; F11
+    //   fullscreen; Q the S^3 view; C the component curves; B or '.' black-out (again: back);
+    //   Esc leaves the black-out, else fullscreen (only when fullscreen, or F11 just asked for
+    //   it); Ctrl+Q quits (twice when the scene has unsaved edits: requestQuit)
     // Repeats of keys other than the h steps are ignored (holding S takes one screenshot).
     std::vector<KeyPress> pendingKeys;
 
     // Lesson decks. While deckActive (set by the window when a deck is open) the presenter's keys
     // drive the deck instead of h and the presets: PageDown, space, Right give Next; PageUp, Left
     // give Back; Home / End give First / Last; digits typed then Enter (or the keypad's Enter)
-    // give JumpTo(the number typed), and the digits pick no preset. Up / Down still step h, the
+    // give JumpTo(the number typed), and the digits pick no preset; the number is shown over the
+    // scene while typed, and Esc forgets it (and does nothing else). Up / Down still step h, the
     // other keys are as above; repeats give no request (a held clicker button is one slide).
-    // Any other shortcut key, or Esc, forgets the digits typed so far.
+    // Any other shortcut key forgets the digits typed so far. While deckTour (the unattended
+    // mode runs) the first key press or click gives StopTour and nothing else.
+    // H in a deck brings out the panels the step hides (or, where it shows them all, puts them
+    // away); the next H puts back what the first changed, and so does the deck's next move:
+    // the deck's own panels always follow the deck (deckPanelsBeforeH: as the deck had them).
     // Contract: drawPanels only appends to presenterRequests, oldest first; the window consumes
     // them in order after drawPanels (clamping JumpTo to the deck) and clears the vector. Nothing
     // is queued while deckActive is false.
     bool deckActive = false;
+    bool deckTour = false; // the unattended mode (--auto) is running (set by DeckPresenter)
     std::vector<PresenterRequest> presenterRequests;
     std::string deckDigits; // digits typed so far towards a JumpTo (at most 6 kept)
+    struct PanelsShown {
+        bool showUi, controls, readouts;
+    };
+    std::optional<PanelsShown> deckPanelsBeforeH;
+    // A preset or a scene file opened while a deck is open leaves the deck's scene: the panels set
+    // this, DeckPresenter says so in the band and the next deck key returns to the step.
+    bool leftDeck = false;
+
+    // The black-out (B or '.'): the window draws a black frame and nothing else until the next
+    // B, '.' or Esc. A presenter's way to take the class's eyes off the screen.
+    bool blackout = false;
+    // Ctrl+Q: the window closes. With unsaved edits (hasUnsavedEdits) the first press only asks
+    // (quitAsked, said over the scene) and a second Ctrl+Q quits; any other key stays.
+    bool requestQuit = false;
+    bool quitAsked = false;
+    // The scene as last loaded or saved (the window sets it at the start, "save" and "load"
+    // again): what hasUnsavedEdits compares with. Unset: nothing counts as unsaved (a deck).
+    std::optional<SceneState> savedScene;
 
     // Requests for the window to act on after drawPanels (the panels cannot do these themselves).
     bool requestScreenshot = false;
@@ -226,6 +265,10 @@ void drawPanels(SceneState& s, UiState& ui);
 // Shows text over the scene for kToastSeconds (the screenshot's path after S).
 inline constexpr float kToastSeconds = 4.0f;
 void showToast(UiState& ui, std::string text, bool isError);
+
+// Whether s differs from ui.savedScene in what a scene file holds, leaving out what moves by
+// itself or belongs to the room (h, playing, the cameras, UI scale, theme, panels shown).
+bool hasUnsavedEdits(const SceneState& s, const UiState& ui);
 
 // Playback: advances h by dtSec (PlayMode once/loop/ping-pong, playSpeed, durationSec; a
 // duration of 0 means 2 s per unit h). Does nothing unless s.playing.

@@ -3,9 +3,12 @@
 // through the deck's steps and reveal stages, and the scene and panels show that step. GL-free,
 // GLFW-free: the window calls it each frame and the UI tests drive it with synthetic keys.
 //
-// What is kept: the room's settings (UI scale, theme, panels shown or hidden with H) across steps;
-// within a step the students' edits (a key dragged, a method ticked) survive the next reveal,
-// while going back a stage or to another step shows that step as the deck has it.
+// What is kept: the room's settings (UI scale, theme) across steps; within a step the students'
+// edits (a key dragged, a method ticked) survive the next reveal, while going back a stage or to
+// another step shows that step as the deck has it. Panels brought out or put away with H go back
+// to the deck's at every move (the deck's own panels follow the deck). A preset or scene opened
+// mid-deck (ui.leftDeck) is said in the band ("off the deck"), and the next deck key returns to
+// the step where the deck was.
 #pragma once
 
 #include "panels.hpp"
@@ -20,7 +23,8 @@ namespace slerpviz {
 class DeckPresenter {
 public:
     // secondsPerStep > 0: the unattended mode (--auto): each step shown whole (every stage
-    // revealed), playing, with its title large, for that many seconds, then the next, looping.
+    // revealed), playing, with its title large, for that many seconds, then the next, looping,
+    // until the first key or click (PresenterAction::StopTour) hands the deck to the presenter.
     explicit DeckPresenter(Deck deck, double secondsPerStep = 0.0);
 
     // Shows the step at `step` (1-based, clamped), stage 0 (in the unattended mode, its last):
@@ -37,14 +41,21 @@ public:
 
     const DeckCursor& cursor() const { return cursor_; }
     const Deck& deck() const { return deck_; }
+    bool touring() const { return touring_; }
+    bool offDeck() const { return offDeck_; }
 
 private:
     void show(SceneState& s, UiState& ui, const DeckView& v);
     void showCursor(SceneState& s, UiState& ui);
+    void stopTour(SceneState& s, UiState& ui);
+    void leaveDeck(SceneState& s, UiState& ui);
+    void move(SceneState& s, UiState& ui, const PresenterRequest& r);
 
     Deck deck_;
     DeckCursor cursor_;
     double secondsPerStep_ = 0.0;
+    bool touring_ = false; // the unattended mode runs (secondsPerStep_ > 0, no key yet)
+    bool offDeck_ = false; // a preset or another scene is shown in place of the step
     double elapsed_ = 0.0; // in the current step (unattended mode)
     std::vector<std::string> moves_;
 };

@@ -204,4 +204,17 @@ void panelTextWrapped(const char* fmt, ...) {
     va_end(args);
 }
 
+double hStep(const SceneState& s) {
+    double lo, hi;
+    hRange(s, lo, hi);
+    const double unit = s.isTwoKey() ? 1.0 : (s.tMax() - s.tMin());
+    return unit / double(s.ticks > 0 ? s.ticks : 20) * (hi > lo ? 1.0 : 0.0);
+}
+
+void clampH(SceneState& s) {
+    double lo, hi;
+    hRange(s, lo, hi);
+    s.h = std::clamp(s.h, lo, hi);
+}
+
 } // namespace slerpviz::uidetail

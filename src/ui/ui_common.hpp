@@ -42,6 +42,17 @@ inline ImVec4 okColor() {
 
 void drawReadoutsWindow(SceneState& s, UiState& ui, const RectPx& r);
 
+// Steps of the arrow keys and the h buttons: one tick of the trace (1/ticks of the range), or
+// 1/20 without ticks; and h kept in its range (hRange).
+double hStep(const SceneState& s);
+void clampH(SceneState& s);
+
+// shortcuts.cpp: every queued key press (ui.pendingKeys) handled once, in order, then forgotten.
+void handleShortcuts(SceneState& s, UiState& ui);
+// H, and the classroom's "hide panels" button: in a deck, the step's hidden panels brought out
+// (or its shown ones put away) and back; else all panels hidden or shown.
+void togglePanels(SceneState& s, UiState& ui);
+
 // ui_common.cpp: the status line (also printed), and where the last item was drawn
 // (UiState::widgetRects).
 void setStatus(UiState& ui, std::string text, bool isError);

@@ -4,7 +4,7 @@
 pkg_check_modules(APPTEST_STB REQUIRED IMPORTED_TARGET stb)
 
 add_executable(slerpviz_ui_tests ui_panels_test.cpp ui_keyframes_test.cpp ui_layout_test.cpp ui_presenter_test.cpp
-  ui_text_test.cpp)
+  ui_text_test.cpp ui_clicker_test.cpp)
 target_link_libraries(slerpviz_ui_tests PRIVATE slerpviz_ui GTest::gtest_main slerpviz_warnings)
 # The keyframe tests compare the window's CSV export with `slerpviz sample` and load the lessons.
 target_compile_definitions(slerpviz_ui_tests PRIVATE

@@ -33,7 +33,7 @@ protected:
     void expectShows(DeckCursor c) {
         const DeckView v = deckViewAt(deck, c);
         EXPECT_EQ(presenter->cursor(), c);
-        EXPECT_EQ(scene.slide.counter, v.counter);
+        EXPECT_EQ(scene.slide.counter, slideText(v).counter);
         EXPECT_EQ(scene.slide.title, v.title);
         EXPECT_EQ(scene.slide.caption, v.caption);
         EXPECT_EQ(scene.views, v.scene.views) << v.title << " stage " << c.stage;

@@ -327,6 +327,19 @@ TEST(DeckCursor, NextAndBackWalkStagesThenSteps) {
     EXPECT_EQ(c, (DeckCursor{0, 0}));
 }
 
+// Issue 24: the band's counter says the step's number and how many reveals the step has still
+// to come, if any: the presenter sees whether the next click reveals more or goes on.
+TEST(DeckCursor, TheCounterShowsTheStepAndTheRevealsLeft) {
+    const Deck d = loadedThreeSteps(); // stages: 3, 1, 2
+    const std::string dot = " \u00B7 ";
+    const std::vector<std::string> want = {"1 / 3" + dot + "2 more", "1 / 3" + dot + "1 more", "1 / 3",
+                                           "2 / 3", "3 / 3" + dot + "1 more", "3 / 3"};
+    std::vector<std::string> got;
+    for (const DeckCursor& c : allCursors(d)) got.push_back(slideText(deckViewAt(d, c)).counter);
+    EXPECT_EQ(got, want);
+    EXPECT_EQ(deckViewAt(d, {0, 1}).counter, "1 / 3") << "the view's counter (status lines) stays the number";
+}
+
 // What a walk's view and deckViewAt's must agree on (SceneState has no ==).
 void expectSameView(const DeckView& a, const DeckView& b) {
     EXPECT_EQ(a.cursor, b.cursor);
