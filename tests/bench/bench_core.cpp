@@ -4,6 +4,7 @@
 // keyframe sequence, which must cost O(keys + samples log keys), not O(keys samples).
 #include "core/interpolate.hpp"
 #include "core/sequence.hpp"
+#include "core/slerp_batch.hpp"
 
 #include <benchmark/benchmark.h>
 #include <glm/gtc/quaternion.hpp>
@@ -71,6 +72,33 @@ template <class T> void BM_CoreInterpolateSlerp(benchmark::State& s) {
     });
 }
 
+// The batch SLERP (core/slerp_batch.hpp), one key at a time and over the 2^16 keys at once (items
+// are keys, so its figure is ns a quaternion); the inputs are glm::slerp's (q not aligned).
+void BM_FastSlerpOneKey(benchmark::State& s) {
+    run<float>(s, [](const Quatf& p, const Quatf& q, float h) { return slerpShortestFast(p, q, h); });
+}
+void BM_BatchSlerp(benchmark::State& state) {
+    const Inputs<float>& in = inputs<float>();
+    std::vector<Quatf> out(kCount);
+    for (auto _ : state) {
+        slerpShortestBatch(in.p, in.q, in.h, out);
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(kCount));
+}
+// glm::slerp over the same arrays in a loop, for the batch's yardstick.
+void BM_GlmSlerpLoop(benchmark::State& state) {
+    const Inputs<float>& in = inputs<float>();
+    std::vector<Quatf> out(kCount);
+    for (auto _ : state) {
+        for (size_t i = 0; i < kCount; ++i) out[i] = glm::slerp(in.p[i], in.q[i], in.h[i]);
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(kCount));
+}
+
 // 10^5 random keys at random increasing times, sampled in 100000 steps as `slerpviz sample` does:
 // each sample is one evaluation and two more for its speed. Before sequences were prepared once,
 // each of those copied and sign-aligned all 10^5 keys (~3 10^10 key copies a run).
@@ -113,6 +141,9 @@ BENCHMARK(BM_CoreSlerp<float>);
 BENCHMARK(BM_GlmSlerp<float>);
 BENCHMARK(BM_CoreNlerp<float>);
 BENCHMARK(BM_CoreInterpolateSlerp<float>);
+BENCHMARK(BM_FastSlerpOneKey);
+BENCHMARK(BM_BatchSlerp);
+BENCHMARK(BM_GlmSlerpLoop);
 BENCHMARK(BM_CoreSlerp<double>);
 BENCHMARK(BM_GlmSlerp<double>);
 BENCHMARK(BM_CoreNlerp<double>);

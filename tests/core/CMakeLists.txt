@@ -13,7 +13,8 @@ add_executable(slerpviz_core_tests
   deck_test.cpp
   presets_test.cpp
   stereographic_test.cpp
-  parse_number_test.cpp)
+  parse_number_test.cpp
+  slerp_batch_test.cpp)
 target_link_libraries(slerpviz_core_tests PRIVATE slerpviz_core slerpviz_scene GTest::gtest_main
                       slerpviz_warnings)
 # The presets test loads every lesson in assets/lessons; the README test reads the rotation forms'
