@@ -50,6 +50,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(src/io)
 add_subdirectory(src/core)
+add_subdirectory(src/motion)
 add_subdirectory(src/scene)
 add_subdirectory(src/font)
 

@@ -8,7 +8,7 @@ packages=(
   dpkg-dev file
   libglm-dev libglfw3-dev libimgui-dev python3-glad
   libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
-  libstb-dev libdeflate-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
+  libstb-dev libdeflate-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libtinygltf-dev
   libfontconfig-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev python3 python3-jsonschema
   xvfb xauth ffmpeg

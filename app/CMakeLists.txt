@@ -2,10 +2,10 @@
 find_package(CLI11 REQUIRED)
 
 add_library(slerpviz_cli STATIC cli_common.cpp scene_flags.cpp sample_command.cpp
-            report_command.cpp)
+            report_command.cpp motion_command.cpp)
 target_include_directories(slerpviz_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(slerpviz_cli PUBLIC SLERPVIZ_VERSION="${PROJECT_VERSION}")
-target_link_libraries(slerpviz_cli PUBLIC slerpviz_core slerpviz_scene CLI11::CLI11
+target_link_libraries(slerpviz_cli PUBLIC slerpviz_core slerpviz_scene slerpviz_motion CLI11::CLI11
                       PRIVATE slerpviz_warnings)
 
 add_executable(slerpviz main.cpp)

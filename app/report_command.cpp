@@ -4,6 +4,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "motion_command.hpp"
 #include "scene_flags.hpp"
 
 #include "io/files.hpp"
@@ -174,11 +175,13 @@ std::string reportText(const ReadoutNumbers& n) {
 } // namespace
 
 int runReportCommand(int argc, char** argv) {
+    if (motionFlagGiven(argc, argv)) return runMotionReportCommand(argc, argv); // keyframe reduction
     CLI::App app{
         std::string(
             "Print every number the Readouts panel shows (Live, Equivalence, Homework) for the "
             "keys at h, as aligned text or JSON (--json); omega in rad per unit h (rad/s for a "
-            "sequence).\n") +
+            "sequence). With --motion FILE: keyframe reduction of a BVH or glTF motion (see "
+            "'slerpviz report --motion FILE --help').\n") +
             kRotationFormsHelp,
         "slerpviz report"};
     SceneFlags f;

@@ -3,6 +3,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "motion_command.hpp"
 #include "scene_flags.hpp"
 
 #include "io/files.hpp"
@@ -16,12 +17,15 @@
 namespace slerpviz {
 
 int runSampleCommand(int argc, char** argv) {
+    if (motionFlagGiven(argc, argv)) return runMotionSampleCommand(argc, argv); // a motion's joint
     constexpr const char* kCmd = "sample";
     CLI::App app{
         std::string(
             "Sample interpolation curves as CSV: h, method, w, x, y, z, angle from p (rad), "
             "omega (rad per unit h); a scene with more than two keys is sampled as a sequence: "
-            "time (s), ..., angle from the first key (rad), omega (rad/s).\n") +
+            "time (s), ..., angle from the first key (rad), omega (rad/s). With --motion FILE: one "
+            "joint of a BVH or glTF motion, captured and rebuilt ('slerpviz sample --motion FILE "
+            "--help').\n") +
             kRotationFormsHelp,
         "slerpviz sample"};
     SceneFlags f;

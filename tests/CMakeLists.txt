@@ -20,7 +20,7 @@ foreach(_seconds 30 60 120 300 600 900 1800)
   math(EXPR SLERPVIZ_TIMEOUT_${_seconds} "${_seconds} * ${SLERPVIZ_TEST_TIME_SCALE}")
 endforeach()
 
-set(test_dirs support io core cli schema)
+set(test_dirs support io core motion cli schema)
 if(SLERPVIZ_WITH_GL)
   list(APPEND test_dirs hardening)
 endif()

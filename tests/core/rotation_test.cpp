@@ -2,8 +2,6 @@
 // parser the CLI uses (its README table is checked by readme_rotations_test.cpp).
 #include "test_support.hpp"
 
-#include <glm/mat3x3.hpp>
-
 namespace slerpviz::test {
 namespace {
 
@@ -30,28 +28,10 @@ TEST(AxisAngle, DegreesAndRadiansRoundTrip) {
     EXPECT_NEAR(toAxisAngle(Quatd(-1, 0, 0, 0)).angleRad, 2 * M_PI, 1e-15);
 }
 
-// Independent of the core: elementary rotation matrices (column vectors, R v) multiplied in order.
-glm::dmat3 elementary(int axis, double a) {
-    const double c = std::cos(a), s = std::sin(a);
-    glm::dmat3 m(1.0); // m[col][row]
-    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
-    m[i][i] = c;
-    m[j][i] = -s;
-    m[i][j] = s;
-    m[j][j] = c;
-    return m;
-}
 
 glm::dmat3 eulerMatrix(const Vec3d& a, EulerOrder order) {
     const char* n = eulerOrderName(order);
     return elementary(n[0] - 'X', a[0]) * elementary(n[1] - 'X', a[1]) * elementary(n[2] - 'X', a[2]);
-}
-
-double maxMatrixDiff(const glm::dmat3& a, const glm::dmat3& b) {
-    double d = 0;
-    for (int c = 0; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) d = std::max(d, std::abs(a[c][r] - b[c][r]));
-    return d;
 }
 
 TEST(Euler, AllSixOrdersMatchElementaryCompositionAndRoundTrip) {

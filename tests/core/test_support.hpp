@@ -4,6 +4,8 @@
 
 #include "core/interpolate.hpp"
 
+#include <glm/mat3x3.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -141,5 +143,25 @@ struct ScalarName {
         return std::is_same_v<T, float> ? "float" : "double";
     }
 };
+
+// Independent of the core: elementary rotation matrices (column vectors, R v) multiplied in
+// order, and their largest entry difference.
+inline glm::dmat3 elementary(int axis, double a) {
+    const double c = std::cos(a), s = std::sin(a);
+    glm::dmat3 m(1.0); // m[col][row]
+    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    m[i][i] = c;
+    m[j][i] = -s;
+    m[i][j] = s;
+    m[j][j] = c;
+    return m;
+}
+
+inline double maxMatrixDiff(const glm::dmat3& a, const glm::dmat3& b) {
+    double d = 0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) d = std::max(d, std::abs(a[c][r] - b[c][r]));
+    return d;
+}
 
 } // namespace slerpviz::test
