@@ -4,6 +4,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "motion_command.hpp"
 
 #include "io/files.hpp"
 #include "io/quote.hpp"
@@ -32,6 +33,8 @@ constexpr Command kCommands[] = {
     {"sample", "sample [options]", "write sampled curves as CSV", slerpviz::runSampleCommand},
     {"report", "report [options]", "every number the Readouts panel shows, as text or JSON",
      slerpviz::runReportCommand},
+    {"export", "export [options]", "a motion reduced to its kept keys, as glTF or BVH",
+     slerpviz::runMotionExportCommand},
 };
 
 std::string commandList(const char* andAlso = nullptr) {

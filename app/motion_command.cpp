@@ -12,6 +12,7 @@
 #include "io/output_file.hpp"
 #include "io/quote.hpp"
 #include "motion/gltf_reader.hpp"
+#include "motion/motion_export.hpp"
 #include "motion/reduction.hpp"
 
 #include <CLI/CLI.hpp>
@@ -51,15 +52,24 @@ std::string methodList() {
     return orList(names);
 }
 
-void addMotionFlags(CLI::App& app, MotionFlags& f, bool oneJoint) {
+enum class JointFlag { Many, One, None };
+
+void addMotionFlags(CLI::App& app, MotionFlags& f, JointFlag joints) {
     app.add_option("--motion", f.file, "motion file: .bvh, .gltf or .glb")->required();
-    auto* j = app.add_option("--joint", f.jointNames,
-                             oneJoint ? "the joint sampled, by its name in the file"
-                                      : "joint reported, repeatable, by its name in the file (default: every joint)");
-    if (oneJoint) j->required()->expected(1);
-    app.add_option("--method", f.methodNames,
-                   "method between the kept keys, repeatable: " + methodList() +
-                       " (default: all; euler, on the file's own channels, for BVH only)");
+    if (joints != JointFlag::None) {
+        auto* j = app.add_option("--joint", f.jointNames,
+                                 joints == JointFlag::One ? "the joint sampled, by its name in the file"
+                                                          : "joint reported, repeatable, by its name in the file (default: every joint)");
+        if (joints == JointFlag::One) j->required()->expected(1);
+    }
+    if (joints == JointFlag::None)
+        app.add_option("--method", f.methodNames,
+                       "slerp (glTF LINEAR samplers; the default) or squad (CUBICSPLINE with SQUAD's own "
+                       "tangents at the keys)");
+    else
+        app.add_option("--method", f.methodNames,
+                       "method between the kept keys, repeatable: " + methodList() +
+                           " (default: all; euler, on the file's own channels, for BVH only)");
     app.add_option("--every", f.every, "keep frames 0, N, 2N, ... and the last (N from 1)");
     app.add_option("--tolerance", f.tolerance,
                    "keep, per joint and method, the fewest keys found (greedy) such that every "
@@ -199,7 +209,7 @@ int runMotionReportCommand(int argc, char** argv) {
                  "or JSON (--json, format slerpviz-motion-report, version 1).",
                  "slerpviz report --motion"};
     MotionFlags f;
-    addMotionFlags(app, f, false);
+    addMotionFlags(app, f, JointFlag::Many);
     bool asJson = false;
     std::string out = "-";
     app.add_flag("--json", asJson, "JSON (format slerpviz-motion-report, version 1) instead of text");
@@ -229,7 +239,7 @@ int runMotionSampleCommand(int argc, char** argv) {
                  "quaternion is raw (its norm dips); its error is that of the rotation it stands for.",
                  "slerpviz sample --motion"};
     MotionFlags f;
-    addMotionFlags(app, f, true);
+    addMotionFlags(app, f, JointFlag::One);
     app.add_option("--out", f.out, "output CSV file, or - for standard output")->required();
     if (int rc = parseAndLoad(kCmd, app, f, f.out, argc, argv); rc >= 0) return rc;
 
@@ -262,6 +272,40 @@ int runMotionSampleCommand(int argc, char** argv) {
         ok = file.write(line + "\n");
     }
     if (std::string err = file.commit(); !err.empty()) return fail(kCmd, kExitCantCreate, err);
+    return kExitOk;
+}
+
+int runMotionExportCommand(int argc, char** argv) {
+    constexpr const char* kCmd = "export";
+    CLI::App app{"A motion file (BVH, glTF 2.0) reduced to the kept keys (--every N or --tolerance DEG) "
+                 "and written as glTF (.gltf with its buffer inside, .glb) with only those keys, LINEAR "
+                 "for slerp and CUBICSPLINE for squad, or as BVH (.bvh) re-sampled at every frame.",
+                 "slerpviz export"};
+    MotionFlags f;
+    addMotionFlags(app, f, JointFlag::None);
+    app.add_option("--out", f.out, "output file: .gltf, .glb or .bvh (- is refused: the format is the name's)")
+        ->required();
+    if (int rc = parseCli(app, argc, argv); rc >= 0) return rc;
+    const auto format = exportFormatFor(f.out);
+    if (!format) return fail(kCmd, kExitUsage, "--out " + quotedValue(f.out) + ": expected a .gltf, .glb or .bvh name");
+    if (f.methodNames.size() > 1) return fail(kCmd, kExitUsage, "--method: export writes one method, slerp or squad");
+    if (f.methodNames.empty()) f.methodNames = {"slerp"};
+    const auto m = parseMotionMethod(f.methodNames[0]);
+    if (m != MotionMethod::Slerp && m != MotionMethod::Squad)
+        return fail(kCmd, kExitUsage, "--method " + quotedValue(f.methodNames[0]) + ": export writes slerp or squad");
+    if (std::string e = outputClobbersInput(f.out, {f.file}); !e.empty()) return fail(kCmd, kExitUsage, e);
+    if (int rc = loadMotion(kCmd, f); rc >= 0) return rc;
+
+    setActivity("reducing the motion");
+    std::vector<JointReduction> rs;
+    for (size_t j = 0; j < f.motion.joints.size(); ++j) {
+        rs.push_back(reduceJoint(f.motion, int(j), *m, f.rule));
+        if (*format != ExportFormat::Bvh) rs.back().rebuilt = {}; // glTF holds the keys alone
+    }
+    setActivity("writing the motion");
+    const std::string bytes = *format == ExportFormat::Bvh ? exportBvh(f.motion, rs)
+                                                           : exportGltf(f.motion, rs, *format == ExportFormat::Glb);
+    if (std::string e = writeFileAtomic(f.out, bytes); !e.empty()) return fail(kCmd, kExitCantCreate, e);
     return kExitOk;
 }
 

@@ -221,8 +221,10 @@ private:
         if (static_cast<long long>(d.channels.size()) != n)
             return error(keyword.line, "CHANNELS says " + std::to_string(n) + " but the line lists " +
                                            std::to_string(d.channels.size()));
-        for (Channel ch : d.channels)
+        for (Channel ch : d.channels) {
+            j.channels.push_back(int(ch));
             if (isRotation(ch)) j.rotationAxes.push_back(axisOf(ch));
+        }
         channelCount_ += d.channels.size();
         return true;
     }
@@ -380,6 +382,7 @@ private:
                     if (std::abs(v) > kMaxBvhPosition)
                         return error(line, "frame " + std::to_string(frame) + ": joint " + quotedValue(j.name) +
                                                " position " + std::to_string(v) + " is absurd");
+                    j.positions.push_back(v);
                     continue;
                 }
                 if (std::abs(v) > kMaxBvhAngleDeg) {

@@ -25,6 +25,10 @@ struct Joint {
     // BVH: the rotation channels' values in degrees as written, frame-major: value c of frame f
     // is eulerDeg[f * rotationAxes.size() + c]. What Euler LERP interpolates.
     std::vector<double> eulerDeg;
+    // BVH: every channel in the order written, 0 1 2 for X Y Z position, 3 4 5 for X Y Z
+    // rotation; and the position channels' values, frame-major as eulerDeg. Empty for glTF.
+    std::vector<int> channels;
+    std::vector<double> positions;
     // The local rotation at every frame, unit, sign-continuous (each frame's dot with the one
     // before is >= 0: the same rotations as the file's, on one side of S^3 so that keys taken
     // from it need no flip).

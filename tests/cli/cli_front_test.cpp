@@ -296,7 +296,7 @@ TEST(CliFront, QuietSilencesNotes) {
 TEST(CliFront, HelpListsEachCommandOnceAndMessagesKeepTheirPromises) {
     const ProcessResult top = run({"--help"});
     ASSERT_EQ(top.exitCode, 0);
-    for (const char* cmd : {"window", "render", "sample", "report"}) {
+    for (const char* cmd : {"window", "render", "sample", "report", "export"}) {
         const std::regex line(std::string(R"((^|\n)(usage:)? +slerpviz \[?)") + cmd +
                               R"(\]? \[options\] +\S.*)");
         EXPECT_TRUE(std::regex_search(top.out, line)) << cmd << " has no line of its own:\n"
@@ -310,7 +310,7 @@ TEST(CliFront, HelpListsEachCommandOnceAndMessagesKeepTheirPromises) {
     }
     const ProcessResult bad = run({"draw"});
     EXPECT_EQ(bad.exitCode, 64);
-    EXPECT_NE(bad.err.find("(commands: window, render, sample, report or help;"), std::string::npos)
+    EXPECT_NE(bad.err.find("(commands: window, render, sample, report, export or help;"), std::string::npos)
         << bad.err;
 #if SLERPVIZ_TEST_WITH_GL
     const ProcessResult nodisplay = run({"--frames", "1"});

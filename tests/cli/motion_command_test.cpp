@@ -234,4 +234,57 @@ TEST(MotionCommand, HelpTellsOfMotion) {
     EXPECT_NE(slerpviz({"sample", "--motion", "x.bvh", "--help"}).out.find("--joint"), std::string::npos);
 }
 
+// export: the file written is what the readers read back as the reduction's curve (glTF LINEAR
+// at 32 Hz is SLERP of the kept keys to float precision; BVH every rebuilt frame).
+TEST(MotionCommand, ExportWritesTheReducedMotion) {
+    char dir[] = "/tmp/slerpviz-motion-cli-XXXXXX";
+    ASSERT_NE(mkdtemp(dir), nullptr);
+    const std::string src = kDir + "/zxy.bvh";
+    const MotionRead m = readMotionFile(src);
+    ASSERT_TRUE(m.ok);
+    for (const char* name : {"r.gltf", "r.glb", "r.bvh"}) {
+        const std::string out = std::string(dir) + "/" + name;
+        for (const char* method : {"slerp", "squad"}) {
+            const auto r = slerpviz({"export", "--motion", src, "--tolerance", "0.5", "--method", method, "--out", out});
+            ASSERT_EQ(r.exitCode, 0) << r.err;
+            const MotionRead back = readMotionFile(out, 32.0);
+            ASSERT_TRUE(back.ok) << back.error;
+            ASSERT_EQ(back.motion.frames, 97);
+            const MotionMethod mm = *parseMotionMethod(method);
+            const bool exact = mm == MotionMethod::Slerp || std::string(name) == "r.bvh";
+            for (size_t j = 0; j < m.motion.joints.size(); ++j) {
+                const JointReduction red = reduceJoint(m.motion, int(j), mm, {.toleranceDeg = 0.5});
+                double worst = 0;
+                for (int f = 0; f < 97; ++f)
+                    worst = std::max(worst, rotationErrorDeg(back.motion.joints[j].rotations[size_t(f)], red.rebuilt[size_t(f)]));
+                // SQUAD in glTF is a Hermite spline through SQUAD's keys with its tangents.
+                EXPECT_LT(worst, exact ? 2e-5 : 0.5) << name << " " << method << " joint " << j;
+            }
+        }
+        std::remove(out.c_str());
+    }
+    EXPECT_EQ(test::readWholeFile(src).substr(0, 9), "HIERARCHY"); // the input untouched
+    const std::string glb = std::string(dir) + "/x.glb";
+    ASSERT_EQ(slerpviz({"export", "--motion", src, "--every", "4", "--out", glb}).exitCode, 0);
+    EXPECT_EQ(test::readWholeFile(glb).substr(0, 4), "glTF");
+    std::remove(glb.c_str());
+    const std::vector<std::pair<std::vector<std::string>, int>> bad = {
+        {{"--every", "4", "--out", std::string(dir) + "/x.json"}, 64},
+        {{"--every", "4", "--method", "nlerp", "--out", std::string(dir) + "/x.gltf"}, 64},
+        {{"--every", "4", "--method", "slerp", "--method", "squad", "--out", std::string(dir) + "/x.gltf"}, 64},
+        {{"--every", "4", "--out", src}, 64},
+        {{"--every", "4", "--out", std::string(dir) + "/no/such/x.bvh"}, 73},
+        {{"--out", std::string(dir) + "/x.bvh"}, 64},
+    };
+    for (const auto& [args, code] : bad) {
+        std::vector<std::string> a{"export", "--motion", src};
+        a.insert(a.end(), args.begin(), args.end());
+        const auto r = slerpviz(a);
+        EXPECT_EQ(r.exitCode, code) << args.back() << ": " << r.err;
+        EXPECT_FALSE(r.err.empty());
+    }
+    EXPECT_NE(slerpviz({"--help"}).out.find("export"), std::string::npos);
+    rmdir(dir);
+}
+
 } // namespace

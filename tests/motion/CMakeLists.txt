@@ -9,7 +9,8 @@ add_custom_command(
   COMMENT "Generating the test motions (assets/make_motion.py)")
 add_custom_target(slerpviz_test_motions DEPENDS ${_motion_dir}/truth.json)
 
-add_executable(slerpviz_motion_tests bvh_reader_test.cpp reduction_test.cpp motion_files_test.cpp)
+add_executable(slerpviz_motion_tests bvh_reader_test.cpp reduction_test.cpp motion_files_test.cpp
+               export_test.cpp)
 target_link_libraries(slerpviz_motion_tests PRIVATE slerpviz_motion nlohmann_json::nlohmann_json
                       GTest::gtest_main slerpviz_warnings)
 target_compile_definitions(slerpviz_motion_tests PRIVATE SLERPVIZ_MOTION_DIR="${_motion_dir}")
