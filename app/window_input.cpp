@@ -27,16 +27,13 @@ static_assert(kModShift == GLFW_MOD_SHIFT && kModCtrl == GLFW_MOD_CONTROL &&
 
 namespace {
 
-// Every press and auto-repeat goes into ui.pendingKeys (the window's user pointer is the
-// KeyInput), so that a tap released within the same frame still counts once; every event waits
-// in forImGui for ImGui (feedImGuiKeys). Installed after ImGui_ImplGlfw_InitForOpenGL(window,
-// true), in place of the callbacks that installed.
+// Every key event and character waits in forImGui (the window's user pointer is the KeyInput)
+// for feedImGuiKeys, which hands it to ImGui and each press and auto-repeat to ui.pendingKeys,
+// so that a tap released within the same frame still counts once. Installed after
+// ImGui_ImplGlfw_InitForOpenGL(window, true), in place of the callbacks that installed.
 void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods) {
-    auto* in = static_cast<KeyInput*>(glfwGetWindowUserPointer(window));
-    if (!in) return;
-    in->forImGui.push_back({false, key, scancode, action, mods, 0});
-    if (action == GLFW_RELEASE || key == GLFW_KEY_UNKNOWN || !in->ui) return;
-    in->ui->pendingKeys.push_back({key, action == GLFW_REPEAT, mods});
+    if (auto* in = static_cast<KeyInput*>(glfwGetWindowUserPointer(window)))
+        in->forImGui.push_back({false, key, scancode, action, mods, 0});
 }
 
 void charCallback(GLFWwindow* window, unsigned codepoint) {
@@ -121,21 +118,30 @@ void installKeyCallback(GLFWwindow* window, KeyInput& in) {
 
 size_t feedImGuiKeys(KeyInput& in) {
     const ImGuiIO& io = ImGui::GetIO();
+    // Only a text field being typed in needs each change seen (the panels use no keyboard
+    // navigation): otherwise everything goes at once, and nothing waits to land in a field
+    // later (a lecture's taps at 150 ms a frame would pile up for seconds).
+    const bool trickle = io.WantTextInput;
     std::vector<int> changed; // keys ImGui reads that changed this frame
     bool text = false;
     size_t given = 0;
     while (!in.forImGui.empty()) {
         const ImGuiKeyEvent& e = in.forImGui.front();
-        const bool counts = !e.isChar && e.action != GLFW_REPEAT && imguiReads(io, e.key);
+        const bool counts =
+            trickle && !e.isChar && e.action != GLFW_REPEAT && imguiReads(io, e.key);
         if (counts && (text || std::find(changed.begin(), changed.end(), e.key) != changed.end()))
             break;
-        if (e.isChar && !changed.empty()) break;
+        if (trickle && e.isChar && !changed.empty()) break;
         if (counts) changed.push_back(e.key);
         text = text || e.isChar;
         if (e.isChar)
             ImGui_ImplGlfw_CharCallback(in.window, e.codepoint);
         else
             ImGui_ImplGlfw_KeyCallback(in.window, e.key, e.scancode, e.action, e.mods);
+        // The shortcuts see a press when ImGui does: a PageDown after a word typed into a field
+        // reaches the deck after the word reached the field (which it then lets go of).
+        if (!e.isChar && e.action != GLFW_RELEASE && e.key != GLFW_KEY_UNKNOWN && in.ui)
+            in.ui->pendingKeys.push_back({e.key, e.action == GLFW_REPEAT, e.mods});
         in.forImGui.pop_front();
         ++given;
     }

@@ -20,12 +20,12 @@ struct ViewInput {
     ImVec2 last{0, 0};
 };
 
-// The keyboard's events on their way to the shortcuts and to ImGui. The shortcuts get every press
-// at once (ui->pendingKeys). ImGui 1.86 reads Enter, Escape, Backspace, the arrows ... from
+// The keyboard's events on their way to the shortcuts (ui->pendingKeys, each press once) and to
+// ImGui, in one queue so that both see them in the order typed. ImGui 1.86 reads Enter, Escape, Backspace, the arrows ... from
 // io.KeysDown at the start of a frame, so a tap pressed and released between two frames (a 12 ms
-// Enter at 80-160 ms a frame) would never be seen down: its events wait here instead, and each
-// frame hands ImGui as many as it can see, at most one change of a key a frame, text after the
-// key changes before it (feedImGuiKeys). ImGui 1.87's io.AddKeyEvent trickles its queue so.
+// Enter at 80-160 ms a frame) would never be seen down: its events wait here instead, and while
+// a field is typed in each frame hands ImGui as many as it can see, at most one change of a key
+// a frame, text after the key changes before it (feedImGuiKeys). ImGui 1.87's io.AddKeyEvent trickles its queue so.
 struct ImGuiKeyEvent {
     bool isChar = false;
     int key = 0, scancode = 0, action = 0, mods = 0; // a key's (GLFW's codes)
@@ -37,14 +37,16 @@ struct KeyInput {
     std::deque<ImGuiKeyEvent> forImGui; // oldest first
 };
 
-// Makes every key press and auto-repeat of `window` reach in.ui->pendingKeys, and every key
-// event and character reach in.forImGui. Call after ImGui_ImplGlfw_InitForOpenGL(window, true)
+// Makes every key event and character of `window` wait in in.forImGui (feedImGuiKeys passes
+// them on). Call after ImGui_ImplGlfw_InitForOpenGL(window, true)
 // (it replaces ImGui's key and character callbacks); `in` must outlive the window's callbacks.
 void installKeyCallback(GLFWwindow* window, KeyInput& in);
 
-// Before ImGui_ImplGlfw_NewFrame: the waiting events ImGui can tell apart this frame, in order,
-// stopping before a second change of one key, before a key change after text, and before text
-// after a change of a key that ImGui uses (io.KeyMap, the modifiers). Returns how many it gave.
+// Before ImGui_ImplGlfw_NewFrame: while a text field has the keyboard (io.WantTextInput), the
+// waiting events ImGui can tell apart this frame, in order, stopping before a second change of
+// one key, before a key change after text, and before text after a change of a key that ImGui
+// uses (io.KeyMap, the modifiers); else all of them. Each press and auto-repeat given also goes
+// into in.ui->pendingKeys. Returns how many events it gave.
 size_t feedImGuiKeys(KeyInput& in);
 
 // Orbit (left drag off the object, or right drag anywhere), arcball on the selected key (left

@@ -90,6 +90,20 @@ double advanceClock(WindowApp& app) {
     return dt;
 }
 
+// The test hook's lines (WindowApp::printWidgets): "slerpviz: widget NAME x0 y0 x1 y1", in
+// window pixels, for each widget new or moved since it was last printed.
+void printWidgetRects(WindowApp& app) {
+    for (const auto& [name, r] : app.ui.widgetRects) {
+        auto it = app.widgetsPrinted.find(name);
+        if (it != app.widgetsPrinted.end() && it->second.x0 == r.x0 && it->second.y0 == r.y0 &&
+            it->second.x1 == r.x1 && it->second.y1 == r.y1)
+            continue;
+        app.widgetsPrinted[name] = r;
+        std::printf("slerpviz: widget %s %.0f %.0f %.0f %.0f\n", name.c_str(), r.x0, r.y0, r.x1, r.y1);
+    }
+    std::fflush(stdout);
+}
+
 // ImGui's frame: the panels, the mouse over the view, the deck's presenter; ends in
 // ImGui::Render().
 void runUi(WindowApp& app, double dt, int fbW, int fbH) {
@@ -106,6 +120,7 @@ void runUi(WindowApp& app, double dt, int fbW, int fbH) {
         std::fflush(stdout);
     }
     ImGui::Render();
+    if (app.printWidgets) printWidgetRects(app);
 }
 
 // The scene's model, when it names another than the renderer has (a deck's step shows its own,
@@ -237,6 +252,8 @@ bool initWindowApp(WindowApp& app) {
     app.lastTime = glfwGetTime();
     if (const char* ms = std::getenv("SLERPVIZ_TEST_FRAME_MS"); ms && *ms)
         app.minFrameSeconds = std::clamp(std::atof(ms), 0.0, 10000.0) / 1000.0;
+    if (const char* w = std::getenv("SLERPVIZ_TEST_WIDGETS"); w && std::string(w) == "1")
+        app.printWidgets = true;
     return true;
 }
 

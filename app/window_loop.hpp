@@ -16,6 +16,7 @@
 #include "ui/panels.hpp"
 #include "ui/presenter.hpp"
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -62,6 +63,10 @@ struct WindowApp {
     // SLERPVIZ_TEST_FRAME_MS=N (a hidden hook for the app tests): every frame lasts at least N ms,
     // as on a slow projector PC, so that the tests' key taps fall several into one frame.
     double minFrameSeconds = 0.0;
+    // SLERPVIZ_TEST_WIDGETS=1 (the same tests'): where each named widget is drawn (ui.widgetRects),
+    // printed when it first appears or moves, so that a test's X client can click it.
+    bool printWidgets = false;
+    std::map<std::string, PanelsRect> widgetsPrinted;
     int frame = 0;         // frames begun
     int exitCode = 0;      // kExitOk until something fails
 };

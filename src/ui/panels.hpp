@@ -109,7 +109,9 @@ struct UiState {
 
     // Key presses not yet handled, oldest first: the window's GLFW key callback appends every press
     // and auto-repeat (so a press released in the same frame is still here); drawPanels hands each
-    // to the shortcuts exactly once and empties the queue, also when shortcuts are off or a text
+    // to the shortcuts exactly once and empties the queue (up to and including a key that makes a
+    // deck move: the keys after it wait for the next frame, to act on the step it shows), also
+    // when shortcuts are off or a text
     // field has the keyboard (io.WantTextInput: the field gets the keys through ImGui's own
     // callback, and no shortcut fires, except a deck's PageDown / PageUp: the clicker's keys
     // always reach the deck, and the field lets go). Presses with Alt or Super are not
@@ -135,9 +137,9 @@ struct UiState {
     // H in a deck brings out the panels the step hides (or, where it shows them all, puts them
     // away); the next H puts back what the first changed, and so does the deck's next move:
     // the deck's own panels always follow the deck (deckPanelsBeforeH: as the deck had them).
-    // Contract: drawPanels only appends to presenterRequests, oldest first; the window consumes
-    // them in order after drawPanels (clamping JumpTo to the deck) and clears the vector. Nothing
-    // is queued while deckActive is false.
+    // Contract: drawPanels only appends to presenterRequests, oldest first (at most one a frame,
+    // see pendingKeys); the window consumes them in order after drawPanels (clamping JumpTo to
+    // the deck) and clears the vector. Nothing is queued while deckActive is false.
     bool deckActive = false;
     bool deckTour = false; // the unattended mode (--auto) is running (set by DeckPresenter)
     std::vector<PresenterRequest> presenterRequests;

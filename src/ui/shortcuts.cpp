@@ -185,9 +185,12 @@ void togglePanels(SceneState& s, UiState& ui) {
 
 void handleShortcuts(SceneState& s, UiState& ui) {
     const ImGuiIO& io = ImGui::GetIO();
+    size_t handled = ui.pendingKeys.size();
     if (ui.keyboardShortcuts) {
         bool letGo = false;
-        for (const KeyPress& k : ui.pendingKeys) {
+        for (size_t i = 0; i < ui.pendingKeys.size(); ++i) {
+            const KeyPress& k = ui.pendingKeys[i];
+            const size_t requests = ui.presenterRequests.size();
             if (!io.WantTextInput || letGo) {
                 handleKey(s, ui, k);
             } else if (clickerKey(ui, k)) {
@@ -195,9 +198,16 @@ void handleShortcuts(SceneState& s, UiState& ui) {
                 letGo = true;
                 handleKey(s, ui, k);
             }
+            // A deck move ends the frame's keys: those after it wait for the next frame, so that
+            // they act on the step the move shows (an H pressed after Enter brings out the new
+            // step's panels, not the old step's, which the move would put back).
+            if (ui.presenterRequests.size() != requests) {
+                handled = i + 1;
+                break;
+            }
         }
     }
-    ui.pendingKeys.clear();
+    ui.pendingKeys.erase(ui.pendingKeys.begin(), ui.pendingKeys.begin() + long(handled));
     // A click also ends the unattended mode (on a panel it does what it does there too).
     if (ui.deckTour)
         for (int b = 0; b < 3; ++b)

@@ -497,6 +497,62 @@ public:
             return {0, 0};
         return {hints.min_width, hints.min_height};
     }
+    // A key held down (true) or let go: for Ctrl+A, Ctrl+Q.
+    void key(KeySym sym, bool down) {
+        XTestFakeKeyEvent(dpy_, XKeysymToKeycode(dpy_, sym), down ? True : False, CurrentTime);
+        XSync(dpy_, False);
+    }
+    // Characters typed as quick taps (ASCII letters, digits, '.').
+    void type(const std::string& text, int downMs, int upMs) {
+        for (char c : text) {
+            const KeySym sym = c == '.' ? XK_period : XStringToKeysym(std::string(1, c).c_str());
+            tap(sym, 1, downMs, upMs);
+        }
+    }
+    // A left click (10 ms down) at (x, y) in the window's pixels.
+    void click(Window w, int x, int y) {
+        int rx = 0, ry = 0;
+        Window child = 0;
+        XTranslateCoordinates(dpy_, w, DefaultRootWindow(dpy_), x, y, &rx, &ry, &child);
+        XTestFakeMotionEvent(dpy_, -1, rx, ry, CurrentTime);
+        XSync(dpy_, False);
+        std::this_thread::sleep_for(std::chrono::milliseconds(300)); // a frame sees it there
+        XTestFakeButtonEvent(dpy_, 1, True, CurrentTime);
+        XSync(dpy_, False);
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        XTestFakeButtonEvent(dpy_, 1, False, CurrentTime);
+        XSync(dpy_, False);
+    }
+    // The mouse wheel turned `clicks` notches down (X buttons 5) at (x, y) in the window.
+    void wheelDown(Window w, int x, int y, int clicks) {
+        int rx = 0, ry = 0;
+        Window child = 0;
+        XTranslateCoordinates(dpy_, w, DefaultRootWindow(dpy_), x, y, &rx, &ry, &child);
+        XTestFakeMotionEvent(dpy_, -1, rx, ry, CurrentTime);
+        XSync(dpy_, False);
+        for (int i = 0; i < clicks; ++i) {
+            XTestFakeButtonEvent(dpy_, 5, True, CurrentTime);
+            XTestFakeButtonEvent(dpy_, 5, False, CurrentTime);
+            XSync(dpy_, False);
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+    }
+    // The share of the window's pixels that are black (each channel below 8), as the server
+    // shows them.
+    double blackShare(Window w) {
+        XWindowAttributes a{};
+        if (!XGetWindowAttributes(dpy_, w, &a)) return -1.0;
+        XImage* img = XGetImage(dpy_, w, 0, 0, unsigned(a.width), unsigned(a.height), AllPlanes, ZPixmap);
+        if (!img) return -1.0;
+        long black = 0;
+        for (int y = 0; y < a.height; ++y)
+            for (int x = 0; x < a.width; ++x) {
+                const unsigned long px = XGetPixel(img, x, y);
+                if ((px & 0xff) < 8 && ((px >> 8) & 0xff) < 8 && ((px >> 16) & 0xff) < 8) ++black;
+            }
+        XDestroyImage(img);
+        return double(black) / (double(a.width) * double(a.height));
+    }
     // Sent after the taps on the same connection, so the window gets it after every one of them.
     void close(Window w) {
         XEvent ev{};
@@ -525,17 +581,29 @@ std::string waitForLine(const fs::path& path, double seconds) {
     return "";
 }
 
+// Waits up to `seconds` for the window's output (out.txt) to hold `text`; the output then.
+std::string waitForOutput(const fs::path& dir, const std::string& text, double seconds) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    std::string out;
+    while (std::chrono::steady_clock::now() < until) {
+        out = readText(dir / "out.txt");
+        if (out.find(text) != std::string::npos) return out;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return out;
+}
+
 // The window in the background under its own Xvfb, in dir; the shell inside writes the display's
 // name for the test's X client (returned; empty if none came within 30 s), the outer one the exit
 // status into rc.txt, the window's output into out.txt. SLERPVIZ_TEST_FINAL_SCENE makes the
 // window save its scene as it closes (final.json).
-std::string startWindowInBackground(const fs::path& dir, const std::string& args) {
+std::string startWindowInBackground(const fs::path& dir, const std::string& args, const std::string& env = "") {
     const fs::path auth = dir / "Xauthority";
     const std::string inner = "echo \"$DISPLAY\" > display.tmp && mv display.tmp display.txt && "
                               "exec \"$0\" " + args;
     const std::string cmd = "cd " + quote(dir.string()) + " && env XDG_CONFIG_HOME=" +
                             quote((dir / "config").string()) +
-                            " SLERPVIZ_TEST_FINAL_SCENE=final.json timeout 90 xvfb-run -a -f " +
+                            " SLERPVIZ_TEST_FINAL_SCENE=final.json " + env + " timeout 90 xvfb-run -a -f " +
                             quote(auth.string()) + " -s '-screen 0 1600x1000x24' sh -c " + quote(inner) +
                             " " + quote(SLERPVIZ_EXE) + " > out.txt 2>&1; echo $? > rc.txt";
     if (std::system(("(" + cmd + ") </dev/null >/dev/null 2>&1 &").c_str()) != 0) return "";
@@ -595,6 +663,9 @@ TEST_F(WindowTest, ClickerTapsWalkTheLectureDeck) {
         x.tap(XK_0, 1, 10, 10);
         x.tap(XK_Return, 1, 10, 10);
         x.tap(XK_End, 1, 10, 10);
+        // A frame's keys end at a deck move (the keys after it wait for the next frame, to act
+        // on the step it shows): the window is closed once the last move is out.
+        waitForOutput(dir, "slerpviz: step " + std::to_string(deck.deck.steps.size()) + " / ", 30);
         x.close(w);
     }
     ASSERT_EQ(waitForLine(dir / "rc.txt", 60), "0") << readText(dir / "out.txt");
@@ -618,6 +689,148 @@ TEST_F(WindowTest, ClickerTapsWalkTheLectureDeck) {
         if (line.rfind("slerpviz: step ", 0) == 0) got.push_back(line);
     EXPECT_EQ(got, want) << readText(dir / "out.txt");
     ASSERT_EQ(want.size(), 7u); // every tap moved: the deck is long enough for the walk
+}
+
+// The centre of a widget as the window printed it last (SLERPVIZ_TEST_WIDGETS=1: "slerpviz:
+// widget NAME x0 y0 x1 y1"), waiting up to 30 s for it; {-1, -1} if it never came.
+std::pair<int, int> widgetCentre(const fs::path& dir, const std::string& name) {
+    const std::string tag = "slerpviz: widget " + name + " ";
+    const std::string out = waitForOutput(dir, tag, 30);
+    const size_t at = out.rfind(tag);
+    if (at == std::string::npos) return {-1, -1};
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    if (std::sscanf(out.c_str() + at + tag.size(), "%f %f %f %f", &x0, &y0, &x1, &y1) != 4) return {-1, -1};
+    return {int(0.5f * (x0 + x1)), int(0.5f * (y0 + y1))};
+}
+
+// Issue 24, a clicker alone drives the lecture, with every frame 150 ms long (a slow projector
+// PC; SLERPVIZ_TEST_FRAME_MS) and taps of 10 ms, several to a frame: the tour (--auto) stops at
+// the first key and only stops; at every stage each clicker key once (PageDown, PageUp, Right,
+// Left, space) and H twice; the black-out and back; the keypad's digits and Enter; a text field
+// with the keyboard gets a Backspace tap shorter than a frame (ImGui 1.86 lost it) and lets the
+// clicker's PageDown through; Ctrl+Q closes the window. What the window printed, move by move,
+// is what the deck model says for the same keys.
+TEST_F(WindowTest, EveryClickerKeyAt150MsAFrame) {
+    REQUIRE_XVFB();
+    const std::string deckPath = SLERPVIZ_SOURCE_DIR "/assets/lessons/lecture.json";
+    const DeckLoad deck = loadDeckFile(deckPath);
+    ASSERT_TRUE(deck.ok) << deck.error;
+    const std::string display =
+        startWindowInBackground(dir, "--deck " + quote(deckPath) + " --auto 60 --size 1280x720",
+                                "SLERPVIZ_TEST_FRAME_MS=150 SLERPVIZ_TEST_WIDGETS=1");
+    ASSERT_FALSE(display.empty()) << "xvfb-run did not start: " << readText(dir / "out.txt");
+    ::setenv("XAUTHORITY", (dir / "Xauthority").c_str(), 1);
+    // The same keys through the model: what the window must print, move by move.
+    DeckCursor c{0, deck.deck.steps[0].stageCount() - 1}; // the tour shows each step whole
+    std::vector<std::string> want;
+    auto said = [&] {
+        const DeckView v = deckViewAt(deck.deck, c);
+        want.push_back("slerpviz: step " + v.counter + ": " + v.title + " (stage " + std::to_string(c.stage + 1) +
+                       " of " + std::to_string(v.stageCount) + ")");
+    };
+    said();
+    double black = -1.0, picture = -1.0;
+    {
+        XClient x(display);
+        ASSERT_TRUE(x.open()) << "cannot open " << display;
+        ASSERT_NE(waitForOutput(dir, "slerpviz: step ", 60).find("slerpviz: step "), std::string::npos)
+            << readText(dir / "out.txt");
+        const Window w = x.waitForWindow("slerpviz: SLERP vs LERP", 60);
+        ASSERT_NE(w, Window(0)) << "no window appeared: " << readText(dir / "out.txt");
+        x.focus(w);
+        x.tap(XK_Page_Down, 1, 10, 10); // stops the tour, and only that
+        want.push_back("slerpviz: tour stopped at step 1 / 12: the keys drive the deck");
+        x.tap(XK_Home, 1, 10, 10);
+        if (first(deck.deck, c)) said();
+        for (size_t i = 0; i + 1 < cursorCount(deck.deck); ++i) {
+            x.tap(XK_Page_Down, 1, 10, 10);
+            if (next(deck.deck, c)) said();
+            x.tap(XK_Page_Up, 1, 10, 10);
+            if (back(deck.deck, c)) said();
+            x.tap(XK_Right, 1, 10, 10);
+            if (next(deck.deck, c)) said();
+            x.tap(XK_Left, 1, 10, 10);
+            if (back(deck.deck, c)) said();
+            x.tap(XK_space, 1, 10, 10);
+            if (next(deck.deck, c)) said();
+            x.tap(XK_h, 2, 10, 10);
+        }
+        // Black-out and back: the window as the server shows it, a few frames after each.
+        waitForOutput(dir, want.back(), 30);
+        x.tap(XK_b, 1, 10, 10);
+        std::this_thread::sleep_for(std::chrono::milliseconds(800));
+        black = x.blackShare(w);
+        x.tap(XK_period, 1, 10, 10);
+        std::this_thread::sleep_for(std::chrono::milliseconds(800));
+        picture = x.blackShare(w);
+        // The keypad: 1, 0, Enter go to step 10.
+        x.tap(XK_KP_1, 1, 10, 10);
+        x.tap(XK_KP_0, 1, 10, 10);
+        x.tap(XK_KP_Enter, 1, 10, 10);
+        if (jumpTo(deck.deck, c, 10)) said();
+        // A text field with the keyboard: the panels out (H), the scene file's field, its text
+        // replaced by "tap.jsonn" and a Backspace tap, then the clicker's PageDown goes on.
+        ASSERT_NE(waitForOutput(dir, want.back(), 30).find(want.back()), std::string::npos)
+            << readText(dir / "out.txt");
+        x.tap(XK_h, 1, 10, 10);
+        // The sections above the scene file's folded (a click on each header) until its field
+        // is in view: each fold moves the file's header up (waited for, however slow the frames).
+        auto clickAndWaitForMove = [&](const std::string& name, const std::string& moves) {
+            const auto before = widgetCentre(dir, moves);
+            const auto at = widgetCentre(dir, name);
+            x.click(w, at.first, at.second);
+            for (int tries = 0; tries < 100 && widgetCentre(dir, moves) == before; ++tries)
+                std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            return widgetCentre(dir, moves) != before;
+        };
+        std::this_thread::sleep_for(std::chrono::milliseconds(1000)); // the panels drawn
+        for (const char* section : {"presets", "keys", "h", "methods"})
+            ASSERT_TRUE(clickAndWaitForMove(std::string("header ") + section, "header file"))
+                << section << "\n" << readText(dir / "out.txt");
+        const auto header = widgetCentre(dir, "header file");
+        x.click(w, header.first, header.second);
+        ASSERT_NE(waitForOutput(dir, "slerpviz: widget scene path", 30).find("widget scene path"), std::string::npos)
+            << readText(dir / "out.txt");
+        const auto field = widgetCentre(dir, "scene path");
+        ASSERT_TRUE(field.first >= 0 && field.second < 600) << field.second << readText(dir / "out.txt");
+        x.click(w, field.first, field.second);
+        std::this_thread::sleep_for(std::chrono::milliseconds(400));
+        x.key(XK_Control_L, true);
+        x.tap(XK_a, 1, 10, 10);
+        x.key(XK_Control_L, false);
+        x.type("tap.jsonn", 10, 10);
+        x.tap(XK_BackSpace, 1, 10, 10);
+        x.tap(XK_Page_Down, 1, 10, 10);
+        if (next(deck.deck, c)) said();
+        // The field let go: save the scene under the name typed, then digits are a step number.
+        ASSERT_NE(waitForOutput(dir, want.back(), 30).find(want.back()), std::string::npos)
+            << readText(dir / "out.txt");
+        x.tap(XK_h, 1, 10, 10);
+        std::this_thread::sleep_for(std::chrono::milliseconds(1000)); // the panels drawn
+        const auto save = widgetCentre(dir, "save");
+        ASSERT_TRUE(save.first >= 0 && save.second < 600) << save.second << readText(dir / "out.txt");
+        x.click(w, save.first, save.second);
+        waitForOutput(dir, "saved scene to", 30);
+        x.tap(XK_1, 1, 10, 10);
+        x.tap(XK_2, 1, 10, 10);
+        x.tap(XK_Return, 1, 10, 10);
+        if (jumpTo(deck.deck, c, 12)) said();
+        waitForOutput(dir, want.back(), 30);
+        x.key(XK_Control_L, true); // Ctrl+Q: no scene edits to lose in a deck, so it quits
+        x.tap(XK_q, 1, 10, 10);
+        x.key(XK_Control_L, false);
+    }
+    ASSERT_EQ(waitForLine(dir / "rc.txt", 60), "0") << readText(dir / "out.txt");
+    const std::string out = readText(dir / "out.txt");
+    std::vector<std::string> got;
+    std::istringstream lines(out);
+    for (std::string line; std::getline(lines, line);)
+        if (line.rfind("slerpviz: step ", 0) == 0 || line.rfind("slerpviz: tour", 0) == 0) got.push_back(line);
+    EXPECT_EQ(got, want) << out;
+    EXPECT_GT(black, 0.99) << "B blanks the window";
+    EXPECT_LT(picture, 0.5) << "'.' brings the picture back";
+    EXPECT_TRUE(fs::exists(dir / "tap.json")) << "the Backspace tap reached the field: " << out;
+    EXPECT_FALSE(fs::exists(dir / "tap.jsonn")) << "the Backspace tap was lost";
 }
 
 // The window opens a deck at a step (--step) and shows it as `render --deck` draws it: the same

@@ -101,6 +101,20 @@ TEST_F(ClickerTest, HTwiceDoesNotHideTheDecksPanelsForTheRestOfTheLecture) {
     EXPECT_EQ(presenter->cursor(), (DeckCursor{int(deck.steps.size()) - 1, deck.steps.back().stageCount() - 1}));
 }
 
+// Taps within one frame act in the order pressed: an H after the Enter of a step number brings
+// out the panels of the step it goes to (the move used to put back the old step's, undoing it).
+TEST_F(ClickerTest, KeysAfterAMoveInTheSameFrameActOnTheStepItShows) {
+    const int step = stepHidingPanels();
+    ASSERT_GT(step, 0);
+    for (int key : {int(kKeyDigit0) + step, int(kKeyEnter), int(kKeyH)}) ui.pendingKeys.push_back({key, false, 0});
+    for (int frames = 0; frames < 5; ++frames) {
+        frame();
+        presenter->update(scene, ui, 1.0 / 60.0);
+    }
+    EXPECT_EQ(presenter->cursor(), (DeckCursor{step - 1, 0}));
+    EXPECT_TRUE(scene.showUi && scene.views.controls && scene.views.readouts);
+}
+
 // A text field left with the keyboard swallowed every clicker key: PageDown and PageUp reach the
 // deck all the same, and the field lets go, so that the keys after them are the deck's again.
 TEST_F(ClickerTest, ClickerKeysReachTheDeckWhileATextFieldHasTheKeyboard) {

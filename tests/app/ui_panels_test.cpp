@@ -215,11 +215,20 @@ TEST_F(PanelsTest, DeckTurnsPresenterKeysIntoRequests) {
     queueKeys(ui, {kKeyDigit0 + 3, kKeyKpEnter, kKeyEnter}); // Enter with no digits: nothing
     queueKeys(ui, {kKeyDigit0 + 4, kKeyEscape, kKeyEnter});  // Esc forgets the digits
     queueKeys(ui, {kKeyDigit0 + 5, kKeyUp, kKeyEnter});      // so does an h step
-    frame();
+    // A frame's keys end at a deck move (the keys after it act on the step it shows): the
+    // window's presenter takes each frame's request, as here.
+    std::vector<PresenterRequest> got;
+    for (int frames = 0; frames < 20 && !ui.pendingKeys.empty(); ++frames) {
+        frame();
+        EXPECT_LE(ui.presenterRequests.size(), 1u);
+        got.insert(got.end(), ui.presenterRequests.begin(), ui.presenterRequests.end());
+        ui.presenterRequests.clear();
+    }
+    EXPECT_TRUE(ui.pendingKeys.empty());
     const std::vector<PresenterRequest> want = {
         {A::Next, 0}, {A::Next, 0}, {A::Next, 0}, {A::Back, 0}, {A::Back, 0},
         {A::First, 0}, {A::Last, 0}, {A::JumpTo, 12}, {A::JumpTo, 3}};
-    EXPECT_EQ(ui.presenterRequests, want);
+    EXPECT_EQ(got, want);
     EXPECT_NEAR(scene.h, 0.6, 1e-12); // only Up moved it
     EXPECT_FALSE(scene.playing);
     EXPECT_EQ(ui.lastPreset, -1) << "a slide number's digits picked a preset";
