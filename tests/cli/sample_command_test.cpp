@@ -132,9 +132,11 @@ TEST(SampleCommand, RepeatedMethodsAreOneCurve) {
     EXPECT_NE(rows[12].find(",lerp,"), std::string::npos);
 }
 
-// A million rows of nine methods stream to the file under a 400 MB address-space limit (the old
-// writer held the whole 690 MB file as one string and stopped mid-number): every row is there.
-TEST(SampleCommand, AMillionRowsStreamUnderAMemoryLimit) {
+// 1.8 million rows (200,000 steps of nine methods, a 185 MB file) stream to the file under a 100 MB
+// address-space limit, every row there: the old writer held the whole file as one string and
+// stopped mid-number. (`sample --steps 10` runs within 30 MB: measured with ulimit -v. A million
+// steps, 690 MB, proved the same in five times the time and timed out at load 13.)
+TEST(SampleCommand, ManyRowsStreamUnderAMemoryLimit) {
 #if defined(__SANITIZE_ADDRESS__)
     GTEST_SKIP() << "ASan reserves terabytes of address space: ulimit -v cannot apply";
 #else
@@ -145,12 +147,12 @@ TEST(SampleCommand, AMillionRowsStreamUnderAMemoryLimit) {
     for (const char* m : {"lerp", "nlerp", "slerp", "euler", "form1", "form2", "form3", "form4", "form5"})
         methods += std::string(" --method ") + m;
     const slerpviz::test::ProcessResult p = slerpviz::test::runShell(
-        "ulimit -v 400000 && " + slerpviz::test::shellQuote(SLERPVIZ_EXE) + " sample --steps 1000000" + methods +
+        "ulimit -v 100000 && " + slerpviz::test::shellQuote(SLERPVIZ_EXE) + " sample --steps 200000" + methods +
         " --out " + out + " && wc -l < " + out + " && tail -c 1 " + out + " | od -An -c");
     std::remove(out.c_str());
     ::rmdir(tmpl);
     ASSERT_EQ(p.exitCode, 0) << p.err;
-    EXPECT_NE(p.out.find("9000010\n"), std::string::npos) << p.out; // header + 9 x 1,000,001 rows
+    EXPECT_NE(p.out.find("1800010\n"), std::string::npos) << p.out; // header + 9 x 200,001 rows
     EXPECT_NE(p.out.find("\\n"), std::string::npos) << "the file does not end with a whole row: " << p.out;
 #endif
 }
