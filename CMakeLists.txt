@@ -7,8 +7,12 @@ project(slerpviz VERSION 0.1.0 LANGUAGES C CXX)
 # (window, CLI).
 option(SLERPVIZ_WITH_GL "Build renderer, headless renderer and app (off: core and its tests only)" ON)
 option(SLERPVIZ_BUILD_TESTS "Build the tests" ON)
-option(SLERPVIZ_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# The benchmarks (Google Benchmark, Debian: libbenchmark-dev): AUTO builds them when it is found,
+# so that a plain configure needs nothing extra; ON insists; OFF leaves them out.
+set(SLERPVIZ_BUILD_BENCHMARKS AUTO CACHE STRING "Benchmarks: AUTO (built when Google Benchmark is found), ON or OFF")
+set_property(CACHE SLERPVIZ_BUILD_BENCHMARKS PROPERTY STRINGS AUTO ON OFF)
 option(SLERPVIZ_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(SLERPVIZ_WERROR "Warnings are errors (presets ci and web)" OFF)
 # The OSMesa headless backend (dlopened at run time, the fallback after EGL): AUTO builds it in
 # when libOSMesa is on the build machine (Mesa 25.1 dropped it: EGL only there), ON insists, OFF
 # leaves it out.

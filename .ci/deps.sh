@@ -14,7 +14,8 @@ packages=(
   xvfb xauth ffmpeg
   libx11-dev libxtst-dev
 )
-case " ${SLERPVIZ_DEPS_EXTRA:-} " in *" hardening "*) packages+=(clang libclang-rt-14-dev) ;; esac
+# hardening: the fuzzers (clang) and lintian for the Debian package test (label install).
+case " ${SLERPVIZ_DEPS_EXTRA:-} " in *" hardening "*) packages+=(clang libclang-rt-14-dev lintian) ;; esac
 # The web build and its browser test (./run.sh --web, label "web"): Debian's emscripten and
 # chromium; node and npm fetch puppeteer-core (no browser download). dpkg-dev: apt-get source.
 case " ${SLERPVIZ_DEPS_EXTRA:-} " in *" web "*)

@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 """Writes the man page slerpviz.1 from the program's own help, so that the two cannot drift.
 
-usage: make_manpage.py EXE OUT (OUT ending in .gz: compressed as Debian wants, with no date or
-name in it, so that two builds give the same bytes)
+usage: make_manpage.py EXE README OUT (OUT ending in .gz: compressed as Debian wants, with no
+date or name in it, so that two builds give the same bytes)
 
-NAME and the version come from `EXE --version`; SYNOPSIS is `EXE --help`; each word of that
-help that `EXE help WORD` accepts is a command, and gets a section made of its help, the option
-lines as a list. No list of commands is kept here: the program is the one that knows them. FILES and
+NAME and the version come from `EXE --version`; SYNOPSIS is the command lines of `EXE --help`
+(each within 80 columns), DESCRIPTION what that help says of each; each word of that help that
+`EXE help WORD` accepts is a command, and gets a section made of its help, the option lines as a
+list. EXIT STATUS is README's table of exit codes (its "### Exit codes" section), merged by code. No list of commands is kept here: the program is the one that knows them. FILES and
 ENVIRONMENT say where the data and the font come from (src/io/data_dir.hpp,
 src/render/font_lookup.hpp).
 """
@@ -71,6 +72,56 @@ def command_section(name, text):
     return "\n".join(out) + "\n"
 
 
+# A command line of the help's overview: "usage: slerpviz render [options]    what it does".
+USAGE = re.compile(r"^(?:usage:)?\s*(slerpviz(?: \S+)*?(?: \[[^]]*\])*)(?:\s{2,}(\S.*))?$")
+
+
+def synopsis_and_description(overview):
+    """The command lines as the SYNOPSIS, what each does as the DESCRIPTION's list; the other
+    lines of the overview (how to get a command's options) close the DESCRIPTION."""
+    synopsis, items, rest = [], [], []
+    for line in overview.rstrip("\n").split("\n"):
+        m = USAGE.match(line)
+        if m and line.strip():
+            synopsis.append(m.group(1))
+            if m.group(2):
+                items.append((m.group(1), m.group(2)))
+        elif line.strip():
+            rest.append(line.strip())
+    syn = "\n.br\n".join(".B " + roff(s) if " " not in s else roff(s) for s in synopsis)
+    desc = [".TP\n" + roff(cmd) + "\n" + roff(text) for cmd, text in items]
+    if rest:
+        desc.append(".PP\n" + paragraph(rest))
+    return syn, "\n".join(desc)
+
+
+def markdown_text(cell):
+    """A README table cell as plain text: links to their words, code marks dropped."""
+    cell = re.sub(r"\[([^]]*)\]\([^)]*\)", r"\1", cell)
+    return cell.replace("`", "").replace("**", "").strip()
+
+
+def exit_status(readme):
+    """README's exit code table, one entry a code (its "… also" rows joined to the first)."""
+    text = open(readme, encoding="utf-8").read()
+    start = text.find("\n### Exit codes\n")
+    if start < 0:
+        sys.exit("make_manpage: README has no '### Exit codes' section")
+    section = text[start + 1:].split("\n#", 1)[0]
+    codes = {}
+    for line in section.split("\n"):
+        m = re.match(r"^\| (\d+) \| (.*) \|$", line)
+        if m:
+            meaning = markdown_text(m.group(2))
+            if m.group(1) in codes:
+                codes[m.group(1)] += "; " + re.sub(r"^… also ", "also ", meaning)
+            else:
+                codes[m.group(1)] = meaning
+    if not codes:
+        sys.exit("make_manpage: README's Exit codes section has no table")
+    return "\n".join(".TP\n.B " + c + "\n" + roff(codes[c]) for c in sorted(codes, key=int))
+
+
 def commands(exe, overview):
     found = []
     words = re.findall(r"\b[a-z][a-z-]*\b", overview)
@@ -82,7 +133,7 @@ def commands(exe, overview):
 
 
 def main():
-    exe, out = sys.argv[1], sys.argv[2]
+    exe, readme, out = sys.argv[1], sys.argv[2], sys.argv[3]
     rc, version = run(exe, "--version")
     rc2, overview = run(exe, "--help")
     if rc != 0 or rc2 != 0 or not overview.strip():
@@ -92,10 +143,9 @@ def main():
         f'.TH SLERPVIZ 1 "" "{roff(version)}" "User Commands"',
         ".SH NAME",
         "slerpviz \\- the interpolation of rotations shown: SLERP vs LERP, a window and a headless renderer",
-        ".SH SYNOPSIS",
-        preformatted(overview),
-        ".SH COMMANDS",
     ]
+    synopsis, description = synopsis_and_description(overview)
+    page += [".SH SYNOPSIS", synopsis, ".SH DESCRIPTION", description, ".SH COMMANDS"]
     page += [command_section(name, text) for name, text in commands(exe, overview)]
     page += [
         ".SH FILES",
@@ -115,6 +165,8 @@ def main():
         ".B SLERPVIZ_FONT",
         "a TrueType font file to draw with, instead of DejaVu Sans found through fontconfig. With no",
         "usable font the window and render exit with 69.",
+        ".SH EXIT STATUS",
+        exit_status(readme),
         ".SH SEE ALSO",
         "The README (/usr/share/doc/slerpviz/README.md when installed from the package).",
     ]

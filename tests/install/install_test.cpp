@@ -107,9 +107,29 @@ TEST_F(InstalledCopy, PutsEachFileWhereGnuInstallDirsSays) {
         run("gzip -dc " + shellQuote((prefix / "share/man/man1/slerpviz.1.gz").string()));
     ASSERT_EQ(man.exitCode, 0) << man.err;
     EXPECT_EQ(man.out.rfind(".TH SLERPVIZ 1", 0), 0u) << man.out.substr(0, 200);
-    for (const char* s :
-         {".SS window", ".SS render", ".SS sample", ".SS report", "\\-\\-steps", "\\-\\-out"})
+    for (const char* s : {".SS window", ".SS render", ".SS sample", ".SS report", "\\-\\-steps",
+                          "\\-\\-out", ".SH SYNOPSIS", ".SH DESCRIPTION", ".SH EXIT STATUS"})
         EXPECT_NE(man.out.find(s), std::string::npos) << s;
+    // EXIT STATUS is README's table: every code there, 73 with its "also" row joined.
+    for (const char* code : {"\n.B 0\n", "\n.B 64\n", "\n.B 65\n", "\n.B 66\n", "\n.B 69\n",
+                             "\n.B 70\n", "\n.B 73\n"})
+        EXPECT_NE(man.out.find(code), std::string::npos) << "exit code" << code;
+    // The SYNOPSIS is one command a line, each within 80 columns as man(1) sets it (indented by
+    // 7): the help's overview, which it was before, ran to 93 and was folded mid-word.
+    const size_t syn = man.out.find("\n.SH SYNOPSIS\n"), desc = man.out.find("\n.SH DESCRIPTION\n");
+    ASSERT_NE(syn, std::string::npos);
+    ASSERT_NE(desc, std::string::npos);
+    std::istringstream lines(man.out.substr(syn + 14, desc - syn - 14));
+    int commandLines = 0;
+    for (std::string l; std::getline(lines, l);) {
+        if (l == ".br") continue;
+        if (l.rfind(".B ", 0) == 0) l = l.substr(3);
+        for (size_t at; (at = l.find("\\-")) != std::string::npos;) l.erase(at, 1); // roff's \- is -
+        EXPECT_EQ(l.rfind("slerpviz", 0), 0u) << "not one command a line: " << l;
+        EXPECT_LE(7 + l.size(), 80u) << l;
+        ++commandLines;
+    }
+    EXPECT_GE(commandLines, 5); // window, render, sample, report, help, --version
 }
 
 TEST_F(InstalledCopy, RendersFromTheMovedPrefix) {
@@ -215,6 +235,28 @@ TEST_F(Package, TheDebHoldsTheProgramItsDataAndItsDependencies) {
     for (const char* d :
          {"libc6", "libglfw3", "libfontconfig1", "libegl1", "libgl1-mesa-dri", "fonts-dejavu-core"})
         EXPECT_NE(depends.find(d), std::string::npos) << d << " missing from Depends: " << depends;
+
+    // Debian's own files: copyright and the changelog, compressed.
+    for (const char* f : {"./usr/share/doc/slerpviz/copyright", "./usr/share/doc/slerpviz/changelog.gz"})
+        EXPECT_NE(list.out.find(std::string(f) + "\n"), std::string::npos) << f << " is not in the package";
+    // A maintainer with an address (cmake/debian/changelog's newest entry names it).
+    const std::string maintainer = field("Maintainer");
+    EXPECT_NE(maintainer.find('<'), std::string::npos) << maintainer;
+    EXPECT_NE(maintainer.find("@"), std::string::npos) << maintainer;
+
+    // lintian, Debian's package checker, finds no error and no warning (it found 3 errors and a
+    // warning before: no copyright, no changelog, a contact without an address, a long line).
+    // Where lintian is not installed the check is skipped, except on CI (test.sh installs it).
+    if (run("command -v lintian").exitCode == 0) {
+        const ProcessResult lint = run("lintian --fail-on error,warning --no-tag-display-limit " + quotedDeb + " 2>&1");
+        EXPECT_EQ(lint.exitCode, 0) << "lintian:\n" << lint.out;
+        EXPECT_EQ(lint.out.find("E: "), std::string::npos) << lint.out;
+        EXPECT_EQ(lint.out.find("W: "), std::string::npos) << lint.out;
+    } else {
+        const char* ci = std::getenv("CI");
+        EXPECT_FALSE(ci && std::string(ci) == "true") << "lintian is missing on CI";
+        std::printf("lintian is not installed: the package's lintian check was not made\n");
+    }
 
     // The packaged executable, unpacked anywhere, draws with the package's data.
     const ProcessResult x =
