@@ -42,5 +42,5 @@ cmake -S . -B build/fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DSLERPVIZ_FUZZ=ON -DSLERPVIZ_SANITIZE=address,undefined,fuzzer-no-link \
   -DSLERPVIZ_FUZZ_SECONDS="${SLERPVIZ_FUZZ_SECONDS:-40}" >/dev/null
 # The fuzz targets only: the rest of that tree is built and tested in the steps above.
-cmake --build build/fuzz -j2 --target fuzz_rotation fuzz_scene fuzz_font
+cmake --build build/fuzz -j2 --target fuzz_rotation fuzz_scene fuzz_font fuzz_motion
 ctest --test-dir build/fuzz -L fuzz -j2 --output-on-failure

@@ -2,12 +2,13 @@
 # committed corpus (every input that ever crashed it, plus seeds), and a bounded fuzzing run.
 # Configure with clang and -DSLERPVIZ_FUZZ=ON (test.sh does it in build/fuzz).
 set(SLERPVIZ_FUZZ_SECONDS 60 CACHE STRING "seconds each fuzzer runs under ctest")
-foreach(name rotation scene)
+# motion: the motion readers and the reduction (seeds: assets/make_motion.py --frames 5 --joints 3).
+foreach(name rotation scene motion)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   # The libraries are instrumented by SLERPVIZ_SANITIZE=address,undefined,fuzzer-no-link.
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_${name} PRIVATE slerpviz_scene slerpviz_warnings)
+  target_link_libraries(fuzz_${name} PRIVATE slerpviz_scene slerpviz_motion slerpviz_warnings)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   add_test(NAME fuzz_${name}_replay COMMAND fuzz_${name} -runs=0 ${corpus})
   # New inputs go to a scratch corpus in the build tree, seeded from the committed one.

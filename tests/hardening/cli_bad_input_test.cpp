@@ -76,6 +76,12 @@ protected:
         ::mkfifo((dir / "fifo.mtl").c_str(), 0600);
         std::ofstream(dir / "nofonts.conf") << "<?xml version=\"1.0\"?>\n<fontconfig></fontconfig>\n";
         std::ofstream(dir / "zero_mtl.obj") << "mtllib ../../../../../../../../dev/zero\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+        // Motions: a row one number short, a precious earlier export.
+        std::ofstream(dir / "short.bvh") << "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 1 Zrotation\n}\n"
+                                            "MOTION\nFrames: 2\nFrame Time: 0.1\n0\n\t\n";
+        std::ofstream(dir / "ok.bvh") << "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 1 Zrotation\n}\n"
+                                         "MOTION\nFrames: 2\nFrame Time: 0.1\n0\n90\n";
+        std::ofstream(dir / "precious.bvh") << "precious\n";
         std::ofstream(dir / "deck_l.json") << R"({"format": "slerpviz-deck", "version": 1, "steps": [{"title": "one", "scene": "1.png"}]})";
         makeCostInputs(dir, GetParam().name);
     }
@@ -111,6 +117,7 @@ TEST_P(CliBadInput, ExitCodeMessageAndNoHalfWrittenFile) {
     EXPECT_EQ(readFile(dir / "1.png"), sceneWith(kTwoKeys)) << "an input was overwritten";
     EXPECT_EQ(readFile(dir / "precious.csv"), "precious\n");
     EXPECT_EQ(readFile(dir / "precious.png"), "precious\n");
+    EXPECT_EQ(readFile(dir / "precious.bvh"), "precious\n");
     for (const auto& e : fs::recursive_directory_iterator(dir))
         EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos)
             << "temporary file left behind: " << e.path();
@@ -190,6 +197,17 @@ const BadInput kSampleCases[] = {
      66,
      "is a character device"},
     {"scene_too_large", {"sample", "--scene", "@DIR/huge.json", "--out", "-"}, 65, "too large"},
+    // Motion files: the same bounded reader; a bad one never replaces an earlier export.
+    {"motion_fifo", {"report", "--motion", "@DIR/fifo.json", "--every", "2"}, 66, "is a FIFO, not a regular file"},
+    {"motion_dev_zero", {"sample", "--motion", "/dev/zero", "--joint", "a", "--every", "2", "--out", "-"}, 66,
+     "is a character device"},
+    {"motion_too_large", {"report", "--motion", "@DIR/huge.json", "--every", "2"}, 65, "too large"},
+    {"motion_directory", {"report", "--motion", "@DIR/adir", "--tolerance", "1"}, 66, "is a directory"},
+    {"motion_short_row", {"export", "--motion", "@DIR/short.bvh", "--every", "2", "--out", "@DIR/precious.bvh"}, 65,
+     "short.bvh:8: Frames: 2 but 1 row follows"},
+    {"motion_not_motion", {"report", "--motion", "@DIR/l.json", "--every", "2"}, 65, "tinygltf cannot read it"},
+    {"export_onto_input", {"export", "--motion", "@DIR/ok.bvh", "--every", "2", "--out", "@DIR/ok.bvh"}, 64, "ok.bvh"},
+    {"export_no_dir", {"export", "--motion", "@DIR/ok.bvh", "--every", "2", "--out", "@DIR/no/x.bvh"}, 73, "x.bvh"},
     {"scene_duplicate_key",
      {"sample", "--scene", "@DIR/dup.json", "--out", "-"},
      65,
