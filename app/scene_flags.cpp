@@ -2,6 +2,7 @@
 #include "scene_flags.hpp"
 
 #include "io/quote.hpp"
+#include "scene/number_band.hpp"
 #include "scene/scene_rules.hpp"
 
 #include <cmath>
@@ -34,7 +35,8 @@ std::vector<std::string> tabNames() {
 }
 
 constexpr const char* kLessonFlags[] = {"--scene",    "--p",        "--q",     "--h",    "--method",
-                                        "--shortest", "--as-given", "--strip", "--views"};
+                                        "--shortest", "--as-given", "--strip", "--views",
+                                        "--numbers"};
 
 // The range h may take in s: [0, 1] for two keys, with [-0.5, 1.5] allowed (extrapolating), the
 // key times for a sequence.
@@ -94,6 +96,9 @@ void addSceneFlags(CLI::App& app, SceneFlags& f, const SceneFlagSet& set) {
                    "N (2 to 12) a strip of N at equal h per method, 0 none");
     app.add_option("--views", f.viewsText,
                    "views shown, comma-separated: " + viewNameList(false) + " (default: the scene's, else scene,graph)");
+    app.add_option("--numbers", f.numbersText,
+                   "the band of numbers drawn large across the picture, comma-separated: " +
+                       readoutNameList() + "; or default (each shown method's omega, max/min, kappa)");
 }
 
 int checkSceneFlags(const char* cmd, const CLI::App& app, SceneFlags& f) {
@@ -130,6 +135,11 @@ int checkSceneFlags(const char* cmd, const CLI::App& app, SceneFlags& f) {
         if (std::string e = parseViewsFlag(f.viewsText, v); !e.empty()) return fail(cmd, kExitUsage, e);
         f.views = v;
     }
+    if (app.count("--numbers")) {
+        std::string e;
+        f.band = f.numbersText == "default" ? std::vector<Readout>{} : readoutsFromList(f.numbersText, e);
+        if (!f.band) return fail(cmd, kExitUsage, "--numbers " + quotedValue(f.numbersText) + ": " + e);
+    }
     return -1;
 }
 
@@ -163,6 +173,15 @@ int buildScene(const char* cmd, const CLI::App& app, const SceneFlags& f, SceneS
     if (f.views)
         for (const ViewName& n : viewNames())
             if (!n.panel()) s.views.*n.member = (*f.views).*n.member;
+    if (f.band) {
+        s.band = f.band->empty() ? defaultBand(s) : *f.band;
+        for (Readout r : s.band)
+            if (readoutInfo(r).twoKeys && !s.isTwoKey())
+                return fail(cmd, kExitUsage,
+                            std::string("--numbers ") + readoutInfo(r).name +
+                                " is about two keys p and q; the scene has " +
+                                std::to_string(s.sequence.keys.size()) + " keys");
+    }
     applyRoomFlags(f, s);
     return -1;
 }

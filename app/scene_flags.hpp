@@ -9,7 +9,7 @@
 // replaces the scene's methods; --shortest / --as-given set the path.
 //
 // The display flags, which the window and `render` share: --size (a range per command, see
-// SizeRule), --theme, --ui-scale, --tab, --strip, --views. A flag both commands take goes here,
+// SizeRule), --theme, --ui-scale, --tab, --strip, --views, --numbers. A flag both commands take goes here,
 // once.
 #pragma once
 
@@ -42,7 +42,7 @@ struct SceneFlags {
     std::string sizeText, themeName, tabName;
     std::optional<double> uiScale;
     std::optional<int> strip;
-    std::string viewsText;
+    std::string viewsText, numbersText;
     const SizeRule* sizeRule = nullptr; // the display flags were declared, with this --size rule
     // Checked (by checkSceneFlags).
     std::vector<Method> methods; // empty: not given
@@ -50,6 +50,7 @@ struct SceneFlags {
     std::optional<Theme> theme;
     std::optional<ReadoutsTab> tab;
     std::optional<ViewSet> views; // --views: the views shown, the panels left as they are
+    std::optional<std::vector<Readout>> band; // --numbers (empty list: "default", defaultBand)
 };
 
 // Declares the flags of `set` on app, filling f.
@@ -68,7 +69,7 @@ int buildScene(const char* cmd, const CLI::App& app, const SceneFlags& f, SceneS
 void applyRoomFlags(const SceneFlags& f, SceneState& s);
 
 // The first flag given that makes one scene (--scene, --p, --q, --h, --method, --shortest,
-// --as-given, --strip, --views), or nullptr: a deck is its own lesson, and these do not go with --deck.
+// --as-given, --strip, --views, --numbers), or nullptr: a deck is its own lesson, and these do not go with --deck.
 const char* lessonFlagGiven(const CLI::App& app);
 
 } // namespace slerpviz

@@ -336,6 +336,10 @@ struct Plot {
     const ThemePalette& pal;
     GraphLayout& g;
     float font = 0, small = 0, pxScale = 1;
+    // The legend's row pitch and text (legendFit): the font and small, or less where its rows
+    // would pass the headroom plotTop keeps above the curves, or a name the plot's width.
+    float legendFont = 0, legendSmall = 0, legendColumnW = 0;
+    int legendPerColumn = 1;
     bool progress = false; // the progress (two keys), else omega
     double xScale = 1, yScale = 1;
     std::vector<Method> shown{};
@@ -383,6 +387,56 @@ double buildPlotCurves(Plot& pl, double h0, double h1) {
     return maxOmega;
 }
 
+// One row of a legend: its text and its sample line (solid or dashed).
+struct LegendEntry {
+    std::string text;
+    glm::vec4 textColor, sampleColor;
+    float sampleWidth;
+    bool dashedSample;
+};
+
+// The plot's legend rows: the methods, the reference (the speed plot), the closed form.
+std::vector<LegendEntry> legendEntries(const Plot& pl) {
+    std::vector<LegendEntry> out;
+    for (Method m : pl.shown)
+        out.push_back({curveLabel(pl.s, m), pl.pal.text, curveColor(pl.s, m), 2.5f * pl.pxScale, false});
+    if (pl.reference && !pl.progress)
+        out.push_back({pl.referenceName, pl.pal.dimText,
+                       towardsWhite(methodColor(Method::Slerp, pl.s.theme), 0.25f), 1.5f * pl.pxScale, true});
+    if (pl.anyClosedForm)
+        out.push_back({pl.progress ? "SLERP's: h itself" : "closed form", pl.pal.dimText, pl.pal.legendLine,
+                       1.3f * pl.pxScale, true});
+    return out;
+}
+
+// The legend's font and columns: at the plot's font in as few columns as its rows (0.9 font to
+// the first, 1.25 font apart) fit in half the plot's height, the headroom plotTop keeps above
+// the curves, and the columns its width; where no count of columns fits, the font shrinks to the
+// count that fits largest. So a legend never covers a curve nor leaves its plot.
+void legendFit(Plot& pl) {
+    const std::vector<LegendEntry> entries = legendEntries(pl);
+    const int n = std::max(1, int(entries.size()));
+    float widest = 0.0f; // at a font of 1 px: the text at small, its sample and a gap
+    for (const LegendEntry& e : entries)
+        widest = std::max(widest, bandTextWidthPx(e.text, 13.0f / 15.0f));
+    const float columnEm = widest + 2.2f + 1.0f;
+    float best = -1.0f;
+    for (int cols = 1; cols <= n; ++cols) {
+        const int perColumn = (n + cols - 1) / cols;
+        const float byHeight = 0.5f * pl.g.plot.height() / (0.9f + 1.25f * float(perColumn) + 0.4f);
+        const float byWidth = pl.g.plot.width() / (float(cols) * columnEm + 0.5f);
+        const float font = std::max(0.0f, std::min({pl.font, byHeight, byWidth}));
+        if (font > best + 1e-4f) {
+            best = font;
+            pl.legendPerColumn = perColumn;
+        }
+        if (font >= pl.font) break; // full size: the fewest columns
+    }
+    pl.legendFont = best;
+    pl.legendSmall = best * (13.0f / 15.0f);
+    pl.legendColumnW = columnEm * best;
+}
+
 // The y axis's top. Headroom: the legend sits in the plot's top-right corner, so the curves are
 // kept below its last row (rows of 1.25 font from 0.9 font down; capped so a long legend cannot
 // flatten the curves to nothing: at most half the plot, reached at large UI scales), then
@@ -390,9 +444,7 @@ double buildPlotCurves(Plot& pl, double h0, double h1) {
 // (1, 1) are not; past 1 only when extrapolating.
 double plotTop(const Plot& pl, double maxOmega) {
     if (pl.progress) return maxOmega <= 1.0 + 1e-9 ? 1.0 : niceCeil(maxOmega);
-    const int legendRows =
-        int(pl.shown.size()) + (pl.reference ? 1 : 0) + (pl.anyClosedForm ? 1 : 0);
-    const double legendFrac = std::min(0.5, (0.9 + 1.25 * legendRows) * double(pl.font) /
+    const double legendFrac = std::min(0.5, (0.9 + 1.25 * pl.legendPerColumn) * double(pl.legendFont) /
                                                 std::max(1.0, double(pl.g.plot.height())));
     return niceCeil(maxOmega * 1.04 / (1.0 - legendFrac));
 }
@@ -498,57 +550,31 @@ void addDashedSample(Overlay2D& o, float x0, float x1, float y, const glm::vec4&
         o.lines.push_back(std::move(d));
 }
 
-// The progress plot's legend, top-left inside the plot, its text to the right of the samples.
-void addProgressLegend(Overlay2D& o, const Plot& pl) {
-    const float font = pl.font, lx0 = pl.g.plot.x0 + 0.6f * font;
-    float ly = pl.g.plot.y0 + 0.9f * font;
-    for (Method m : pl.shown) {
-        o.texts.push_back(
-            {curveLabel(pl.s, m), {lx0 + 2.2f * font, ly}, pl.pal.text, pl.small, TextAlign::Left});
-        o.lines.push_back({{glm::vec3(lx0, ly, 0), glm::vec3(lx0 + 1.8f * font, ly, 0)},
-                           curveColor(pl.s, m),
-                           2.5f * pl.pxScale});
-        ly += 1.25f * font;
+// The legend inside the plot, in legendFit's columns: the speed plot's top-right (its text to the
+// left of the samples, the columns leftwards), the progress plot's top-left (its text to the
+// right of the samples, where curves from (0, 0) to (1, 1) are not).
+void addLegend(Overlay2D& o, const Plot& pl) {
+    const float font = pl.legendFont, small = pl.legendSmall;
+    const std::vector<LegendEntry> entries = legendEntries(pl);
+    for (size_t i = 0; i < entries.size(); ++i) {
+        const LegendEntry& e = entries[i];
+        const float col = float(i / size_t(pl.legendPerColumn)), row = float(i % size_t(pl.legendPerColumn));
+        const float ly = pl.g.plot.y0 + 0.9f * font + 1.25f * font * row;
+        float s0, s1;
+        if (pl.progress) {
+            s0 = pl.g.plot.x0 + 0.6f * font + col * pl.legendColumnW;
+            s1 = s0 + 1.8f * font;
+            o.texts.push_back({e.text, {s0 + 2.2f * font, ly}, e.textColor, small, TextAlign::Left});
+        } else {
+            s1 = pl.g.plot.x1 - 0.5f * font - col * pl.legendColumnW;
+            s0 = s1 - 1.8f * font;
+            o.texts.push_back({e.text, {s1 - 2.2f * font, ly}, e.textColor, small, TextAlign::Right});
+        }
+        if (e.dashedSample)
+            addDashedSample(o, s0, s1, ly, e.sampleColor, e.sampleWidth, pl.pxScale);
+        else
+            o.lines.push_back({{glm::vec3(s0, ly, 0), glm::vec3(s1, ly, 0)}, e.sampleColor, e.sampleWidth});
     }
-    if (!pl.anyClosedForm) return;
-    o.texts.push_back(
-        {"SLERP's: h itself", {lx0 + 2.2f * font, ly}, pl.pal.dimText, pl.small, TextAlign::Left});
-    addDashedSample(o, lx0, lx0 + 1.8f * font, ly, pl.pal.legendLine, 1.3f * pl.pxScale,
-                    pl.pxScale);
-}
-
-// The speed plot's legend, top-right inside the plot: the methods, the reference, the closed
-// form.
-void addSpeedLegend(Overlay2D& o, const Plot& pl) {
-    const float font = pl.font, lx1 = pl.g.plot.x1 - 0.5f * font;
-    float ly = pl.g.plot.y0 + 0.9f * font;
-    for (Method m : pl.shown) {
-        o.texts.push_back({curveLabel(pl.s, m),
-                           {lx1 - 2.2f * font, ly},
-                           pl.pal.text,
-                           pl.small,
-                           TextAlign::Right});
-        o.lines.push_back({{glm::vec3(lx1 - 1.8f * font, ly, 0), glm::vec3(lx1, ly, 0)},
-                           curveColor(pl.s, m),
-                           2.5f * pl.pxScale});
-        ly += 1.25f * font;
-    }
-    if (pl.reference) {
-        o.texts.push_back({pl.referenceName,
-                           {lx1 - 2.2f * font, ly},
-                           pl.pal.dimText,
-                           pl.small,
-                           TextAlign::Right});
-        addDashedSample(o, lx1 - 1.8f * font, lx1, ly,
-                        towardsWhite(methodColor(Method::Slerp, pl.s.theme), 0.25f),
-                        1.5f * pl.pxScale, pl.pxScale);
-        ly += 1.25f * font;
-    }
-    if (!pl.anyClosedForm) return;
-    o.texts.push_back(
-        {"closed form", {lx1 - 2.2f * font, ly}, pl.pal.dimText, pl.small, TextAlign::Right});
-    addDashedSample(o, lx1 - 1.8f * font, lx1, ly, pl.pal.legendLine, 1.3f * pl.pxScale,
-                    pl.pxScale);
 }
 
 // One plot in `panel`: omega against h, or (progressPlot, two keys) the progress. g receives its
@@ -573,7 +599,9 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
     pl.yScale = pl.progress ? 1.0 : unit.perRad;
     g.yUnit = pl.progress ? "share of the whole angle" : unit.name;
     pl.shown = shownMethods(s);
-    g.yMax = plotTop(pl, buildPlotCurves(pl, h0, h1));
+    const double maxValue = buildPlotCurves(pl, h0, h1);
+    legendFit(pl);
+    g.yMax = plotTop(pl, maxValue);
 
     Overlay2D& o = f.overlay;
     addPanelFills(o, g.panel, pl.pal.graphPanel, g.plot, pl.pal.graphBox);
@@ -583,10 +611,7 @@ void addGraph(FrameData& f, const SceneState& s, const RectPx& panel, bool progr
     addGraphTitle(o, pl);
     addPlotCurves(o, pl);
     addPlotCursor(o, pl);
-    if (pl.progress)
-        addProgressLegend(o, pl);
-    else
-        addSpeedLegend(o, pl);
+    addLegend(o, pl);
 }
 
 // The strip's cells in its band (addStrip): side by side (strip 1) one row, a column per shown
@@ -788,17 +813,25 @@ void addComponentRows(Overlay2D& o, const ComponentsPlot& c) {
 }
 
 // The title, and the methods' names in their colours right-aligned in the title row (the graph,
-// which has the legend, may be hidden).
+// which has the legend, may be hidden): shrunk to the room the title leaves them, and left out
+// where that would make them smaller than half the title's size, so they never cover it.
 void addComponentsTitle(Overlay2D& o, const ComponentsPlot& c) {
     const RectPx& panel = c.g.panel;
     const float y = panel.y0 + 0.95f * c.font;
-    o.texts.push_back(
-        {"components of q(h)", {panel.x0 + 0.7f * c.font, y}, c.pal.text, c.font, TextAlign::Left});
+    const char* title = "components of q(h)";
+    const float titleX = panel.x0 + 0.7f * c.font;
+    o.texts.push_back({title, {titleX, y}, c.pal.text, c.font, TextAlign::Left});
+    const float room = c.g.plot.x1 - (titleX + estimatedTextWidthPx(title, c.font) + c.font);
+    // At 1 px: each name (0.62 em a character: its capitals) and an em after it.
+    float names = 0.0f;
+    for (Method m : c.shown) names += 0.62f * float(curveLabel(c.s, m).size()) + 1.0f;
+    const float small = std::min(c.small, room / std::max(names, 1.0f));
+    if (!(small >= 0.5f * c.font)) return;
     float lx = c.g.plot.x1;
     for (size_t k = c.shown.size(); k-- > 0;) {
         const std::string name = curveLabel(c.s, c.shown[k]);
-        o.texts.push_back({name, {lx, y}, curveColor(c.s, c.shown[k]), c.small, TextAlign::Right});
-        lx -= (0.62f * float(name.size()) + 1.0f) * c.small;
+        o.texts.push_back({name, {lx, y}, curveColor(c.s, c.shown[k]), small, TextAlign::Right});
+        lx -= (0.62f * float(name.size()) + 1.0f) * small;
     }
 }
 
@@ -952,6 +985,21 @@ void addSlideBand(FrameData& f, const SceneState& s, const FrameLayout& lay) {
     }
 }
 
+// The band of numbers (FrameLayout::numbers): the labels in the text's colour, each method's
+// values in its colour, the dots dim, on the panels' backing.
+void addNumbersBand(FrameData& f, const SceneState& s, const FrameLayout& lay) {
+    if (lay.numbers.empty()) return;
+    const ThemePalette& pal = themePalette(s.theme);
+    f.overlay.rects.push_back({lay.numbers, pal.panelBg});
+    for (const BandText& t : lay.numbersText) {
+        const glm::vec4 color = t.piece.method                         ? curveColor(s, *t.piece.method)
+                                : t.piece.kind == BandPiece::Separator ? pal.dimText
+                                : t.piece.kind == BandPiece::Label     ? pal.keyLabel
+                                                                       : pal.text;
+        f.overlay.texts.push_back({t.piece.text, t.pos, color, lay.numbersPx, TextAlign::Left});
+    }
+}
+
 // The graph in its panel: omega or the progress; for GraphMode::Both (two keys) omega on the
 // left and the progress beside it, the two readings of the same motion.
 void addGraphs(FrameData& f, const SceneState& s, const FrameLayout& lay) {
@@ -975,7 +1023,9 @@ Quatd displayedOrientation(const SceneState& s) {
 
 std::vector<Polyline> dashed(const Polyline& line, float dashPx, float gapPx) {
     const size_t n = line.points.size();
-    if (n < 2 || !(dashPx > 0.0f) || !(gapPx >= 0.0f) || dashPx + gapPx < 0.5f) return {line};
+    // Any unit: pixels for the overlay, world units for the S^3 view's diameters (0.05 long).
+    // kMaxDashes bounds the count whatever the lengths.
+    if (n < 2 || !(dashPx > 0.0f) || !(gapPx >= 0.0f)) return {line};
     constexpr float kMaxDashes =
         4096.0f; // a line far off screen is drawn solid, not in 10^9 dashes
     // Arc length at each vertex; dash k covers [k period, k period + dashPx].
@@ -1019,6 +1069,7 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
     addStrip(f, s, lay);
     addS3View(f, s, lay);
     addSlideBand(f, s, lay);
+    addNumbersBand(f, s, lay);
     addGraphs(f, s, lay);
     addComponents(f, s, lay.components, f.components);
     return f;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <glm/geometric.hpp>
 #include <cmath>
+#include <string_view>
 
 namespace slerpviz {
 
@@ -97,6 +98,40 @@ float estimatedTextWidthPx(const std::string& text, float px) {
     return 0.55f * px * float(codepoints(text));
 }
 
+float bandTextWidthPx(const std::string& text, float px) {
+    // DejaVu Sans's advances in its pixel size (stb_truetype's scale for the ascent - descent),
+    // a little over: a piece's box must hold its ink.
+    float em = 0.0f;
+    for (size_t i = 0; i < text.size();) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        if (c < 0x80) {
+            em += c == ' ' || c == '.' || c == ',' || c == ':' || c == ';' || c == '\'' ? 0.28f
+                  : std::string_view("()[]|/-").find(char(c)) != std::string_view::npos ? 0.34f
+                  : c >= '0' && c <= '9'                               ? 0.56f
+                  : c == 'M'                                           ? 0.75f
+                  : c == 'W'                                           ? 0.86f
+                  : c >= 'A' && c <= 'Z'                               ? 0.66f
+                  : c == 'm'                                           ? 0.84f
+                  : c == 'w'                                           ? 0.70f
+                  : c == 'i' || c == 'j' || c == 'l'                   ? 0.25f
+                  : c == 'f' || c == 't' || c == 'r'                   ? 0.36f
+                  : c == 'c' || c == 's' || c == 'z'                   ? 0.48f
+                  : c >= 'a' && c <= 'z'                               ? 0.55f
+                                                                       : 0.73f;
+            ++i;
+            continue;
+        }
+        const size_t len = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : 2;
+        const std::string_view cp(text.data() + i, std::min(len, text.size() - i));
+        em += cp == "\xC2\xB7"                        ? 0.28f  // middle dot
+              : cp == "\xC2\xB0" || cp == "\xC2\xB3" ? 0.44f  // degree, superscript 3
+              : len == 2                              ? 0.73f  // Greek: omega 0.72, Omega 0.66
+                                                      : 0.84f; // signs: minus, not equal, infinity
+        i += len;
+    }
+    return em * px;
+}
+
 float fittedTextPx(float px, const std::string& text, float widthPx) {
     const float atOnePx = estimatedTextWidthPx(text, 1.0f);
     return std::min(px, std::max(widthPx, 0.0f) / std::max(atOnePx, 0.55f * 12.0f));
@@ -136,6 +171,111 @@ int stripRows(const SceneState& s) {
     if (s.strip == 1) return 1;
     return std::clamp(int(shownMethods(s).size()), 1, kMaxStripRows);
 }
+
+namespace {
+
+// The band's rows at px across [x0, x1], flowing: a readout goes on the line before it when all
+// of it fits there (two ems after it), else it starts a line; its label always goes with its
+// first value, and a later value that would pass x1 starts a line of its own, indented by an
+// em, without the dot before it. Returns the lines used; the pieces' y is the line's index until
+// bandLayout places them.
+int placeBandRows(const std::vector<BandRow>& rows, float px, float x0, float x1,
+                  std::vector<BandText>& out) {
+    out.clear();
+    const float gap = 0.3f * px, readoutGap = 2.0f * px;
+    int line = 0;
+    float x = x0;
+    bool lineEmpty = true;
+    auto width = [&](const std::vector<const BandPiece*>& pieces, bool withSeparator) {
+        float w = 0.0f;
+        for (const BandPiece* p : pieces)
+            if (withSeparator || p->kind != BandPiece::Separator) w += bandTextWidthPx(p->text, px) + gap;
+        return w - gap;
+    };
+    for (const BandRow& row : rows) {
+        // Units that never break: the label with the first value, then each (dot, value).
+        std::vector<std::vector<const BandPiece*>> units{{}};
+        std::vector<const BandPiece*> all;
+        for (const BandPiece& p : row) {
+            if (p.kind == BandPiece::Separator && !units.back().empty() &&
+                units.back().back()->kind == BandPiece::Value)
+                units.emplace_back();
+            units.back().push_back(&p);
+            all.push_back(&p);
+        }
+        if (!lineEmpty && x + readoutGap + width(all, true) > x1) {
+            ++line;
+            x = x0;
+            lineEmpty = true;
+        }
+        for (size_t u = 0; u < units.size(); ++u) {
+            const float lead = lineEmpty ? 0.0f : u == 0 ? readoutGap : gap;
+            bool separator = u > 0 && !lineEmpty;
+            if (!lineEmpty && x + lead + width(units[u], separator) > x1) {
+                ++line;
+                x = u == 0 ? x0 : x0 + px;
+                lineEmpty = true;
+                separator = false;
+            } else {
+                x += lead;
+            }
+            for (const BandPiece* p : units[u]) {
+                if (p->kind == BandPiece::Separator && !separator) continue;
+                const float w = bandTextWidthPx(p->text, px);
+                out.push_back({*p, {x, float(line)}, {x, 0, x + w, 0}});
+                x += w + gap;
+            }
+            x -= gap;
+            lineEmpty = false;
+        }
+    }
+    return lineEmpty ? line : line + 1;
+}
+
+// The band of numbers below `top`: its rows at kBandPx times the text scale, smaller only where
+// they would take more than kMaxBandShare of the height or a piece would not fit the width.
+// Returns the band's bottom.
+float bandLayout(const SceneState& s, FrameLayout& l, float top, float m) {
+    const std::vector<BandRow> rows = bandRows(s);
+    if (rows.empty()) return top;
+    const float w = float(l.width), h = float(l.height);
+    const float x0 = 2.0f * m, x1 = w - 2.0f * m;
+    // The widest unit that never breaks fits the width at px: a label with its first value, or a
+    // later value on a wrapped line (indented by an em); at 1 px.
+    float widest = 0.0f;
+    for (const BandRow& row : rows) {
+        float first = 0.0f;
+        bool firstValue = true;
+        for (const BandPiece& p : row) {
+            if (p.kind == BandPiece::Separator) continue;
+            const float pw = bandTextWidthPx(p.text, 1.0f);
+            if (firstValue) first += pw + (p.kind == BandPiece::Value ? 0.0f : 0.3f);
+            widest = std::max(widest, firstValue ? first : pw + 1.0f);
+            if (p.kind == BandPiece::Value) firstValue = false;
+        }
+    }
+    // 160 px at most: the renderer bakes a font size into one atlas of up to 4096 px a side.
+    float px = std::min({kBandPx * l.textScale, (x1 - x0) / widest, 160.0f});
+    const float lineH = 1.25f;
+    int lines = placeBandRows(rows, px, x0, x1, l.numbersText);
+    for (int i = 0; i < 20 && lineH * px * float(lines) + m > kMaxBandShare * h; ++i)
+        lines = placeBandRows(rows, px *= 0.92f, x0, x1, l.numbersText);
+    l.numbersPx = px;
+    const float y0 = top + 0.5f * m;
+    for (BandText& t : l.numbersText) {
+        const float mid = y0 + (t.pos.y + 0.5f) * lineH * px;
+        t.pos.y = mid;
+        // The ink of a line: the renderer puts the baseline 0.36 of the size below the middle;
+        // DejaVu's tallest glyphs reach 0.76 above it, its descenders 0.24 below.
+        t.box.y0 = mid - 0.5f * px;
+        t.box.y1 = mid + 0.6f * px;
+    }
+    const float bottom = y0 + lineH * px * float(lines) + 0.5f * m;
+    l.numbers = {0.0f, top, w, bottom};
+    return bottom;
+}
+
+} // namespace
 
 FrameLayout frameLayout(const SceneState& s, int width, int height) {
     FrameLayout l;
@@ -188,6 +328,7 @@ FrameLayout frameLayout(const SceneState& s, int width, int height) {
                        cap);
         l.slide = {0.0f, 0.0f, w, top};
     }
+    top = bandLayout(s, l, top, m);
 
     const float graphTop = top + (landscape ? 0.5f : 0.64f) * (h - top);
     // The plots' place: the angular-velocity graph and the component curves share it, stacked in

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "camera.hpp"
+#include "scene/number_band.hpp"
 #include "scene/scene.hpp"
 
 #include <glm/vec2.hpp>
@@ -57,6 +58,14 @@ struct RectPx {
     bool operator==(const RectPx&) const = default;
 };
 
+// One piece of the band of numbers as laid out: its text, where it goes (x its left edge, y the
+// middle of its line, as TextItem's), the box its estimated width fills, and what colours it.
+struct BandText {
+    BandPiece piece;
+    glm::vec2 pos{0.0f};
+    RectPx box;
+};
+
 struct FrameLayout {
     int width = 1, height = 1;
     float pxScale = 1.0f;    // height / 720, at least 0.42: line widths and markers
@@ -74,6 +83,12 @@ struct FrameLayout {
     // The caption's lines as drawn: its own, each wrapped at blanks where it would not fit the
     // band at kMinCaptionPx (a caption is never drawn smaller, nor cut).
     std::vector<std::string> slideCaption;
+    // The band of numbers (SceneState::band, number_band.hpp) across the window under the slide's
+    // band (empty: none): its font, sized by the window's height (kBandPx), and its pieces, each
+    // inside it. The panels, the graph and the scene's room start below it.
+    RectPx numbers;
+    float numbersPx = 0;
+    std::vector<BandText> numbersText;
     glm::vec2 sceneCenterPx{0.0f};
     float sceneZoom = 1.0f;  // the lens zoom that frames sceneRadius() at the default distance
     // The S^3 view's room (empty: hidden): beside the scene's (the room split in two along its
@@ -106,6 +121,17 @@ std::vector<std::string> wrappedLines(const std::string& text, float px, float w
 // but never below this: 14 px at 720 px is read from the back of a lecture room on a projector
 // (the panels' own text is 16 px). A line too long for the width there wraps onto more lines.
 inline constexpr float kMinCaptionPx = 14.0f;
+
+// The band of numbers' font at textScale 1 (720 px): 24 px, whose capitals (0.626 of the pixel
+// size in DejaVu Sans) are 15 px, so that at UI scale 2 they are 1/25 of the window's height and
+// more (45 px at 1080, 32 px at 768): what a student 15 m from a projector reads. Shrunk only
+// where the rows would take more than kMaxBandShare of the height, or a piece the width.
+inline constexpr float kBandPx = 24.0f;
+inline constexpr float kMaxBandShare = 0.4f;
+// The width of a band's text at px, by DejaVu Sans's advances (digits 0.55 of the pixel size,
+// capitals up to 0.65, M and W 0.85, blanks and dots 0.28): never under what is drawn, so a
+// piece's box holds its ink.
+float bandTextWidthPx(const std::string& text, float px);
 
 // The caption's lines (split at '\n'; none when empty).
 std::vector<std::string> slideCaptionLines(const SlideText& t);

@@ -159,9 +159,30 @@ bool labelsTouch(const TextItem& a, const TextItem& b) {
            std::abs(a.pos.y - b.pos.y) < 0.5f * (a.sizePx + b.sizePx) + gap;
 }
 
+// Key labels kept off each other ("-q" beside "p" read "-qp"): one that would touch a label
+// placed before it moves away from that one's centre (down where they coincide) a fifth of its
+// size at a time, at most 40 times, and stays inside the room.
+void separateKeyLabels(std::vector<TextItem>& labels, const RectPx& room) {
+    for (size_t i = 1; i < labels.size(); ++i) {
+        TextItem& t = labels[i];
+        const float halfW = 0.5f * estimatedTextWidthPx(t.text, t.sizePx);
+        for (int step = 0; step < 40; ++step) {
+            const auto hit = std::find_if(labels.begin(), labels.begin() + long(i),
+                                          [&](const TextItem& k) { return labelsTouch(t, k); });
+            if (hit == labels.begin() + long(i)) break;
+            glm::vec2 away = t.pos - hit->pos;
+            if (glm::length(away) < 1e-3f) away = {0.0f, 1.0f};
+            t.pos += glm::normalize(away) * (0.2f * t.sizePx);
+            t.pos.x = std::clamp(t.pos.x, std::min(room.x0 + halfW, room.x1), std::max(room.x1 - halfW, room.x0));
+            t.pos.y = std::clamp(t.pos.y, std::min(room.y0 + 0.5f * t.sizePx, room.y1), std::max(room.y1 - 0.5f * t.sizePx, room.y0));
+        }
+    }
+}
+
 // The labels, the basis's first (as before the keys were labelled over them); a basis label
 // that would touch a key's is left out, its dim dot stays.
 void addS3Labels(S3Build& b) {
+    separateKeyLabels(b.keyLabels, b.lay.s3);
     for (const TextItem& t : b.basisLabels)
         if (std::none_of(b.keyLabels.begin(), b.keyLabels.end(),
                          [&](const TextItem& k) { return labelsTouch(t, k); }))

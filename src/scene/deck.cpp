@@ -1,6 +1,7 @@
 // Reading a lesson deck (with the scene file's strict readers, scene_io_json.hpp) and walking it.
 #include "deck.hpp"
 
+#include "number_band.hpp"
 #include "scene_io_json.hpp"
 
 #include "io/files.hpp"
@@ -21,7 +22,7 @@ using namespace strict;
 
 namespace {
 
-constexpr const char* kStageFields = "show, methods, tab, homework_answer, caption, play";
+constexpr const char* kStageFields = "show, methods, tab, homework_answer, caption, play, numbers";
 
 // A list of view names (viewNames(), panels too): a ViewSet with those views on and the others off.
 ViewSet viewList(const json& j, const std::string& where) {
@@ -65,6 +66,25 @@ std::string caption(const json& j, const std::string& where) {
     return s;
 }
 
+// A band's readout names (number_band.hpp's table), checked against the step's scene: a readout
+// about p and q needs two keys.
+std::vector<Readout> numbers(const json& j, const std::string& where, const SceneState& scene) {
+    if (!j.is_array())
+        fail(where, "expected an array of readout names (" + readoutNameList() + ")");
+    std::vector<Readout> out;
+    for (size_t i = 0; i < j.size(); ++i) {
+        const std::string at = where + "[" + std::to_string(i) + "]";
+        const std::string name = string(j[i], at);
+        const std::optional<Readout> r = readoutNamed(name);
+        if (!r) fail(at, "unknown readout " + jsonString(name) + " (" + readoutNameList() + ")");
+        if (readoutInfo(*r).twoKeys && !scene.isTwoKey())
+            fail(at, jsonString(name) + " is about two keys p and q; this step's scene has " +
+                         std::to_string(scene.sequence.keys.size()) + " keys");
+        out.push_back(*r);
+    }
+    return out;
+}
+
 ReadoutsTab tab(const json& j, const std::string& where) {
     return choice<ReadoutsTab>(j, where,
                                {{readoutsTabName(ReadoutsTab::Live), ReadoutsTab::Live},
@@ -72,7 +92,7 @@ ReadoutsTab tab(const json& j, const std::string& where) {
                                 {readoutsTabName(ReadoutsTab::Homework), ReadoutsTab::Homework}});
 }
 
-RevealStage readStage(const json& j, const std::string& where) {
+RevealStage readStage(const json& j, const std::string& where, const SceneState& scene) {
     const json& o = object(j, where);
     if (o.empty())
         fail(where,
@@ -80,7 +100,7 @@ RevealStage readStage(const json& j, const std::string& where) {
     for (auto it = o.begin(); it != o.end(); ++it) {
         const std::string& k = it.key();
         if (k != "show" && k != "methods" && k != "tab" && k != "homework_answer" &&
-            k != "caption" && k != "play")
+            k != "caption" && k != "play" && k != "numbers")
             fail(where + "." + clipped(k),
                  std::string("unknown reveal field (") + kStageFields + ")");
     }
@@ -101,6 +121,7 @@ RevealStage readStage(const json& j, const std::string& where) {
         r.homeworkAnswer = boolean(o["homework_answer"], where + ".homework_answer");
     if (o.contains("caption")) r.caption = caption(o["caption"], where + ".caption");
     if (o.contains("play")) r.play = play(o["play"], where + ".play");
+    if (o.contains("numbers")) r.numbers = numbers(o["numbers"], where + ".numbers", scene);
     return r;
 }
 
@@ -177,7 +198,7 @@ SceneState stepScene(const json& j, DeckReading& reading, std::string& scenePath
 DeckStep readStep(const json& o, DeckReading& reading) {
     rejectUnknown(o,
                   {"title", "section", "caption", "scene", "show", "play", "tab", "homework_answer",
-                   "reveal"},
+                   "numbers", "reveal"},
                   "");
     DeckStep s;
     if (o.contains("section")) s.section = oneLine(o["section"], "section");
@@ -195,12 +216,15 @@ DeckStep readStep(const json& o, DeckReading& reading) {
     if (o.contains("tab")) s.tab = tab(o["tab"], "tab");
     if (o.contains("homework_answer"))
         s.homeworkAnswer = boolean(o["homework_answer"], "homework_answer");
+    // The step's band; a stage's "numbers" replaces it. Not from the scene file: a band is a slide's.
+    s.scene.band.clear();
+    if (o.contains("numbers")) s.scene.band = numbers(o["numbers"], "numbers", s.scene);
     if (o.contains("reveal")) {
         const json& r = o["reveal"];
         if (!r.is_array())
             fail("reveal", std::string("expected an array of stages, got ") + r.type_name());
         for (size_t i = 0; i < r.size(); ++i)
-            s.reveal.push_back(readStage(r[i], "reveal[" + std::to_string(i) + "]"));
+            s.reveal.push_back(readStage(r[i], "reveal[" + std::to_string(i) + "]", s.scene));
     }
     return s;
 }
@@ -331,6 +355,7 @@ void applyStage(const RevealStage& r, DeckView& v) {
     if (r.tab) v.tab = *r.tab;
     if (r.homeworkAnswer) v.homeworkAnswer = *r.homeworkAnswer;
     if (r.caption) v.caption = *r.caption;
+    if (r.numbers) v.scene.band = *r.numbers;
     applyPlay(r.play, v.scene);
 }
 

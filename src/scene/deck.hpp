@@ -46,13 +46,15 @@ struct RevealStage {
     std::optional<bool> homeworkAnswer;
     std::optional<std::string> caption; // replaces the caption
     PlayChange play;
+    std::optional<std::vector<Readout>> numbers; // replaces the band of numbers (number_band.hpp)
 };
 
 struct DeckStep {
     std::string title;   // one line
     std::string section; // the lecture part it belongs to ("Motivation"); may be empty
     std::string caption; // at most kMaxCaptionLines lines; may be empty
-    // The step's scene with the step's own "show" and "play" applied: what stage 0 shows.
+    // The step's scene with the step's own "show", "play" and "numbers" (scene.band) applied:
+    // what stage 0 shows.
     SceneState scene;
     std::string scenePath; // the scene file as resolved against the deck's folder; empty: inline
     ReadoutsTab tab = ReadoutsTab::Live;

@@ -152,21 +152,26 @@ std::optional<ViewSet> viewsFromNames(const std::vector<std::string>& names, con
     return v;
 }
 
-std::optional<ViewSet> viewsFromList(const std::string& commaList, const ViewSet& base, std::string& error) {
+std::vector<std::string> commaSeparated(const std::string& commaList) {
     std::vector<std::string> names;
     for (size_t a = 0; a <= commaList.size();) {
         const size_t b = std::min(commaList.find(',', a), commaList.size());
         std::string name = commaList.substr(a, b - a);
         const size_t first = name.find_first_not_of(" \t"), last = name.find_last_not_of(" \t");
-        name = first == std::string::npos ? "" : name.substr(first, last - first + 1);
+        names.push_back(first == std::string::npos ? "" : name.substr(first, last - first + 1));
+        a = b + 1;
+    }
+    return names;
+}
+
+std::optional<ViewSet> viewsFromList(const std::string& commaList, const ViewSet& base, std::string& error) {
+    const std::vector<std::string> names = commaSeparated(commaList);
+    for (const std::string& name : names)
         if (name.empty()) {
             error = "empty view name in " + quotedValue(commaList) + " (expected a comma-separated list of " +
                     viewNameList(false) + ")";
             return std::nullopt;
         }
-        names.push_back(name);
-        a = b + 1;
-    }
     return viewsFromNames(names, base, error);
 }
 

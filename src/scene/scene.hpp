@@ -67,6 +67,9 @@ std::vector<std::string> shownViewNames(const ViewSet& v);
 // `base`. An unknown or empty list gives nullopt and says why in error.
 std::optional<ViewSet> viewsFromNames(const std::vector<std::string>& names, const ViewSet& base,
                                       std::string& error);
+// "a, b,c" -> {"a", "b", "c"}: split at commas, blanks about each name trimmed (an empty name
+// stays, for the caller to refuse).
+std::vector<std::string> commaSeparated(const std::string& commaList);
 std::optional<ViewSet> viewsFromList(const std::string& commaList, const ViewSet& base, std::string& error);
 
 // The S^3 view's own state: the rotation of R^4 a drag applies before projecting (identity: the
@@ -85,6 +88,13 @@ struct SlideText {
     std::string caption; // up to two lines, '\n' between them
     bool large = false;  // the unattended mode (--auto): the title big, for across a room
     bool operator==(const SlideText&) const = default;
+};
+
+// A number the presenter's band of numbers can show (number_band.hpp holds the table: each one's
+// name in decks and flags, its symbol and how it is computed and printed).
+enum class Readout {
+    H, CosArc, Arc, Theta, Weights, Speed, SpeedRatio, Kappa, Norm, Symmetry, NormError, Form5,
+    Form5Kappa, Arcs
 };
 
 struct SceneState {
@@ -122,6 +132,9 @@ struct SceneState {
     std::string modelPath;     // empty: the default model in assets/
     int selectedKey = 0;       // key edited in the panels (UI only, not saved)
     SlideText slide;           // a lesson step's title band (not saved)
+    // The band of numbers drawn large across the picture (number_band.hpp), in this order; empty:
+    // none. A deck step names its own; --numbers and N show them outside a deck (not saved).
+    std::vector<Readout> band;
 
     const Quatd& p() const { return sequence.keys.front().q; }
     const Quatd& q() const { return sequence.keys.back().q; }

@@ -296,6 +296,11 @@ void classroomSection(SceneState& s, UiState& ui) {
         if (ImGui::Button("reset the 4D turn")) s.s3View.rotation = {};
         noteRect(ui, "reset s3");
     }
+    bool band = !s.band.empty();
+    if (ImGui::Checkbox("numbers band (N)", &band)) toggleBand(s);
+    noteRect(ui, "numbers band");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The shown methods' numbers drawn large across the window, for the back row.");
     ImGui::Checkbox("teacher: show answers", &ui.teacherMode);
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
     ImGui::SliderInt("object strip", &s.strip, 0, kMaxStrip);

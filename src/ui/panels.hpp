@@ -39,6 +39,7 @@ enum ShortcutKey : int {
     kKeyB = 66,      // black-out: the screen blank, a second press returns
     kKeyC = 67,      // the component curves on / off
     kKeyH = 72,      // hide/show panels
+    kKeyN = 78,      // the band of numbers on or off (number_band.hpp)
     kKeyP = 80,      // play / pause (also in a deck, where space goes on)
     kKeyQ = 81,      // the S^3 (quaternion) view on / off; with Ctrl: quit
     kKeyR = 82,      // reset the view

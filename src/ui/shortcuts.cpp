@@ -3,6 +3,7 @@
 // the window acts on (ui.request*): no GLFW, so the UI tests press keys with KeyPress values.
 #include "ui_common.hpp"
 
+#include "scene/number_band.hpp"
 #include "scene/presets.hpp"
 
 #include <imgui.h>
@@ -98,6 +99,7 @@ bool windowShortcut(SceneState& s, UiState& ui, const KeyPress& k) {
         if (k.key == kKeyEnd) s.h = s.isTwoKey() ? 1.0 : s.tMax();
         return true;
     case kKeyH: togglePanels(s, ui); return true;
+    case kKeyN: toggleBand(s); return true;
     case kKeyR: ui.requestResetView = true; return true;
     case kKeyS: ui.requestScreenshot = true; return true;
     case kKeySpace:
@@ -157,6 +159,13 @@ bool clickerKey(const UiState& ui, const KeyPress& k) {
 }
 
 } // namespace
+
+void toggleBand(SceneState& s) {
+    if (s.band.empty())
+        s.band = defaultBand(s);
+    else
+        s.band.clear();
+}
 
 void togglePanels(SceneState& s, UiState& ui) {
     if (!ui.deckActive) {

@@ -52,6 +52,9 @@ void handleShortcuts(SceneState& s, UiState& ui);
 // H, and the classroom's "hide panels" button: in a deck, the step's hidden panels brought out
 // (or its shown ones put away) and back; else all panels hidden or shown.
 void togglePanels(SceneState& s, UiState& ui);
+// N and the View section's box: the band of numbers (number_band.hpp) on, the shown methods'
+// (defaultBand), or off.
+void toggleBand(SceneState& s);
 
 // ui_common.cpp: the status line (also printed), and where the last item was drawn
 // (UiState::widgetRects).

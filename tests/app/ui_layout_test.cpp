@@ -215,21 +215,29 @@ TEST(FrameLayout, TheS3ViewSharesTheRoomAcrossItsLongerSide) {
 // labels at scale 2 are twice their size at scale 1, and at 1080p 1.5 times their size at 720p;
 // the panels' font (as built) likewise, as long as the panels fit.
 TEST(FrameLayout, TextFollowsTheUiScaleRelativeToTheWindow) {
+    // The legend's rows are the exception: at scale 2 in a 720 px window they would take more
+    // than the half of the plot kept above the curves, so they shrink to it (legendFit) rather
+    // than cover a curve.
+    const std::vector<std::string> legend{"SLERP", "NLERP", "closed form"};
     auto textSizes = [](double scale, Size z) {
         SceneState s;
         s.uiScale = scale;
-        std::vector<float> sizes;
-        for (const TextItem& t : buildFrame(s, z.w, z.h).overlay.texts) sizes.push_back(t.sizePx);
+        std::vector<std::pair<std::string, float>> sizes;
+        for (const TextItem& t : buildFrame(s, z.w, z.h).overlay.texts) sizes.push_back({t.text, t.sizePx});
         return sizes;
     };
-    const std::vector<float> one = textSizes(1.0, {1280, 720}), two = textSizes(2.0, {1280, 720});
-    const std::vector<float> big = textSizes(1.0, {1920, 1080});
+    const auto one = textSizes(1.0, {1280, 720}), two = textSizes(2.0, {1280, 720});
+    const auto big = textSizes(1.0, {1920, 1080});
     ASSERT_EQ(one.size(), two.size());
     ASSERT_EQ(one.size(), big.size());
     ASSERT_GT(one.size(), 10u); // ticks, titles, the legend, p and q
     for (size_t i = 0; i < one.size(); ++i) {
-        EXPECT_NEAR(two[i], 2.0f * one[i], 1e-3f) << i;
-        EXPECT_NEAR(big[i], 1.5f * one[i], 1e-3f) << i;
+        // (The y axis's numbers may differ: the legend's headroom sets its top.)
+        if (std::find(legend.begin(), legend.end(), one[i].first) != legend.end())
+            EXPECT_LE(two[i].second, 2.0f * one[i].second + 1e-3f) << i;
+        else
+            EXPECT_NEAR(two[i].second, 2.0f * one[i].second, 1e-3f) << i;
+        EXPECT_NEAR(big[i].second, 1.5f * one[i].second, 1e-3f) << i;
     }
     // Past the scale at which the columns would be narrower than their minimum (at 1080p
     // about 1.75) the panels' font stops growing, where the graph's goes on.

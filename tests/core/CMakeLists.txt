@@ -11,6 +11,7 @@ add_executable(slerpviz_core_tests
   sequence_test.cpp
   scene_io_test.cpp
   deck_test.cpp
+  number_band_test.cpp
   presets_test.cpp
   stereographic_test.cpp
   parse_number_test.cpp

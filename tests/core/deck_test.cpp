@@ -188,7 +188,7 @@ TEST(Deck, EachBadDeckGetsItsOwnMessage) {
          },
          65,
          {"step 3 (\"third\"): reveal[0].answer: unknown reveal field (show, methods, tab, "
-          "homework_answer, caption, play)"}},
+          "homework_answer, caption, play, numbers)"}},
         {"empty stage",
          [](json& d) { d["steps"][2]["reveal"][0] = json::object(); },
          65,

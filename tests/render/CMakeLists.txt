@@ -49,6 +49,21 @@ add_executable(program_pipe_tests program_pipe_test.cpp)
 target_link_libraries(program_pipe_tests PRIVATE slerpviz_output GTest::gtest_main slerpviz_warnings)
 gtest_discover_tests(program_pipe_tests PROPERTIES LABELS cli TIMEOUT ${SLERPVIZ_TIMEOUT_60} DISCOVERY_TIMEOUT 30)
 
+# The band of numbers as laid out (no GL): the shipped decks' caption numbers on screen, whole.
+add_executable(band_layout_tests band_layout_test.cpp)
+target_link_libraries(band_layout_tests PRIVATE slerpviz_frame slerpviz_scene GTest::gtest_main slerpviz_warnings)
+target_compile_definitions(band_layout_tests PRIVATE SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(band_layout_tests PROPERTIES LABELS ui TIMEOUT ${SLERPVIZ_TIMEOUT_60} DISCOVERY_TIMEOUT 30)
+
+# The band's capitals and the graph's labels measured in `render`'s image (the built executable).
+add_executable(band_render_tests band_render_test.cpp)
+target_link_libraries(band_render_tests PRIVATE slerpviz_frame slerpviz_scene slerpviz_test_support GTest::gtest_main
+                      PkgConfig::TSTB slerpviz_warnings)
+target_compile_definitions(band_render_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
+  SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(band_render_tests slerpviz)
+gtest_discover_tests(band_render_tests PROPERTIES LABELS gl TIMEOUT ${SLERPVIZ_TIMEOUT_120})
+
 # `render --theme`: light background and dark text (the built executable, a PNG decoded here).
 add_executable(theme_render_tests theme_render_test.cpp)
 target_link_libraries(theme_render_tests PRIVATE slerpviz_test_support GTest::gtest_main PkgConfig::TSTB slerpviz_warnings)
