@@ -1,13 +1,14 @@
 // Finding the data folder from /proc/self/exe (see data_dir.hpp for the order).
 #include "io/data_dir.hpp"
 
+#include "io/files.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
 
-#if !defined(SLERPVIZ_DATA_FROM_EXE) || !defined(SLERPVIZ_TREE_BINARY) ||                          \
-    !defined(SLERPVIZ_TREE_SOURCE)
-#error "the build defines SLERPVIZ_DATA_FROM_EXE, SLERPVIZ_TREE_BINARY and SLERPVIZ_TREE_SOURCE"
+#if !defined(SLERPVIZ_DATA_FROM_EXE)
+#error "the build defines SLERPVIZ_DATA_FROM_EXE"
 #endif
 
 namespace slerpviz {
@@ -35,9 +36,8 @@ const DataDirs& located() {
     static const DataDirs dirs = [] {
         std::error_code ec;
         const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-        return locateDataDirs(ec ? std::string() : exe.string(),
-                              {SLERPVIZ_TREE_BINARY, SLERPVIZ_TREE_SOURCE "/shaders",
-                               SLERPVIZ_TREE_SOURCE "/assets"});
+        const std::string path = ec ? std::string() : exe.string();
+        return locateDataDirs(path, buildTreeOf(path));
     }();
     return dirs;
 }
@@ -56,6 +56,26 @@ DataDirs locateDataDirs(const std::string& exePath, const BuildTree& build) {
     if (fs::is_directory(data / "shaders", ec)) return installed;
     if (isInside(exePath, build.binaryDir)) return {build.shaders, build.assets};
     return installed;
+}
+
+BuildTree buildTreeOf(const std::string& exePath) {
+    if (exePath.empty()) return {};
+    fs::path dir = fs::path(exePath).parent_path();
+    for (int level = 0; level <= kBuildTreeMarkerLevels && !dir.empty(); ++level) {
+        const fs::path marker = dir / kBuildTreeMarker;
+        std::error_code ec;
+        if (fs::is_regular_file(marker, ec)) {
+            // A path and a newline: 4 KiB is PATH_MAX; anything else is not the build's marker.
+            const InputFile f = readInputFile(marker.string(), 4096);
+            std::string source = f.ok ? f.bytes : std::string();
+            if (!source.empty() && source.back() == '\n') source.pop_back();
+            if (source.empty() || source.front() != '/' || source.find('\n') != std::string::npos) return {};
+            return {dir.string(), source + "/shaders", source + "/assets"};
+        }
+        if (dir == dir.root_path()) break;
+        dir = dir.parent_path();
+    }
+    return {};
 }
 
 std::string shaderDir() {

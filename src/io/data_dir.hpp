@@ -30,6 +30,14 @@ struct BuildTree {
 // An installed copy outside the build folder can therefore never reach the source tree.
 DataDirs locateDataDirs(const std::string& exePath, const BuildTree& build);
 
+// The build folder an executable lies in, from the marker file the build writes at its root
+// (kBuildTreeMarker: the source tree's absolute path, one line), looked for in the executable's
+// folder and up to kBuildTreeMarkerLevels folders above it; empty when there is none. So no path
+// of the build machine is compiled into the program (two build folders give the same executable).
+inline constexpr const char* kBuildTreeMarker = "slerpviz-source-tree";
+inline constexpr int kBuildTreeMarkerLevels = 4; // build/tests/<dir>/<exe> is 3 below the root
+BuildTree buildTreeOf(const std::string& exePath);
+
 // locateDataDirs for /proc/self/exe and this build, decided once per process. The environment
 // overrides it: $SLERPVIZ_SHADER_DIR the shader folder, $SLERPVIZ_ASSET_DIR the asset folder.
 std::string shaderDir();

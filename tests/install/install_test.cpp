@@ -132,6 +132,17 @@ TEST_F(InstalledCopy, PutsEachFileWhereGnuInstallDirsSays) {
     EXPECT_GE(commandLines, 5); // window, render, sample, report, help, --version
 }
 
+// No path of the build machine is compiled into the program: an executable that was never
+// installed finds the source tree through its build folder's marker (src/io/data_dir.hpp), so
+// the installed copy holds neither the source nor the build folder's name (it held both).
+TEST_F(InstalledCopy, HoldsNoPathOfTheBuildMachine) {
+    const fs::path program = prefix / "bin/slerpviz";
+    const std::string bytes = readText(program);
+    ASSERT_GT(bytes.size(), 100000u) << program;
+    for (const std::string& path : {std::string(SLERPVIZ_SOURCE_DIR), std::string(SLERPVIZ_BUILD_DIR)})
+        EXPECT_EQ(bytes.find(path), std::string::npos) << path << " is inside " << program;
+}
+
 TEST_F(InstalledCopy, RendersFromTheMovedPrefix) {
     const ProcessResult r = run(exe + " render --size 320x240 --out plain.png");
     ASSERT_EQ(r.exitCode, 0) << r.err;

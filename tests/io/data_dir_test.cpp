@@ -80,6 +80,29 @@ TEST_F(DataDirTest, AnInstalledLayoutWinsEvenInsideTheBuildFolder) {
               (p / "share/slerpviz/shaders").string());
 }
 
+// The build folder is found by its marker, written at its root by the build: from an executable
+// in it or up to kBuildTreeMarkerLevels folders below; never from one further down, nor from a
+// marker that is not one absolute path.
+TEST_F(DataDirTest, TheBuildFolderIsFoundByItsMarkerNotByACompiledInPath) {
+    fs::create_directories(dir / "b/tests/render");
+    fs::create_directories(dir / "b/a/b/c/d/e");
+    put((dir / "b" / kBuildTreeMarker).string(), "/src/tree\n");
+    for (const char* exe : {"b/slerpviz", "b/app/slerpviz", "b/tests/render/render_gl_tests", "b/a/b/c/x"}) {
+        const BuildTree t = buildTreeOf((dir / exe).string());
+        EXPECT_EQ(t.binaryDir, (dir / "b").string()) << exe;
+        EXPECT_EQ(t.shaders, "/src/tree/shaders") << exe;
+        EXPECT_EQ(t.assets, "/src/tree/assets") << exe;
+    }
+    // Five folders below the root: past the levels looked at.
+    EXPECT_EQ(buildTreeOf((dir / "b/a/b/c/d/e/x").string()).binaryDir, "");
+    for (const char* bad : {"", "\n", "relative/path\n", "/two\n/lines\n"}) {
+        put((dir / "b" / kBuildTreeMarker).string(), bad);
+        EXPECT_EQ(buildTreeOf((dir / "b/app/slerpviz").string()).binaryDir, "") << "marker '" << bad << "'";
+    }
+    EXPECT_EQ(buildTreeOf("").binaryDir, "");
+    EXPECT_EQ(buildTreeOf("/slerpviz").binaryDir, "");
+}
+
 // This test executable lives in the build folder: it gets the source tree's folders, which hold
 // the real files; the environment overrides each folder on its own.
 TEST_F(DataDirTest, ThisProcessUsesTheSourceTreeUnlessTheEnvironmentSaysOtherwise) {
