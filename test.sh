@@ -25,6 +25,9 @@ cmake --build --preset "$preset"
 # The web site and its browser driver, for the web tests of step 1 (a build, not a test).
 step "build (web: emscripten, and the browser driver from tests/web/package-lock.json)"
 tests/web/build_site.sh "$PWD" || { rc=$?; [ "$rc" = 77 ] || exit "$rc"; echo "test.sh: the web tests will be skipped"; }
+# The glTF-Validator and three.js for the tools tests (label tools), from tests/gltf_tools/package-lock.json.
+step "install (glTF tools: gltf-validator and three from tests/gltf_tools/package-lock.json)"
+tests/gltf_tools/install.sh "$PWD" || { rc=$?; [ "$rc" = 77 ] || exit "$rc"; echo "test.sh: the glTF tools tests will be skipped"; }
 step "tests ($preset)"
 ctest --preset "$preset" -j2
 

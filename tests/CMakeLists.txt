@@ -1,6 +1,7 @@
 # Tests: GoogleTest under CTest. Labels: core (pure math, always runs), schema (the JSON Schemas,
 # python3), cli, output (the PNG deflater and the frame writer: no GL, built with the renderer),
-# gl (needs a headless context), golden, ui, app (needs Xvfb), hardening, install, web, fuzz.
+# gl (needs a headless context), golden, ui, app (needs Xvfb), hardening, install, web, fuzz,
+# tools (real glTF tools in node: tests/gltf_tools).
 # Every test has at least one label, so that `-L` slices see them all; `ctest -L core` runs the
 # core alone.
 find_package(GTest REQUIRED)
@@ -20,7 +21,7 @@ foreach(_seconds 30 60 120 300 600 900 1800)
   math(EXPR SLERPVIZ_TIMEOUT_${_seconds} "${_seconds} * ${SLERPVIZ_TEST_TIME_SCALE}")
 endforeach()
 
-set(test_dirs support io core motion cli schema)
+set(test_dirs support io core motion cli schema gltf_tools)
 if(SLERPVIZ_WITH_GL)
   list(APPEND test_dirs hardening)
 endif()

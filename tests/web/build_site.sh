@@ -19,11 +19,4 @@ fi
 cd "$src"
 cmake --preset web >/dev/null
 cmake --build --preset web
-node_dir="$src/build/web/node"
-lock="$src/tests/web/package-lock.json"
-if ! cmp -s "$lock" "$node_dir/installed-lock.json" || ! [ -d "$node_dir/node_modules/puppeteer-core" ]; then
-  mkdir -p "$node_dir"
-  cp "$src/tests/web/package.json" "$lock" "$node_dir/"
-  npm ci --prefix "$node_dir" --no-audit --no-fund --silent --prefer-offline
-  cp "$lock" "$node_dir/installed-lock.json"
-fi
+"$src/tests/support/npm_ci.sh" "$src/tests/web" "$src/build/web/node" puppeteer-core
