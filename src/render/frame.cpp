@@ -566,7 +566,9 @@ void addLegend(Overlay2D& o, const Plot& pl) {
             s1 = s0 + 1.8f * font;
             o.texts.push_back({e.text, {s0 + 2.2f * font, ly}, e.textColor, small, TextAlign::Left});
         } else {
-            s1 = pl.g.plot.x1 - 0.5f * font - col * pl.legendColumnW;
+            // The first column leftmost, so that the rows read left to right.
+            const float columns = float((entries.size() + size_t(pl.legendPerColumn) - 1) / size_t(pl.legendPerColumn));
+            s1 = pl.g.plot.x1 - 0.5f * font - (columns - 1.0f - col) * pl.legendColumnW;
             s0 = s1 - 1.8f * font;
             o.texts.push_back({e.text, {s1 - 2.2f * font, ly}, e.textColor, small, TextAlign::Right});
         }

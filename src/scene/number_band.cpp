@@ -96,9 +96,9 @@ BandRow twoKeyRow(Readout r, const SceneState& s, const ReadoutNumbers& n) {
     case Readout::Symmetry: return {label("symmetry residual"), value(printed("%.1e", e.symmetryResidual))};
     case Readout::NormError:
         return {label("max ||Slerp| " MINUS " 1|"), value(printed("%.1e", e.sinFormulaNormError))};
-    case Readout::Form5: return {label("form 5"), value(form5Verdict(e.form5.verdict), Method::Form5)};
+    case Readout::Form5: return {label("form 5"), value(form5Verdict(e.form5.verdict))};
     case Readout::Form5Kappa:
-        return {label(KAPPA " of form 5 at h = " HALF), value(fixed(e.form5CurvatureMid, 2), Method::Form5)};
+        return {label(KAPPA " of form 5 at h = " HALF), value(fixed(e.form5CurvatureMid, 2))};
     case Readout::Arcs: {
         // From p on S^3, sign-sensitive: q as given and -q, the two arcs of the q and -q slide.
         const Quatd q = s.q(), minusQ(-q.w, -q.x, -q.y, -q.z);
