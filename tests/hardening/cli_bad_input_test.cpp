@@ -82,6 +82,7 @@ protected:
         std::ofstream(dir / "ok.bvh") << "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 1 Zrotation\n}\n"
                                          "MOTION\nFrames: 2\nFrame Time: 0.1\n0\n90\n";
         std::ofstream(dir / "precious.bvh") << "precious\n";
+        std::ofstream(dir / "three.json") << sceneWith(R"([{"time": 0, "quat": [1,0,0,0]}, {"time": 1, "quat": [0,0,0,1]}, {"time": 2, "quat": [0,1,0,0]}])");
         std::ofstream(dir / "deck_l.json") << R"({"format": "slerpviz-deck", "version": 1, "steps": [{"title": "one", "scene": "1.png"}]})";
         makeCostInputs(dir, GetParam().name);
     }
@@ -262,6 +263,16 @@ const BadInput kRenderCases[] = {
     {"render_unknown_backend", {"render", "--backend", "vulkan", "--out", "@DIR/a.png"}, 64, "vulkan"},
     {"render_unknown_theme", {"render", "--theme", "purple", "--out", "@DIR/a.png"}, 64, "--theme 'purple': expected dark, light or high-contrast"},
     {"window_unknown_theme", {"--theme", "purple"}, 64, "--theme 'purple': expected dark, light or high-contrast"},
+    // The band of numbers: names from its one table (number_band.hpp), those about p and q only
+    // for two keys, and never with --deck, whose steps name their own.
+    {"render_numbers_unknown", {"render", "--numbers", "omega,kapa", "--out", "@DIR/a.png"}, 64,
+     "--numbers 'omega,kapa': unknown readout \"kapa\" (expected h, cos_Omega, Omega"},
+    {"window_numbers_empty_name", {"--numbers", "omega,"}, 64, "--numbers 'omega,': an empty name"},
+    {"render_numbers_two_keys_on_a_sequence",
+     {"render", "--scene", "@DIR/three.json", "--numbers", "omega,kappa", "--out", "@DIR/a.png"}, 64,
+     "--numbers kappa is about two keys p and q; the scene has 3 keys"},
+    {"render_numbers_with_deck", {"render", "--deck", "@DIR/deck_l.json", "--numbers", "omega", "--out", "@DIR/s_{02}.png"}, 64,
+     "--deck and --numbers do not go together"},
     {"render_missing_out", {"render"}, 64, "--out"},
     {"render_frames_zero", {"render", "--frames", "0", "--out", "@DIR/f_{04}.png"}, 64, "--frames"},
     {"render_h_nan", {"render", "--h", "nan", "--out", "@DIR/a.png"}, 65, "--h"},
