@@ -52,6 +52,16 @@ endif()
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# The pkg-config packages, each looked up once here for every target that uses it (GLOBAL).
+if(SLERPVIZ_WITH_GL OR SLERPVIZ_FUZZ)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)     # libstb-dev: JPEG out, PNG in, TrueType
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui) # libimgui-dev 1.86
+endif()
+if(SLERPVIZ_WITH_GL)
+  pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET GLOBAL libdeflate) # the PNG encoder's checksums
+endif()
+
 add_subdirectory(src/io)
 add_subdirectory(src/core)
 add_subdirectory(src/motion)
@@ -60,8 +70,6 @@ add_subdirectory(src/font)
 
 if(SLERPVIZ_WITH_GL)
   find_package(glfw3 3.3 REQUIRED)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   include(cmake/Glad.cmake)
   set(SLERPVIZ_HAVE_OSMESA OFF) # what src/context and the tests read
   if(NOT SLERPVIZ_WITH_OSMESA STREQUAL "OFF")

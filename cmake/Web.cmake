@@ -67,7 +67,7 @@ add_custom_command(
   VERBATIM)
 add_library(web_libdeflate STATIC ${_deflate_sources})
 target_include_directories(web_libdeflate SYSTEM PUBLIC ${_deflate})
-add_library(PkgConfig::HDEFLATE ALIAS web_libdeflate)
+add_library(PkgConfig::DEFLATE ALIAS web_libdeflate)
 
 # The GL API the renderer calls: WebGL 2 through emscripten's <GLES3/gl3.h>, no loader.
 add_library(slerpviz_gl_api INTERFACE)

@@ -27,7 +27,7 @@ target_compile_definitions(slerpviz_web PRIVATE SLERPVIZ_VERSION="${PROJECT_VERS
 set_source_files_properties(web_main.cpp window_platform_web.cpp PROPERTIES
                             COMPILE_OPTIONS -Wno-dollar-in-identifier-extension)
 target_link_libraries(slerpviz_web PRIVATE slerpviz_ui slerpviz_render slerpviz_scene slerpviz_core
-                      slerpviz_io CLI11::CLI11 PkgConfig::STB PkgConfig::HDEFLATE slerpviz_warnings)
+                      slerpviz_io CLI11::CLI11 PkgConfig::STB PkgConfig::DEFLATE slerpviz_warnings)
 
 # The data, where an installed copy has it (src/io/data_dir.hpp: ../share/slerpviz beside bin/):
 # the shaders, the model, the lessons and decks, and the font (no fontconfig in a page).

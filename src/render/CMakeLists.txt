@@ -7,7 +7,6 @@
 if(NOT EMSCRIPTEN)
   find_package(tinyobjloader REQUIRED)
   find_package(Fontconfig REQUIRED)
-  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 endif()
 
 add_library(slerpviz_frame STATIC

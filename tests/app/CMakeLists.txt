@@ -1,7 +1,6 @@
 # App and UI tests. Label "ui": the panels driven through a backend-less ImGui context (no display,
 # no GL). Label "app": the real window under Xvfb (xvfb-run); on CI (CI=true) a missing xvfb-run is
 # a failure, elsewhere a skip.
-pkg_check_modules(APPTEST_STB REQUIRED IMPORTED_TARGET stb)
 
 add_executable(slerpviz_ui_tests ui_panels_test.cpp ui_keyframes_test.cpp ui_layout_test.cpp ui_presenter_test.cpp
   ui_text_test.cpp ui_clicker_test.cpp)
@@ -22,7 +21,7 @@ gtest_discover_tests(imgui_diff_tests PROPERTIES LABELS ui TIMEOUT ${SLERPVIZ_TI
 pkg_check_modules(APPTEST_X11 REQUIRED IMPORTED_TARGET x11 xtst)
 
 add_executable(slerpviz_app_tests app_window_test.cpp)
-target_link_libraries(slerpviz_app_tests PRIVATE slerpviz_test_support slerpviz_frame slerpviz_scene PkgConfig::APPTEST_STB
+target_link_libraries(slerpviz_app_tests PRIVATE slerpviz_test_support slerpviz_frame slerpviz_scene PkgConfig::STB
                       PkgConfig::APPTEST_X11 GTest::gtest_main slerpviz_warnings)
 target_compile_definitions(slerpviz_app_tests PRIVATE
   SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"

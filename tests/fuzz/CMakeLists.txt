@@ -21,15 +21,12 @@ endforeach()
 
 # The font check, and stb_truetype v1.26 and v1.20 on what it lets through (compiled in: the sanitizers
 # see their reads). Seeds: patches of DejaVu Sans (corpus/font).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(FUZZ_STB REQUIRED IMPORTED_TARGET stb)
-pkg_check_modules(FUZZ_IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_executable(fuzz_font fuzz_font.cpp fuzz_font_stb.cpp fuzz_font_imgui.cpp)
 target_compile_options(fuzz_font PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(fuzz_font PRIVATE -fsanitize=fuzzer,address,undefined)
 # Headers only (the implementations are compiled here); third-party, so SYSTEM.
-get_target_property(_fuzz_stb_inc PkgConfig::FUZZ_STB INTERFACE_INCLUDE_DIRECTORIES)
-get_target_property(_fuzz_imgui_inc PkgConfig::FUZZ_IMGUI INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(_fuzz_stb_inc PkgConfig::STB INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(_fuzz_imgui_inc PkgConfig::IMGUI INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(fuzz_font SYSTEM PRIVATE ${_fuzz_stb_inc} ${_fuzz_imgui_inc})
 target_link_libraries(fuzz_font PRIVATE slerpviz_font_check slerpviz_warnings)
 set(_font_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/font)

@@ -1,10 +1,9 @@
 # The installed copy and the Debian package (label install): `cmake --install` of this build folder
 # into a temporary prefix that is then moved, and `cpack -G DEB` written outside the build folder.
 # Nothing is configured or built again. The window case needs Xvfb: run alone, like the app tests.
-pkg_check_modules(INSTALLTEST_STB REQUIRED IMPORTED_TARGET stb)
 
 add_executable(install_tests install_test.cpp)
-target_link_libraries(install_tests PRIVATE slerpviz_test_support PkgConfig::INSTALLTEST_STB GTest::gtest_main
+target_link_libraries(install_tests PRIVATE slerpviz_test_support PkgConfig::STB GTest::gtest_main
                       slerpviz_warnings)
 target_compile_definitions(install_tests PRIVATE
   SLERPVIZ_CMAKE="${CMAKE_COMMAND}"

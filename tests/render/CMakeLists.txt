@@ -1,13 +1,11 @@
 # GL tests of the renderer and the headless renderer. One context per test process (gl_env.cpp);
 # the GL tests run twice, under EGL and under OSMesa (where it is built in: SLERPVIZ_WITH_OSMESA),
 # so that both paths stay working. On CI (CI=true) a missing context is a failure, not a skip.
-pkg_check_modules(TSTB REQUIRED IMPORTED_TARGET stb)
-pkg_check_modules(TDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 add_executable(render_gl_tests gl_env.cpp damage_test.cpp geometry_test.cpp golden_test.cpp imgui_draw_gl_test.cpp line_mesh_test.cpp raw_readback_test.cpp renderer_test.cpp s3_view_test.cpp small_sizes_test.cpp
                sequence_render_test.cpp)
 target_link_libraries(render_gl_tests PRIVATE slerpviz_headless slerpviz_output slerpviz_render slerpviz_scene GTest::gtest_main
-                      PkgConfig::TSTB PkgConfig::TDEFLATE slerpviz_test_support slerpviz_warnings)
+                      PkgConfig::STB PkgConfig::DEFLATE slerpviz_test_support slerpviz_warnings)
 target_compile_definitions(render_gl_tests PRIVATE
   SLERPVIZ_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
   SLERPVIZ_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden-out"
@@ -25,7 +23,7 @@ foreach(backend ${_backends})
 endforeach()
 
 add_executable(render_cli_tests render_cli_test.cpp render_output_test.cpp)
-target_link_libraries(render_cli_tests PRIVATE slerpviz_test_support slerpviz_core GTest::gtest_main PkgConfig::TSTB
+target_link_libraries(render_cli_tests PRIVATE slerpviz_test_support slerpviz_core GTest::gtest_main PkgConfig::STB
                       slerpviz_warnings)
 target_compile_definitions(render_cli_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
   SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SLERPVIZ_HAVE_OSMESA=$<BOOL:${SLERPVIZ_HAVE_OSMESA}>)
@@ -34,13 +32,13 @@ gtest_discover_tests(render_cli_tests PROPERTIES LABELS gl TIMEOUT ${SLERPVIZ_TI
 
 # The PNG encoder's deflater (no GL): decoded by stb_image's and libdeflate's inflate.
 add_executable(row_deflate_tests row_deflate_test.cpp)
-target_link_libraries(row_deflate_tests PRIVATE slerpviz_output GTest::gtest_main PkgConfig::TSTB PkgConfig::TDEFLATE
+target_link_libraries(row_deflate_tests PRIVATE slerpviz_output GTest::gtest_main PkgConfig::STB PkgConfig::DEFLATE
                       slerpviz_warnings)
 gtest_discover_tests(row_deflate_tests PROPERTIES LABELS output TIMEOUT ${SLERPVIZ_TIMEOUT_120})
 
 # FrameWriter alone (no GL): names, failures, recycled images, partial re-encoding.
 add_executable(frame_writer_tests frame_writer_test.cpp)
-target_link_libraries(frame_writer_tests PRIVATE slerpviz_output GTest::gtest_main PkgConfig::TSTB slerpviz_warnings)
+target_link_libraries(frame_writer_tests PRIVATE slerpviz_output GTest::gtest_main PkgConfig::STB slerpviz_warnings)
 gtest_discover_tests(frame_writer_tests PROPERTIES LABELS output TIMEOUT ${SLERPVIZ_TIMEOUT_60} DISCOVERY_TIMEOUT 30)
 
 # ProgramPipe alone (what render hands ffmpeg its frames through): POSIX programs stand in for
@@ -58,7 +56,7 @@ gtest_discover_tests(band_layout_tests PROPERTIES LABELS ui TIMEOUT ${SLERPVIZ_T
 # The band's capitals and the graph's labels measured in `render`'s image (the built executable).
 add_executable(band_render_tests band_render_test.cpp)
 target_link_libraries(band_render_tests PRIVATE slerpviz_frame slerpviz_scene slerpviz_test_support GTest::gtest_main
-                      PkgConfig::TSTB slerpviz_warnings)
+                      PkgConfig::STB slerpviz_warnings)
 target_compile_definitions(band_render_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
   SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(band_render_tests slerpviz)
@@ -66,7 +64,7 @@ gtest_discover_tests(band_render_tests PROPERTIES LABELS gl TIMEOUT ${SLERPVIZ_T
 
 # `render --theme`: light background and dark text (the built executable, a PNG decoded here).
 add_executable(theme_render_tests theme_render_test.cpp)
-target_link_libraries(theme_render_tests PRIVATE slerpviz_test_support GTest::gtest_main PkgConfig::TSTB slerpviz_warnings)
+target_link_libraries(theme_render_tests PRIVATE slerpviz_test_support GTest::gtest_main PkgConfig::STB slerpviz_warnings)
 target_compile_definitions(theme_render_tests PRIVATE SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"
   SLERPVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(theme_render_tests slerpviz)

@@ -14,8 +14,7 @@ add_custom_target(bench_frames
 # One frame of the renderer and the cost of each layer, no PNG encoding (see bench_render.cpp).
 find_package(benchmark REQUIRED)
 add_executable(bench_render bench_render.cpp)
-pkg_check_modules(BDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
-target_link_libraries(bench_render PRIVATE slerpviz_headless slerpviz_output slerpviz_render benchmark::benchmark PkgConfig::BDEFLATE
+target_link_libraries(bench_render PRIVATE slerpviz_headless slerpviz_output slerpviz_render benchmark::benchmark PkgConfig::DEFLATE
                       slerpviz_warnings)
 
 # The cold screenshot against bench_minimal_egl, CPU and wall time and peak memory, 9 pairs (see
