@@ -943,16 +943,19 @@ void addTraces(FrameData& f, const SceneState& s) {
 // translucent copy of the object at that key's orientation just outside the sphere.
 // Keys whose tips coincide (same traced axis, e.g. a turn about that axis) share one label
 // ("1, 3") and their ghosts stack outwards, so that every key stays visible.
-void addKeyTips(FrameData& f, const SceneState& s, const ThemePalette& pal) {
+void addKeyTips(FrameData& f, const SceneState& s, const ThemePalette& pal, const RectPx& room) {
     if (!s.views.sphere) return;
     std::vector<std::pair<size_t, glm::vec3>> ghostAt; // key index, position: in key order below
+    std::vector<TextItem> labels;
     for (const KeyMark& k : keyMarks(s)) {
         const glm::vec3 px = projectToPixel(f.camera, k.tip * 1.10f);
-        f.overlay.texts.push_back(
-            {k.label, {px.x, px.y}, pal.keyLabel, 15.0f * f.textScale, TextAlign::Center});
+        labels.push_back({k.label, {px.x, px.y}, pal.keyLabel, 15.0f * f.textScale, TextAlign::Center});
         for (size_t j = 0; j < k.keys.size(); ++j)
             ghostAt.push_back({k.keys[j], k.ghostPositions[j]});
     }
+    // Tips a few degrees apart (not merged into one mark) would print "pq": kept apart.
+    separateKeyLabels(labels, room);
+    f.overlay.texts.insert(f.overlay.texts.end(), labels.begin(), labels.end());
     std::sort(ghostAt.begin(), ghostAt.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [key, pos] : ghostAt) {
@@ -1067,7 +1070,7 @@ FrameData buildFrame(const SceneState& s, int width, int height) {
     const ThemePalette& pal = themePalette(s.theme);
     addObjectAndSphere(f, s, pal);
     addTraces(f, s);
-    addKeyTips(f, s, pal);
+    addKeyTips(f, s, pal, lay.scene);
     addStrip(f, s, lay);
     addS3View(f, s, lay);
     addSlideBand(f, s, lay);

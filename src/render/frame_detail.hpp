@@ -59,6 +59,12 @@ std::vector<Polyline> sphereGridLines(const ThemePalette& pal, float pxScale);
 
 // The S^3 view (FrameData::s3) in the layout's room, with its labels and notes in f.overlay;
 // nothing when the layout has no room for it. s3_view.cpp.
+// Whether two centred labels' boxes come closer than a fifth of their size (s3_view.cpp).
+bool labelsTouch(const TextItem& a, const TextItem& b);
+// Key labels kept off each other: each one that touches a label before it is moved away from
+// that one, a fifth of its size at a time, staying inside room (s3_view.cpp).
+void separateKeyLabels(std::vector<TextItem>& labels, const RectPx& room);
+
 void addS3View(FrameData& f, const SceneState& s, const FrameLayout& lay);
 
 } // namespace slerpviz::frame_detail

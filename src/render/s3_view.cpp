@@ -150,6 +150,8 @@ void addS3Label(const S3Build& b, std::vector<TextItem>& labels, const glm::vec3
         labels.push_back({text, {pix.x, pix.y}, color, px, TextAlign::Center});
 }
 
+} // namespace
+
 // Whether two centred labels' boxes come closer than a fifth of their size: widths by the
 // layout's estimate (estimatedTextWidthPx).
 bool labelsTouch(const TextItem& a, const TextItem& b) {
@@ -178,6 +180,8 @@ void separateKeyLabels(std::vector<TextItem>& labels, const RectPx& room) {
         }
     }
 }
+
+namespace {
 
 // The labels, the basis's first (as before the keys were labelled over them); a basis label
 // that would touch a key's is left out, its dim dot stays.

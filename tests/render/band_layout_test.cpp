@@ -232,6 +232,20 @@ TEST(Labels, KeyLabelsNeverOverprint) {
                 checked += int(boxes.size());
             }
     EXPECT_GT(checked, 3 * 2 * 7 * 4);
+    // On the unit sphere: p and q 8 degrees apart (not one mark: that takes 3), whose labels sat
+    // on each other at UI scale 2.
+    for (const Size& size : kProjectors)
+        for (double scale : kScales) {
+            SceneState s;
+            s.sequence.keys[0].q = fromAxisAngleDeg({0, 0, 1}, 0.0);
+            s.sequence.keys[1].q = fromAxisAngleDeg({0, 0, 1}, 8.0);
+            s.uiScale = scale;
+            std::vector<RectPx> boxes;
+            for (const TextItem& t : buildFrame(s, size.w, size.h).overlay.texts)
+                if (t.text == "p" || t.text == "q") boxes.push_back(textBox(t));
+            ASSERT_EQ(boxes.size(), 2u);
+            EXPECT_FALSE(boxes[0].meets(boxes[1])) << size.w << "x" << size.h << " x" << scale << ": p over q";
+        }
 }
 
 // Legends never leave their plot nor cover its title or a curve: every stage of the lecture at
