@@ -402,6 +402,9 @@ int checkRenderFlags(const CLI::App& app, RenderPlan& plan) {
     // A deck is its own lesson: the flags that would edit one scene do not apply to it.
     const char* lesson = lessonFlagGiven(app);
     if (!lesson) lesson = framesGiven ? "--frames" : app.count("--graph") ? "--graph" : nullptr;
+    // Each step's scene has its camera and its stills no duration: these would be ignored.
+    for (const char* f : {"--yaw", "--pitch", "--distance", "--duration"})
+        if (!lesson && app.count(f)) lesson = f;
     if (lesson)
         return fail(kCmd, kExitUsage, std::string("--deck and ") + lesson + " do not go together");
     if (!plan.pattern)
@@ -424,7 +427,7 @@ int buildRenderScene(const CLI::App& app, RenderPlan& plan) {
         {"--pitch", app.count("--pitch") ? checkPitch(o.pitch) : ""},
         {"--distance", app.count("--distance") ? checkDistance(o.distance) : ""}};
     for (const auto& [flag, problem] : checks)
-        if (!problem.empty()) return fail(kCmd, kExitDataErr, std::string(flag) + " " + problem);
+        if (!problem.empty()) return fail(kCmd, kExitUsage, std::string(flag) + " " + problem); // a flag: usage
     if (app.count("--duration")) scene.durationSec = o.duration;
     if (app.count("--yaw")) scene.camera.yawDeg = o.yaw;
     if (app.count("--pitch")) scene.camera.pitchDeg = o.pitch;

@@ -21,11 +21,7 @@ std::string rotationText(const Quatd& q) {
     return buf;
 }
 
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
+std::string num(double v) { return numberText(v); }
 
 std::vector<std::string> tabNames() {
     std::vector<std::string> names;
@@ -105,7 +101,7 @@ int checkSceneFlags(const char* cmd, const CLI::App& app, SceneFlags& f) {
     std::string err;
     if (!f.methodNames.empty() && !parseMethodFlags(f.methodNames, f.methods, err))
         return fail(cmd, kExitUsage, err);
-    if (f.h && !std::isfinite(*f.h)) return fail(cmd, kExitDataErr, "--h must be a finite number");
+    if (f.h && !std::isfinite(*f.h)) return fail(cmd, kExitUsage, "--h must be a finite number");
     if (!f.sizeRule) return -1;
     f.width = f.sizeRule->defaultW;
     f.height = f.sizeRule->defaultH;

@@ -6,15 +6,16 @@
 
 namespace slerpviz {
 
-namespace {
-
-// The value as typed where 15 digits give it back ("0.1", not "0.10000000000000001"), else all 17.
-std::string num(double v) {
+std::string numberText(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.15g", v);
     if (std::strtod(buf, nullptr) != v) std::snprintf(buf, sizeof buf, "%.17g", v);
     return buf;
 }
+
+namespace {
+
+std::string num(double v) { return numberText(v); }
 
 std::string inRange(double v, double lo, double hi, const char* range) {
     if (!std::isfinite(v)) return "must be a finite number";

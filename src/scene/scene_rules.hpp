@@ -19,6 +19,10 @@ inline constexpr double kMinKeyGap = 1e-3;
 inline constexpr double kMinDuration = 1e-3, kMaxDuration = 1e6;
 inline constexpr double kMaxYawDeg = 1e6; // orbiting adds up; past this float precision is gone
 
+// A number in a message as typed: where 15 digits read back the same double ("0.1", not
+// "0.10000000000000001"), else all 17 ("1.5000001" stays itself, never "1.5").
+std::string numberText(double v);
+
 std::string checkKeyTime(double t);
 std::string checkKeyGap(double previous, double t);
 std::string checkDuration(double seconds);
