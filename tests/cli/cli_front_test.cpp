@@ -239,7 +239,7 @@ TEST(CliFront, OutOfRangeValuesSayTheRange) {
          "--strip must be an integer from 0 to 12 (got 13)",
          true},
         {{"window", "--strip", "-1"}, 64, "--strip must be an integer from 0 to 12 (got -1)", true},
-        {{"render", "--pitch", "90", "--out", "x.png"}, 65, "--pitch must be in [-89, 89]", true},
+        {{"render", "--pitch", "90", "--out", "x.png"}, 64, "--pitch must be in [-89, 89]", true},
         {{"window", "--deck", lecture, "--auto", "0.5"}, 64, "--auto must be in 1..3600", true},
         {{"window", "--frames", "-1"}, 64, "--frames must be 0 (until closed) or more", true},
         {{"window", "--tab", "graphs"}, 64, "--tab 'graphs': expected live, equivalence or homework", true},
