@@ -14,7 +14,7 @@ target_link_libraries(slerpviz PRIVATE slerpviz_cli slerpviz_warnings)
 if(SLERPVIZ_WITH_GL)
   target_sources(slerpviz PRIVATE frame_pattern.cpp output_format.cpp progress.cpp
                  render_command.cpp window_command.cpp window_platform_desktop.cpp
-                 window_loop.cpp window_input.cpp
+                 window_loop.cpp window_input.cpp window_presenter_screen.cpp
                  window_canvas.cpp window_settings.cpp)
   target_link_libraries(slerpviz PRIVATE slerpviz_render slerpviz_headless slerpviz_ui
                         slerpviz_context slerpviz_output glfw)

@@ -54,6 +54,11 @@ void addWindowFlags(CLI::App& cli, WindowOptions& o) {
                    "with --deck: the unattended mode, a step every SECONDS (1..3600), "
                    "playing, looping, the title large");
     cli.add_option("--step", o.step, "with --deck: the step to open at (1 = the first)");
+#ifndef __EMSCRIPTEN__
+    cli.add_flag("--presenter", o.presenterScreen,
+                 "with --deck: a second window for the teacher (current and next step, the "
+                 "step's notes, the clock, the time elapsed); the first shows the slide alone");
+#endif
 }
 
 // The rules between the flags that CLI11 does not check. Returns an exit code, -1 when they hold.
@@ -63,6 +68,7 @@ int checkWindowFlags(const CLI::App& cli, WindowOptions& o) {
         for (const char* flag : {"--auto", "--step"})
             if (cli.count(flag))
                 return fail(kCmd, kExitUsage, std::string(flag) + " needs --deck FILE");
+        if (o.presenterScreen) return fail(kCmd, kExitUsage, "--presenter needs --deck FILE");
     } else {
         // A deck is its own lesson: the flags that would make one scene do not apply to it.
         if (const char* flag = lessonFlagGiven(cli))

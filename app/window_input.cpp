@@ -110,7 +110,7 @@ void continueDrag(const ViewInput& v, SceneState& s, const ImVec2& mouse, int fb
 } // namespace
 
 void installKeyCallback(GLFWwindow* window, KeyInput& in) {
-    in.window = window;
+    if (!in.window) in.window = window; // the first: the one ImGui's backend was set up for
     glfwSetWindowUserPointer(window, &in);
     glfwSetKeyCallback(window, keyCallback);
     glfwSetCharCallback(window, charCallback);

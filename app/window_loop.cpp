@@ -2,6 +2,7 @@
 #include "window_loop.hpp"
 
 #include "window_platform.hpp"
+#include "window_presenter_screen.hpp"
 
 #include "cli_common.hpp"
 #include "exit_codes.hpp"
@@ -93,7 +94,9 @@ double advanceClock(WindowApp& app) {
 // The test hook's lines (WindowApp::printWidgets): "slerpviz: widget NAME x0 y0 x1 y1", in
 // window pixels, for each widget new or moved since it was last printed.
 void printWidgetRects(WindowApp& app) {
-    for (const auto& [name, r] : app.ui.widgetRects) {
+    std::map<std::string, PanelsRect> rects = app.ui.widgetRects;
+    if (app.presenterScreen) rects.insert(app.presenterScreen->ui.widgetRects.begin(), app.presenterScreen->ui.widgetRects.end());
+    for (const auto& [name, r] : rects) {
         auto it = app.widgetsPrinted.find(name);
         if (it != app.widgetsPrinted.end() && it->second.x0 == r.x0 && it->second.y0 == r.y0 &&
             it->second.x1 == r.x1 && it->second.y1 == r.y1)
@@ -230,6 +233,9 @@ void saveSettings(WindowApp& app) {
 
 } // namespace
 
+WindowApp::WindowApp() = default;
+WindowApp::~WindowApp() = default;
+
 bool initWindowApp(WindowApp& app) {
     app.exitCode = kExitOk;
     if (int rc = checkPlatformDisplay(); rc >= 0) {
@@ -249,6 +255,10 @@ bool initWindowApp(WindowApp& app) {
     const WindowOptions& o = app.options;
     if ((o.fullscreen || (app.geometry.fullscreen && !o.windowed)) && app.exitCode == kExitOk)
         togglePlatformFullscreen(app);
+#ifndef __EMSCRIPTEN__ // a page has one canvas
+    if (o.presenterScreen && app.exitCode == kExitOk)
+        if (std::string err = openPresenterScreen(app); !err.empty()) note(kCmd, err);
+#endif
     app.lastTime = glfwGetTime();
     if (const char* ms = std::getenv("SLERPVIZ_TEST_FRAME_MS"); ms && *ms)
         app.minFrameSeconds = std::clamp(std::atof(ms), 0.0, 10000.0) / 1000.0;
@@ -281,6 +291,9 @@ bool stepWindowFrame(WindowApp& app) {
     takeScreenshot(app, lastFrame, fbW, fbH);
     applyUiRequests(app);
     glfwSwapBuffers(app.window);
+#ifndef __EMSCRIPTEN__
+    drawPresenterScreenFrame(app, dt);
+#endif
     padFrame(app, frameStart);
     return !lastFrame;
 }
@@ -294,6 +307,9 @@ int shutdownWindowApp(WindowApp& app) {
         if (std::string err = saveSceneFile(at, app.scene, {app.scene.uiScale, app.scene.theme});
             !err.empty())
             std::fprintf(stderr, "slerpviz: final scene not saved: %s\n", err.c_str());
+#ifndef __EMSCRIPTEN__
+    closePresenterScreen(app);
+#endif
     reportRedraws(app.canvas);
     app.canvas.target.reset(); // GL objects: before the context goes
     app.renderer.reset();

@@ -25,6 +25,8 @@ struct GLFWwindow;
 
 namespace slerpviz {
 
+struct PresenterScreen; // window_presenter_screen.hpp
+
 // The window command's flags (window_command.cpp).
 struct WindowOptions {
     SceneFlags scene; // --scene, --p, --q, ..., --size, --theme (scene_flags.hpp)
@@ -35,9 +37,13 @@ struct WindowOptions {
     int step = 1;             // the deck's step to open at
     int frames = 0;           // 0: run until closed
     bool fullscreen = false, windowed = false;
+    bool presenterScreen = false; // --presenter: the teacher's second window (a deck's)
 };
 
 struct WindowApp {
+    WindowApp();
+    ~WindowApp(); // PresenterScreen is complete there
+
     // Set before initWindowApp (window_command.cpp): the flags, the scene and the panels' state,
     // the deck, and the room's saved settings.
     WindowOptions options;
@@ -56,6 +62,7 @@ struct WindowApp {
     std::string modelShown; // the renderer's model: the scene's modelPath it was loaded for
     std::unique_ptr<ImGuiDrawGl> panelsGl; // the panels' renderer (the headless images' too)
     RedrawCanvas canvas;
+    std::unique_ptr<PresenterScreen> presenterScreen; // --presenter (desktop only)
     bool fullscreen = false;
     ViewInput view;
     KeyInput keys; // the keyboard's events for the shortcuts and for ImGui

@@ -43,6 +43,19 @@ std::string oneLine(const json& j, const std::string& where) {
     return s;
 }
 
+// The teacher's notes: lines end with \n only, at most kMaxNotesChars code points.
+std::string notes(const json& j, const std::string& where) {
+    const std::string s = string(j, where);
+    if (s.find('\r') != std::string::npos) fail(where, "lines end with \\n only");
+    const size_t chars = size_t(std::count_if(s.begin(), s.end(), [](char c) {
+        return (static_cast<unsigned char>(c) & 0xC0) != 0x80; // not a UTF-8 continuation byte
+    }));
+    if (chars > kMaxNotesChars)
+        fail(where, std::to_string(chars) + " characters, at most " + std::to_string(kMaxNotesChars) +
+                        " (the presenter screen's page)");
+    return s;
+}
+
 std::string caption(const json& j, const std::string& where) {
     const std::string s = string(j, where);
     if (s.find('\r') != std::string::npos) fail(where, "lines end with \\n only");
@@ -197,12 +210,13 @@ SceneState stepScene(const json& j, DeckReading& reading, std::string& scenePath
 
 DeckStep readStep(const json& o, DeckReading& reading) {
     rejectUnknown(o,
-                  {"title", "section", "caption", "scene", "show", "play", "tab", "homework_answer",
-                   "numbers", "reveal"},
+                  {"title", "section", "caption", "notes", "scene", "show", "play", "tab",
+                   "homework_answer", "numbers", "reveal"},
                   "");
     DeckStep s;
     if (o.contains("section")) s.section = oneLine(o["section"], "section");
     if (o.contains("caption")) s.caption = caption(o["caption"], "caption");
+    if (o.contains("notes")) s.notes = notes(o["notes"], "notes");
     if (!o.contains("scene")) fail("scene", "missing (a scene object, or a scene file's path)");
     s.scene = stepScene(o["scene"], reading, s.scenePath);
     checkModel(s.scene.modelPath, reading);

@@ -24,6 +24,9 @@ inline constexpr int kMaxCaptionLines = 2; // a caption sits under the title on 
 // px, which a 4:3 picture leaves at UI scale 1; a longer line would wrap onto more lines than
 // a step's band holds. The lecture's longest is 69.
 inline constexpr size_t kMaxCaptionLineChars = 100;
+// A step's notes (the presenter screen's, never projected), in characters (code points): a page
+// of what to say, not a script; the lecture's longest is under 300.
+inline constexpr size_t kMaxNotesChars = 2000;
 // A deck's limits (README: Lesson decks), refused (65) before the cost: steps and a step's reveal
 // stages as the file is parsed, keys as the steps' scenes are read. A lecture has tens of steps
 // and a few stages a step; 10^5 steps load in ~2 s. The keys of all the steps' scenes together:
@@ -53,6 +56,7 @@ struct DeckStep {
     std::string title;   // one line
     std::string section; // the lecture part it belongs to ("Motivation"); may be empty
     std::string caption; // at most kMaxCaptionLines lines; may be empty
+    std::string notes;   // the teacher's, on the presenter screen only; any lines; may be empty
     // The step's scene with the step's own "show", "play" and "numbers" (scene.band) applied:
     // what stage 0 shows.
     SceneState scene;

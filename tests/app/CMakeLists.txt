@@ -21,7 +21,7 @@ gtest_discover_tests(imgui_diff_tests PROPERTIES LABELS ui TIMEOUT ${SLERPVIZ_TI
 pkg_check_modules(APPTEST_X11 REQUIRED IMPORTED_TARGET x11 xtst)
 
 add_executable(slerpviz_app_tests app_window_test.cpp)
-target_link_libraries(slerpviz_app_tests PRIVATE slerpviz_test_support slerpviz_frame slerpviz_scene PkgConfig::STB
+target_link_libraries(slerpviz_app_tests PRIVATE slerpviz_test_support slerpviz_frame slerpviz_scene slerpviz_output PkgConfig::STB
                       PkgConfig::APPTEST_X11 GTest::gtest_main slerpviz_warnings)
 target_compile_definitions(slerpviz_app_tests PRIVATE
   SLERPVIZ_EXE="$<TARGET_FILE:slerpviz>"

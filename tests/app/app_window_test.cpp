@@ -2,6 +2,8 @@
 // and the panels, write the PNG and exit 0; and the failure paths must exit with their codes.
 // Label "app". Each test runs the executable through xvfb-run -a (its own server).
 #include "core/rotation.hpp"
+#include "output/png.hpp"
+#include "render/image.hpp"
 #include "render/frame.hpp"
 #include "run_process.hpp"
 #include "scene/deck.hpp"
@@ -537,6 +539,28 @@ public:
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
         }
     }
+    // The window as the server shows it, top row first (empty when it cannot be read).
+    Image grab(Window w) {
+        Image out;
+        XWindowAttributes a{};
+        if (!XGetWindowAttributes(dpy_, w, &a)) return out;
+        XImage* img = XGetImage(dpy_, w, 0, 0, unsigned(a.width), unsigned(a.height), AllPlanes, ZPixmap);
+        if (!img) return out;
+        out.width = a.width;
+        out.height = a.height;
+        out.rgba.resize(size_t(a.width) * size_t(a.height) * 4);
+        for (int y = 0; y < a.height; ++y)
+            for (int x = 0; x < a.width; ++x) {
+                const unsigned long px = XGetPixel(img, x, y);
+                std::uint8_t* o = &out.rgba[(size_t(y) * size_t(a.width) + size_t(x)) * 4];
+                o[0] = std::uint8_t(px >> 16);
+                o[1] = std::uint8_t(px >> 8);
+                o[2] = std::uint8_t(px);
+                o[3] = 255;
+            }
+        XDestroyImage(img);
+        return out;
+    }
     // The share of the window's pixels that are black (each channel below 8), as the server
     // shows them.
     double blackShare(Window w) {
@@ -831,6 +855,70 @@ TEST_F(WindowTest, EveryClickerKeyAt150MsAFrame) {
     EXPECT_LT(picture, 0.5) << "'.' brings the picture back";
     EXPECT_TRUE(fs::exists(dir / "tap.json")) << "the Backspace tap reached the field: " << out;
     EXPECT_FALSE(fs::exists(dir / "tap.jsonn")) << "the Backspace tap was lost";
+}
+
+// Issue 24's presenter screen: --presenter opens a second window for the teacher beside the
+// projector's; its keys drive the deck too; it shows where the deck is, what comes next and the
+// step's notes (the deck's `notes`), the clock and the time elapsed (SLERPVIZ_TEST_WIDGETS says
+// where it drew each), and the projector's window is the slide the deck renders, notes nowhere.
+TEST_F(WindowTest, PresenterScreenIsASecondWindowWithNotesAndClocks) {
+    REQUIRE_XVFB();
+    // A two-step deck whose first step has notes (the lecture's scene files, by absolute path).
+    const std::string lessons = SLERPVIZ_SOURCE_DIR "/assets/lessons/";
+    std::ofstream(dir / "deck.json") << R"({"format": "slerpviz-deck", "version": 1, "steps": [
+        {"title": "First", "scene": ")" << lessons << R"(default.json", "show": ["object"],
+         "notes": "Ask first: which is faster?\nThen reveal the graph.",
+         "reveal": [{"show": ["graph"]}]},
+        {"title": "Second", "scene": ")" << lessons << R"(default.json"}]})";
+    const DeckLoad deck = loadDeckFile((dir / "deck.json").string());
+    ASSERT_TRUE(deck.ok) << deck.error;
+    ASSERT_EQ(deck.deck.steps[0].notes, "Ask first: which is faster?\nThen reveal the graph.");
+    const std::string display = startWindowInBackground(dir, "--deck deck.json --presenter --size 1024x600",
+                                                        "SLERPVIZ_TEST_WIDGETS=1");
+    ASSERT_FALSE(display.empty()) << "xvfb-run did not start: " << readText(dir / "out.txt");
+    ::setenv("XAUTHORITY", (dir / "Xauthority").c_str(), 1);
+    Image teacher, projector;
+    {
+        XClient x(display);
+        ASSERT_TRUE(x.open()) << "cannot open " << display;
+        ASSERT_NE(waitForOutput(dir, "slerpviz: widget presenter notes", 60).find("presenter notes"),
+                  std::string::npos)
+            << readText(dir / "out.txt");
+        const Window main = x.waitForWindow("slerpviz: SLERP vs LERP", 60);
+        const Window second = x.waitForWindow("slerpviz: presenter", 60);
+        ASSERT_NE(main, Window(0)) << readText(dir / "out.txt");
+        ASSERT_NE(second, Window(0)) << "no presenter window: " << readText(dir / "out.txt");
+        x.focus(second);
+        x.tap(XK_Page_Down, 1, 10, 10); // in the teacher's window: the deck's reveal
+        ASSERT_NE(waitForOutput(dir, "step 1 / 2: First (stage 2 of 2)", 30).find("stage 2 of 2"), std::string::npos)
+            << readText(dir / "out.txt");
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        teacher = x.grab(second);
+        projector = x.grab(main);
+        x.close(main);
+    }
+    ASSERT_EQ(waitForLine(dir / "rc.txt", 60), "0") << readText(dir / "out.txt");
+    ASSERT_EQ(writePngAtomic((dir / "teacher.png").string(), teacher), "");
+    ASSERT_EQ(writePngAtomic((dir / "projector.png").string(), projector), "");
+    const std::string out = readText(dir / "out.txt");
+    for (const char* part : {"presenter clock", "presenter now", "presenter next", "presenter notes"})
+        EXPECT_NE(out.find(std::string("slerpviz: widget ") + part + " "), std::string::npos) << part << "\n" << out;
+    // Text drawn in the teacher's window: more than its background's colour.
+    ASSERT_GT(teacher.width, 0);
+    std::set<unsigned> colours;
+    for (size_t i = 0; i < teacher.rgba.size(); i += 4)
+        colours.insert(unsigned(teacher.rgba[i]) << 16 | unsigned(teacher.rgba[i + 1]) << 8 | teacher.rgba[i + 2]);
+    EXPECT_GT(colours.size(), 20u) << "the presenter window is blank: see " << dir / "teacher.png";
+    // The projector shows the slide as `render --deck` draws that stage: the notes are not on it.
+    const RunResult r = runShell(quote(SLERPVIZ_EXE) + " render --deck deck.json --size 1024x600 --out slide_{02}.png", dir);
+    ASSERT_EQ(r.rc, 0) << r.out;
+    const Png slide = readPng(dir / "slide_02.png");
+    ASSERT_EQ(slide.w, projector.width);
+    ASSERT_EQ(slide.h, projector.height);
+    double sum = 0.0;
+    for (size_t i = 0; i < slide.px.size(); ++i)
+        if (i % 4 != 3) sum += std::abs(int(slide.px[i]) - int(projector.rgba[i]));
+    EXPECT_LE(sum / double(slide.px.size() * 3 / 4), 1.0) << "see " << dir / "projector.png";
 }
 
 // The window opens a deck at a step (--step) and shows it as `render --deck` draws it: the same

@@ -6,6 +6,7 @@
 
 #include "scene/deck.hpp"
 #include "ui/presenter.hpp"
+#include "ui/presenter_screen.hpp"
 
 #include <gtest/gtest.h>
 
@@ -255,6 +256,42 @@ TEST_F(ClickerTest, APresetMidDeckIsShownAndTheNextKeyReturns) {
     EXPECT_EQ(scene.methods, v.scene.methods);
     press(kKeyPageDown);
     EXPECT_EQ(presenter->cursor(), (DeckCursor{1, 0}));
+}
+
+// The presenter screen's page: where the deck is, what the next click shows (a reveal, the next
+// step, or nothing at the end), the step's notes, the time of day and the time elapsed.
+TEST_F(ClickerTest, ThePresenterScreenSaysWhereTheDeckIsWhatComesNextAndTheNotes) {
+    Deck d = deck;
+    d.steps[0].notes = "Ask: which one is faster?";
+    std::tm noon{};
+    noon.tm_year = 126;
+    noon.tm_mon = 11;
+    noon.tm_mday = 22;
+    noon.tm_hour = 14;
+    noon.tm_min = 5;
+    noon.tm_isdst = -1;
+    const std::time_t at = std::mktime(&noon);
+    PresenterPage p = presenterPage(d, {0, 0}, 727.0, at);
+    EXPECT_EQ(p.now, "Step 1 / 12 \u00B7 stage 1 of 2: " + d.steps[0].title);
+    EXPECT_EQ(p.caption, d.steps[0].caption);
+    EXPECT_EQ(p.next.rfind("Next: the reveal \u00B7 stage 2 of 2", 0), 0u) << p.next;
+    EXPECT_EQ(p.notes, "Ask: which one is faster?");
+    EXPECT_EQ(p.clock, "14:05");
+    EXPECT_EQ(p.elapsed, "12:07");
+    p = presenterPage(d, {0, 1}, 3725.0, at);
+    EXPECT_EQ(p.next, "Next: step 2 / 12: " + d.steps[1].title);
+    EXPECT_EQ(p.elapsed, "1:02:05");
+    p = presenterPage(d, {11, d.steps[11].stageCount() - 1}, 0.0, at);
+    EXPECT_EQ(p.next, "Next: nothing, the end of the deck");
+    EXPECT_EQ(p.notes, d.steps[11].notes);
+    ImGui::NewFrame();
+    drawPresenterScreen(presenterPage(d, {0, 0}, 1.0, at), ui);
+    ImGui::Render();
+    for (const char* part : {"presenter clock", "presenter now", "presenter next", "presenter notes"}) {
+        const PanelsRect r = rect(part);
+        EXPECT_GT(r.x1 - r.x0, 0.0f) << part;
+    }
+    EXPECT_LT(rect("presenter now").y0, rect("presenter notes").y0) << "where, then the notes";
 }
 
 // Ctrl+Q quits; with unsaved edits the first press asks, a second quits, any other key stays.
