@@ -193,7 +193,33 @@ std::string reportText(const MotionFlags& f, const std::vector<std::vector<Joint
     return t;
 }
 
+// A scene file's "motion" as the flags would give it: -1 to go on, else the exit code.
+int flagsOfScene(const char* cmd, const SceneState::Motion& sm, MotionFlags& f) {
+    f.file = sm.path;
+    if (!sm.joint.empty()) f.jointNames = {sm.joint};
+    if (sm.every > 0) f.every = sm.every;
+    else f.tolerance = sm.toleranceDeg;
+    return loadMotion(cmd, f);
+}
+
+int writeReport(const char* kCmd, const MotionFlags& f, bool asJson, const std::string& out);
+int writeSample(const char* kCmd, const MotionFlags& f);
+
 } // namespace
+
+int reportSceneMotion(const SceneState::Motion& sm, bool asJson, const std::string& out) {
+    MotionFlags f;
+    if (int rc = flagsOfScene("report", sm, f); rc >= 0) return rc;
+    return writeReport("report", f, asJson, out);
+}
+
+int sampleSceneMotion(const SceneState::Motion& sm, const std::string& out) {
+    MotionFlags f;
+    f.out = out;
+    if (int rc = flagsOfScene("sample", sm, f); rc >= 0) return rc;
+    f.joints.resize(1); // the joint named, else the first
+    return writeSample("sample", f);
+}
 
 bool motionFlagGiven(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
@@ -215,7 +241,11 @@ int runMotionReportCommand(int argc, char** argv) {
     app.add_flag("--json", asJson, "JSON (format slerpviz-motion-report, version 1) instead of text");
     app.add_option("--out", out, "output file, or - for standard output (default)");
     if (int rc = parseAndLoad(kCmd, app, f, out, argc, argv); rc >= 0) return rc;
+    return writeReport(kCmd, f, asJson, out);
+}
 
+namespace {
+int writeReport(const char* kCmd, const MotionFlags& f, bool asJson, const std::string& out) {
     setActivity("reducing the motion");
     std::vector<std::vector<JointReduction>> rows;
     for (int j : f.joints) {
@@ -230,6 +260,7 @@ int runMotionReportCommand(int argc, char** argv) {
     if (std::string e = writeFileAtomic(out, text); !e.empty()) return fail(kCmd, kExitCantCreate, e);
     return kExitOk;
 }
+} // namespace
 
 int runMotionSampleCommand(int argc, char** argv) {
     constexpr const char* kCmd = "sample";
@@ -242,7 +273,11 @@ int runMotionSampleCommand(int argc, char** argv) {
     addMotionFlags(app, f, JointFlag::One);
     app.add_option("--out", f.out, "output CSV file, or - for standard output")->required();
     if (int rc = parseAndLoad(kCmd, app, f, f.out, argc, argv); rc >= 0) return rc;
+    return writeSample(kCmd, f);
+}
 
+namespace {
+int writeSample(const char* kCmd, const MotionFlags& f) {
     setActivity("reducing the motion");
     const Motion& m = f.motion;
     const int joint = f.joints.front();
@@ -274,6 +309,7 @@ int runMotionSampleCommand(int argc, char** argv) {
     if (std::string err = file.commit(); !err.empty()) return fail(kCmd, kExitCantCreate, err);
     return kExitOk;
 }
+} // namespace
 
 int runMotionExportCommand(int argc, char** argv) {
     constexpr const char* kCmd = "export";

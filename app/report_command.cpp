@@ -199,6 +199,7 @@ int runReportCommand(int argc, char** argv) {
     if (int rc = buildScene(kCmd, app, f, scene); rc >= 0) return rc;
     if (std::string e = outputClobbersInput(out, {f.scenePath}); !e.empty())
         return fail(kCmd, kExitUsage, e);
+    if (scene.motion) return reportSceneMotion(*scene.motion, asJson, out); // the scene's motion
 
     setActivity("computing the report");
     const ReadoutNumbers n = readoutNumbers(scene);

@@ -44,6 +44,7 @@ int runSampleCommand(int argc, char** argv) {
     if (int rc = buildScene(kCmd, app, f, scene); rc >= 0) return rc;
     if (std::string e = outputClobbersInput(out, {f.scenePath}); !e.empty())
         return fail(kCmd, kExitUsage, e);
+    if (scene.motion) return sampleSceneMotion(*scene.motion, out); // the scene's motion
 
     // The CSV writer is shared with the window's export button (scene/csv_export.hpp); rows go
     // to the file as they are made, and it replaces the target only once all were written.

@@ -130,6 +130,16 @@ struct SceneState {
     CameraState camera;
     S3ViewState s3View;
     std::string modelPath;     // empty: the default model in assets/
+    // A motion file the lesson reduces (README: Scene files, "motion"): `report --scene` and
+    // `sample --scene` run its keyframe reduction; the window does not draw it yet.
+    struct Motion {
+        std::string file;          // as the scene file writes it
+        std::string path;          // what is read: file, relative to the scene file's folder
+        std::string joint;         // empty: every joint (report), the first (sample)
+        int every = 0;             // > 0: keep every N-th frame, else
+        double toleranceDeg = 0.0; // keys within this many degrees
+    };
+    std::optional<Motion> motion;
     int selectedKey = 0;       // key edited in the panels (UI only, not saved)
     SlideText slide;           // a lesson step's title band (not saved)
     // The band of numbers drawn large across the picture (number_band.hpp), in this order; empty:

@@ -187,13 +187,46 @@ const char* playModeName(PlayMode m) {
 
 } // namespace
 
+namespace {
+
+// "motion": {"file", "joint", and one of "every" and "tolerance_deg"}, the ranges of the command
+// line's --every and --tolerance (motion/reduction.hpp's kMinToleranceDeg, kMaxToleranceDeg).
+SceneState::Motion readMotion(const json& j) {
+    object(j, "motion");
+    rejectUnknown(j, {"file", "joint", "every", "tolerance_deg"}, "motion");
+    SceneState::Motion m;
+    if (!j.contains("file")) fail("motion.file", "missing (expected the motion file's name)");
+    m.file = string(j["file"], "motion.file");
+    if (m.file.empty()) fail("motion.file", "expected a non-empty file name");
+    m.path = m.file;
+    if (j.contains("joint")) {
+        m.joint = string(j["joint"], "motion.joint");
+        if (m.joint.empty()) fail("motion.joint", "expected a joint's name");
+    }
+    if (j.contains("every") == j.contains("tolerance_deg"))
+        fail("motion", "expected one of every and tolerance_deg");
+    if (j.contains("every")) {
+        const json& e = j["every"];
+        if (!e.is_number_integer() || e.get<long long>() < 1 || e.get<long long>() > 1000000000)
+            fail("motion.every", "expected an integer from 1 to 1000000000");
+        m.every = e.get<int>();
+    } else {
+        m.toleranceDeg = number(j["tolerance_deg"], "motion.tolerance_deg");
+        if (!(m.toleranceDeg >= 1e-6 && m.toleranceDeg <= 180.0))
+            fail("motion.tolerance_deg", "must be in [1e-06, 180] degrees");
+    }
+    return m;
+}
+
+} // namespace
+
 SceneState strict::readScene(const json& root, RoomFields* room) {
     RoomFields set;
     object(root, "(document)");
     rejectUnknown(root,
                   {"format", "version", "keys", "methods", "sequence", "sign_align", "path",
                    "euler_order", "h", "extrapolate", "ticks", "trace_axis", "duration_s", "play",
-                   "view", "camera", "s3", "model"},
+                   "view", "camera", "s3", "model", "motion"},
                   "");
     checkFormat(root, kSceneFormat, kSceneVersion);
 
@@ -326,6 +359,7 @@ SceneState strict::readScene(const json& root, RoomFields* room) {
         if (v.contains("camera")) readCamera(v["camera"], "s3.camera", s.s3View.camera);
     }
     if (root.contains("model")) s.modelPath = string(root["model"], "model");
+    if (root.contains("motion")) s.motion = readMotion(root["motion"]);
     if (room) *room = set;
     return s;
 }
@@ -526,7 +560,15 @@ void takeLesson(const SceneLoad& load, SceneState& s) {
     if (!load.room.theme) s.theme = theme;
 }
 
-SceneLoad loadSceneFile(const std::string& path) { return strict::loadDocumentFile<SceneLoad>(path, parseScene); }
+SceneLoad loadSceneFile(const std::string& path) {
+    SceneLoad l = strict::loadDocumentFile<SceneLoad>(path, parseScene);
+    // A motion's file is relative to the scene file's folder, as a lesson ships them together.
+    if (l.ok && l.state.motion && l.state.motion->file.front() != '/') {
+        const size_t slash = path.find_last_of('/');
+        if (slash != std::string::npos) l.state.motion->path = path.substr(0, slash + 1) + l.state.motion->file;
+    }
+    return l;
+}
 
 std::string sceneToJson(const SceneState& s, RoomFields room) {
     json root;
@@ -560,6 +602,13 @@ std::string sceneToJson(const SceneState& s, RoomFields room) {
                   {"right", quatJson(s.s3View.rotation.right)},
                   {"camera", cameraJson(s.s3View.camera)}};
     root["model"] = s.modelPath;
+    if (s.motion) {
+        json m{{"file", s.motion->file}};
+        if (!s.motion->joint.empty()) m["joint"] = s.motion->joint;
+        if (s.motion->every > 0) m["every"] = s.motion->every;
+        else m["tolerance_deg"] = s.motion->toleranceDeg;
+        root["motion"] = m;
+    }
     return root.dump(2) + "\n";
 }
 

@@ -287,4 +287,39 @@ TEST(MotionCommand, ExportWritesTheReducedMotion) {
     rmdir(dir);
 }
 
+// A scene file's "motion", its path relative to the scene file (run from another folder): report
+// --scene and sample --scene give what the flags give.
+TEST(MotionCommand, ASceneFilesMotionIsReportedAndSampled) {
+    char dir[] = "/tmp/slerpviz-motion-cli-XXXXXX";
+    ASSERT_NE(mkdtemp(dir), nullptr);
+    const std::string d = dir;
+    ASSERT_EQ(test::runShell("mkdir " + test::shellQuote(d + "/lesson") + " && cp " + test::shellQuote(kDir + "/zxy.bvh") +
+                             " " + test::shellQuote(d + "/lesson/walk.bvh")).exitCode, 0);
+    auto scene = [&](const std::string& motion) {
+        std::FILE* f = std::fopen((d + "/lesson/s.json").c_str(), "w");
+        std::fprintf(f, R"({"format": "slerpviz-scene", "version": 1, "keys": [{"time": 0, "quat": [1, 0, 0, 0]},
+            {"time": 1, "quat": [0, 0, 0, 1]}], "motion": %s})", motion.c_str());
+        std::fclose(f);
+    };
+    scene(R"({"file": "walk.bvh", "tolerance_deg": 0.5})");
+    const auto viaScene = test::runShell("cd / && " + test::shellQuote(SLERPVIZ_EXE) + " report --json --scene " +
+                                         test::shellQuote(d + "/lesson/s.json"));
+    ASSERT_EQ(viaScene.exitCode, 0) << viaScene.err;
+    const json a = json::parse(viaScene.out);
+    const json b = reportOf({"--motion", d + "/lesson/walk.bvh", "--tolerance", "0.5"});
+    EXPECT_EQ(a["joints"], b["joints"]);
+    EXPECT_EQ(a["rule"], b["rule"]);
+    EXPECT_EQ(a["file"], d + "/lesson/walk.bvh");
+    scene(R"({"file": "walk.bvh", "joint": "Spine", "every": 8})");
+    const auto csv = slerpviz({"sample", "--scene", d + "/lesson/s.json", "--out", "-"});
+    ASSERT_EQ(csv.exitCode, 0) << csv.err;
+    EXPECT_EQ(csv.out, slerpviz({"sample", "--motion", d + "/lesson/walk.bvh", "--joint", "Spine", "--every", "8",
+                                 "--out", "-"}).out);
+    scene(R"({"file": "gone.bvh", "every": 8})");
+    const auto gone = slerpviz({"report", "--scene", d + "/lesson/s.json"});
+    EXPECT_EQ(gone.exitCode, 66);
+    EXPECT_NE(gone.err.find("lesson/gone.bvh"), std::string::npos) << gone.err;
+    test::runShell("rm -rf " + test::shellQuote(d));
+}
+
 } // namespace

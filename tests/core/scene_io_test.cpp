@@ -365,6 +365,32 @@ TEST(WriteFileAtomic, WritesReplacesAndLeavesNoTemporary) {
     EXPECT_TRUE(loadSceneFile(file).ok) << loadSceneFile(file).error;
 }
 
+// "motion": kept through a round trip, its file read relative to the scene file's folder (an
+// absolute one as it is), the window's own fields untouched.
+TEST(SceneFile, MotionRoundTripsAndIsRelativeToTheSceneFile) {
+    json doc = validDoc();
+    doc["motion"] = {{"file", "walks/walk.bvh"}, {"joint", "mixamorig:Hips"}, {"every", 4}};
+    const SceneLoad l = parseScene(doc.dump());
+    ASSERT_TRUE(l.ok) << l.error;
+    ASSERT_TRUE(l.state.motion.has_value());
+    EXPECT_EQ(l.state.motion->file, "walks/walk.bvh");
+    EXPECT_EQ(l.state.motion->joint, "mixamorig:Hips");
+    EXPECT_EQ(l.state.motion->every, 4);
+    const json back = json::parse(sceneToJson(l.state));
+    EXPECT_EQ(back["motion"], doc["motion"]);
+    doc["motion"] = {{"file", "walk.bvh"}, {"tolerance_deg", 0.25}};
+    const json back2 = json::parse(sceneToJson(parseScene(doc.dump()).state));
+    EXPECT_EQ(back2["motion"], doc["motion"]);
+    EXPECT_FALSE(json::parse(sceneToJson(parseScene(validDoc().dump()).state)).contains("motion"));
+
+    TempDir dir;
+    std::ofstream(dir.path + "/s.json") << doc.dump();
+    EXPECT_EQ(loadSceneFile(dir.path + "/s.json").state.motion->path, dir.path + "/walk.bvh");
+    doc["motion"]["file"] = "/abs/walk.bvh";
+    std::ofstream(dir.path + "/s.json") << doc.dump();
+    EXPECT_EQ(loadSceneFile(dir.path + "/s.json").state.motion->path, "/abs/walk.bvh");
+}
+
 TEST(WriteFileAtomic, FailsCleanlyWithoutClobbering) {
     TempDir dir;
     // A missing directory and a path under a regular file (root ignores permissions, so these are

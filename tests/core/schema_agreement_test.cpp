@@ -286,7 +286,11 @@ json minimalScene() {
 
 TEST(SchemaAgreement, SceneSchemasBoundsEnumsAndFieldsAreTheLoaders) {
     Schemas schemas;
-    Prober p{schemas, minimalScene(), [](const json& d) {
+    // With a motion: its fields are probed inside a whole one (a file, and one of every and
+    // tolerance_deg, which the walk does not reach: their oneOf is probed in tests/schema/).
+    json base = minimalScene();
+    base["motion"] = {{"file", "walk.bvh"}, {"every", 4}};
+    Prober p{schemas, base, [](const json& d) {
                  const SceneLoad l = parseScene(d.dump());
                  return Loaded{l.ok, l.exitCode, l.error};
              }};
