@@ -105,7 +105,7 @@ TEST(ReportCommand, TextAndBadInput) {
     EXPECT_EQ(z.exitCode, 65);
     EXPECT_NE(z.err.find("zero-length quaternion"), std::string::npos) << z.err;
     const auto h = runProcess({SLERPVIZ_EXE, "report", "--h", "nan"});
-    EXPECT_EQ(h.exitCode, 65) << h.err;
+    EXPECT_EQ(h.exitCode, 64) << h.err; // a flag value: usage
 }
 
 // The text names the unit of omega: rad per unit h (never "rad/h", which reads as per hour);
