@@ -258,7 +258,7 @@ TEST_F(Package, TheDebHoldsTheProgramItsDataAndItsDependencies) {
     // lintian, Debian's package checker, finds no error and no warning (it found 3 errors and a
     // warning before: no copyright, no changelog, a contact without an address, a long line).
     // Where lintian is not installed the check is skipped, except on CI (test.sh installs it).
-    if (run("command -v lintian").exitCode == 0) {
+    if (run("lintian --version >/dev/null 2>&1").exitCode == 0) { // run() execs through env: no shell builtins
         const ProcessResult lint = run("lintian --fail-on error,warning --no-tag-display-limit " + quotedDeb + " 2>&1");
         EXPECT_EQ(lint.exitCode, 0) << "lintian:\n" << lint.out;
         EXPECT_EQ(lint.out.find("E: "), std::string::npos) << lint.out;
