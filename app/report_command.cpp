@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace slerpviz {
@@ -42,6 +43,17 @@ const char* causeName(Form5Verdict v) {
     return "";
 }
 
+// The rows the report prints: every method's, or one named "squad" for a SQUAD sequence, which
+// draws one curve whatever the methods (the panel's table, `sample`'s CSV and the legend alike).
+std::vector<std::pair<std::string, const MethodNumbers*>> methodRows(const SceneState& s, const ReadoutNumbers& n) {
+    std::vector<std::pair<std::string, const MethodNumbers*>> rows;
+    for (const MethodNumbers& m : n.methods) {
+        rows.emplace_back(isSquad(s) ? "squad" : methodName(m.method), &m);
+        if (isSquad(s)) break;
+    }
+    return rows;
+}
+
 json reportJson(const SceneState& s, const ReadoutNumbers& n) {
     json j;
     j["format"] = "slerpviz-report";
@@ -50,6 +62,8 @@ json reportJson(const SceneState& s, const ReadoutNumbers& n) {
     j["keys"] = json::array();
     for (const Keyframe& k : s.sequence.keys) j["keys"].push_back({{"time", k.time}, {"quat", quatJson(k.q)}});
     j["path"] = s.path == Path::Shortest ? "shortest" : "as-given";
+    // The scene file's names: "piecewise" (two keys are one piece) or "squad".
+    j["sequence"] = isSquad(s) ? "squad" : "piecewise";
     if (n.twoKey) {
         const TwoKeyNumbers& t = *n.twoKey;
         j["q_used"] = quatJson(t.q);
@@ -63,15 +77,16 @@ json reportJson(const SceneState& s, const ReadoutNumbers& n) {
         j["raw_lerp_norm"] = t.rawLerpNorm;
     }
     j["methods"] = json::array();
-    for (const MethodNumbers& m : n.methods) {
-        json row{{"method", methodName(m.method)}, {"q", quatJson(m.q)}, {"norm", m.norm},
+    for (const auto& [name, mp] : methodRows(s, n)) {
+        const MethodNumbers& m = *mp;
+        json row{{"method", name}, {"q", quatJson(m.q)}, {"norm", m.norm},
                  {n.twoKey ? "omega_rad_per_h" : "omega_rad_per_s", m.omega}};
         if (n.twoKey) {
             // null: at rest (no ratio) or stopping somewhere (unbounded); "omega_at_rest" tells.
             row["omega_max_over_min"] =
                 m.omegaMaxOverMin && std::isfinite(*m.omegaMaxOverMin) ? json(*m.omegaMaxOverMin) : json(nullptr);
             row["omega_at_rest"] = !m.omegaMaxOverMin.has_value();
-            row["curvature_s3"] = m.curvature;
+            row["curvature_s3"] = m.curvature ? json(*m.curvature) : json(nullptr); // at rest: none
         }
         j["methods"].push_back(row);
     }
@@ -92,7 +107,7 @@ json reportJson(const SceneState& s, const ReadoutNumbers& n) {
             {"p_q_commute", e.pqCommute},
             {"form5", {{"agrees", f.agrees()}, {"cause", causeName(f.verdict)}, {"explanation", form5VerdictText(f.verdict)},
                        {"log_p", vecJson(f.logP)}, {"log_q", vecJson(f.logQ)}, {"log_distance", f.logDistance},
-                       {"log_cross", f.logCross}, {"curvature_s3_mid", e.form5CurvatureMid}}}};
+                       {"log_cross", f.logCross}, {"curvature_s3_mid", e.form5CurvatureMid ? json(*e.form5CurvatureMid) : json(nullptr)}}}};
     }
     if (n.homework) {
         const HomeworkNumbers& hw = *n.homework;
@@ -114,7 +129,7 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 
 }
 std::string q4(const Quatd& q) { return fmt("(%+.6f, %+.6f, %+.6f, %+.6f)", q.w, q.x, q.y, q.z); }
 
-std::string reportText(const ReadoutNumbers& n) {
+std::string reportText(const SceneState& s, const ReadoutNumbers& n) {
     std::string t;
     auto line = [&](const std::string& label, const std::string& value) {
         std::string l = label;
@@ -132,16 +147,18 @@ std::string reportText(const ReadoutNumbers& n) {
         line("|raw LERP(h)|", fmt("%.6f", k.rawLerpNorm));
     }
     t += "\n";
-    for (const MethodNumbers& m : n.methods) {
+    if (!n.twoKey) line("sequence", isSquad(s) ? "squad" : "piecewise");
+    for (const auto& [name, mp] : methodRows(s, n)) {
+        const MethodNumbers& m = *mp;
         std::string v = q4(m.q) + fmt("  |q| %.6f  omega %.6f ", m.norm, m.omega) +
                         (n.twoKey ? "rad per unit h" : "rad/s");
         if (n.twoKey) {
             if (!m.omegaMaxOverMin) v += "  max/min (at rest)";
             else if (std::isinf(*m.omegaMaxOverMin)) v += "  max/min inf";
             else v += fmt("  max/min %.4f", *m.omegaMaxOverMin);
-            v += fmt("  curvature %.4f", m.curvature);
+            v += m.curvature ? fmt("  curvature %.4f", *m.curvature) : std::string("  curvature \xE2\x80\x94 (at rest)");
         }
-        line(methodName(m.method), v);
+        line(name, v);
     }
     if (n.equivalence) {
         const EquivalenceReport& e = *n.equivalence;
@@ -157,7 +174,7 @@ std::string reportText(const ReadoutNumbers& n) {
         line("form 5 condition", fmt("|log p x log q'| = %.3e, |log p - log q'| = %.6f (pi = 3.141593)", e.form5.logCross,
                                      e.form5.logDistance));
         line("form 5 verdict", std::string(causeName(e.form5.verdict)) + ": " + form5VerdictText(e.form5.verdict));
-        line("form 5 curvature, h = 1/2", fmt("%.6f", e.form5CurvatureMid));
+        line("form 5 curvature, h = 1/2", e.form5CurvatureMid ? fmt("%.6f", *e.form5CurvatureMid) : "\xE2\x80\x94 (at rest)");
     }
     if (n.homework) {
         const HomeworkNumbers& hw = *n.homework;
@@ -185,7 +202,7 @@ int runReportCommand(int argc, char** argv) {
             kRotationFormsHelp,
         "slerpviz report"};
     SceneFlags f;
-    addSceneFlags(app, f, {});
+    addSceneFlags(app, f, {.h = true, .size = nullptr, .methodsDefault = "all ten"});
     std::string out = "-";
     bool asJson = false;
     app.add_flag("--json", asJson, "JSON (format slerpviz-report, version 1) instead of text");
@@ -203,7 +220,7 @@ int runReportCommand(int argc, char** argv) {
 
     setActivity("computing the report");
     const ReadoutNumbers n = readoutNumbers(scene);
-    const std::string text = asJson ? reportJson(scene, n).dump(2) + "\n" : reportText(n);
+    const std::string text = asJson ? reportJson(scene, n).dump(2) + "\n" : reportText(scene, n);
     if (std::string e = writeFileAtomic(out, text); !e.empty()) return fail(kCmd, kExitCantCreate, e);
     return kExitOk;
 }

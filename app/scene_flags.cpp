@@ -74,7 +74,7 @@ void addSceneFlags(CLI::App& app, SceneFlags& f, const SceneFlagSet& set) {
                 num(d.h) + ")");
     app.add_option("--method", f.methodNames,
                    "method shown, repeatable, the first turns the object: " + methodNameList() +
-                       " (default: the scene's, else " + methods + ")");
+                       " (default: the scene's, else " + (set.methodsDefault ? set.methodsDefault : methods) + ")");
     auto* sh =
         app.add_flag("--shortest", f.shortest, "short arc: flip q when p.q < 0 (the default)");
     app.add_flag("--as-given", f.asGiven, "use q as given (the long way round when p.q < 0)")

@@ -31,6 +31,9 @@ namespace slerpviz {
 struct SceneFlagSet {
     bool h = true;                  // --h (sample samples all of h: it has none)
     const SizeRule* size = nullptr; // set: the display flags, with this --size rule
+    // --method's default as --help says it when there is no scene file (null: SceneState's);
+    // report takes all ten.
+    const char* methodsDefault = nullptr;
 };
 
 struct SceneFlags {

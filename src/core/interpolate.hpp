@@ -139,9 +139,11 @@ Quat<T> eulerLerp(const Quat<T>& p, const Quat<T>& q, T h, EulerOrder order, Pat
         for (int i = 0; i < 3; ++i) d[i] = std::remainder(d[i], 2.0 * M_PI);
     }
     const Quatd r = fromEuler(ep + double(h) * d, order);
-    // Euler angles lose the quaternion's sign; keep the result on p's side for a continuous curve
-    // whose h = 0 end is p itself.
-    return quatCast<T>(dot4(r, quatCast<double>(p)) < 0.0 ? -r : r);
+    // Euler angles lose the quaternion's sign. fromEuler is continuous in the angles, so one sign
+    // for every h, the one that makes the h = 0 end p itself, keeps the curve continuous; a sign
+    // chosen per h against p (as before) jumped to -r wherever r's dot with p crossed 0.
+    const bool flip = dot4(fromEuler(ep, order), quatCast<double>(p)) < 0.0;
+    return quatCast<T>(flip ? -r : r);
 }
 
 template <class T>

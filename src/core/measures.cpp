@@ -59,6 +59,15 @@ std::optional<double> speedClosedForm(Method m, const Quatd& p, const Quatd& q, 
     }
 }
 
+Quatd signedLike(const Quatd& x, const Quatd& ref) {
+    const bool comparable = norm4(x) >= 0.5 && norm4(ref) >= 0.5;
+    return comparable && dot4(x, ref) < 0.0 ? -x : x;
+}
+
+void continueSigns(std::vector<Quatd>& xs) {
+    for (size_t i = 1; i < xs.size(); ++i) xs[i] = signedLike(xs[i], xs[i - 1]);
+}
+
 std::vector<Sample> sampleMethod(Method m, const Quatd& p, const Quatd& q, int steps,
                                  const InterpOptions& opt, double h0, double h1) {
     steps = std::max(1, steps);
@@ -83,18 +92,75 @@ std::vector<Vec3d> traceAxis(const std::vector<Sample>& samples, const Vec3d& bo
     return out;
 }
 
-double curvatureS3(Method m, const Quatd& p, const Quatd& q, double h, const InterpOptions& opt) {
-    // Space-curve curvature in R^4: kappa = sqrt(|c'|^2 |c''|^2 - (c'.c'')^2) / |c'|^3.
-    // Step 1e-4: truncation O(d^2) ~ 1e-8, rounding of c'' ~ 1e-16 / 1e-8 = 1e-8.
-    constexpr double d = 1e-4;
-    const Quatd a = interpolate(m, p, q, h - d, opt);
-    const Quatd b = interpolate(m, p, q, h, opt);
-    const Quatd c = interpolate(m, p, q, h + d, opt);
-    const Quatd v = (c - a) * (1.0 / (2 * d));
-    const Quatd acc = (c - 2.0 * b + a) * (1.0 / (d * d));
-    const double vv = dot4(v, v), aa = dot4(acc, acc), va = dot4(v, acc);
-    if (!(vv > 0.0)) return 0.0;
-    return std::sqrt(std::max(0.0, vv * aa - va * va)) / std::pow(vv, 1.5);
+namespace {
+
+// kappa of a space curve in R^4 from c' and c'': sqrt(|c'|^2 |c''|^2 - (c'.c'')^2) / |c'|^3.
+// Scaled by |c'| first, so that tiny velocities (keys 1e-8 rad apart) do not underflow.
+std::optional<double> curvatureOf(const Quatd& v, const Quatd& a) {
+    const double n = norm4(v);
+    if (!(n > 0.0) || !std::isfinite(n)) return std::nullopt;
+    const Quatd u = v * (1.0 / n), b = a * (1.0 / (n * n));
+    const double bb = dot4(b, b), ub = dot4(u, b);
+    return std::sqrt(std::max(0.0, bb - ub * ub));
+}
+
+Quatd pure(const Vec3d& v) { return Quatd(0.0, v.x, v.y, v.z); }
+
+} // namespace
+
+std::optional<double> form5Curvature(const Quatd& p, const Quatd& q, Path path) {
+    const Quatd la = quatLog(p), lb = quatLog(alignForPath(p, q, path));
+    const Vec3d a(la.x, la.y, la.z), d(lb.x - la.x, lb.y - la.y, lb.z - la.z);
+    const double n = glm::length(d);
+    if (!(n >= kRestAngle)) return std::nullopt;
+    const double bend = glm::length(glm::cross(a, d / n)) / n; // |A x D| / |D|^2, scaled first
+    return std::sqrt(1.0 + 4.0 * bend * bend);
+}
+
+std::optional<double> eulerLerpCurvature(const Quatd& p, const Quatd& q, double h,
+                                         const InterpOptions& opt) {
+    // The angles as eulerLerp takes them (the same wrap of each difference).
+    const Vec3d ep = toEuler(p, opt.eulerOrder), eq = toEuler(q, opt.eulerOrder);
+    Vec3d d = eq - ep;
+    if (opt.path == Path::Shortest)
+        for (int i = 0; i < 3; ++i) d[i] = std::remainder(d[i], 2.0 * M_PI);
+    const char* letters = eulerOrderName(opt.eulerOrder);
+    Quatd r[3], u[3];
+    for (int k = 0; k < 3; ++k) {
+        Vec3d e(0.0);
+        e[letters[k] - 'X'] = 1.0;
+        r[k] = fromAxisAngleRad(e, ep[k] + h * d[k]);
+        u[k] = pure(e * (0.5 * d[k]));
+    }
+    // c = R0 R1 R2 (the sign does not change kappa).
+    const Quatd v = u[0] * r[0] * r[1] * r[2] + r[0] * u[1] * r[1] * r[2] + r[0] * r[1] * u[2] * r[2];
+    const Quatd acc = u[0] * u[0] * r[0] * r[1] * r[2] + r[0] * u[1] * u[1] * r[1] * r[2] +
+                      r[0] * r[1] * u[2] * u[2] * r[2] +
+                      2.0 * (u[0] * r[0] * u[1] * r[1] * r[2] + u[0] * r[0] * r[1] * u[2] * r[2] +
+                             r[0] * u[1] * r[1] * u[2] * r[2]);
+    return curvatureOf(v, acc);
+}
+
+std::optional<double> curvatureS3(Method m, const Quatd& p, const Quatd& q, double h,
+                                  const InterpOptions& opt) {
+    const Quatd qa = alignForPath(p, q, opt.path);
+    const double omega = quatAngle(p, qa);
+    const bool rest = omega < kRestAngle;
+    switch (m) {
+    case Method::Lerp: return rest ? std::nullopt : std::optional<double>(0.0);
+    case Method::Nlerp:
+    case Method::NlerpRetimed:
+        // q' = -p: the lerp (1 - 2h) p normalises to p, then -p: one rotation, no curve.
+        return rest || omega > M_PI - kRestAngle ? std::nullopt : std::optional<double>(1.0);
+    case Method::Slerp: // at Omega = pi slerpSin takes one great circle through p and -p
+    case Method::Form1:
+    case Method::Form2:
+    case Method::Form3:
+    case Method::Form4: return rest ? std::nullopt : std::optional<double>(1.0);
+    case Method::Form5: return form5Curvature(p, q, opt.path);
+    case Method::EulerLerp: return eulerLerpCurvature(p, q, h, opt);
+    }
+    return std::nullopt;
 }
 
 Form5Condition form5Condition(const Quatd& p, const Quatd& q, Path path) {

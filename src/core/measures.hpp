@@ -34,6 +34,19 @@ double nlerpSpeedClosedForm(const Quatd& p, const Quatd& q, double h, Path path 
 std::optional<double> speedClosedForm(Method m, const Quatd& p, const Quatd& q, double h,
                                       const InterpOptions& opt = {});
 
+// A quaternion curve as it is drawn: q and -q are one rotation, so a method (Euler LERP from Euler
+// angles) or a sequence (keys not sign-aligned, each segment's short-arc flip) may hand over -q
+// where the sample before it was near +q: a jump across S^3 in the picture, though the rotation is
+// smooth. continueSigns negates each sample whose dot with the (already chosen) sample before it
+// is negative, so that consecutive samples are on one side. Samples shorter than 1/2 keep their
+// sign and are not compared: raw LERP's chord from p to -p as given passes through 0, where the
+// chord itself is the continuous path (unit samples, and raw LERP's on the short arc, |q| >=
+// cos 45 deg, are always compared).
+void continueSigns(std::vector<Quatd>& xs);
+// x negated when it is on the other side of ref (both at least 1/2 long): a point (a tick, the
+// current dot) put on a path drawn by continueSigns, ref the drawn sample nearest it.
+Quatd signedLike(const Quatd& x, const Quatd& ref);
+
 // steps intervals: steps + 1 samples at h = h0 + i (h1 - h0) / steps. steps >= 1.
 std::vector<Sample> sampleMethod(Method m, const Quatd& p, const Quatd& q, int steps,
                                  const InterpOptions& opt = {}, double h0 = 0.0, double h1 = 1.0);
@@ -43,9 +56,37 @@ std::vector<Vec3d> traceAxis(const std::vector<Sample>& samples, const Vec3d& bo
 Vec3d rotateVector(const Quatd& q, const Vec3d& v); // q normalised first
 
 // Curvature of the curve h -> q(h) as a space curve in R^4: the lecture's "curvature 1" (a great
-// circle of the unit sphere S^3 is a unit circle). Central differences with step 1e-4.
-double curvatureS3(Method m, const Quatd& p, const Quatd& q, double h,
-                   const InterpOptions& opt = {});
+// circle of the unit sphere S^3 is a unit circle). By closed forms, so that it holds from keys
+// 1e-6 deg apart to 180 deg (differences with a fixed step read 1.4e5 for SLERP with keys 4e-7
+// rad apart): SLERP, NLERP, its re-timing and forms 1-4 run on a great circle, 1; raw LERP runs
+// on the chord, 0; form 5 and Euler LERP by their analytic derivatives (form5Curvature,
+// eulerLerpCurvature). nullopt where the curve is at rest and has no curvature: q' = p (the
+// keys one rotation, q' within kRestAngle of p), or NLERP from p to q = -p as given (+-p, one
+// rotation; the chord passes through 0 there).
+std::optional<double> curvatureS3(Method m, const Quatd& p, const Quatd& q, double h,
+                                  const InterpOptions& opt = {});
+// Form 5, c(h) = P Q with P = exp((1-h) A), Q = exp(h B), A = log p, B = log q': A commutes with
+// P, so c' = P D Q and c'' = P E Q with D = B - A, E = A^2 - 2AB + B^2 = D^2 - (AB - BA) =
+// -|D|^2 - 2 A x D (pure quaternions: D^2 = -|D|^2, AB - BA = 2 A x B = 2 A x D). Products with
+// unit P, Q keep lengths and dot products, and D.E = 0 (E's real part against D's vector part,
+// D.(A x D) = 0), so kappa is the same at every h:
+//     kappa = |E| / |D|^2 = sqrt(1 + 4 |A x D|^2 / |D|^4),
+// 1 when the logs are parallel (the great circle), sqrt 2 for x90 and y90. Written so, it has
+// no difference of near values: E summed as A^2 - 2AB + B^2 loses everything for keys 1e-8 rad
+// apart (|E| ~ 1e-8 from terms ~ 1). Keys near one another whose logs are not parallel give a
+// tiny curve that still turns by ~2 |A| rad: kappa ~ 2 |A x D| / |D|^2, large. nullopt when
+// |D| < kRestAngle (at rest).
+std::optional<double> form5Curvature(const Quatd& p, const Quatd& q, Path path = Path::Shortest);
+// Euler LERP, c(h) = +-R0(a0 + h d0) R1(a1 + h d1) R2(a2 + h d2), each R_k a rotation about one
+// axis: R_k' = U_k R_k with U_k = (d_k / 2) e_k (e_k the axis as a pure quaternion), R_k'' =
+// U_k^2 R_k, and c', c'' by the product rule: c' is linear in d and c'' quadratic, so kappa is a
+// ratio of like powers of d, with no difference of near values for keys however near. nullopt
+// when d = 0 (at rest).
+std::optional<double> eulerLerpCurvature(const Quatd& p, const Quatd& q, double h,
+                                         const InterpOptions& opt = {});
+// Keys whose S^3 angle is below this are one rotation for the curvature: the rounding of a unit
+// quaternion's components (~1.1e-16 each) puts distinct-looking copies of one key ~2e-16 apart.
+inline constexpr double kRestAngle = 1e-15;
 
 // When form 5 is SLERP. Let q' be q after the path choice (-q for the short arc when p.q < 0)
 // and log the principal logarithm (log r = a u with a in [0, pi]; log(-1) has no axis, and
@@ -91,7 +132,7 @@ struct EquivalenceReport {
     // max_h | |Slerp(h)| - 1 | of the sin formula: for unit keys it is already unit (rounding
     // only); only non-unit input would need the normalising the lecture asks for.
     double sinFormulaNormError = 0.0;
-    double form5CurvatureMid = 0.0;       // curvature on S^3 at h = 1/2 (SLERP's is 1)
+    std::optional<double> form5CurvatureMid; // curvature on S^3 at h = 1/2 (SLERP's is 1); at rest: none
     // NLERP's and the re-timed NLERP's distance from SLERP: the same path, the timing corrected.
     double nlerpResidual = 0.0, nlerpRetimedResidual = 0.0;
     int steps = 0;

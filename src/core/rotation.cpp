@@ -192,7 +192,10 @@ constexpr std::string_view kDegreeSign = "\xC2\xB0", kPiSign = "\xCF\x80";
 // The closed angle grammar: NUMBER [deg | ° | rad], or [+|-][NUMBER[*]](pi | π)[/NUMBER] [rad].
 std::string parseAngle(std::string_view item, Angle& out) {
     if (item.empty()) return "empty number";
-    size_t pi = item.find("pi");
+    // "pi" in any case (PI, Pi: how calculators and code write it).
+    std::string lower(item);
+    for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+    size_t pi = lower.find("pi");
     size_t piLen = 2;
     if (pi == item.npos) {
         pi = item.find(kPiSign);
@@ -306,7 +309,7 @@ void takeQuaternion(const Quatd& raw, const char* order, ParsedRotation& r) {
     if (std::abs(r.inputNorm - 1.0) > 1e-9) {
         r.normalised = true;
         char buf[200];
-        std::snprintf(buf, sizeof buf, "quaternion had norm %.9g and was normalised to %s%s",
+        std::snprintf(buf, sizeof buf, "quaternion had norm %.9g and was normalised to %s (w,x,y,z); %s",
                       r.inputNorm, formatQuat(r.q).c_str(), order);
         r.note = buf;
     }
@@ -393,6 +396,22 @@ void parseEulerForm(std::string_view body, ParsedRotation& r) {
     r.ok = true;
 }
 
+// "z90", "z 90", "z,90", "-x,pi/2": an axis letter and an angle without the '@' between them.
+// Returns the rotation as it was probably meant ("z@90"), or empty when text is not that.
+std::string axisAngleWithoutAt(std::string_view text) {
+    size_t i = 0;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    if (i >= text.size()) return {};
+    const char c = char(std::tolower(static_cast<unsigned char>(text[i])));
+    if (c != 'x' && c != 'y' && c != 'z') return {};
+    const std::string_view axis = text.substr(0, i + 1);
+    std::string_view rest = trim(text.substr(i + 1));
+    if (!rest.empty() && (rest.front() == ',' || rest.front() == '=')) rest = trim(rest.substr(1));
+    Angle a;
+    if (rest.empty() || !parseAngle(rest, a).empty()) return {};
+    return std::string(axis) + "@" + std::string(rest);
+}
+
 } // namespace
 
 ParsedRotation parseRotation(std::string_view textIn) {
@@ -424,9 +443,9 @@ ParsedRotation parseRotation(std::string_view textIn) {
                               (head == "xyzw" ? "x,y,z,w" : "w,x,y,z") + ", got " +
                               std::to_string(n.size());
                 } else if (head == "xyzw") {
-                    takeQuaternion(Quatd(n[3], n[0], n[1], n[2]), " (w,x,y,z)", r);
+                    takeQuaternion(Quatd(n[3], n[0], n[1], n[2]), "read as x,y,z,w (xyzw:)", r);
                 } else {
-                    takeQuaternion(Quatd(n[0], n[1], n[2], n[3]), "", r);
+                    takeQuaternion(Quatd(n[0], n[1], n[2], n[3]), "read as w,x,y,z (wxyz:)", r);
                 }
                 return r;
             }
@@ -439,6 +458,10 @@ ParsedRotation parseRotation(std::string_view textIn) {
         parseAxisAngle(text, at, r);
         return r;
     }
+    if (std::string fix = axisAngleWithoutAt(text); !fix.empty()) {
+        r.error = "not a rotation: " + quotedValue(text) + ": did you mean " + fix + "?";
+        return r;
+    }
     std::vector<double> nums;
     if (std::string e = parseNumbers(text, nums); !e.empty()) {
         r.error = e;
@@ -449,7 +472,8 @@ ParsedRotation parseRotation(std::string_view textIn) {
                   std::to_string(nums.size());
         return r;
     }
-    takeQuaternion(Quatd(nums[0], nums[1], nums[2], nums[3]), "", r);
+    // Scalar first, as documented; the note says so, for a scalar-last quaternion typed bare.
+    takeQuaternion(Quatd(nums[0], nums[1], nums[2], nums[3]), "read as w,x,y,z: for x,y,z,w write xyzw:x,y,z,w", r);
     return r;
 }
 

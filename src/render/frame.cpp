@@ -721,7 +721,7 @@ struct ComponentsPlot {
     double xScale = 1;
     std::vector<Method> shown{};
     std::vector<double> hs{};                 // the samples' h (time for sequences)
-    std::vector<std::vector<Quatd>> values{}; // per shown method, q at each of hs
+    std::vector<DrawnPath> values{};          // per shown method, q at each of hs, as drawn
 
     // Where value y of row r (0 w, 1 x, 2 y, 3 z) lands at x: 0 in the row's middle, +-yMax
     // 0.42 of a row from it.
@@ -769,14 +769,10 @@ void sampleComponents(ComponentsPlot& c) {
                      : std::min(std::max(kGraphSteps, perKey), plotSampleBudget(c.g.plot.width())));
     double maxAbs = 1.0;
     for (Method m : c.shown) {
-        const PreparedOrientation at(s, m);
-        c.values.emplace_back();
-        for (double h : c.hs) {
-            const Quatd q = at.at(h);
-            c.values.back().push_back(q);
+        c.values.push_back(drawnPath(PreparedOrientation(s, m), c.hs));
+        for (const Quatd& q : c.values.back().xs)
             for (double v : {q.w, q.x, q.y, q.z})
                 if (std::isfinite(v)) maxAbs = std::max(maxAbs, std::abs(v));
-        }
     }
     c.g.yMax = maxAbs > 1.0 + 1e-9 ? niceCeil(maxAbs) : 1.0;
 }
@@ -858,7 +854,7 @@ void addComponentCurves(Overlay2D& o, const ComponentsPlot& c) {
         for (int r = 0; r < 4; ++r) {
             Polyline line{{}, curveColor(c.s, c.shown[k]), 2.0f * c.pxScale};
             for (size_t i = 0; i < c.hs.size(); ++i)
-                line.points.push_back(c.toPx(c.hs[i] * c.xScale, r, component(c.values[k][i], r)));
+                line.points.push_back(c.toPx(c.hs[i] * c.xScale, r, component(c.values[k].xs[i], r)));
             o.lines.push_back(std::move(line));
         }
 }
@@ -871,8 +867,9 @@ void addComponentsCursor(Overlay2D& o, const ComponentsPlot& c) {
     o.lines.push_back({{glm::vec3(x, c.g.plot.y0, 0), glm::vec3(x, c.g.plot.y1, 0)},
                        c.pal.cursor,
                        1.5f * c.pxScale});
-    for (Method m : c.shown) {
-        const Quatd q = orientationAt(s, m, s.h);
+    for (size_t k = 0; k < c.shown.size(); ++k) {
+        const Method m = c.shown[k];
+        const Quatd q = c.values[k].onPath(s.h, orientationAt(s, m, s.h)); // on the drawn curve
         for (int r = 0; r < 4; ++r) {
             const double v = component(q, r);
             if (std::isfinite(v))

@@ -46,13 +46,9 @@ struct S3Projector {
 };
 
 // q(h) of method m at the S^2 trace's samples (traceHValues), raw (LERP's is not unit: the
-// central projection draws its chord).
-std::vector<Quatd> pathOf(const SceneState& s, Method m, int heightPx) {
-    const PreparedOrientation at(s, m);
-    std::vector<Quatd> xs;
-    for (double h : traceHValues(s, heightPx))
-        xs.push_back(at.at(h));
-    return xs;
+// central projection draws its chord), each sample's sign against the one before (drawnPath).
+DrawnPath pathOf(const SceneState& s, Method m, int heightPx) {
+    return drawnPath(PreparedOrientation(s, m), traceHValues(s, heightPx));
 }
 
 // The S^3 view as it is built: the frame chosen for the keys (home, whose first two axes span
@@ -114,7 +110,7 @@ void addS3Reference(S3Build& b) {
     if (const std::optional<SceneState> ref = referenceScene(b.s, nullptr)) {
         glm::vec4 c = methodColor(Method::Slerp, b.s.theme);
         c.a = 0.45f;
-        b.proj.addPath(v.lines, pathOf(*ref, Method::Slerp, b.f.height), {{}, c, 1.2f * px, 0.35f});
+        b.proj.addPath(v.lines, pathOf(*ref, Method::Slerp, b.f.height).xs, {{}, c, 1.2f * px, 0.35f});
     }
 }
 
@@ -127,15 +123,18 @@ std::vector<Marker> addS3Paths(S3Build& b) {
     std::vector<Marker> current;
     for (Method m : b.shown) {
         const glm::vec4 c = curveColor(b.s, m);
-        b.proj.addPath(v.lines, pathOf(b.s, m, b.f.height), {{}, c, 2.6f * px, 0.35f});
+        const DrawnPath path = pathOf(b.s, m, b.f.height);
+        b.proj.addPath(v.lines, path.xs, {{}, c, 2.6f * px, 0.35f});
+        // The ticks and the dot on the drawn path: each with the sign of its nearest sample.
         const PreparedOrientation at(b.s, m);
         v.ticks.emplace_back();
         for (double h : tickH)
-            if (const auto y = b.proj.at(at.at(h))) {
+            if (const auto y = b.proj.at(path.onPath(h, at.at(h)))) {
                 v.markers.push_back({*y, c, kTickSizePx * px, false});
                 v.ticks.back().push_back(*y);
             }
-        if (const auto y = b.proj.at(at.at(b.s.h))) current.push_back({*y, c, 14.0f * px, true});
+        if (const auto y = b.proj.at(path.onPath(b.s.h, at.at(b.s.h))))
+            current.push_back({*y, c, 14.0f * px, true});
     }
     return current;
 }
@@ -291,7 +290,7 @@ bool isShown(const S3Build& b, Method m) {
 // Form 5's largest distance from the great circle of p and q, in S^3.
 double form5Departure(const S3Build& b) {
     double off = 0.0;
-    for (const Quatd& x : pathOf(b.s, Method::Form5, b.f.height)) {
+    for (const Quatd& x : pathOf(b.s, Method::Form5, b.f.height).xs) {
         const double a = dot4(x, b.home.axes[0]), c = dot4(x, b.home.axes[1]);
         off = std::max(off, std::sqrt(std::max(0.0, 1.0 - a * a - c * c)));
     }

@@ -22,7 +22,8 @@ struct MethodNumbers {
     // Fastest over slowest omega over h in [0, 1] (64 intervals); nullopt: at rest; infinity:
     // it stops somewhere. Two keys only.
     std::optional<double> omegaMaxOverMin;
-    double curvature = 0.0; // of the S^3 curve at h (two keys only): a great circle has 1
+    // Of the S^3 curve at h (two keys only): a great circle has 1; nullopt at rest (shown "—").
+    std::optional<double> curvature;
 };
 
 struct TwoKeyNumbers {

@@ -77,6 +77,22 @@ Quatd PreparedOrientation::at(double h) const {
     return twoKeyAt(method_, p_, q_, t0_, t1_, h, interp_);
 }
 
+DrawnPath drawnPath(const PreparedOrientation& at, std::vector<double> hs) {
+    DrawnPath d;
+    d.hs = std::move(hs);
+    d.xs.reserve(d.hs.size());
+    for (double h : d.hs) d.xs.push_back(at.at(h));
+    continueSigns(d.xs);
+    return d;
+}
+
+Quatd DrawnPath::onPath(double h, const Quatd& q) const {
+    if (hs.empty()) return q;
+    size_t i = size_t(std::lower_bound(hs.begin(), hs.end(), h) - hs.begin());
+    if (i == hs.size() || (i > 0 && h - hs[i - 1] < hs[i] - h)) --i;
+    return signedLike(q, xs[i]);
+}
+
 } // namespace slerpviz
 
 namespace slerpviz {

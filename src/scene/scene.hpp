@@ -202,4 +202,15 @@ private:
     std::optional<PreparedSequence> sequence_; // more than two keys
 };
 
+// A curve of q as the S^3 view and the component curves draw it: q at each h of hs (ascending),
+// each sample's sign against the one before it (continueSigns), so that the drawn path is
+// continuous for every method and sequence.
+struct DrawnPath {
+    std::vector<double> hs;
+    std::vector<Quatd> xs;
+    // q(h) (a tick, the current dot) with the sign of the drawn sample nearest h: on the path.
+    Quatd onPath(double h, const Quatd& q) const;
+};
+DrawnPath drawnPath(const PreparedOrientation& at, std::vector<double> hs);
+
 } // namespace slerpviz

@@ -75,10 +75,20 @@ const json& object(const json& j, const std::string& where) {
     return j;
 }
 
+// An unknown field that is the start of known ones ("angle" of "angle_deg", "angle_rad") names
+// them: the unit a field's name carries is the usual thing left out.
 void rejectUnknown(const json& obj, const std::set<std::string>& known, const std::string& where) {
-    for (auto it = obj.begin(); it != obj.end(); ++it)
-        if (!known.count(it.key()))
-            fail(where.empty() ? clipped(it.key()) : where + "." + clipped(it.key()), "unknown field");
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+        if (known.count(it.key())) continue;
+        std::vector<std::string> like;
+        for (const std::string& k : known)
+            if (!it.key().empty() && k.rfind(it.key() + "_", 0) == 0) like.push_back(jsonString(k));
+        std::string hint;
+        for (size_t i = 0; i < like.size(); ++i)
+            hint += (i == 0 ? " (did you mean " : i + 1 == like.size() ? " or " : ", ") + like[i];
+        fail(where.empty() ? clipped(it.key()) : where + "." + clipped(it.key()),
+             "unknown field" + (hint.empty() ? "" : hint + "?)"));
+    }
 }
 
 Method method(const json& j, const std::string& where) {

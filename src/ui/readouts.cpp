@@ -147,7 +147,11 @@ void methodsTable(const ReadoutNumbers& n, const SceneState& s) {
                 r.push_back({"(at rest)", ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled), ""});
             else
                 r.push_back({std::isinf(*m.omegaMaxOverMin) ? std::string("\xE2\x88\x9E") : format("%.3f", *m.omegaMaxOverMin), std::nullopt, ""});
-            r.push_back({format("%.3f", m.curvature), std::nullopt, ""});
+            // At rest a curve has no curvature: a dash, not 0 or a difference's 1e16.
+            if (m.curvature)
+                r.push_back({format("%.3f", *m.curvature), std::nullopt, ""});
+            else
+                r.push_back({"\xE2\x80\x94", ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled), "at rest: no curvature"});
         }
         rows.push_back(std::move(r));
         if (squad) break;
@@ -240,7 +244,7 @@ void equivalenceTab(const ReadoutNumbers& n, const SceneState& s) {
     if (!r.form5.agrees())
         panelText("What shows it (its speed may be constant): its path is up to %.3f rad from SLERP's, "
                     "curvature on S^3 at h = 1/2: %.3f (SLERP: 1).",
-                    r.formResidual[4], r.form5CurvatureMid);
+                    r.formResidual[4], r.form5CurvatureMid.value_or(0.0));
     ImGui::PopTextWrapPos();
     panelTextDisabled("agrees: residual < %.0e (double rounding through exp/log ~1e-15)",
                         kEquivalenceTolerance);

@@ -89,6 +89,11 @@ TEST(CliFront, TheSceneFlagsAreOneDeclaration) {
         std::string lines;
         for (const char* flag : {"--scene", "--p", "--q", "--method", "--as-given"})
             lines += helpOf(h.out, flag) + "\n";
+        // report's --method defaults to all ten (the report is every number); the rest is one.
+        const std::string report = "else all ten)", others = "else slerp nlerp)";
+        const size_t at = lines.find(c.name == "report" ? report : others);
+        EXPECT_NE(at, std::string::npos) << c.name << ": " << helpOf(h.out, "--method");
+        if (at != std::string::npos && c.name == "report") lines.replace(at, report.size(), others);
         if (first.empty()) first = lines;
         EXPECT_EQ(lines, first) << c.name << "'s scene flags are not the others'";
     }

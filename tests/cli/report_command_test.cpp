@@ -89,7 +89,7 @@ TEST(ReportCommand, TheSameNumbersAsThePanel) {
     ASSERT_EQ(j["methods"].size(), 2u);
     for (size_t i = 0; i < 2; ++i) {
         EXPECT_EQ(j["methods"][i]["omega_rad_per_h"].get<double>(), n.methods[i].omega);
-        EXPECT_EQ(j["methods"][i]["curvature_s3"].get<double>(), n.methods[i].curvature);
+        EXPECT_EQ(j["methods"][i]["curvature_s3"].get<double>(), *n.methods[i].curvature);
         EXPECT_EQ(j["methods"][i]["q"][3].get<double>(), n.methods[i].q.z);
     }
     EXPECT_EQ(j["equivalence"]["form_residuals_rad"][4].get<double>(), n.equivalence->formResidual[4]);
@@ -126,6 +126,43 @@ TEST(ReportCommand, TextNamesOmegasUnit) {
         EXPECT_EQ(r.out.find("rad/h"), std::string::npos) << command;
         EXPECT_NE(r.out.find("euler:XYZ"), std::string::npos) << command << " --help names the forms";
     }
+}
+
+
+// SQUAD is one curve whatever the methods: the report names it "squad", as `sample` and the panel
+// do, once, and the JSON says the sequence kind (it said "slerp", with nothing saying SQUAD).
+TEST(ReportCommand, SquadIsNamedSquadOnce) {
+    const std::string squad = SLERPVIZ_SOURCE_DIR "/assets/lessons/squad_sequence.json";
+    const json j = report({"--scene", squad, "--method", "slerp", "--method", "nlerp"});
+    EXPECT_EQ(j["sequence"], "squad");
+    ASSERT_EQ(j["methods"].size(), 1u);
+    EXPECT_EQ(j["methods"][0]["method"], "squad");
+    const auto csv = runProcess({SLERPVIZ_EXE, "sample", "--scene", squad, "--steps", "2", "--out", "-"});
+    ASSERT_EQ(csv.exitCode, 0) << csv.err;
+    EXPECT_NE(csv.out.find(",squad,"), std::string::npos) << csv.out;
+    const auto t = runProcess({SLERPVIZ_EXE, "report", "--scene", squad});
+    ASSERT_EQ(t.exitCode, 0) << t.err;
+    EXPECT_NE(t.out.find("\nsquad "), std::string::npos) << t.out;
+    EXPECT_NE(t.out.find("sequence                  squad"), std::string::npos) << t.out;
+    EXPECT_EQ(t.out.find("\nslerp "), std::string::npos) << t.out;
+    EXPECT_EQ(report({"--p", "x@90", "--q", "y@90"})["sequence"], "piecewise");
+    EXPECT_EQ(report({"--scene", SLERPVIZ_SOURCE_DIR "/assets/lessons/piecewise_slerp_jumps.json"})["sequence"],
+              "piecewise");
+}
+
+// A curve at rest has no curvature: null and a dash, not 0 or a difference's 1e16.
+TEST(ReportCommand, ACurveAtRestHasNoCurvature) {
+    const json j = report({"--p", "z@30", "--q", "z@30"});
+    for (const json& m : j["methods"]) EXPECT_TRUE(m["curvature_s3"].is_null()) << m["method"];
+    EXPECT_TRUE(j["equivalence"]["form5"]["curvature_s3_mid"].is_null());
+    const auto t = runProcess({SLERPVIZ_EXE, "report", "--p", "z@30", "--q", "z@30", "--method", "slerp"});
+    EXPECT_NE(t.out.find("curvature \xE2\x80\x94 (at rest)"), std::string::npos) << t.out;
+    // Keys a millionth of a degree apart: SLERP 1, raw LERP 0, Euler LERP and form 5 numbers.
+    const json n = report({"--p", "z@30", "--q", "z@30.000001"});
+    EXPECT_EQ(method(n, "slerp")["curvature_s3"].get<double>(), 1.0);
+    EXPECT_EQ(method(n, "lerp")["curvature_s3"].get<double>(), 0.0);
+    EXPECT_NEAR(method(n, "form5")["curvature_s3"].get<double>(), 1.0, 1e-9); // one axis
+    EXPECT_NEAR(method(n, "euler")["curvature_s3"].get<double>(), 1.0, 1e-6); // one axis: one angle moves
 }
 
 } // namespace

@@ -4,6 +4,7 @@ add_executable(slerpviz_core_tests
   interpolate_test.cpp
   edge_cases_test.cpp
   measures_test.cpp
+  edges_test.cpp
   quat_functions_test.cpp
   rotation_test.cpp
   readme_rotations_test.cpp

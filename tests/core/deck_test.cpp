@@ -708,7 +708,7 @@ TEST(LectureDeck, CaptionsSayWhatTheCoreComputes) {
         const EquivalenceReport e = equivalenceReport(s.p(), s.q());
         EXPECT_EQ(e.form5.verdict, Form5Verdict::AxesDiffer);
         EXPECT_FALSE(e.pqCommute);
-        EXPECT_NEAR(e.form5CurvatureMid, std::sqrt(2.0), 0.005);
+        EXPECT_NEAR(*e.form5CurvatureMid, std::sqrt(2.0), 0.005);
         // "Its ω graph is flat too": form 5's speed here is constant.
         const double w0 = angularSpeed(Method::Form5, s.p(), s.q(), 0.1, s.interpOptions());
         EXPECT_NEAR(angularSpeed(Method::Form5, s.p(), s.q(), 0.5, s.interpOptions()), w0,

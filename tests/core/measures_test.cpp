@@ -108,9 +108,9 @@ TEST(Curvature, SlerpAndNlerpOnTheGreatCircleAreOneLerpIsZero) {
     double worst = 0;
     for (const auto& [p, q] : spreadPairs(300, 0.05, 24))
         for (double h : hGrid<double>(11)) {
-            worst = std::max(worst, std::abs(curvatureS3(Method::Slerp, p, q, h) - 1));
-            EXPECT_NEAR(curvatureS3(Method::Nlerp, p, q, h), 1.0, 1e-3); // same path, other speed
-            EXPECT_LT(curvatureS3(Method::Lerp, p, q, h), 1e-3);         // a straight chord
+            worst = std::max(worst, std::abs(*curvatureS3(Method::Slerp, p, q, h) - 1));
+            EXPECT_NEAR(*curvatureS3(Method::Nlerp, p, q, h), 1.0, 1e-3); // same path, other speed
+            EXPECT_LT(*curvatureS3(Method::Lerp, p, q, h), 1e-3);         // a straight chord
         }
     std::printf("SLERP curvature: max |kappa - 1| %.3g\n", worst);
     EXPECT_LE(worst, 1e-3);
@@ -295,7 +295,7 @@ TEST(Form5Condition, TheLecturesCommutingCounterexamples) {
 // curvature (x90 / y90: sqrt 2 at h = 1/2, SLERP's 1). And the sin formula is unit already.
 TEST(Form5Condition, CurvatureAndSinFormulaNorm) {
     const EquivalenceReport r = equivalenceReport(fromAxisAngleDeg({1, 0, 0}, 90), fromAxisAngleDeg({0, 1, 0}, 90));
-    EXPECT_NEAR(r.form5CurvatureMid, std::sqrt(2.0), 1e-4);
+    EXPECT_NEAR(*r.form5CurvatureMid, std::sqrt(2.0), 1e-4);
     EXPECT_GT(r.formResidual[4], 0.1);
     EXPECT_LT(r.sinFormulaNormError, 1e-15);
     for (const auto& pr : spreadPairs(200, 1e-3, 504))

@@ -218,8 +218,8 @@ TEST(Presets, HintNumbersAreTheComputedOnes) {
         // The lesson's "curvature 1" and what departs from it (the ω graph cannot show form 5
         // here: its speed is constant too).
         expectClaims(5, {{"by up to ", tipStrayDeg(s, Method::Form5)},
-                         {"curvature ", curvatureS3(Method::Form5, s.p(), s.q(), 0.5)},
-                         {"(SLERP's: ", curvatureS3(Method::Slerp, s.p(), s.q(), 0.5)}});
+                         {"curvature ", *curvatureS3(Method::Form5, s.p(), s.q(), 0.5)},
+                         {"(SLERP's: ", *curvatureS3(Method::Slerp, s.p(), s.q(), 0.5)}});
     }
     {
         const SceneState s = presetScene(6);

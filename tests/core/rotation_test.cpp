@@ -259,6 +259,31 @@ TEST(ParseRotation, ErrorsNameTheProblem) {
 
 // The forms as students write them, each against a quaternion worked out by hand (README's table
 // is a second, data-driven check of the same forms).
+// Typos that point at their fix: an axis and an angle without '@', "PI" as "pi", and the note of
+// a normalised quaternion says which order it read (a scalar-last one typed bare is read w-first).
+TEST(ParseRotation, TyposPointAtTheFix) {
+    for (const auto& [text, fix] : std::vector<std::pair<const char*, const char*>>{
+             {"z90", "did you mean z@90?"}, {"z,90", "did you mean z@90?"}, {"z 90", "did you mean z@90?"},
+             {"-x,45deg", "did you mean -x@45deg?"}, {"Y=pi/2", "did you mean Y@pi/2?"}}) {
+        const ParsedRotation r = parseRotation(text);
+        EXPECT_FALSE(r.ok) << text;
+        EXPECT_NE(r.error.find(fix), std::string::npos) << text << ": " << r.error;
+    }
+    EXPECT_EQ(parseRotation("z,0,0,1").error.find("did you mean"), std::string::npos); // not an angle
+    for (const char* pi : {"z@PI", "z@Pi", "z@pI"}) {
+        const ParsedRotation r = parseRotation(pi);
+        ASSERT_TRUE(r.ok) << pi << ": " << r.error;
+        EXPECT_EQ(maxComponentDiff(r.q, parseRotation("z@pi").q), 0.0) << pi;
+    }
+    EXPECT_EQ(maxComponentDiff(parseRotation("z@PI/2").q, parseRotation("z@pi/2").q), 0.0);
+    const ParsedRotation bare = parseRotation("0,0,0.7,0.7"); // x,y,z,w of z@90 typed bare
+    EXPECT_NE(bare.note.find("read as w,x,y,z: for x,y,z,w write xyzw:"), std::string::npos) << bare.note;
+    const ParsedRotation last = parseRotation("xyzw:0,0,0.7,0.7");
+    EXPECT_NE(last.note.find("read as x,y,z,w (xyzw:)"), std::string::npos) << last.note;
+    EXPECT_NE(last.note.find("(w,x,y,z)"), std::string::npos) << last.note;
+    EXPECT_NE(parseRotation("wxyz:2,0,0,0").note.find("read as w,x,y,z (wxyz:)"), std::string::npos);
+}
+
 TEST(ParseRotation, StudentForms) {
     const double h = std::sqrt(0.5);
     const double c22 = std::cos(M_PI / 8), s22 = std::sin(M_PI / 8); // half of 45 degrees

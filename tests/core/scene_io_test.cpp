@@ -200,6 +200,8 @@ TEST(SceneFile, EachBadDocumentGetsItsOwnMessage) {
         {"two angles", [](json& d) { d["keys"][1]["angle_rad"] = 1; }, {"keys[1]: axis needs exactly one of"}},
         {"angle type", [](json& d) { d["keys"][1]["angle_deg"] = true; }, {"keys[1].angle_deg: expected a number, got boolean"}},
         {"unknown key field", [](json& d) { d["keys"][0]["weight"] = 1; }, {"keys[0].weight: unknown field"}},
+        {"angle without its unit", [](json& d) { d["keys"][1].erase("angle_deg"); d["keys"][1]["angle"] = 90; },
+         {"keys[1].angle: unknown field (did you mean \"angle_deg\" or \"angle_rad\"?)"}},
         {"views type", [](json& d) { d["view"]["views"] = "s3"; }, {"view.views: expected an array of view names (scene, object"}},
         {"unknown view", [](json& d) { d["view"]["views"] = {"scene", "s4"}; }, {"view.views: unknown view 's4' (expected scene"}},
         {"a panel as a view", [](json& d) { d["view"]["views"] = {"controls"}; }, {"view.views: unknown view 'controls'"}},
