@@ -73,7 +73,17 @@ json reportJson(const SceneState& s, const ReadoutNumbers& n) {
         j["omega_deg"] = t.omega * kDeg;
         j["theta_deg"] = 2.0 * t.omega * kDeg;
         j["sin_omega_zero"] = t.sinOmegaZero;
-        j["sin_weights"] = json::array({t.weightP, t.weightQ});
+        j["sin_weights"] = json::array({t.weightP, t.weightQ}); // antipodal: of p and of r
+        j["antipodal"] = t.antipodal;
+        if (t.antipodal) {
+            // q = -p as given: the great circle drawn (through r) and each form's own.
+            json forms = json::array();
+            for (const AntipodalForm& a : n.antipodalForms)
+                forms.push_back({{"through", quatJson(a.through)}, {"residual_rad", a.residual}, {"valid", a.valid()},
+                                 {"same_circle_as_slerp", a.sameCircle}});
+            j["great_circle_through"] = quatJson(t.circleThrough);
+            j["antipodal_forms"] = forms;
+        }
         j["raw_lerp_norm"] = t.rawLerpNorm;
     }
     j["methods"] = json::array();
@@ -107,7 +117,7 @@ json reportJson(const SceneState& s, const ReadoutNumbers& n) {
             {"p_q_commute", e.pqCommute},
             {"form5", {{"agrees", f.agrees()}, {"cause", causeName(f.verdict)}, {"explanation", form5VerdictText(f.verdict)},
                        {"log_p", vecJson(f.logP)}, {"log_q", vecJson(f.logQ)}, {"log_distance", f.logDistance},
-                       {"log_cross", f.logCross}, {"curvature_s3_mid", e.form5CurvatureMid ? json(*e.form5CurvatureMid) : json(nullptr)}}}};
+                       {"log_cross", f.logCross}, {"turn_deg", 2 * f.logDistance * kDeg}, {"curvature_s3_mid", e.form5CurvatureMid ? json(*e.form5CurvatureMid) : json(nullptr)}}}};
     }
     if (n.homework) {
         const HomeworkNumbers& hw = *n.homework;
@@ -143,7 +153,13 @@ std::string reportText(const SceneState& s, const ReadoutNumbers& n) {
         line(k.flipped ? "q used (-q, short arc)" : "q used", q4(k.q));
         line("cos Omega = p.q", fmt("%+.6f", k.cosOmega));
         line("Omega, theta = 2 Omega", fmt("%.6f deg, %.6f deg", k.omega * kDeg, 2 * k.omega * kDeg));
-        line(k.sinOmegaZero ? "weights (limits 1-h, h)" : "sin weights", fmt("%.6f, %.6f", k.weightP, k.weightQ));
+        if (k.antipodal) {
+            line("q = -p as given", "SLERP is not defined: every great circle through p and -p is one");
+            line("great circle through r", q4(k.circleThrough) + " (r = p i)");
+            line("weights of p and r", fmt("%.6f, %.6f (cos(h pi), sin(h pi))", k.weightP, k.weightQ));
+        } else {
+            line(k.sinOmegaZero ? "weights (limits 1-h, h)" : "sin weights", fmt("%.6f, %.6f", k.weightP, k.weightQ));
+        }
         line("|raw LERP(h)|", fmt("%.6f", k.rawLerpNorm));
     }
     t += "\n";
@@ -163,17 +179,33 @@ std::string reportText(const SceneState& s, const ReadoutNumbers& n) {
     if (n.equivalence) {
         const EquivalenceReport& e = *n.equivalence;
         t += "\n";
-        for (int i = 0; i < 5; ++i)
-            line("form " + std::to_string(i + 1) + " residual", fmt("%.3e rad  ", e.formResidual[size_t(i)]) +
-                 (e.formResidual[size_t(i)] < kEquivalenceTolerance ? "agrees" : "departs"));
+        const bool antipodal = n.twoKey && n.twoKey->antipodal;
+        for (int i = 0; i < 5; ++i) {
+            const std::string label = "form " + std::to_string(i + 1) + " residual";
+            if (!antipodal) {
+                line(label, fmt("%.3e rad  ", e.formResidual[size_t(i)]) +
+                     (e.formResidual[size_t(i)] < kEquivalenceTolerance ? "agrees" : "departs"));
+                continue;
+            }
+            // q = -p: against the form's own great circle; another circle is another SLERP.
+            const AntipodalForm& a = n.antipodalForms[size_t(i)];
+            line(label, fmt("%.3e rad  ", a.residual) +
+                 (!a.valid() ? "departs" : a.sameWay ? "SLERP's circle" : a.sameCircle ? "its other half" : "another great circle") +
+                 " through " + q4(a.through));
+        }
         line("sin formula residual", fmt("%.3e rad", e.sinFormulaResidual));
         line("sin formula ||q| - 1|", fmt("%.3e", e.sinFormulaNormError));
-        line("symmetry residual", fmt("%.3e", e.symmetryResidual));
+        if (antipodal)
+            line("symmetry", "q = -p: Slerp(q, p, 1-h) takes the other half of the same great circle");
+        else
+            line("symmetry residual", fmt("%.3e", e.symmetryResidual));
         line("NLERP, re-timed NLERP", fmt("%.3e rad, %.3e rad from SLERP", e.nlerpResidual, e.nlerpRetimedResidual));
         line("|pq - qp|", fmt("%.3e", e.commutatorNorm));
         line("form 5 condition", fmt("|log p x log q'| = %.3e, |log p - log q'| = %.6f (pi = 3.141593)", e.form5.logCross,
                                      e.form5.logDistance));
         line("form 5 verdict", std::string(causeName(e.form5.verdict)) + ": " + form5VerdictText(e.form5.verdict));
+        // The rotation form 5 turns through, 2 |log p - log q'|, beside SLERP's 2 Omega.
+        line("form 5 turns", fmt("%.6f deg (SLERP: %.6f deg)", 2 * e.form5.logDistance * kDeg, 2 * n.twoKey->omega * kDeg));
         line("form 5 curvature, h = 1/2", e.form5CurvatureMid ? fmt("%.6f", *e.form5CurvatureMid) : "\xE2\x80\x94 (at rest)");
     }
     if (n.homework) {

@@ -192,7 +192,8 @@ const char* form5VerdictText(Form5Verdict v) {
                "great circle";
     case Form5Verdict::PrincipalBranch:
         return "p and q' share an axis, but their logs point opposite ways and their angles add past "
-               "pi: p^(1-h) q'^h turns the other way round (the principal log's branch)";
+               "pi: p^(1-h) q'^h turns the long way round, by 2 |log p - log q'| where SLERP turns "
+               "2 Omega (the principal log's branch; 288 and 72 deg about z: 576 deg against 144)";
     case Form5Verdict::LogOfMinusOne:
         return "p or q' is -1, whose log has no axis (taken as pi about x): form 5 leaves the "
                "other key's axis";

@@ -65,6 +65,9 @@ struct S3Build {
     // The points' labels, emitted together by addS3Labels (the basis's first): a basis label
     // that would touch a key's is left out.
     std::vector<TextItem> basisLabels, keyLabels;
+    // Keys the view does not show: past the far radius, or projected outside the room (the
+    // SQUAD lesson's key 3 lands at radius ~1.65, beyond the room's edge). Said in a note.
+    std::vector<std::string> offView;
 };
 
 // Whether the layout has a room for the view; if so, the view's room and camera.
@@ -89,6 +92,7 @@ S3Build startS3Build(FrameData& f, const SceneState& s, const FrameLayout& lay) 
             {rotatedFrame(home, normalisedRotation(s.s3View.rotation)),
              std::min(double(kS3FarRadius), 0.8 * s.s3View.camera.distance)},
             shownMethods(s),
+            {},
             {},
             {}};
 }
@@ -139,14 +143,16 @@ std::vector<Marker> addS3Paths(S3Build& b) {
     return current;
 }
 
-// A point's label just outside it (away from the origin), when that falls inside the room.
-void addS3Label(const S3Build& b, std::vector<TextItem>& labels, const glm::vec3& at,
+// A point's label just outside it (away from the origin), when that falls inside the room;
+// whether it did.
+bool addS3Label(const S3Build& b, std::vector<TextItem>& labels, const glm::vec3& at,
                 const std::string& text, const glm::vec4& color, float px) {
     const float r = glm::length(at);
     const glm::vec3 out = r > 1e-3f ? at * (1.0f + 0.13f / r) : at + glm::vec3(0, 0, 0.13f);
     const glm::vec3 pix = projectToPixel(b.f.s3.camera, out);
-    if (b.lay.s3.contains(glm::vec2(pix.x, pix.y)))
-        labels.push_back({text, {pix.x, pix.y}, color, px, TextAlign::Center});
+    if (!b.lay.s3.contains(glm::vec2(pix.x, pix.y))) return false;
+    labels.push_back({text, {pix.x, pix.y}, color, px, TextAlign::Center});
+    return true;
 }
 
 } // namespace
@@ -240,14 +246,14 @@ void addS3Keys(S3Build& b) {
     for (size_t i : decoratedKeys(s)) {
         const std::string name = s.isTwoKey() ? (i == 0 ? "p" : "q") : std::to_string(i + 1);
         const Quatd& k = s.sequence.keys[i].q;
-        if (const auto y = b.proj.at(k)) {
-            b.f.s3.markers.push_back({*y, b.pal.keyLabel, 9.0f * b.f.pxScale, true});
-            addS3Label(b, b.keyLabels, *y, name, b.pal.keyLabel, keyPx);
-        }
-        if (const auto y = b.proj.at(-k)) {
-            b.f.s3.markers.push_back({*y, b.pal.keyLabel, 7.0f * b.f.pxScale, false});
+        const auto y = b.proj.at(k);
+        if (y) b.f.s3.markers.push_back({*y, b.pal.keyLabel, 9.0f * b.f.pxScale, true});
+        // Off view: past the far radius, or its label (just outside it) leaves the room.
+        if (!y || !addS3Label(b, b.keyLabels, *y, name, b.pal.keyLabel, keyPx)) b.offView.push_back(name);
+        if (const auto minus = b.proj.at(-k)) {
+            b.f.s3.markers.push_back({*minus, b.pal.keyLabel, 7.0f * b.f.pxScale, false});
             if (s.sequence.keys.size() <= 8)
-                addS3Label(b, b.keyLabels, *y, "\xE2\x88\x92" + name, b.pal.keyLabel, keyPx);
+                addS3Label(b, b.keyLabels, *minus, "\xE2\x88\x92" + name, b.pal.keyLabel, keyPx);
         }
     }
 }
@@ -287,22 +293,32 @@ bool isShown(const S3Build& b, Method m) {
     return std::find(b.shown.begin(), b.shown.end(), m) != b.shown.end();
 }
 
-// Form 5's largest distance from the great circle of p and q, in S^3.
+// Form 5's largest distance from the great circle of p and q: the S^3 angle, rad, from a point
+// to its nearest on the circle (asin of its distance from the circle's plane).
 double form5Departure(const S3Build& b) {
     double off = 0.0;
     for (const Quatd& x : pathOf(b.s, Method::Form5, b.f.height).xs) {
         const double a = dot4(x, b.home.axes[0]), c = dot4(x, b.home.axes[1]);
         off = std::max(off, std::sqrt(std::max(0.0, 1.0 - a * a - c * c)));
     }
-    return off;
+    return std::asin(std::min(1.0, off));
 }
 
-// Two keys, at the room's foot: how far raw LERP leaves S^3, and form 5 the keys' great circle.
+// At the room's foot: the keys off view; for two keys how far raw LERP leaves S^3, and form 5
+// the keys' great circle.
 void addS3FootNotes(const S3Build& b) {
     const SceneState& s = b.s;
-    if (!s.isTwoKey()) return;
     const float font = kS3NotePx * b.f.textScale;
     float footY = b.lay.s3.y1 - s3NoteMargin(b) - 0.6f * font;
+    if (!b.offView.empty()) {
+        std::string names;
+        for (size_t i = 0; i < b.offView.size() && i < 4; ++i) names += (i ? ", " : "") + b.offView[i];
+        if (b.offView.size() > 4) names += ", ...";
+        addS3Note(b, std::string(b.offView.size() == 1 ? "key " : "keys ") + names +
+                         " off view (the wheel zooms out, a drag turns S\xC2\xB3)",
+                  0.9f * font, footY, b.pal.dimText, false);
+    }
+    if (!s.isTwoKey()) return;
     char buf[128];
     if (isShown(b, Method::Lerp)) {
         const double mid = norm4(interpolate(Method::Lerp, s.p(), s.q(), 0.5, s.interpOptions()));
@@ -311,7 +327,7 @@ void addS3FootNotes(const S3Build& b) {
     }
     if (isShown(b, Method::Form5)) {
         if (const double off = form5Departure(b); off > 1e-6) {
-            std::snprintf(buf, sizeof buf, "form 5 leaves the circle by up to %.3f", off);
+            std::snprintf(buf, sizeof buf, "form 5 leaves the great circle by up to %.3f rad of S\xC2\xB3 angle", off);
             addS3Note(b, buf, 0.9f * font, footY, curveColor(s, Method::Form5), false);
         }
     }

@@ -1,5 +1,6 @@
 // The CSV writer shared by `slerpviz sample` and the window's export button.
 #include "csv_export.hpp"
+#include "scene_io.hpp"
 
 #include "core/measures.hpp"
 
@@ -74,6 +75,11 @@ bool writeSceneCsv(const CsvSink& sink, const SceneState& scene, int steps) {
         scene.methods.empty() ? std::vector<Method>{Method::Slerp} : scene.methods;
     if (!scene.isTwoKey()) return writeSequenceCsv(sink, scene, methods, steps, scene.interpOptions());
     return writePairCsv(sink, scene.p(), scene.q(), methods, steps, scene.interpOptions());
+}
+
+bool writeSavedSceneCsv(const CsvSink& sink, const SceneState& scene, int steps) {
+    const SceneLoad saved = parseScene(sceneToJson(scene));
+    return writeSceneCsv(sink, saved.ok ? saved.state : scene, steps);
 }
 
 namespace {

@@ -24,6 +24,11 @@ bool writePairCsv(const CsvSink& sink, const Quatd& p, const Quatd& q,
 bool writeSequenceCsv(const CsvSink& sink, const SceneState& scene,
                       const std::vector<Method>& methods, int steps, const InterpOptions& opt);
 bool writeSceneCsv(const CsvSink& sink, const SceneState& scene, int steps);
+// The window's export: the CSV of the scene as its saved file reads back, byte for byte what
+// `slerpviz sample --scene <saved file>` writes. Keys edited in the window (arcball, key editor)
+// are unit only to an ulp or two; the file keeps 17 digits and the loader normalises, and the
+// finite-difference omega turns those ulps into ~1e-10 (77 of 101 values differed).
+bool writeSavedSceneCsv(const CsvSink& sink, const SceneState& scene, int steps);
 
 // The same CSV as one string (tests, small exports).
 

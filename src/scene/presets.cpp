@@ -38,14 +38,14 @@ constexpr std::array<PresetInfo, kPresetCount> kPresets{{
      "its ticks bunch at the ends (fastest/slowest = 2.00). Traced: (x+y)/sqrt 2, 45 deg off the "
      "turn axis x."},
     {"axes differ: form 5",
-     "pq != qp: p^(1-h) q^h leaves SLERP's arc by up to 12.2 deg and bends: curvature 1.41 "
-     "at h = 1/2 (SLERP's: 1.00)."},
+     "pq != qp: form 5's tip strays by up to 12.2 deg from SLERP's on S\xC2\xB2; on S\xC2\xB3 it bends: "
+     "curvature 1.41 (SLERP's: 1.00)."},
     {"same axis: form 5",
      "30 and 150 deg about z: one axis, logs the same way, angles within 180 deg, so all five "
      "forms give SLERP here (one axis alone is not enough: see Equivalence)."},
     {"homework: r^h",
-     "SLERP = p (p^-1 q)^h: r = p^-1 q (here theta = 113.0 deg), and r^h by the closed form "
-     "(cos(h theta/2), u sin(h theta/2))."},
+     "SLERP = p (p^-1 q)^h: r = p^-1 q (here theta = 113.0 deg). Work out r^h in closed form; "
+     "the Homework tab checks it."},
     {"Euler LERP",
      "Lerping Euler angles (XYZ) leaves SLERP's path: its tip strays up to 11.0 deg from SLERP's "
      "arc, and its speed is not constant (fastest/slowest = 1.23)."},

@@ -18,6 +18,32 @@ HomeworkNumbers homeworkNumbers(const Quatd& r, double h) {
     return n;
 }
 
+namespace {
+
+std::array<AntipodalForm, 5> antipodalForms(const Quatd& p, const Quatd& q, const InterpOptions& opt,
+                                            const Quatd& r, int steps) {
+    std::array<AntipodalForm, 5> out{};
+    steps = std::max(1, steps);
+    for (int f = 0; f < 5; ++f) {
+        const Method m = Method(int(Method::Form1) + f);
+        AntipodalForm& a = out[size_t(f)];
+        const Quatd mid = interpolate(m, p, q, 0.5, opt);
+        const Quatd off = mid - dot4(mid, p) * p; // its part orthogonal to p
+        a.through = safeNormalize(off).value_or(mid);
+        for (int i = 0; i <= steps; ++i) {
+            const double h = double(i) / steps;
+            const Quatd circle = std::cos(h * M_PI) * p + std::sin(h * M_PI) * a.through;
+            a.residual = std::max(a.residual, quatAngle(circle, interpolate(m, p, q, h, opt)));
+        }
+        const double d = dot4(a.through, r);
+        a.sameCircle = std::abs(d) > 1.0 - 1e-9;
+        a.sameWay = d > 1.0 - 1e-9;
+    }
+    return out;
+}
+
+} // namespace
+
 ReadoutNumbers readoutNumbers(const SceneState& s, int equivalenceSteps) {
     ReadoutNumbers out;
     out.h = s.h;
@@ -36,6 +62,14 @@ ReadoutNumbers readoutNumbers(const SceneState& s, int equivalenceSteps) {
         t.weightP = t.sinOmegaZero ? 1.0 - s.h : std::sin((1.0 - s.h) * t.omega) / sinOmega;
         t.weightQ = t.sinOmegaZero ? s.h : std::sin(s.h * t.omega) / sinOmega;
         t.rawLerpNorm = norm4(lerpRaw(t.p, t.q, s.h));
+        // Omega = pi to rounding (q' = -p): the same 1e-12 as sin Omega's.
+        t.antipodal = t.sinOmegaZero && t.cosOmega < 0.0;
+        if (t.antipodal) {
+            t.circleThrough = orthogonalTo(t.p);
+            t.weightP = std::cos(s.h * M_PI);
+            t.weightQ = std::sin(s.h * M_PI);
+            out.antipodalForms = antipodalForms(t.p, s.q(), opt, t.circleThrough, equivalenceSteps);
+        }
         out.twoKey = t;
         out.equivalence = equivalenceReport(s.p(), s.q(), equivalenceSteps, s.path);
         out.homework = homeworkNumbers(inverseUnit(t.p) * t.q, s.h);

@@ -34,6 +34,23 @@ struct TwoKeyNumbers {
     bool sinOmegaZero = false;
     double weightP = 1.0, weightQ = 0.0; // the sin weights at h (their limits 1-h, h at Omega = 0)
     double rawLerpNorm = 1.0;            // |(1-h) p + h q'|: cos(Omega/2) at h = 1/2
+    // q' = -p (q = -p used as given, Omega = pi): SLERP is not defined there, every great circle
+    // through p and -p is a SLERP path. slerpSin takes the one through r = orthogonalTo(p) = p i,
+    // q(h) = cos(h pi) p + sin(h pi) r, and weightP, weightQ are then the weights of p and of r
+    // (the limits 1-h, h belong to Omega = 0 only).
+    bool antipodal = false;
+    Quatd circleThrough{0, 1, 0, 0}; // r
+};
+
+// q' = -p: the great circle each lecture form takes through p and -p (forms pick their own:
+// p(-1)^h turns p by log(-1) = pi x on the right, (-1)^h p on the left), and whether it runs on
+// it at SLERP's speed, pi per unit h: then it is a SLERP of p and -p, not a departure.
+struct AntipodalForm {
+    Quatd through;          // where it is at h = 1/2 (on its circle, orthogonal to p)
+    double residual = 0.0;  // max over h of its S^3 angle to cos(h pi) p + sin(h pi) through, rad
+    bool sameCircle = false; // its circle is the program's (through +-r)
+    bool sameWay = false;    // ... and it goes the same way (through +r)
+    bool valid() const { return residual < kEquivalenceTolerance; }
 };
 
 struct HomeworkNumbers {
@@ -50,6 +67,7 @@ struct ReadoutNumbers {
     std::optional<TwoKeyNumbers> twoKey;      // two keys only
     std::vector<MethodNumbers> methods;       // the scene's shown methods, in order
     std::optional<EquivalenceReport> equivalence; // two keys only
+    std::array<AntipodalForm, 5> antipodalForms{};  // forms 1..5, when twoKey->antipodal
     // Two keys: r = p^-1 q' at the scene's h, and the homework's answer p r^h against SLERP.
     std::optional<HomeworkNumbers> homework;
     Quatd homeworkAnswer{1, 0, 0, 0};

@@ -254,7 +254,7 @@ void csvExportRow(SceneState& s, UiState& ui) {
                           ui.csvSteps);
     if (!pressed) return;
     OutputFile file(ui.csvPath);
-    writeSceneCsv([&](std::string_view piece) { return file.write(piece); }, s, ui.csvSteps);
+    writeSavedSceneCsv([&](std::string_view piece) { return file.write(piece); }, s, ui.csvSteps);
     const std::string err = file.commit();
     if (!err.empty()) {
         setStatus(ui, "CSV export failed: " + err, true);

@@ -442,14 +442,13 @@ void applyPreset(SceneState& s, UiState& ui, int index) {
     s = next;
     ui.lastPreset = index;
     ui.leftDeck = ui.deckActive; // DeckPresenter says so, and the next deck key returns
-    if (std::string_view(presetName(index)).rfind("homework", 0) == 0) {
-        // The homework preset is about r = p^-1 q: the Homework tab opens with it filled in.
-        const AxisAngle aa = toAxisAngle(inverseUnit(s.p()) * alignForPath(s.p(), s.q(), s.path));
-        for (int i = 0; i < 3; ++i) ui.hwAxis[i] = aa.axis[i];
-        ui.hwAngleDeg = aa.angleRad * kRadToDeg;
-        ui.hwH = s.h;
-        ui.selectTab = 2;
-    }
+    // The Homework tab's r follows the preset (r = p^-1 q of its keys: after the homework preset
+    // another one's r, not the homework's left behind); the homework preset also opens the tab.
+    const AxisAngle aa = toAxisAngle(inverseUnit(s.p()) * alignForPath(s.p(), s.q(), s.path));
+    for (int i = 0; i < 3; ++i) ui.hwAxis[i] = aa.axis[i];
+    ui.hwAngleDeg = aa.angleRad * kRadToDeg;
+    ui.hwH = s.h;
+    if (std::string_view(presetName(index)).rfind("homework", 0) == 0) ui.selectTab = 2;
     ui.status = std::string("preset ") + std::to_string(index + 1) + ": " + presetName(index);
     ui.statusIsError = false;
 }

@@ -23,6 +23,7 @@ namespace {
 
 // Greek letters and signs in UTF-8 (the font atlas bakes them, see style.cpp).
 #define OMEGA_UC "\xCE\xA9"
+#define PI_LC "\xCF\x80"
 #define OMEGA_LC "\xCF\x89"
 #define THETA "\xCE\xB8"
 #define CDOT "\xC2\xB7"
@@ -39,7 +40,15 @@ void twoKeyReadouts(const ReadoutNumbers& n, const SceneState& s) {
     panelText("cos " OMEGA_UC " = p" CDOT "q = %+.4f%s", t.cosOmega, t.flipped ? "  (with -q: the short arc)" : "");
     panelText(OMEGA_UC " = %.2f" DEG "   rotation " THETA " = 2" OMEGA_UC " = %.2f" DEG,
                 t.omega * kRadToDeg, 2.0 * t.omega * kRadToDeg);
-    if (!t.sinOmegaZero) {
+    if (t.antipodal) {
+        // q = -p as given: no one SLERP; say which great circle is drawn, and its weights.
+        const Quatd& r = t.circleThrough;
+        panelTextWrapped("q = -p as given: SLERP is not defined (every great circle through p and -p is one). "
+                         "Drawn: the one through r = p i = (%+.3f, %+.3f, %+.3f, %+.3f), q(h) = cos(h" PI_LC ") p + "
+                         "sin(h" PI_LC ") r: at h = %.3f, %.4f p + %.4f r. The forms may take other circles "
+                         "(Equivalence).",
+                         r.w, r.x, r.y, r.z, s.h, t.weightP, t.weightQ);
+    } else if (!t.sinOmegaZero) {
         panelText("weights at h = %.3f:  sin((1-h)" OMEGA_UC ")/sin " OMEGA_UC " = %.4f,  sin(h" OMEGA_UC
                     ")/sin " OMEGA_UC " = %.4f",
                     s.h, t.weightP, t.weightQ);
@@ -193,7 +202,9 @@ const char* form5CauseShort(Form5Verdict v) {
 void equivalenceSummary(const ReadoutNumbers& n) {
     const EquivalenceReport& r = *n.equivalence;
     int agree = 0;
-    for (double res : r.formResidual) agree += res < kEquivalenceTolerance;
+    const bool antipodal = n.twoKey && n.twoKey->antipodal;
+    for (int f = 0; f < 5; ++f)
+        agree += antipodal ? n.antipodalForms[size_t(f)].valid() : r.formResidual[size_t(f)] < kEquivalenceTolerance;
     ImGui::Spacing();
     ImGui::PushTextWrapPos(0.0f);
     if (agree == 5)
@@ -214,15 +225,27 @@ void equivalenceTab(const ReadoutNumbers& n, const SceneState& s) {
     panelTextWrapped("Max over h of the S^3 angle to a long-double great-circle SLERP (%d steps):",
                        r.steps);
     std::vector<std::vector<TextCell>> rows;
-    auto row = [&](Method m, double residual, const char* label) {
+    auto row = [&](Method m, double residual, const char* label, const char* verdict = nullptr) {
         char res[32];
         std::snprintf(res, sizeof res, "%.2e rad", residual);
         const bool agrees = residual < kEquivalenceTolerance;
         rows.push_back({{label, methodImColor(m), ""}, {res, std::nullopt, ""},
-                        {agrees ? "agrees" : "departs", agrees ? okColor() : errorColor(), ""}});
+                        {verdict ? verdict : agrees ? "agrees" : "departs", agrees ? okColor() : errorColor(), ""}});
     };
     const Method forms[5] = {Method::Form1, Method::Form2, Method::Form3, Method::Form4, Method::Form5};
-    for (int i = 0; i < 5; ++i) row(forms[i], r.formResidual[size_t(i)], methodLabel(forms[i]));
+    const bool antipodal = n.twoKey && n.twoKey->antipodal;
+    if (antipodal)
+        panelTextWrapped("q = -p as given: every great circle through p and -p is a SLERP path. Each form is "
+                         "measured against its own circle: on another circle it is another SLERP, not a departure.");
+    for (int i = 0; i < 5; ++i) {
+        if (!antipodal) {
+            row(forms[i], r.formResidual[size_t(i)], methodLabel(forms[i]));
+            continue;
+        }
+        const AntipodalForm& a = n.antipodalForms[size_t(i)];
+        row(forms[i], a.residual, methodLabel(forms[i]),
+            !a.valid() ? "departs" : a.sameWay ? "SLERP's circle" : a.sameCircle ? "its other half" : "another circle");
+    }
     row(Method::Slerp, r.sinFormulaResidual, "sin formula");
     fittedTable("equiv", {"expression", "max residual", ""}, rows);
     ImGui::PushTextWrapPos(0.0f);
@@ -232,7 +255,11 @@ void equivalenceTab(const ReadoutNumbers& n, const SceneState& s) {
     panelText("NLERP re-timed (NLERP at a corrected h): up to %.4f rad from SLERP (NLERP: %.4f): the "
                 "path was right, only the timing was wrong.",
                 r.nlerpRetimedResidual, r.nlerpResidual);
-    panelText("symmetry: max |Slerp(p,q,h) - Slerp(q,p,1-h)| = %.2e", r.symmetryResidual);
+    if (antipodal)
+        panelTextWrapped("symmetry: q = -p, Slerp(q, p, 1-h) takes the other half of the same great circle "
+                         "(through -r): no one SLERP to compare with.");
+    else
+        panelText("symmetry: max |Slerp(p,q,h) - Slerp(q,p,1-h)| = %.2e", r.symmetryResidual);
     if (dot4(s.p(), s.q()) < 0.0 && s.path == Path::Shortest)
         panelTextDisabled("(p.q < 0: each side flips its second key, so the two sides differ by -1: "
                             "the same rotation)");
@@ -242,17 +269,23 @@ void equivalenceTab(const ReadoutNumbers& n, const SceneState& s) {
                 r.form5.logCross, r.form5.logDistance, r.commutatorNorm);
     panelTextColored(r.form5.agrees() ? okColor() : warnColor(), "%s.", form5VerdictText(r.form5.verdict));
     if (!r.form5.agrees())
-        panelText("What shows it (its speed may be constant): its path is up to %.3f rad from SLERP's, "
-                    "curvature on S^3 at h = 1/2: %.3f (SLERP: 1).",
+        panelText("What shows it (its speed may be constant): its path on S^3 is up to %.3f rad of S^3 "
+                    "angle from SLERP's at the same h; curvature on S^3: %.3f (SLERP: 1).",
                     r.formResidual[4], r.form5CurvatureMid.value_or(0.0));
+    // The branch case: how far it turns (2 |log p - log q'|), not only that it goes round.
+    if (r.form5.verdict == Form5Verdict::PrincipalBranch && n.twoKey)
+        panelText("Form 5 turns %.0f" DEG " (%.2f turns) where SLERP turns %.0f" DEG ".",
+                  2.0 * r.form5.logDistance * kRadToDeg, r.form5.logDistance / M_PI,
+                  2.0 * n.twoKey->omega * kRadToDeg);
     ImGui::PopTextWrapPos();
     panelTextDisabled("agrees: residual < %.0e (double rounding through exp/log ~1e-15)",
                         kEquivalenceTolerance);
 }
 
 void homeworkTab(const ReadoutNumbers& n, SceneState& s, UiState& ui) {
-    panelTextWrapped("Homework: for r = (cos(" THETA "/2), u sin(" THETA "/2)), show that r^h = (cos(h" THETA
-                       "/2), u sin(h" THETA "/2)), and that SLERP = p (p^-1 q)^h. Compare with exp(h log r).");
+    // The prompt asks; it does not tell (the closed form is the answer, behind "show answer").
+    panelTextWrapped("Homework: for r = (cos(" THETA "/2), u sin(" THETA "/2)), work out r^h in closed form, "
+                       "and show that SLERP = p (p^-1 q)^h. Show the answer to check it against exp(h log r).");
     fitField("axis u", 9.0f);
     ImGui::InputScalarN("axis u", ImGuiDataType_Double, ui.hwAxis, 3, nullptr, nullptr, "%.3f");
     fitField("angle " THETA " (deg)");
@@ -276,15 +309,23 @@ void homeworkTab(const ReadoutNumbers& n, SceneState& s, UiState& ui) {
     const HomeworkNumbers hw = homeworkNumbers(fromAxisAngleDeg(axis, ui.hwAngleDeg), ui.hwH);
     const Quatd& r = hw.r;
     panelText("r            = (%+.6f, %+.6f, %+.6f, %+.6f)", r.w, r.x, r.y, r.z);
-    panelText("exp(h log r) = (%+.6f, %+.6f, %+.6f, %+.6f)", hw.viaExp.w, hw.viaExp.x, hw.viaExp.y, hw.viaExp.z);
+    // An angle outside [0, 360] deg names the same r as a principal one, and both r^h below take
+    // that one (log's angle is in [0, pi]); the typed angle in the formula would give another.
+    const bool outside = ui.hwAngleDeg < 0.0 || ui.hwAngleDeg > 360.0;
+    const AxisAngle principal = toAxisAngle(r);
+    if (outside)
+        panelTextWrapped(THETA " = %.2f" DEG " is outside [0" DEG ", 360" DEG "]: r is %.2f" DEG " about "
+                         "(%.3f, %.3f, %.3f), and r^h below is that principal one's", ui.hwAngleDeg,
+                         principal.angleRad * kRadToDeg, principal.axis.x, principal.axis.y, principal.axis.z);
     const bool shown = ui.homeworkAnswerShown || ui.teacherMode;
     if (!ui.teacherMode) {
         if (ImGui::Button(shown ? "hide answer" : "show answer")) ui.homeworkAnswerShown = !shown;
         noteRect(ui, "show answer");
     }
-    if (!shown) return;
-    panelText("closed form  = (%+.6f, %+.6f, %+.6f, %+.6f)", hw.closedForm.w, hw.closedForm.x, hw.closedForm.y,
-                hw.closedForm.z);
+    if (!shown) return; // exp(h log r) equals the closed form: it is the answer too
+    panelText("exp(h log r) = (%+.6f, %+.6f, %+.6f, %+.6f)", hw.viaExp.w, hw.viaExp.x, hw.viaExp.y, hw.viaExp.z);
+    panelText("%s = (%+.6f, %+.6f, %+.6f, %+.6f)", outside ? "principal    " : "closed form  ", hw.closedForm.w,
+              hw.closedForm.x, hw.closedForm.y, hw.closedForm.z);
     panelTextColored(hw.difference < 1e-12 ? okColor() : warnColor(), "|difference| = %.2e", hw.difference);
     if (s.isTwoKey()) {
         // The homework's answer: Slerp(p, q, h) = p r^h with r = p^-1 q.

@@ -292,6 +292,39 @@ TEST_F(KeyframesTest, ExportedCsvIsSquadByShoemakesFormulaAndTheSampleCommandsBy
     EXPECT_EQ(slurp(out), csv);
 }
 
+// Keys edited in the window are unit to an ulp or two (here: turned by products, as the arcball
+// does); the export must still be byte for byte `sample` of the saved scene, which reads the
+// file's 17 digits back normalised (it differed in ~77 of 101 omegas by up to 6e-10), and saving
+// twice must write one file.
+TEST_F(KeyframesTest, ExportAfterEditingKeysIsTheSavedScenesSampleAndSavingTwiceOneFile) {
+    const std::filesystem::path dir = freshDir();
+    loadLesson();
+    for (Keyframe& k : scene.sequence.keys)
+        for (int i = 0; i < 7; ++i) k.q = k.q * fromAxisAngleDeg({0.3, 1.0, 0.2}, 13.7);
+    const SceneLoad back = parseScene(sceneToJson(scene));
+    ASSERT_TRUE(back.ok) << back.error;
+    int changed = 0;
+    for (size_t i = 0; i < scene.sequence.keys.size(); ++i)
+        changed += back.state.sequence.keys[i].q != scene.sequence.keys[i].q;
+    ASSERT_GT(changed, 0) << "no key off unit: the test would show nothing";
+    frame(2);
+    ui.csvPath = (dir / "edited.csv").string();
+    ui.scenePath = (dir / "edited.json").string();
+    clickWidget("header file");
+    clickWidget("save");
+    ASSERT_FALSE(ui.statusIsError) << ui.status;
+    const std::string first = slurp(ui.scenePath);
+    clickWidget("save");
+    EXPECT_EQ(slurp(ui.scenePath), first);
+    clickWidget("export csv");
+    ASSERT_FALSE(ui.statusIsError) << ui.status;
+    const std::string out = (dir / "cli.csv").string();
+    const std::string cmd = std::string("'") + SLERPVIZ_EXE + "' sample --scene '" + ui.scenePath +
+                            "' --steps 100 --out '" + out + "'";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    EXPECT_EQ(slurp(out), slurp(ui.csvPath));
+}
+
 // A SQUAD sequence is one curve whatever the methods listed: the CSV holds it once (a CSV that
 // wrote it once a method passed the test above, whose lesson lists one method).
 TEST_F(KeyframesTest, ASquadCsvHoldsTheCurveOnceWhateverTheMethods) {

@@ -288,6 +288,18 @@ TEST_F(PanelsTest, HomeworkPresetFillsRWithPInverseQ) {
     EXPECT_DOUBLE_EQ(ui.hwH, scene.h);
 }
 
+// After the homework preset, another preset's r: the tab follows the keys shown (it kept preset
+// 8's r after key 9).
+TEST_F(PanelsTest, HomeworkRFollowsTheCurrentPreset) {
+    for (int index : {7, 8, 0}) {
+        pressKey(kKeyDigit1 + index);
+        frame(1);
+        const Quatd r = inverseUnit(scene.p()) * alignForPath(scene.p(), scene.q(), scene.path);
+        const Quatd typed = fromAxisAngleDeg({ui.hwAxis[0], ui.hwAxis[1], ui.hwAxis[2]}, ui.hwAngleDeg);
+        EXPECT_LT(rotationAngleBetween(typed, r), 1e-12) << "preset " << index + 1;
+    }
+}
+
 // Rounding noise in a key (here -1e-17 in y and z) is shown as 0, not "-0.000".
 TEST_F(PanelsTest, KeyEditorsShowNoNegativeZero) {
     scene.sequence.keys.back().q = Quatd(std::sqrt(0.5), std::sqrt(0.5), -1e-17, -1e-17);

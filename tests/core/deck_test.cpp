@@ -596,6 +596,46 @@ Deck lecture() {
     return l.deck;
 }
 
+// Every caption of every shipped deck against the views its step shows at that stage: a caption
+// about S^3 (a great circle, the chord through the ball) needs the S^3 view (step 6 "Curvature 1"
+// spoke of S^3 over the S^2 sphere, where raw LERP's trace is curved and SLERP's a small circle),
+// one about the graph the graph, one naming a readouts tab that tab.
+TEST(Deck, EachCaptionIsAboutAViewItsStepShows) {
+    struct Rule {
+        const char* word;
+        bool ViewSet::*view;
+        const char* name;
+    };
+    const std::vector<Rule> rules{{"S\xC2\xB3", &ViewSet::s3, "s3"},
+                                  {"great circle", &ViewSet::s3, "s3"},
+                                  {"chord", &ViewSet::s3, "s3"},
+                                  {"graph", &ViewSet::graph, "graph"},
+                                  {"tab", &ViewSet::readouts, "readouts"}};
+    int decks = 0, checked = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(kLessons)) {
+        if (entry.path().extension() != ".json") continue;
+        std::ifstream in(entry.path());
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (text.find(kDeckFormat) == std::string::npos) continue; // a scene
+        const DeckLoad l = loadDeckFile(entry.path().string());
+        ASSERT_TRUE(l.ok) << l.error;
+        ++decks;
+        for (const DeckCursor& c : allCursors(l.deck)) {
+            const DeckView v = deckViewAt(l.deck, c);
+            for (const Rule& r : rules)
+                if (v.caption.find(r.word) != std::string::npos) {
+                    ++checked;
+                    EXPECT_TRUE(v.scene.views.*r.view)
+                        << entry.path().filename() << " step " << c.step + 1 << " stage " << c.stage << " ("
+                        << v.title << "): the caption speaks of '" << r.word << "' without the " << r.name
+                        << " view: " << v.caption;
+                }
+        }
+    }
+    EXPECT_GE(decks, 1);
+    EXPECT_GE(checked, 5);
+}
+
 const DeckStep& stepTitled(const Deck& d, const std::string& title) {
     const auto it = std::find_if(d.steps.begin(), d.steps.end(),
                                  [&](const DeckStep& s) { return s.title == title; });

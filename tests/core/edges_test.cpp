@@ -4,6 +4,7 @@
 #include "test_support.hpp"
 
 #include "core/measures.hpp"
+#include "scene/readout_numbers.hpp"
 #include "scene/scene.hpp"
 
 #include <functional>
@@ -282,6 +283,89 @@ TEST(Curvature, EulerLerpMatchesALongDoubleReferenceAtEveryAngle) {
             }
         }
     std::printf("Euler LERP: worst relative gap to the long double reference %.3g\n", worst);
+}
+
+
+// --- q = -p as given ---------------------------------------------------------------------------
+
+// Every great circle through p and -p is a SLERP path: the program takes the one through p i,
+// the weights are those of p and r (not the Omega -> 0 limits 1-h, h), and each form runs on a
+// circle of its own at SLERP's speed: valid, never "departs" (forms 2 and 4 did, by pi, and
+// p = (1/2, 1/2, 1/2, 1/2) had "form 5 is SLERP" beside "form 5 departs").
+TEST(Antipodal, TheProgramsCircleAndEachFormsOwn) {
+    std::vector<Quatd> ps{Quatd(0.5, 0.5, 0.5, 0.5)};
+    for (const auto& pr : randomPairs<double>(40, 2540)) ps.push_back(pr.p);
+    for (const Quatd& p : ps) {
+        SceneState s = twoKeyScene(p, -p, Method::Slerp, Path::AsGiven);
+        s.h = 0.3;
+        const ReadoutNumbers n = readoutNumbers(s);
+        ASSERT_TRUE(n.twoKey->antipodal);
+        const Quatd r = n.twoKey->circleThrough;
+        EXPECT_NEAR(dot4(r, p), 0.0, 1e-15);
+        EXPECT_LT(diffNorm(n.twoKey->weightP * p + n.twoKey->weightQ * r, slerpSin(p, -p, 0.3)), 1e-15);
+        // Which circle a form takes is the rounding's: p^-1 q = -1 + ~1e-17 i..., whose log's axis
+        // is that noise's direction. Each is a valid SLERP circle, through a point orthogonal to p.
+        for (int f = 0; f < 5; ++f) {
+            const AntipodalForm& a = n.antipodalForms[size_t(f)];
+            EXPECT_TRUE(a.valid()) << "form " << f + 1 << " " << a.residual;
+            EXPECT_NEAR(dot4(a.through, p), 0.0, 1e-9);
+        }
+        EXPECT_TRUE(n.equivalence->form5.agrees());
+    }
+}
+
+// --- The sweep ---------------------------------------------------------------------------------
+
+// Random pairs, near ones (1e-6 deg), antipodal ones (as given), commuting ones (one axis), at h
+// in [-0.5, 1.5]: every drawn path continuous, every kappa its closed form (1, 0, form 5's, Euler
+// LERP's against long double differences where it is not too bent to resolve), and no form on a
+// valid SLERP circle called "departs".
+TEST(EdgesSweep, RandomNearAntipodalAndCommutingPairs) {
+    auto rng = makeRng(2550);
+    std::vector<std::pair<Quatd, Quatd>> pairs;
+    for (const auto& pr : randomPairs<double>(40, 2551)) pairs.push_back({pr.p, pr.q});
+    for (const auto& pr : closePairs<double>(20, 1e-6 * kDegToRad, 1e-6 * kDegToRad, false, 2552)) pairs.push_back({pr.p, pr.q});
+    for (const auto& pr : randomPairs<double>(20, 2553)) pairs.push_back({pr.p, -pr.p});
+    for (int i = 0; i < 20; ++i) {
+        const Vec3d u = randomUnitVec<double>(rng);
+        std::uniform_real_distribution<double> deg(0.0, 360.0);
+        pairs.push_back({fromAxisAngleDeg(u, deg(rng)), fromAxisAngleDeg(u, deg(rng))});
+    }
+    int kappas = 0;
+    for (const auto& [p, q] : pairs)
+        for (Path path : {Path::Shortest, Path::AsGiven}) {
+            const InterpOptions opt{path, EulerOrder::XYZ};
+            const Quatd qa = alignForPath(p, q, path);
+            const bool rest = quatAngle(p, qa) < kRestAngle;
+            const bool antipodal = quatAngle(p, qa) > M_PI - 1e-12;
+            for (Method m : kMethods) {
+                const SceneState s = twoKeyScene(p, q, m, path, true);
+                // Near keys move ~1e-8 a step; others as in EveryMethodsPathIsContinuous (NLERP
+                // through 0 at q = -p jumps from p to -p: one rotation, left as it is).
+                if (!(antipodal && (m == Method::Nlerp || m == Method::NlerpRetimed))) {
+                    EXPECT_LT(largestStep(s, m, 2000), 0.02) << methodName(m) << formatQuat(p) << formatQuat(q);
+                }
+                for (double h : {-0.5, 0.0, 0.37, 1.0, 1.5}) {
+                    const auto k = curvatureS3(m, p, q, h, opt);
+                    if (rest) {
+                        EXPECT_FALSE(k.has_value()) << methodName(m);
+                        continue;
+                    }
+                    if (m == Method::EulerLerp || (antipodal && (m == Method::Nlerp || m == Method::NlerpRetimed)))
+                        continue; // Euler LERP: its own test; NLERP at rest at +-p
+                    ASSERT_TRUE(k.has_value()) << methodName(m);
+                    ++kappas;
+                    const double want = m == Method::Lerp ? 0.0 : m == Method::Form5 ? form5CurvatureLd(p, qa) : 1.0;
+                    EXPECT_NEAR(*k, want, 1e-6 * std::max(1.0, want)) << methodName(m) << formatQuat(p) << formatQuat(q);
+                }
+            }
+            if (antipodal) {
+                SceneState s = twoKeyScene(p, q, Method::Slerp, path);
+                const ReadoutNumbers n = readoutNumbers(s);
+                for (const AntipodalForm& a : n.antipodalForms) EXPECT_TRUE(a.valid());
+            }
+        }
+    EXPECT_GT(kappas, 2000);
 }
 
 } // namespace

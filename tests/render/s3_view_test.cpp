@@ -5,6 +5,7 @@
 
 #include "core/stereographic.hpp"
 #include "render/palette.hpp"
+#include "scene/scene_io.hpp"
 
 #include <glm/geometric.hpp>
 
@@ -268,6 +269,70 @@ TEST(S3View, PartialRedrawsGiveTheWholeDrawsBytes) {
         previous = std::move(next);
     }
     EXPECT_GE(partial, 6) << "a step of h redraws the S3 room and the moving parts, not the whole";
+}
+
+
+// Every key the view draws is in its room with its label, or a note says which is not: the SQUAD
+// lesson's key 3 projects to radius ~1.65, its dot on the room's edge and its label past it, with
+// the panels at 1280x720.
+TEST(S3View, AKeyOffViewIsSaid) {
+    SceneLoad l = loadSceneFile(std::string(SLERPVIZ_SOURCE_DIR) + "/assets/lessons/squad_sequence.json");
+    ASSERT_TRUE(l.ok) << l.error;
+    SceneState s = l.state;
+    s.views.s3 = true; // beside the lesson's scene, graph and panels, as a student turns it on
+    const FrameData f = buildFrame(s, 1280, 720);
+    ASSERT_TRUE(f.s3.visible);
+    const S3Frame<double> frame = viewFrame(s);
+    std::vector<std::string> off;
+    for (size_t i = 0; i < s.sequence.keys.size(); ++i) {
+        const Vec3d yd = stereographic(frame, s.sequence.keys[i].q);
+        const glm::vec3 y(float(yd.x), float(yd.y), float(yd.z));
+        const glm::vec3 px = projectToPixel(f.s3.camera, y * (1.0f + 0.13f / glm::length(y))); // its label
+        if (!f.s3.room.contains(glm::vec2(px.x, px.y))) off.push_back(std::to_string(i + 1));
+    }
+    bool said = false;
+    for (const TextItem& t : f.overlay.texts) said |= t.text.find("off view") != std::string::npos;
+    ASSERT_FALSE(off.empty()) << "the lesson's key 3 is in view now: this test shows nothing";
+    EXPECT_TRUE(said) << "key " << off.front() << " is off view and nothing says so";
+    for (const TextItem& t : f.overlay.texts) {
+        if (t.text.find("off view") != std::string::npos) {
+            EXPECT_NE(t.text.find(off.front()), std::string::npos) << t.text;
+        }
+    }
+    // The lesson's two-key default: every key in view, no note.
+    SceneState d;
+    d.views = s.views;
+    for (const TextItem& t : buildFrame(d, 1280, 720).overlay.texts)
+        EXPECT_EQ(t.text.find("off view"), std::string::npos) << t.text;
+}
+
+// The Euler LERP pair as the component curves draw it: no step between consecutive points
+// of a curve larger than a tenth of a row (the sign chosen against p jumped +0.95 -> -0.95, 0.8 of
+// a row).
+TEST(S3View, EulerLerpsComponentCurvesHaveNoJump) {
+    SceneState s;
+    s.sequence.keys = {{0, *safeNormalize(Quatd(0.340739, 0.743957, 0.124132, -0.561263))},
+                       {1, *safeNormalize(Quatd(-0.375292, 0.626626, 0.079456, -0.678368))}};
+    s.methods = {Method::EulerLerp};
+    s.views = {};
+    s.views.s3 = s.views.components = true;
+    s.showUi = false;
+    const FrameData f = buildFrame(s, 1280, 720);
+    const glm::vec4 c = methodColor(Method::EulerLerp, s.theme);
+    int curves = 0;
+    for (const Polyline& l : f.overlay.lines) {
+        if (l.color != c || l.points.size() < 50) continue;
+        ++curves;
+        float worst = 0;
+        for (size_t i = 1; i < l.points.size(); ++i) worst = std::max(worst, std::abs(l.points[i].y - l.points[i - 1].y));
+        EXPECT_LT(worst, 0.1f * f.components.plot.height() / 4.0f) << "curve " << curves;
+    }
+    EXPECT_GE(curves, 4); // w, x, y, z (and any other curve of its colour)
+    // The S^3 path: no segment across the room.
+    for (const Polyline& l : f.s3.lines) {
+        if (l.color.r != c.r || l.color.g != c.g || l.color.b != c.b) continue;
+        for (size_t i = 1; i < l.points.size(); ++i) EXPECT_LT(glm::length(l.points[i] - l.points[i - 1]), 0.2f);
+    }
 }
 
 } // namespace
