@@ -67,7 +67,10 @@ std::string speedRatio(const SceneState&, const MethodNumbers& m) {
     if (!m.omegaMaxOverMin) return "at rest";
     return std::isinf(*m.omegaMaxOverMin) ? std::string(INFINITY_SIGN) : fixed(*m.omegaMaxOverMin, 2);
 }
-std::string kappa(const SceneState&, const MethodNumbers& m) { return fixed(m.curvature, 2); }
+// At rest a curve has no curvature (curvatureS3): a dash, as the Live tab shows it.
+std::string kappa(const SceneState&, const MethodNumbers& m) {
+    return m.curvature ? fixed(*m.curvature, 2) : std::string("\xE2\x80\x94");
+}
 std::string norm(const SceneState&, const MethodNumbers& m) { return fixed(m.norm, 3); }
 
 const char* form5Verdict(Form5Verdict v) {
@@ -98,8 +101,8 @@ BandRow twoKeyRow(Readout r, const SceneState& s, const ReadoutNumbers& n) {
         return {label("max ||Slerp| " MINUS " 1|"), value(printed("%.1e", e.sinFormulaNormError))};
     case Readout::Form5: return {label("form 5"), value(form5Verdict(e.form5.verdict))};
     case Readout::Form5Kappa:
-        return {label(KAPPA " of form 5 at h = " HALF), value(fixed(e.form5CurvatureMid, 2))};
-    case Readout::Arcs: {
+        return {label(KAPPA " of form 5 at h = " HALF),
+                value(e.form5CurvatureMid ? fixed(*e.form5CurvatureMid, 2) : std::string("\xE2\x80\x94"))};    case Readout::Arcs: {
         // From p on S^3, sign-sensitive: q as given and -q, the two arcs of the q and -q slide.
         const Quatd q = s.q(), minusQ(-q.w, -q.x, -q.y, -q.z);
         return {label("S\xC2\xB3 angle from p"), value("to q " + fixed(quatAngle(s.p(), q) * kRadToDeg, 1) + DEG),

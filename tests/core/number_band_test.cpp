@@ -74,7 +74,7 @@ TEST(BandRows, PrintTheReadoutNumbersInTheMethodsOrder) {
         ASSERT_EQ(v.size(), n.methods.size()) << r;
         for (size_t k = 0; k < v.size(); ++k) {
             const MethodNumbers& m = n.methods[k];
-            const double x = r == 0 ? m.omega : r == 1 ? *m.omegaMaxOverMin : m.curvature;
+            const double x = r == 0 ? m.omega : r == 1 ? *m.omegaMaxOverMin : *m.curvature;
             EXPECT_EQ(v[k], std::string(shortMethodLabel(m.method)) + " " + fixed2(x)) << r;
         }
         // Each value in its method's colour, a dot between two.
