@@ -65,8 +65,8 @@ struct S3Build {
     // The points' labels, emitted together by addS3Labels (the basis's first): a basis label
     // that would touch a key's is left out.
     std::vector<TextItem> basisLabels, keyLabels;
-    // Keys the view does not show: past the far radius, or projected outside the room (the
-    // SQUAD lesson's key 3 lands at radius ~1.65, beyond the room's edge). Said in a note.
+    // Keys the view does not show whole: past the far radius, or with their label outside the
+    // room (the SQUAD lesson's key 3 lands at radius ~1.65, on the room's edge). Said in a note.
     std::vector<std::string> offView;
 };
 
