@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace {
@@ -163,6 +164,30 @@ TEST(ReportCommand, ACurveAtRestHasNoCurvature) {
     EXPECT_EQ(method(n, "lerp")["curvature_s3"].get<double>(), 0.0);
     EXPECT_NEAR(method(n, "form5")["curvature_s3"].get<double>(), 1.0, 1e-9); // one axis
     EXPECT_NEAR(method(n, "euler")["curvature_s3"].get<double>(), 1.0, 1e-6); // one axis: one angle moves
+}
+
+
+// q = -p as given: the report says SLERP is not defined there and which circle is drawn, gives
+// the weights of p and r, and calls no form on a valid great circle "departs" (forms 2 and 4 did,
+// by pi; p = (1/2, 1/2, 1/2, 1/2) had "form 5 is SLERP" beside "form 5 ... departs").
+TEST(ReportCommand, AntipodalKeysSayWhichCircle) {
+    for (const char* p : {"0.5,0.5,0.5,0.5", "z@40", "1,2,3@100"}) {
+        // -p to the last bit: p as the program reads it, negated, in 17 digits.
+        const json key = report({"--p", p, "--q", p})["keys"][0]["quat"];
+        char minus[160];
+        std::snprintf(minus, sizeof minus, "%.17g,%.17g,%.17g,%.17g", -key[0].get<double>(), -key[1].get<double>(),
+                      -key[2].get<double>(), -key[3].get<double>());
+        const auto t = runProcess({SLERPVIZ_EXE, "report", "--p", p, std::string("--q=") + minus, "--as-given", "--h", "0.3"});
+        ASSERT_EQ(t.exitCode, 0) << t.err;
+        EXPECT_NE(t.out.find("SLERP is not defined"), std::string::npos) << t.out;
+        EXPECT_NE(t.out.find("weights of p and r"), std::string::npos) << t.out;
+        EXPECT_EQ(t.out.find("departs"), std::string::npos) << t.out;
+        EXPECT_EQ(t.out.find("limits 1-h, h"), std::string::npos) << t.out;
+        const json j = report({"--p", p, std::string("--q=") + minus, "--as-given", "--h", "0.3"});
+        EXPECT_TRUE(j["antipodal"].get<bool>());
+        for (const json& f : j["antipodal_forms"]) EXPECT_TRUE(f["valid"].get<bool>()) << f.dump();
+        EXPECT_NEAR(j["sin_weights"][0].get<double>(), std::cos(0.3 * M_PI), 1e-15);
+    }
 }
 
 } // namespace
