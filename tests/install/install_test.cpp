@@ -136,6 +136,11 @@ TEST_F(InstalledCopy, PutsEachFileWhereGnuInstallDirsSays) {
 // installed finds the source tree through its build folder's marker (src/io/data_dir.hpp), so
 // the installed copy holds neither the source nor the build folder's name (it held both).
 TEST_F(InstalledCopy, HoldsNoPathOfTheBuildMachine) {
+#if defined(__SANITIZE_ADDRESS__) || !defined(NDEBUG)
+    // Debug information (-g) and UBSan's source locations name the source files by design; the
+    // Release build (test.sh's step 1, and the package) is the one checked.
+    GTEST_SKIP() << "a Debug or sanitizer build names its sources in its debug information";
+#endif
     const fs::path program = prefix / "bin/slerpviz";
     const std::string bytes = readText(program);
     ASSERT_GT(bytes.size(), 100000u) << program;
