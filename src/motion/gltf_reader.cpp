@@ -361,6 +361,11 @@ private:
         if ((steps + 1) * joints > kMaxMotionSamples)
             return error("animations[0]", "lasts " + num(end) + " s: at " + num(rate_) + " Hz that is " + num(steps + 1) +
                                               " frames of " + num(joints) + " joints, more than " + num(kMaxMotionSamples) + " samples");
+        // An animation shorter than one frame at the rate is one frame: nothing to interpolate
+        // (found by fuzz_motion: key times 1e-12 s apart).
+        if (!(steps >= 1.0))
+            return error("animations[0]", "lasts " + num(end) + " s, less than one frame at " + num(rate_) +
+                                              " Hz: a motion needs at least 2 frames");
         const int frames = int(steps) + 1;
         r_.motion.frames = frames;
         r_.motion.frameTime = 1.0 / rate_;
