@@ -3,6 +3,7 @@
 // in the image (the rows holding pixels of the text's colour inside the text's box), against the
 // target: capitals at least 1/25 of the window's height at UI scale 2. Runs the built executable
 // (SLERPVIZ_EXE) and lays the same scene out here (layout.hpp) to know where each text is.
+#include "rendered_png.hpp"
 #include "run_process.hpp"
 
 #include "render/frame.hpp"
@@ -12,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_IMPLEMENTATION // rendered_png.hpp reads PNGs through it
 #include <stb_image.h>
 
 #include <unistd.h>
@@ -32,25 +33,9 @@ namespace {
 namespace fs = std::filesystem;
 using test::shellQuote;
 
-struct Png {
-    int w = 0, h = 0;
-    std::vector<unsigned char> px; // RGB
-    const unsigned char* at(int x, int y) const { return &px[(size_t(y) * size_t(w) + size_t(x)) * 3]; }
-};
-
-Png readPng(const fs::path& path) {
-    Png p;
-    int n = 0;
-    unsigned char* data = stbi_load(path.string().c_str(), &p.w, &p.h, &n, 3);
-    if (!data) return p;
-    p.px.assign(data, data + size_t(p.w) * size_t(p.h) * 3);
-    stbi_image_free(data);
-    return p;
-}
-
-int render(const std::string& args) {
-    return test::runShell(shellQuote(SLERPVIZ_EXE) + " render " + args + " >/dev/null").exitCode;
-}
+using test::Png;
+using test::readPng;
+int render(const std::string& args) { return test::renderExit(SLERPVIZ_EXE, args); }
 
 // The height in pixels of the ink of colour c inside box: from the first to the last row with a
 // pixel within 24 of c in every channel (a glyph's inside is its colour; its antialiased rim and

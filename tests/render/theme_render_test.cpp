@@ -1,10 +1,11 @@
 // `slerpviz render --theme`: the light theme is dark text on a light background, in the scene,
 // the graph and the panels alike; dark stays dark. Runs the built executable (SLERPVIZ_EXE).
+#include "rendered_png.hpp"
 #include "run_process.hpp"
 
 #include <gtest/gtest.h>
 
-#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_IMPLEMENTATION // rendered_png.hpp reads PNGs through it
 #include <stb_image.h>
 
 #include <unistd.h>
@@ -22,29 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Png {
-    int w = 0, h = 0;
-    std::vector<unsigned char> px; // RGB
-    // Rec. 709 luma of the pixel, 0..255 (no linearisation: a brightness to tell ink from paper).
-    double luma(int x, int y) const {
-        const unsigned char* c = &px[(size_t(y) * size_t(w) + size_t(x)) * 3];
-        return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
-    }
-};
-
-Png readPng(const fs::path& path) {
-    Png p;
-    int n = 0;
-    unsigned char* data = stbi_load(path.string().c_str(), &p.w, &p.h, &n, 3);
-    if (!data) return p;
-    p.px.assign(data, data + size_t(p.w) * size_t(p.h) * 3);
-    stbi_image_free(data);
-    return p;
-}
-
-int render(const std::string& args) {
-    return slerpviz::test::runShell(slerpviz::test::shellQuote(SLERPVIZ_EXE) + " render " + args + " >/dev/null").exitCode;
-}
+using slerpviz::test::Png;
+using slerpviz::test::readPng;
+int render(const std::string& args) { return slerpviz::test::renderExit(SLERPVIZ_EXE, args); }
 
 // Pixels of a rectangle that are paper (luma > 200) and ink (luma < 80).
 struct Count {
